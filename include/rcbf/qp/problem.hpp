@@ -1,0 +1,67 @@
+#pragma once
+// Dense convex QP:  minimise 1/2 x'Hx + g'x  s.t.  A x = b,  l <= C x <= u,  lb <= x <= ub.
+// Problem, settings and result are separate types (as in ProxQP / OSQP).
+#include <Eigen/Dense>
+
+#include <limits>
+#include <vector>
+
+namespace rcbf::qp {
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The data of one QP. Sizes: n variables, p equalities (A is p x n), m general rows (C is m x n).
+// Use -kInf / +kInf in l, u, lb, ub for one-sided rows; lb, ub may be empty (no bounds).
+struct Problem {
+  Eigen::MatrixXd H;  // n x n, symmetric positive definite (semidefinite accepted if the QP is bounded)
+  Eigen::VectorXd g;  // n
+  Eigen::MatrixXd A;  // p x n
+  Eigen::VectorXd b;  // p
+  Eigen::MatrixXd C;  // m x n
+  Eigen::VectorXd l;  // m
+  Eigen::VectorXd u;  // m
+  Eigen::VectorXd lb; // n or empty
+  Eigen::VectorXd ub; // n or empty
+
+  int n() const { return static_cast<int>(g.size()); }
+  int p() const { return static_cast<int>(b.size()); }
+  int m() const { return static_cast<int>(l.size()); }
+};
+
+enum class Status {
+  Solved,            // KKT conditions hold to the tolerances
+  PrimalInfeasible,  // no x satisfies the constraints; Result::certificate holds a Farkas certificate
+  NonConvex,         // H is not positive (semi)definite: rejected, x untouched
+  InvalidInput,      // wrong sizes, non-finite data or l > u: rejected, x untouched
+  MaxIterations,     // iteration limit reached: x is the last iterate
+};
+
+const char* toString(Status s);
+
+struct Settings {
+  int max_iterations = 1000;
+  double feasibility_tol = 1e-10;  // primal violation accepted as zero (absolute, scaled by row norm)
+  double zero_tol = 1e-13;         // pivot / step threshold
+  bool warm_start = true;          // start from the previous solve's active set when sizes match
+};
+
+// Multipliers follow the convention of the Lagrangian  L = f(x) + y'(Ax - b) + z'(Cx - clamp) + w'(x - clamp):
+//   z_i > 0 when the upper side u_i is active, z_i < 0 when the lower side l_i is active, 0 when inactive.
+// Stationarity:  H x + g + A'y + C'z + w = 0.
+struct Result {
+  Eigen::VectorXd x;
+  Eigen::VectorXd y;  // p, equality multipliers
+  Eigen::VectorXd z;  // m, general-row multipliers (signed, see above)
+  Eigen::VectorXd w;  // n, bound multipliers (signed), zeros if no bounds
+  Status status = Status::InvalidInput;
+  int iterations = 0;
+  // Active set at the solution: general row i is encoded as i, bound j as m + j; equalities are always active.
+  std::vector<int> active_set;
+  double primal_residual = 0.0;  // max violation of A x = b, l <= C x <= u, lb <= x <= ub
+  double dual_residual = 0.0;    // max |H x + g + A'y + C'z + w|
+  double objective = 0.0;
+  // PrimalInfeasible: multipliers (y, z, w) with  A'y + C'z + w = 0  and  b'y + sum(z+ u - z- l) + ... < 0.
+  Eigen::VectorXd certificate;
+};
+
+}  // namespace rcbf::qp
