@@ -1,0 +1,71 @@
+#pragma once
+// Bounded model uncertainty (eqs. 24, 39, 49-51) and an estimator of the bounds from a family of true models.
+//
+// With the nominal precontrol u = u* + L^-1 mu (eqs. 21-22, L = nominal L_g L_f y):
+//  - outputs, eq. (24):   y'' = mu + D1 + D2 mu,  D1 = Lf2y_t - L_t L^-1 Lf2y,  D2 = L_t L^-1 - I;
+//  - barrier j (VIOL, eq. 43):  nominal  h' = a mu + b  with a = Lgh L^-1, b = Lfh + Lgh u*; true  h'_t = a_t mu + b_t.
+//    We split a_t = (1 + d2) a + r with d2 = (a_t . a)/|a|^2 - 1 (projection) and r orthogonal to a, so that
+//      h'_t = mu_h + d1 + d2 mu_h,   mu_h = a mu + b,   d1 = b_t - (1 + d2) b + r mu      (eq. 49 in units of h')
+//    and r mu = (Lgh_t - (1 + d2) Lgh)(u - u*) is bounded over the model-free input box u_min <= u <= u_max
+//    (which the controller keeps hard). Hence  |d1| <= |b_t - (1 + d2) b| + max_box |(Lgh_t - (1+d2) Lgh)(u - u*)|.
+//    The controller maps these h'-bounds to the barrier B of its kind: B' = scale h' (barrier.hpp), so
+//    Delta_1^b = |scale| d1 and Delta_2^b = d2 (eq. 51) at the current state.
+//  - constraint row i: the same construction on  c = Acu u - bcu  (row value, <= 0 is satisfied).
+#include "rcbf/control/system.hpp"
+
+#include <vector>
+
+namespace rcbf::control {
+
+// Bounds used by the robust QP (59). All entries >= 0 and finite. Units: delta_H_max like y'' ; delta_G_max,
+// *_delta2 dimensionless; barrier_delta1 like h' (unit of h per second); constraint_delta1 like the row A u - b.
+struct UncertaintyBounds {
+  double delta_H_max = 0.0;          // |Delta_1|_2 <= delta_H_max, eq. (39)
+  double delta_G_max = 0.0;          // |Delta_2|_2 (induced 2-norm) <= delta_G_max, eq. (39)
+  Eigen::VectorXd barrier_delta1;    // n_b, Delta_{1,max}^b of eq. (51), on h'
+  Eigen::VectorXd barrier_delta2;    // n_b, Delta_{2,max}^b of eq. (51)
+  Eigen::VectorXd constraint_delta1; // k, Delta_{1,max}^c
+  Eigen::VectorXd constraint_delta2; // k, Delta_{2,max}^c
+  double margin = 1.0;               // factor that was applied to the raw estimates (recorded, informational)
+
+  // All-zero bounds of the right sizes (the robust QP then equals the nominal one).
+  static UncertaintyBounds zero(const Dimensions& dims);
+  // Throws std::invalid_argument naming the field on a size mismatch or a negative / non-finite entry.
+  void validate(const Dimensions& dims) const;
+};
+
+// The uncertainty at one state between a nominal and a true model (both evaluated at the same x; y, dy, h must
+// agree since they are functions of the state). u_min/u_max: the model-free input box (may be empty = unbounded,
+// then the r mu part of d1 is +inf unless r == 0).
+struct PointUncertainty {
+  Eigen::VectorXd delta1;             // m, eq. (24)
+  Eigen::MatrixXd delta2;             // m x m, eq. (24)
+  Eigen::VectorXd barrier_delta1;     // n_b, |d1| bound as above (units of h')
+  Eigen::VectorXd barrier_delta2;     // n_b, |d2|
+  Eigen::VectorXd constraint_delta1;  // k
+  Eigen::VectorXd constraint_delta2;  // k
+};
+PointUncertainty pointUncertainty(const AffineTerms& nominal, const AffineTerms& truth, const Dimensions& dims,
+                                  const Eigen::VectorXd& u_min = {}, const Eigen::VectorXd& u_max = {});
+
+struct EstimatorSettings {
+  double margin = 1.2;    // >= 1: every raw maximum is multiplied by this factor
+  Eigen::VectorXd u_min;  // model-free input box used to bound r mu (see above); empty = none
+  Eigen::VectorXd u_max;
+};
+
+struct UncertaintyEstimate {
+  UncertaintyBounds bounds;  // raw maxima times margin
+  UncertaintyBounds raw;     // raw maxima (margin = 1)
+  int n_states = 0;
+  int n_models = 0;
+};
+
+// Evaluates pointUncertainty for every (true model, state) pair and keeps the largest norms. Throws
+// std::invalid_argument on empty inputs, dimension mismatch between the models, wrong state length, a
+// non-finite state, or margin < 1.
+UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::vector<const AffineSystem*>& truths,
+                                        const std::vector<Eigen::VectorXd>& states,
+                                        const EstimatorSettings& settings = {});
+
+}  // namespace rcbf::control
