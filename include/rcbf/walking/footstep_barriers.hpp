@@ -1,0 +1,76 @@
+#pragma once
+// Footstep placement barriers h1, h2 for walking on stepping stones (paper section V, its ref. [14];
+// geometry of ../shared/reference/rabbit.md section 6, documented in docs/experiment.md).
+//
+// r = (l_f, h_f): swing foot position relative to the stance foot, in the world frame (x forward, z up), m.
+// The next stone spans l_min <= l_f <= l_max at touchdown (h_f = 0).
+//   g1(r) = R1 + l_max - || r - (-R1, 0) ||                   >= 0  (inside circle O1, which meets the ground at l_max)
+//   g2(r) = || r - (l_min/2, -R2) || - sqrt(R2^2 + l_min^2/4)  >= 0  (outside circle O2 through (0,0) and (l_min,0))
+// Each g has relative degree two; the barrier used by the QP is h = gamma_b g + g_dot (eq. 20).
+#include <Eigen/Dense>
+
+namespace rcbf::walking {
+
+// The allowed landing interval of one step, swing foot x relative to the stance foot, m.
+struct FootstepWindow {
+  double l_min = 0.0;
+  double l_max = 0.0;
+};
+
+// Shape of the two barrier circles.
+//   R1: radius offset of O1 (its centre is at (-R1, 0)); larger R1 makes the wall at l_max more vertical.
+//   clearance: apex height of O2 above the ground, m; R2 follows per step from it (see footstepRadius2).
+//   inset: the window used by the barriers is [l_min + inset, l_max - inset] (a controller design margin
+//          against sampling; the failure check always uses the true stone edges).
+struct FootstepBarrierShape {
+  double R1 = 0.5;
+  double clearance = 0.02;
+  double inset = 0.005;
+};
+
+// A position barrier g(r) with its gradient and Hessian with respect to r (units m, 1, 1/m).
+struct PositionBarrier {
+  double g = 0.0;
+  Eigen::Vector2d dg = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d d2g = Eigen::Matrix2d::Zero();
+};
+
+// The window the barriers enforce: the stone's window shrunk by shape.inset on both sides.
+// Throws std::invalid_argument if the shrunk window is empty or the shape is invalid.
+FootstepWindow barrierWindow(const FootstepWindow& stone, const FootstepBarrierShape& shape);
+
+// R2 of circle O2 for a window: the circle through (0,0) and (l_min,0) whose apex is `clearance` above ground,
+// R2 = (a^2 - c^2) / (2c), a = l_min / 2 (so that c = sqrt(R2^2 + a^2) - R2). Requires l_min > 2c.
+double footstepRadius2(const FootstepWindow& window, double clearance);
+
+// g1 and its derivatives at swing foot position r (window already inset).
+PositionBarrier footstepG1(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r);
+
+// g2 and its derivatives at swing foot position r (window already inset).
+PositionBarrier footstepG2(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r);
+
+// Swing foot kinematics and the pinned stance dynamics at one state, for n joints and m inputs:
+// r, r_dot = J dq, J (2 x n), Jdot_dq = J'(q,dq) dq, and ddq = Dinv_B u - Dinv_H (D ddq + H = B u).
+struct SwingFootState {
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
+  Eigen::Vector2d r_dot = Eigen::Vector2d::Zero();
+  Eigen::MatrixXd J;        // 2 x n
+  Eigen::Vector2d Jdot_dq = Eigen::Vector2d::Zero();
+  Eigen::MatrixXd Dinv_B;   // n x m
+  Eigen::VectorXd Dinv_H;   // n
+};
+
+// One relative-degree-one barrier row h = gamma_b g + g_dot (eq. 20), affine in u: h_dot = Lf_h + Lg_h u.
+//   g_dot = dg J dq;  Lf_h = gamma_b g_dot + dg (Jdot_dq - J Dinv_H) + r_dot' d2g r_dot;  Lg_h = dg J Dinv_B.
+struct BarrierRow {
+  double g = 0.0;
+  double g_dot = 0.0;
+  double h = 0.0;
+  double Lf_h = 0.0;
+  Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 8> Lg_h;  // 1 x m, no heap for m <= 8
+};
+
+// The eq. (20) row of position barrier `g` along the swing foot state `s`.
+void relativeDegreeTwoRow(const PositionBarrier& g, const SwingFootState& s, double gamma_b, BarrierRow& out);
+
+}  // namespace rcbf::walking
