@@ -25,16 +25,18 @@ void bernstein(int n, double s, std::array<double, kMaxBezierDegree + 1>& out) {
 
 }  // namespace
 
-void bezier(const Eigen::MatrixXd& alpha, double s, Eigen::VectorXd& b, Eigen::VectorXd& db,
-            Eigen::VectorXd& ddb) {
+void bezier(const Eigen::Ref<const Eigen::MatrixXd>& alpha, double s, Eigen::Ref<Eigen::VectorXd> b,
+            Eigen::Ref<Eigen::VectorXd> db, Eigen::Ref<Eigen::VectorXd> ddb) {
   const int M = static_cast<int>(alpha.cols()) - 1;
   if (M < 1 || M > kMaxBezierDegree)
     throw std::invalid_argument("bezier: degree must be in 1.." + std::to_string(kMaxBezierDegree) + ", got " +
                                 std::to_string(M));
   const auto n = alpha.rows();
-  b.setZero(n);
-  db.setZero(n);
-  ddb.setZero(n);
+  if (b.size() != n || db.size() != n || ddb.size() != n)
+    throw std::invalid_argument("bezier: outputs must have length " + std::to_string(n) + " (rows of alpha)");
+  b.setZero();
+  db.setZero();
+  ddb.setZero();
   std::array<double, kMaxBezierDegree + 1> basis{};
   bernstein(M, s, basis);
   for (int k = 0; k <= M; ++k) b += basis[k] * alpha.col(k);
@@ -48,8 +50,8 @@ void bezier(const Eigen::MatrixXd& alpha, double s, Eigen::VectorXd& b, Eigen::V
 }
 
 double bezierValue(const Eigen::RowVectorXd& alpha, double s) {
-  Eigen::VectorXd b, db, ddb;
-  bezier(Eigen::MatrixXd(alpha), s, b, db, ddb);
+  Eigen::VectorXd b(1), db(1), ddb(1);
+  bezier(alpha, s, b, db, ddb);
   return b(0);
 }
 

@@ -28,7 +28,7 @@ Eigen::MatrixXd sampleCoefficients(int rows, int degree) {
 TEST(Bezier, MatchesDeCasteljauForSeveralDegrees) {
   for (int M : {1, 2, 5, 6, 9}) {
     const Eigen::MatrixXd a = sampleCoefficients(4, M);
-    Eigen::VectorXd b, db, ddb;
+    Eigen::VectorXd b(4), db(4), ddb(4);
     for (double s : {0.0, 0.13, 0.5, 0.77, 1.0}) {
       bezier(a, s, b, db, ddb);
       for (int i = 0; i < 4; ++i) {
@@ -42,7 +42,7 @@ TEST(Bezier, MatchesDeCasteljauForSeveralDegrees) {
 
 TEST(Bezier, DerivativesMatchCentralDifferences) {
   const Eigen::MatrixXd a = sampleCoefficients(4, 6);
-  Eigen::VectorXd b, db, ddb, bp, dbp, ddbp, bm, dbm, ddbm;
+  Eigen::VectorXd b(4), db(4), ddb(4), bp(4), dbp(4), ddbp(4), bm(4), dbm(4), ddbm(4);
   const double h = 1e-5;
   for (double s : {0.05, 0.3, 0.5, 0.91}) {
     bezier(a, s, b, db, ddb);
@@ -56,7 +56,7 @@ TEST(Bezier, DerivativesMatchCentralDifferences) {
 TEST(Bezier, EndpointIdentities) {
   const int M = 5;
   const Eigen::MatrixXd a = sampleCoefficients(3, M);
-  Eigen::VectorXd b, db, ddb;
+  Eigen::VectorXd b(3), db(3), ddb(3);
   bezier(a, 0.0, b, db, ddb);
   EXPECT_LT((b - a.col(0)).norm(), 1e-15);
   EXPECT_LT((db - M * (a.col(1) - a.col(0))).norm(), 1e-13);
@@ -74,7 +74,7 @@ TEST(Bezier, ReproducesLowOrderPolynomials) {
     a(0, k) = double(k) / M;
     a(1, k) = double(k * (k - 1)) / (M * (M - 1));
   }
-  Eigen::VectorXd b, db, ddb;
+  Eigen::VectorXd b(2), db(2), ddb(2);
   for (double s : {0.0, 0.21, 0.64, 1.0}) {
     bezier(a, s, b, db, ddb);
     EXPECT_NEAR(b(0), s, 1e-14);
@@ -87,9 +87,10 @@ TEST(Bezier, ReproducesLowOrderPolynomials) {
 }
 
 TEST(Bezier, RejectsBadDegree) {
-  Eigen::VectorXd b, db, ddb;
+  Eigen::VectorXd b(4), db(4), ddb(4), short_b(3);
   EXPECT_THROW(bezier(Eigen::MatrixXd::Zero(4, 1), 0.5, b, db, ddb), std::invalid_argument);
   EXPECT_THROW(bezier(Eigen::MatrixXd::Zero(4, 20), 0.5, b, db, ddb), std::invalid_argument);
+  EXPECT_THROW(bezier(Eigen::MatrixXd::Zero(4, 6), 0.5, short_b, db, ddb), std::invalid_argument);
 }
 
 }  // namespace

@@ -8,13 +8,14 @@ namespace rcbf::walking {
 inline constexpr int kMaxBezierDegree = 12;
 
 // Value, first and second derivative in s of the Bezier polynomials with coefficients alpha (rows: outputs,
-// columns: alpha_0..alpha_M) at s, written into b, db, ddb (resized to alpha.rows(); no allocation when already
-// sized). s outside [0, 1] extrapolates the polynomial. Throws std::invalid_argument if the degree is outside
-// 1..kMaxBezierDegree.
+// columns: alpha_0..alpha_M) at s, written into b, db, ddb (each of length alpha.rows(); no allocation).
+// s outside [0, 1] extrapolates the polynomial. Throws std::invalid_argument if the degree is outside
+// 1..kMaxBezierDegree or an output's length differs from alpha.rows().
 //   b(s)   = sum_k alpha_k C(M,k) s^k (1-s)^(M-k)
 //   db(s)  = M sum_k (alpha_{k+1} - alpha_k) C(M-1,k) s^k (1-s)^(M-1-k)
 //   ddb(s) = M (M-1) sum_k (alpha_{k+2} - 2 alpha_{k+1} + alpha_k) C(M-2,k) s^k (1-s)^(M-2-k)
-void bezier(const Eigen::MatrixXd& alpha, double s, Eigen::VectorXd& b, Eigen::VectorXd& db, Eigen::VectorXd& ddb);
+void bezier(const Eigen::Ref<const Eigen::MatrixXd>& alpha, double s, Eigen::Ref<Eigen::VectorXd> b,
+            Eigen::Ref<Eigen::VectorXd> db, Eigen::Ref<Eigen::VectorXd> ddb);
 
 // Value only, for one row of coefficients (convenience for plotting and tests).
 double bezierValue(const Eigen::RowVectorXd& alpha, double s);
