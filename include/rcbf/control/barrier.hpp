@@ -5,6 +5,10 @@
 
 namespace rcbf::control {
 
+// Row-vector views that accept a row of a column-major matrix (strided) without a copy.
+using RowRef = Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+using ConstRowRef = Eigen::Ref<const Eigen::RowVectorXd, 0, Eigen::InnerStride<>>;
+
 // Relative-degree-one safety function built from a position barrier g(x) >= 0 of relative degree two, eq. (20):
 //   h = gamma_b g + g',   h' = gamma_b g' + g'' = (gamma_b Lfg + Lf2g) + LgLfg u.
 // Inputs are the Lie derivatives of g along the nominal model: Lfg = g' (L_g g = 0 by relative degree two),
@@ -17,7 +21,7 @@ struct PositionBarrier {
 PositionBarrier positionBarrier(double gamma_b, double g, double Lfg, double Lf2g);
 // Writes row j of (h, Lfh, Lgh) in `terms`-like storage: h(j), Lfh(j), Lgh.row(j) = LgLfg (1 x m). eq. (20)
 void setPositionBarrier(double gamma_b, double g, double Lfg, double Lf2g,
-                        const Eigen::Ref<const Eigen::RowVectorXd>& LgLfg, int j, Eigen::VectorXd& h,
+                        const ConstRowRef& LgLfg, int j, Eigen::VectorXd& h,
                         Eigen::VectorXd& Lfh, Eigen::MatrixXd& Lgh);
 
 // Which barrier condition is enforced for a safety function h >= 0 of relative degree one.
@@ -50,6 +54,6 @@ struct BarrierRow {
 // Computes B, LfB, kappa, scale from h, Lfh; L_gB = scale * L_gh (written into LgB, 1 x m, no allocation).
 // eqs. (16-17) / exponential option.
 BarrierRow barrierRow(const BarrierSettings& settings, double h, double Lfh,
-                      const Eigen::Ref<const Eigen::RowVectorXd>& Lgh, Eigen::Ref<Eigen::RowVectorXd> LgB);
+                      const ConstRowRef& Lgh, RowRef LgB);
 
 }  // namespace rcbf::control
