@@ -1,0 +1,31 @@
+#pragma once
+// The footstep barriers h1, h2 (footstep_barriers.hpp) as a StanceBarrier of RabbitControlModel: two rows
+// h = gamma_b g + g' (eq. 20) for the current step's window, updated by the walker at every impact.
+#include "rcbf/walking/footstep_barriers.hpp"
+#include "rcbf/walking/rabbit_control_model.hpp"
+
+namespace rcbf::walking {
+
+class FootstepStanceBarrier final : public StanceBarrier {
+ public:
+  // shape: circle radii and inset; gamma_b (1/s) of eq. (20). Throws std::invalid_argument if gamma_b <= 0.
+  FootstepStanceBarrier(const FootstepBarrierShape& shape, double gamma_b);
+
+  // The next stone's window measured from the stance foot (not yet inset; the inset is applied here).
+  // Call between control steps (at an impact); throws std::invalid_argument on an empty window.
+  void setStoneWindow(const FootstepWindow& stone);
+  const FootstepWindow& window() const { return window_; }  // inset window in use
+
+  int count() const override { return 2; }
+  std::string name(int i) const override { return i == 0 ? "h1" : "h2"; }
+  void evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
+                Eigen::Ref<Eigen::MatrixXd> Lgh) const override;
+
+ private:
+  FootstepBarrierShape shape_;
+  double gamma_b_;
+  FootstepWindow window_{0.40, 0.50};
+  mutable BarrierRow row_;
+};
+
+}  // namespace rcbf::walking
