@@ -1,0 +1,53 @@
+#pragma once
+// Uncertainty bounds of the stepping-stone experiment (paper eqs. 39, 51; rabbit.md section 7): estimated with
+// the control layer's generic estimator (control/uncertainty.hpp) between the nominal 32 kg model and the family
+// of loaded models (loads 0..load_max kg on the torso), over states of simulated walking, times a margin.
+// Stored as YAML (config/bounds_15kg.yaml), the file the robust controllers load.
+#include "rcbf/control/uncertainty.hpp"
+#include "rcbf/walking/experiment_config.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+// A bounds file: the bounds for the model with the footstep barriers (rows h1, h2) and the three contact rows,
+// and how they were made.
+struct BoundsFile {
+  control::UncertaintyBounds bounds;  // n_b = 2 (h1, h2), k = 3 (contact rows); margin applied
+  control::UncertaintyBounds raw;     // before the margin
+  double margin = 1.0;
+  double load_max = 0.0;              // kg
+  std::vector<double> loads;          // kg, the true-model family
+  std::string load_position;          // "torso_com" or metres from the hip
+  int n_states = 0;
+  std::string method;                 // in words
+  std::string version;                // rcbf version that wrote it
+};
+
+// The bounds for a controller of dimensions `dims`: all of them for n_b = 2, k = 3; the barrier entries dropped
+// for n_b = 0 (clf, robust-clf). Throws std::invalid_argument for other sizes.
+control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims);
+
+// YAML I/O; loadBoundsFile throws std::invalid_argument "FILE: KEY: expected ..." on a bad file.
+BoundsFile loadBoundsFile(const std::string& path);
+std::string boundsToYaml(const BoundsFile& file);
+void saveBoundsFile(const BoundsFile& file, const std::string& path);
+
+struct BoundsSettings {
+  double load_max = 15.0;   // kg; family: loads 0, load_max/n, ..., load_max (n = load_steps)
+  int load_steps = 6;
+  double margin = 1.2;      // >= 1, multiplies every raw maximum
+  int walks_per_load = 2;   // walks (terrain seeds 1..walks_per_load) per load that generate the states
+  int state_stride = 5;     // keep every state_stride-th control sample
+  std::uint64_t seed = 1000;  // first terrain seed
+  void validate() const;    // std::invalid_argument naming the field
+};
+
+// Generates states by walking the loaded true plants with the nominal CBF-CLF-QP (A) and then with the robust
+// controller (B) using the first-pass bounds, and returns the largest uncertainty over (state, load) pairs times
+// the margin (eqs. 24, 49-51 via control::estimateUncertainty). Progress lines go to `log` if not null.
+BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
+                                std::ostream* log = nullptr);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,289 @@
+// One stepping-stone run: true plant (loaded RABBIT) under a controller built on the nominal model.
+#include "rcbf/walking/walk.hpp"
+
+#include "rcbf/control/controller.hpp"
+#include "rcbf/hybrid/simulator.hpp"
+#include "rcbf/model/io.hpp"
+#include "rcbf/walking/bounds_rabbit.hpp"
+#include "rcbf/walking/footstep_stance_barrier.hpp"
+#include "rcbf/walking/rabbit_control_model.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace rcbf::walking {
+
+const char* toString(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::Nominal: return "nominal";
+    case ControllerKind::Robust: return "robust";
+    case ControllerKind::Clf: return "clf";
+    case ControllerKind::RobustClf: return "robust-clf";
+  }
+  return "unknown";
+}
+
+ControllerKind controllerKindFromString(const std::string& name) {
+  if (name == "nominal") return ControllerKind::Nominal;
+  if (name == "robust") return ControllerKind::Robust;
+  if (name == "clf") return ControllerKind::Clf;
+  if (name == "robust-clf") return ControllerKind::RobustClf;
+  throw std::invalid_argument("controller: expected nominal, robust, clf or robust-clf, got '" + name + "'");
+}
+
+bool usesFootstepBarriers(ControllerKind k) { return k == ControllerKind::Nominal || k == ControllerKind::Robust; }
+bool isRobust(ControllerKind k) { return k == ControllerKind::Robust || k == ControllerKind::RobustClf; }
+
+namespace {
+
+// The true plant as a hybrid system: pinned stance flow, swing-foot guard, impact map with relabelling.
+class TruePlant final : public hybrid::HybridSystem {
+ public:
+  TruePlant(const Rabbit& rabbit, double friction) : rabbit_(rabbit), ws_(rabbit), impact_{friction} {}
+  int stateSize() const override { return kNx; }
+  int inputSize() const override { return kNu; }
+  void flow(double, const hybrid::ConstVecRef& x, const hybrid::ConstVecRef& u, hybrid::VecRef xdot) override {
+    const Vec10 xs = x;
+    const Vec4 us = u;
+    xdot.head<kNq>() = xs.tail<kNq>();
+    xdot.tail<kNq>() = acceleration(rabbit_, ws_, xs, us);
+  }
+  int guardCount() const override { return 1; }
+  void guards(double, const hybrid::ConstVecRef& x, hybrid::VecRef g) override {
+    const Vec5 q = x.head<kNq>();
+    g[0] = swingFootHeight(rabbit_, ws_, q);
+  }
+  bool guardEnabled(int, double, const hybrid::ConstVecRef& x) override {
+    const Vec10 xs = x;
+    return guardArmed(rabbit_, ws_, xs);
+  }
+  hybrid::ResetResult reset(int, double, const hybrid::ConstVecRef& x_minus) override {
+    const ImpactResult imp = impactMap(rabbit_, ws_, Vec10(x_minus), impact_);
+    hybrid::ResetResult r;
+    r.x_plus = imp.x_plus;
+    r.valid = imp.valid;
+    r.reason = imp.reason;
+    r.diagnostics = {{"step_length", imp.step_length}, {"impulse_F", imp.impulse[0]}, {"impulse_N", imp.impulse[1]}};
+    return r;
+  }
+
+ private:
+  const Rabbit& rabbit_;
+  RabbitWorkspace ws_;
+  ImpactSettings impact_;
+};
+
+control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
+  control::ControllerSettings s;
+  s.mode = kind == ControllerKind::Robust      ? control::Mode::Robust
+           : kind == ControllerKind::RobustClf ? control::Mode::RobustClf
+                                               : control::Mode::Nominal;
+  s.eps = cfg.controller.eps;
+  s.p = cfg.controller.p;
+  s.p1 = cfg.controller.p1;
+  s.p2 = cfg.controller.p2;
+  control::BarrierSettings b;
+  b.kind = cfg.controller.reciprocal ? control::BarrierKind::Reciprocal : control::BarrierKind::Exponential;
+  b.gamma = cfg.controller.gamma;
+  s.barriers.assign(static_cast<std::size_t>(n_barriers), b);
+  s.viol = true;
+  return s;
+}
+
+}  // namespace
+
+struct Walker::Impl {
+  ExperimentConfig config;
+  model::Description description;
+  Rabbit nominal;
+  std::vector<GaitFile> gaits;
+  std::shared_ptr<FootstepStanceBarrier> barrier;
+  // Nominal control models per gait: with the footstep barriers and without.
+  std::vector<std::unique_ptr<RabbitControlModel>> with_barriers, without_barriers;
+  std::map<ControllerKind, std::unique_ptr<control::Controller>> controllers;
+  std::optional<BoundsFile> bounds;
+
+  explicit Impl(const ExperimentConfig& cfg)
+      : config(cfg),
+        description(model::loadModel(resolvePath(cfg.model))),
+        nominal(description, model::Options{0.0, cfg.load_position, cfg.rotor_inertia}) {
+    config.validate();
+    barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
+    RabbitControlSettings rs;
+    rs.min_normal_fraction = config.controller.contact_normal_min;
+    rs.friction = config.controller.contact_friction;
+    rs.torque_limit = config.controller.torque_limit;
+    for (const auto& f : config.gaits.files) {
+      gaits.push_back(loadGait(resolvePath(f)));
+      with_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, gaits.back().gait, rs));
+      with_barriers.back()->addBarrier(barrier);
+      without_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, gaits.back().gait, rs));
+    }
+  }
+
+  control::Controller& controller(ControllerKind kind) {
+    auto it = controllers.find(kind);
+    if (it != controllers.end()) return *it->second;
+    RabbitControlModel& m = usesFootstepBarriers(kind) ? *with_barriers[0] : *without_barriers[0];
+    const control::Dimensions dims = m.dimensions();
+    control::ControllerSettings s = controllerSettings(config, kind, dims.n_barriers);
+    m.applyTorqueBounds(s);
+    control::UncertaintyBounds b = control::UncertaintyBounds::zero(dims);
+    if (isRobust(kind)) {
+      if (!bounds) bounds = loadBoundsFile(resolvePath(config.bounds));
+      b = boundsFor(*bounds, dims);
+    }
+    auto c = std::make_unique<control::Controller>(dims, s, b);
+    return *controllers.emplace(kind, std::move(c)).first->second;
+  }
+
+  int selectGait(double distance) const {
+    int best = 0;
+    for (int i = 1; i < static_cast<int>(gaits.size()); ++i)
+      if (std::abs(gaits[i].properties.step_length - distance) <
+          std::abs(gaits[best].properties.step_length - distance))
+        best = i;
+    return best;
+  }
+};
+
+Walker::Walker(const ExperimentConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Walker::~Walker() = default;
+Walker::Walker(Walker&&) noexcept = default;
+Walker& Walker::operator=(Walker&&) noexcept = default;
+const ExperimentConfig& Walker::config() const { return impl_->config; }
+const std::vector<GaitFile>& Walker::gaits() const { return impl_->gaits; }
+int Walker::selectGait(double distance) const { return impl_->selectGait(distance); }
+void Walker::setBounds(const BoundsFile& bounds) {
+  impl_->bounds = bounds;
+  impl_->controllers.clear();
+}
+
+namespace {
+
+// The sampled feedback: evaluates the active nominal model, runs the QP controller.
+class Feedback final : public hybrid::Controller {
+ public:
+  Feedback(control::Controller& c, const control::Dimensions& dims) : ctrl_(c), terms_(dims) {}
+  void setModel(const RabbitControlModel* m) { model_ = m; }
+  Eigen::VectorXd compute(double, const Eigen::VectorXd& x) override {
+    model_->evaluate(x, terms_);
+    last_ = &ctrl_.compute(terms_);
+    if (last_->fallback != control::Fallback::None) ++fallbacks;
+    return last_->u;
+  }
+  const control::ControlResult* last() const { return last_; }
+  long fallbacks = 0;
+
+ private:
+  control::Controller& ctrl_;
+  control::AffineTerms terms_;
+  const RabbitControlModel* model_ = nullptr;
+  const control::ControlResult* last_ = nullptr;
+};
+
+}  // namespace
+
+WalkResult Walker::walk(const WalkOptions& options) {
+  Impl& I = *impl_;
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!(options.load >= 0.0 && options.load <= 100.0))
+    throw std::invalid_argument("load: expected a value in [0, 100] kg, got " + std::to_string(options.load));
+  WalkResult res;
+  res.options = options;
+  res.terrain = makeTerrain(I.config.terrain, options.seed);
+  const Rabbit truth(I.description, model::Options{options.load, I.config.load_position, I.config.rotor_inertia});
+  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
+  const bool barriers = usesFootstepBarriers(options.controller);
+  auto& models = barriers ? I.with_barriers : I.without_barriers;
+  control::Controller& ctrl = I.controller(options.controller);
+  Feedback feedback(ctrl, models[0]->dimensions());
+
+  int gait = 0;
+  auto beginStep = [&] {
+    const int target = monitor.stepsDone() + 1;
+    if (target > res.terrain.steps()) return;
+    gait = I.selectGait(res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX());
+    res.gait_per_step.push_back(gait);
+    I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
+    feedback.setModel(models[static_cast<std::size_t>(gait)].get());
+  };
+  beginStep();
+
+  // Start on the first gait's periodic orbit, just after an impact.
+  const GaitFile& g0 = I.gaits[static_cast<std::size_t>(gait)];
+  const SurfacePoint sp = surfacePoint(g0.gait, g0.gait.phase.theta_plus);
+  Vec10 x0;
+  x0 << sp.q, sp.dq_dtheta * g0.properties.dtheta_plus;
+
+  struct Obs final : hybrid::Observer {
+    WalkMonitor& monitor;
+    std::function<void()> begin;
+    Obs(WalkMonitor& m, std::function<void()> b) : monitor(m), begin(std::move(b)) {}
+    void onEvent(const hybrid::Event& e) override {
+      if (monitor.impact(e.t, Vec10(e.x_minus))) begin();
+    }
+  } observer(monitor, beginStep);
+
+  TruePlant plant(truth, I.config.failure.friction);
+  hybrid::SimulationSettings ss;
+  ss.t_final = I.config.failure.time_limit;
+  ss.control_period = I.config.control_period;
+  ss.rtol = 1e-8;
+  ss.atol = 1e-9;
+  ss.max_events = res.terrain.steps() + 1;
+  hybrid::Simulator sim(plant, ss);
+
+  RabbitWorkspace record_ws(truth);
+  auto terminal = [&](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u) -> std::optional<std::string> {
+    if (monitor.failure()) return monitor.failure()->detail;
+    if (monitor.finished()) return std::string("finished");
+    const Vec10 xs = x;
+    const Vec4 us = u;
+    const bool ok = monitor.sample(t, xs, us);
+    if (options.record) {
+      WalkSample s;
+      s.t = t;
+      s.step = monitor.stepsDone();
+      s.gait = gait;
+      s.stance_x = monitor.stanceX();
+      s.x = xs;
+      s.u = us;
+      s.lambda = monitor.lastContact();
+      s.footstep = monitor.footstep(xs);
+      s.swing = swingFoot(truth, record_ws, xs).p;
+      const control::ControlResult* r = feedback.last();
+      s.V = r ? r->V : 0.0;
+      s.fallback = r ? static_cast<int>(r->fallback) : 0;
+      res.trajectory.push_back(s);
+    }
+    if (!ok) return monitor.failure()->detail;
+    return std::nullopt;
+  };
+
+  const hybrid::SimulationResult sr = sim.run(0.0, x0, feedback, &observer, terminal);
+  res.sim_time = sr.t_end;
+  res.control_steps = sr.samples;
+  res.qp_fallbacks = feedback.fallbacks;
+  if (!monitor.failure() && !monitor.finished()) {
+    if (sr.reason == hybrid::StopReason::IntegratorFailure)
+      monitor.fail({FailureReason::Simulation, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
+    else if (sr.reason == hybrid::StopReason::InvalidReset)
+      monitor.fail({FailureReason::InvalidImpact, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
+    else
+      monitor.fail({FailureReason::TimeLimit, sr.t_end, monitor.stepsDone(), sr.t_end, I.config.failure.time_limit,
+                    -static_cast<double>(res.terrain.steps() - monitor.stepsDone()),
+                    std::to_string(monitor.stepsDone()) + " of " + std::to_string(res.terrain.steps()) +
+                        " steps in " + std::to_string(I.config.failure.time_limit) + " s"});
+  }
+  res.failure = monitor.failure();
+  res.success = !res.failure.has_value();
+  res.landings = monitor.landings();
+  res.extremes = monitor.extremes();
+  res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace rcbf::walking
