@@ -75,6 +75,8 @@ class TruePlant final : public hybrid::HybridSystem {
   ImpactSettings impact_;
 };
 
+}  // namespace
+
 control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
   control::ControllerSettings s;
   s.mode = kind == ControllerKind::Robust      ? control::Mode::Robust
@@ -91,8 +93,6 @@ control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, Cont
   s.viol = true;
   return s;
 }
-
-}  // namespace
 
 struct Walker::Impl {
   ExperimentConfig config;
@@ -155,6 +155,7 @@ Walker::Walker(Walker&&) noexcept = default;
 Walker& Walker::operator=(Walker&&) noexcept = default;
 const ExperimentConfig& Walker::config() const { return impl_->config; }
 const std::vector<GaitFile>& Walker::gaits() const { return impl_->gaits; }
+const Rabbit& Walker::nominal() const { return impl_->nominal; }
 int Walker::selectGait(double distance) const { return impl_->selectGait(distance); }
 void Walker::setBounds(const BoundsFile& bounds) {
   impl_->bounds = bounds;

@@ -7,6 +7,7 @@
 //   robust-clf  robust CLF-QP (eq. 42) with nominal contact constraints, no footstep barriers (ablation)
 // Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Failure criteria:
 // walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
+#include "rcbf/control/controller.hpp"
 #include "rcbf/control/uncertainty.hpp"
 #include "rcbf/walking/experiment_config.hpp"
 #include "rcbf/walking/gait.hpp"
@@ -29,6 +30,11 @@ const char* toString(ControllerKind kind);
 ControllerKind controllerKindFromString(const std::string& name);
 bool usesFootstepBarriers(ControllerKind kind);
 bool isRobust(ControllerKind kind);
+
+// The controller settings of a kind from the config's tuning (same for all kinds except the mode): RES-CLF eps,
+// slack weights, one barrier setting (exponential or reciprocal CBF, gamma) per barrier row, VIOL form.
+// The torque bounds are added by RabbitControlModel::applyTorqueBounds.
+control::ControllerSettings controllerSettings(const ExperimentConfig& config, ControllerKind kind, int n_barriers);
 
 struct WalkOptions {
   ControllerKind controller = ControllerKind::Robust;
@@ -84,6 +90,7 @@ class Walker {
 
   const ExperimentConfig& config() const;
   const std::vector<GaitFile>& gaits() const;
+  const Rabbit& nominal() const;  // the controller's model (no load)
   // Index of the gait whose step length is closest to `distance` (m): the gait library rule.
   int selectGait(double distance) const;
 

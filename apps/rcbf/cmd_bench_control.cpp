@@ -1,0 +1,113 @@
+// `rcbf bench control`: timings of the experiment's control loop, one JSON object on stdout.
+//   control_step_us: median time of one control step (nominal model terms incl. dynamics, QP build and solve)
+//                    of (A) nominal and (B) robust over the states of a recorded 15 kg walk;
+//   walk: simulated / wall time of one 10-step walk (robust, 15 kg, seed 3) on one core;
+//   campaign: wall time of an N-run campaign (both controllers) at J = 1 and J = 2.
+#include "command.hpp"
+
+#include "rcbf/walking/footstep_stance_barrier.hpp"
+#include "rcbf/walking/rabbit_control_model.hpp"
+#include "rcbf/walking/walk_output.hpp"
+#include "rcbf/walking/bounds_rabbit.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+using namespace rcbf::walking;
+using Clock = std::chrono::steady_clock;
+
+// Median wall time (us) of model.evaluate + controller.compute over the recorded states.
+double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec, ControllerKind kind) {
+  auto barrier = std::make_shared<FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b);
+  RabbitControlSettings rs;
+  rs.min_normal_fraction = cfg.controller.contact_normal_min;
+  rs.friction = cfg.controller.contact_friction;
+  rs.torque_limit = cfg.controller.torque_limit;
+  std::vector<std::unique_ptr<RabbitControlModel>> models;
+  for (const auto& g : walker.gaits()) {
+    models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));
+    models.back()->addBarrier(barrier);
+  }
+  const rcbf::control::Dimensions dims = models[0]->dimensions();
+  rcbf::control::ControllerSettings s = controllerSettings(cfg, kind, dims.n_barriers);
+  models[0]->applyTorqueBounds(s);
+  const rcbf::control::UncertaintyBounds b =
+      isRobust(kind) ? boundsFor(loadBoundsFile(resolvePath(cfg.bounds)), dims) : rcbf::control::UncertaintyBounds::zero(dims);
+  rcbf::control::Controller ctrl(dims, s, b);
+  rcbf::control::AffineTerms terms(dims);
+  std::vector<double> times;
+  times.reserve(rec.trajectory.size());
+  int step = -1;
+  for (const auto& smp : rec.trajectory) {
+    if (smp.step != step) {
+      step = smp.step;
+      if (step + 1 <= rec.terrain.steps()) barrier->setStoneWindow(stepWindow(rec.terrain, step + 1, smp.stance_x));
+    }
+    const Eigen::VectorXd x = smp.x;
+    const auto t0 = Clock::now();
+    models[static_cast<std::size_t>(smp.gait)]->evaluate(x, terms);
+    ctrl.compute(terms);
+    times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
+  struct Args {
+    int runs = 100;
+    std::string config;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App& bench = rcbf::cli::group(app, "bench", "Benchmarks (timings, never part of the tests)");
+  auto* sub = bench.add_subcommand("control", "Control step, walking speed and campaign wall time (JSON)");
+  sub->add_option("--runs", args->runs, "runs of the timed campaign")->capture_default_str();
+  sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
+  sub->callback([&run, args] {
+    run = [args] {
+      if (args->runs < 1) throw rcbf::cli::InputError("--runs: expected >= 1, got " + std::to_string(args->runs));
+      const ExperimentConfig cfg = loadExperimentConfig(
+          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+      Walker walker(cfg);
+      WalkOptions o;
+      o.controller = ControllerKind::Robust;
+      o.load = 15.0;
+      o.seed = 3;
+      o.record = true;
+      const WalkResult rec = walker.walk(o);
+      nlohmann::json j;
+      j["control_step_us"] = {{"nominal", medianControlStep(cfg, walker, rec, ControllerKind::Nominal)},
+                              {"robust", medianControlStep(cfg, walker, rec, ControllerKind::Robust)},
+                              {"states", rec.trajectory.size()}};
+      o.record = false;
+      const WalkResult w = walker.walk(o);
+      j["walk"] = {{"controller", "robust"}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
+                   {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time}};
+      const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
+      for (int jobs : {1, 2}) {
+        std::filesystem::remove_all(dir);
+        CampaignSettings cs;
+        cs.runs = args->runs;
+        cs.seed = 1;
+        cs.jobs = jobs;
+        cs.out_dir = dir.string();
+        cs.progress = false;
+        const CampaignResult r = runCampaign(cs, cfg, walkWorkers(cfg));
+        j["campaign"]["runs"] = args->runs;
+        j["campaign"]["controllers"] = cs.controllers;
+        j["campaign"]["wall_time_s_j" + std::to_string(jobs)] = r.wall_time;
+      }
+      std::filesystem::remove_all(dir);
+      std::cout << j.dump(2) << "\n";
+      return rcbf::cli::kExitOk;
+    };
+  });
+});

@@ -1,0 +1,54 @@
+// `rcbf campaign`: the paper's 100-run experiment (section V), nominal vs robust on the same random draws.
+#include "command.hpp"
+#include "plots.hpp"
+
+#include "rcbf/walking/walk_output.hpp"
+
+#include <iostream>
+#include <sstream>
+
+RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
+  struct Args {
+    rcbf::walking::CampaignSettings s;
+    std::string controllers = "nominal,robust";
+    std::string config;
+    bool no_plots = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* sub = app.add_subcommand("campaign", "Run the stepping-stone campaign: random (load, terrain) draws, "
+                                             "every chosen controller on each");
+  sub->add_option("--runs", args->s.runs, "number of random draws")->capture_default_str();
+  sub->add_option("--seed", args->s.seed, "campaign seed")->capture_default_str();
+  sub->add_option("--jobs,-j", args->s.jobs, "worker threads")->capture_default_str();
+  sub->add_option("--out", args->s.out_dir, "output directory")->required();
+  sub->add_option("--controllers", args->controllers, "comma-separated: nominal, robust, clf, robust-clf")
+      ->capture_default_str();
+  sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
+  sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/runs.csv");
+  sub->add_flag("--no-plots", args->no_plots, "skip the figure");
+  sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bar");
+  sub->add_option("--stop-after", args->s.stop_after, "test hook: stop after N new records")->group("");
+  sub->callback([&run, args] {
+    run = [args] {
+      using namespace rcbf::walking;
+      args->s.controllers.clear();
+      std::stringstream ss(args->controllers);
+      std::string c;
+      while (std::getline(ss, c, ',')) args->s.controllers.push_back(c);
+      args->s.validate();
+      const ExperimentConfig cfg = loadExperimentConfig(
+          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+      const CampaignResult r = runCampaign(args->s, cfg, walkWorkers(cfg));
+      for (const auto& [name, s] : r.controllers) {
+        std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate
+                  << " %)";
+        for (const auto& [reason, n] : s.failures) std::cout << ", " << reason << " " << n;
+        std::cout << "\n";
+      }
+      std::cout << "campaign: " << r.new_records << " new runs in " << r.wall_time << " s"
+                << (r.complete ? "" : " (incomplete: rerun with --resume)") << "\n";
+      if (r.complete && !args->no_plots) rcbf::cli::runPlot("plot_campaign.py", {args->s.out_dir});
+      return rcbf::cli::kExitOk;
+    };
+  });
+});

@@ -1,0 +1,33 @@
+#pragma once
+// Running the figure scripts python/plots/*.py with /usr/bin/python3 (matplotlib, Agg). A missing python or
+// matplotlib is reported on stderr and the command goes on (the data files are already written).
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace rcbf::cli {
+
+// Returns true if the script ran and succeeded.
+inline bool runPlot(const std::string& script, const std::vector<std::string>& args) {
+  const std::string python = "/usr/bin/python3";
+  const std::filesystem::path path = std::filesystem::path(RCBF_SOURCE_DIR) / "python" / "plots" / script;
+  if (!std::filesystem::exists(python)) {
+    std::cerr << "rcbf: " << python << " not found: figures skipped (data files are written)\n";
+    return false;
+  }
+  if (std::system((python + " -c 'import matplotlib' > /dev/null 2>&1").c_str()) != 0) {
+    std::cerr << "rcbf: matplotlib is missing for " << python << ": figures skipped (data files are written)\n";
+    return false;
+  }
+  std::string cmd = python + " '" + path.string() + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "rcbf: " << script << " failed: figures incomplete\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace rcbf::cli
