@@ -35,7 +35,7 @@ void validate(const Dimensions& d) {
 }
 
 void AffineTerms::resize(const Dimensions& d) {
-  validate(d);
+  rcbf::control::validate(d);
   const int m = d.n_outputs, nb = d.n_barriers, k = d.n_constraints;
   y.setZero(m);
   dy.setZero(m);
