@@ -173,7 +173,8 @@ TEST(PlanarDynamics, PotentialEnergyGradientIsTheGravityTerm) {
     const Eigen::VectorXd q = r.vec(7, 1.5);
     const Eigen::VectorXd G = biasForces(p, ws, q, zero);
     for (int j = 0; j < 7; ++j) {
-      const double e = kSqrtEps;
+      // V is O(300 J): a step of cbrt(eps) balances rounding (eps V / e) and truncation (e^2 V''').
+      const double e = 1e-5;
       const Eigen::VectorXd d = e * Eigen::VectorXd::Unit(7, j);
       const double fd = (potentialEnergy(p, ws, q + d) - potentialEnergy(p, ws, q - d)) / (2 * e);
       EXPECT_NEAR(fd, G[j], 1e-6 * std::max(1.0, std::abs(G[j])));
