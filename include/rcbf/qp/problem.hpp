@@ -13,7 +13,7 @@ inline constexpr double kInf = std::numeric_limits<double>::infinity();
 // The data of one QP. Sizes: n variables, p equalities (A is p x n), m general rows (C is m x n).
 // Use -kInf / +kInf in l, u, lb, ub for one-sided rows; lb, ub may be empty (no bounds).
 struct Problem {
-  Eigen::MatrixXd H;  // n x n, symmetric positive definite (semidefinite accepted if the QP is bounded)
+  Eigen::MatrixXd H;  // n x n, symmetric positive definite (only the lower triangle is read)
   Eigen::VectorXd g;  // n
   Eigen::MatrixXd A;  // p x n
   Eigen::VectorXd b;  // p
@@ -31,7 +31,7 @@ struct Problem {
 enum class Status {
   Solved,            // KKT conditions hold to the tolerances
   PrimalInfeasible,  // no x satisfies the constraints; Result::certificate holds a Farkas certificate
-  NonConvex,         // H is not positive (semi)definite: rejected, x untouched
+  NonConvex,         // a Cholesky pivot of H is <= zero_tol * max|H_ii| (indefinite or semidefinite): x untouched
   InvalidInput,      // wrong sizes, non-finite data or l > u: rejected, x untouched
   MaxIterations,     // iteration limit reached: x is the last iterate
 };
@@ -40,8 +40,11 @@ const char* toString(Status s);
 
 struct Settings {
   int max_iterations = 1000;
-  double feasibility_tol = 1e-10;  // primal violation accepted as zero (absolute, scaled by row norm)
-  double zero_tol = 1e-13;         // pivot / step threshold
+  double feasibility_tol = 1e-10;  // row i counts as violated when its violation > tol * (||c_i|| + |bound_i|)
+  double zero_tol = 1e-13;         // Cholesky pivot threshold, relative to max|H_ii|
+  // A constraint is linearly dependent on the active set when the part of its normal outside the active span
+  // (in the H^-1 metric) is below dependency_tol times its whole H^-1 norm.
+  double dependency_tol = 1e-10;
   bool warm_start = true;          // start from the previous solve's active set when sizes match
 };
 
@@ -60,8 +63,11 @@ struct Result {
   double primal_residual = 0.0;  // max violation of A x = b, l <= C x <= u, lb <= x <= ub
   double dual_residual = 0.0;    // max |H x + g + A'y + C'z + w|
   double objective = 0.0;
-  // PrimalInfeasible: multipliers (y, z, w) with  A'y + C'z + w = 0  and  b'y + sum(z+ u - z- l) + ... < 0.
+  // PrimalInfeasible: a Farkas certificate [y; z; w] (size p + m + n, same sign convention as the multipliers)
+  // with  A'y + C'z + w = 0  and  b'y + sum_i (z_i+ u_i - z_i- l_i) + sum_j (w_j+ ub_j - w_j- lb_j) < 0,
+  // where z+ = max(z, 0), z- = max(-z, 0); a nonzero z_i+ only on rows with finite u_i (likewise l, lb, ub).
   Eigen::VectorXd certificate;
+  const char* message = "";  // InvalidInput / NonConvex: which field is wrong (static string)
 };
 
 }  // namespace rcbf::qp

@@ -1,12 +1,17 @@
 #pragma once
-// Dense dual active-set QP solver (Goldfarb-Idnani family) for the small QPs of the control loop.
+// Dense dual active-set QP solver (Goldfarb-Idnani, 1983) for the small QPs of the control loop.
+// H = L L' once per solve; the factor J = L^-T Q of the active normals N = J [R; 0] is updated by Givens
+// rotations when a constraint enters or leaves. Equalities enter first and never leave; two-sided rows and
+// bounds are one-sided constraints on whichever side is violated.
 #include "rcbf/qp/problem.hpp"
 
 namespace rcbf::qp {
 
-// A reusable solver: setup() allocates for the sizes, solve() does no heap allocation after that.
-// Warm start: when Settings::warm_start is set and the sizes did not change, solve() starts from the
-// previous solution's active set.
+// A reusable solver. setup() allocates the workspace for at most n variables, p equalities, m rows (and bounds
+// if `bounds`); solve() then does no heap allocation as long as the problem fits and its sizes equal the
+// previous solve's (the Result vectors keep their size). A larger problem makes solve() grow the workspace.
+// Warm start: when Settings::warm_start is set and the sizes did not change, solve() re-adds the previous
+// solution's active set (skipping rows that became linearly dependent and dropping negative multipliers).
 class Solver {
  public:
   Solver();
@@ -14,7 +19,9 @@ class Solver {
   Solver(Solver&&) noexcept;
   Solver& operator=(Solver&&) noexcept;
 
+  // Allocates for the given maximum sizes and forgets the warm-start active set.
   void setup(int n, int p, int m, bool bounds);
+  // Solves `problem`; the returned reference stays valid until the next solve() or setup().
   const Result& solve(const Problem& problem, const Settings& settings = {});
   const Result& result() const;
 
@@ -23,7 +30,7 @@ class Solver {
   Impl* impl_;
 };
 
-// One-shot convenience: setup + solve.
+// One-shot convenience: setup + solve (allocates).
 Result solve(const Problem& problem, const Settings& settings = {});
 
 }  // namespace rcbf::qp
