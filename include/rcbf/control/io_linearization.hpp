@@ -7,10 +7,10 @@ namespace rcbf::control {
 
 // Preallocated scratch for one system size m (no allocation in compute()).
 struct IoLinearization {
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu;  // of L_g L_f y
+  Eigen::MatrixXd work;                    // m x m scratch of the inversion (Gauss-Jordan, partial pivoting)
   Eigen::VectorXd u_star;                  // m, eq. (4) / (22)
   Eigen::MatrixXd LgLfy_inv;               // m x m
-  double rcond = 0.0;                      // reciprocal condition estimate of L_g L_f y
+  double rcond = 0.0;                      // 1 / (|L_g L_f y|_1 |(L_g L_f y)^-1|_1), the exact 1-norm rcond
 
   explicit IoLinearization(int m = 0);
   // Factorises LgLfy and sets u_star, LgLfy_inv. Throws std::runtime_error("... L_g L_f y is singular ...") if
