@@ -1,0 +1,167 @@
+// Hand-solved QPs, infeasible problems with a checked certificate, and malformed input.
+#include "qp_testing.hpp"
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/qp/validate.hpp"
+#include "rcbf/reference/alglib_qp.hpp"
+
+#include <gtest/gtest.h>
+
+namespace rcbf::qp {
+namespace {
+
+Problem box2(const Eigen::Matrix2d& H, const Eigen::Vector2d& g) {
+  Problem P;
+  P.H = H;
+  P.g = g;
+  P.A.resize(0, 2);
+  P.b.resize(0);
+  P.C.resize(0, 2);
+  P.l.resize(0);
+  P.u.resize(0);
+  return P;
+}
+
+// min 1/2 (2 x1^2 + x2^2) - 2 x1 - x2:  x = (1, 1), f = -1.5.
+TEST(QpHand, Unconstrained) {
+  const Problem P = box2(Eigen::Vector2d(2, 1).asDiagonal(), Eigen::Vector2d(-2, -1));
+  for (const Result& r : {solve(P), reference::solveAlglib(P)}) {
+    ASSERT_EQ(r.status, Status::Solved);
+    EXPECT_NEAR(r.x[0], 1.0, 1e-9);
+    EXPECT_NEAR(r.x[1], 1.0, 1e-9);
+    EXPECT_NEAR(r.objective, -1.5, 1e-9);
+  }
+  EXPECT_TRUE(solve(P).active_set.empty());
+}
+
+// Same with x1 <= 0.5: x = (0.5, 1); stationarity 2*0.5 - 2 + w1 = 0 gives w1 = +1 (upper bound active).
+TEST(QpHand, OneActiveBound) {
+  Problem P = box2(Eigen::Vector2d(2, 1).asDiagonal(), Eigen::Vector2d(-2, -1));
+  P.lb = Eigen::Vector2d(-kInf, -kInf);
+  P.ub = Eigen::Vector2d(0.5, kInf);
+  const Result r = solve(P);
+  ASSERT_EQ(r.status, Status::Solved);
+  EXPECT_NEAR(r.x[0], 0.5, 1e-12);
+  EXPECT_NEAR(r.x[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.w[0], 1.0, 1e-12);
+  EXPECT_EQ(r.w[1], 0.0);
+  ASSERT_EQ(r.active_set.size(), 1u);
+  EXPECT_EQ(r.active_set[0], P.m() + 0);
+  // The same bound written as a lower row -x1 >= -0.5: multiplier z = -1 (lower side active).
+  Problem Q = box2(Eigen::Vector2d(2, 1).asDiagonal(), Eigen::Vector2d(-2, -1));
+  Q.C = Eigen::RowVector2d(-1, 0);
+  Q.l = Eigen::VectorXd::Constant(1, -0.5);
+  Q.u = Eigen::VectorXd::Constant(1, kInf);
+  const Result s = solve(Q);
+  ASSERT_EQ(s.status, Status::Solved);
+  EXPECT_NEAR(s.x[0], 0.5, 1e-12);
+  EXPECT_NEAR(s.z[0], -1.0, 1e-12);
+}
+
+// min 1/2 |x|^2 s.t. x1 + x2 = 1:  x = (0.5, 0.5), x + y (1, 1) = 0 gives y = -0.5.
+TEST(QpHand, EqualityOnly) {
+  Problem P = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+  P.A = Eigen::RowVector2d(1, 1);
+  P.b = Eigen::VectorXd::Constant(1, 1.0);
+  const Result r = solve(P);
+  ASSERT_EQ(r.status, Status::Solved);
+  EXPECT_NEAR(r.x[0], 0.5, 1e-12);
+  EXPECT_NEAR(r.x[1], 0.5, 1e-12);
+  EXPECT_NEAR(r.y[0], -0.5, 1e-12);
+  EXPECT_LT(r.dual_residual, 1e-14);
+  EXPECT_LT(r.primal_residual, 1e-14);
+  // A duplicated (dependent, consistent) equality changes nothing.
+  P.A = Eigen::Matrix2d{{1, 1}, {2, 2}};
+  P.b = Eigen::Vector2d(1, 2);
+  const Result d = solve(P);
+  ASSERT_EQ(d.status, Status::Solved);
+  EXPECT_NEAR(d.x[0], 0.5, 1e-12);
+  EXPECT_NEAR(d.y[0] + 2 * d.y[1], -0.5, 1e-12);
+}
+
+TEST(QpInfeasible, RandomKindsGiveCheckedCertificates) {
+  using testing::Infeasible;
+  Lcg rng(7);
+  Solver solver;
+  int count = 0;
+  for (Infeasible kind : {Infeasible::OpposedRows, Infeasible::FarkasCombination, Infeasible::BoundVsRow,
+                          Infeasible::InconsistentEqualities, Infeasible::EqualityVsRow})
+    for (int t = 0; t < 300; ++t) {
+      const int n = rng.integer(1, 20), m = rng.integer(0, 30);
+      const Problem P = testing::randomInfeasible(rng, n, m, kind);
+      const Result& r = solver.solve(P);
+      ASSERT_EQ(r.status, Status::PrimalInfeasible) << "kind " << static_cast<int>(kind) << " t " << t;
+      EXPECT_EQ(testing::checkCertificate(P, r.certificate), "") << "kind " << static_cast<int>(kind) << " t " << t;
+      EXPECT_TRUE(r.x.allFinite());
+      ++count;
+    }
+  EXPECT_EQ(count, 1500);
+}
+
+TEST(QpInfeasible, CertificateCheckerRejectsWrongCertificates) {
+  // x >= 1 and x <= 0 as two rows: the valid certificate is z = (-1, 1) (lower side of row 0, upper of row 1).
+  Problem P = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+  P.C = Eigen::Matrix2d{{1, 0}, {1, 0}};
+  P.l = Eigen::Vector2d(1, -kInf);
+  P.u = Eigen::Vector2d(kInf, 0);
+  Eigen::VectorXd cert(4);
+  cert << -1, 1, 0, 0;
+  EXPECT_EQ(testing::checkCertificate(P, cert), "");
+  cert << 1, -1, 0, 0;  // multipliers on the infinite sides
+  EXPECT_NE(testing::checkCertificate(P, cert), "");
+  cert << -1, 2, 0, 0;  // does not sum to zero
+  EXPECT_NE(testing::checkCertificate(P, cert), "");
+  const Result r = solve(P);
+  ASSERT_EQ(r.status, Status::PrimalInfeasible);
+  EXPECT_EQ(testing::checkCertificate(P, r.certificate), "");
+}
+
+TEST(QpBadInput, ClearStatusNoNan) {
+  const Problem good = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d(1, 1));
+  auto expectStatus = [](const Problem& P, Status s, const char* what) {
+    const Result r = solve(P);
+    EXPECT_EQ(r.status, s) << what;
+    EXPECT_NE(std::string(r.message), "") << what;
+    EXPECT_TRUE(r.x.allFinite()) << what;
+    if (s == Status::InvalidInput) EXPECT_EQ(reference::solveAlglib(P).status, Status::InvalidInput) << what;
+  };
+  Problem P = good;
+  P.H(0, 1) = std::nan("");
+  expectStatus(P, Status::InvalidInput, "NaN in H");
+  P = good;
+  P.g[1] = kInf;
+  expectStatus(P, Status::InvalidInput, "Inf in g");
+  P = good;
+  P.H.resize(3, 3);
+  P.H.setIdentity();
+  expectStatus(P, Status::InvalidInput, "H 3x3 for n = 2");
+  P = good;
+  P.C = Eigen::RowVector2d(1, 0);
+  P.l = Eigen::VectorXd::Constant(1, 1.0);
+  P.u = Eigen::VectorXd::Constant(1, 0.0);
+  expectStatus(P, Status::InvalidInput, "l > u");
+  P.u = Eigen::Vector2d(2, 2);
+  expectStatus(P, Status::InvalidInput, "u of size 2 for m = 1");
+  P = good;
+  P.lb = Eigen::Vector2d(0, std::nan(""));
+  P.ub = Eigen::Vector2d(1, 1);
+  expectStatus(P, Status::InvalidInput, "NaN in lb");
+  P = good;
+  P.H = Eigen::Matrix2d{{1, 2}, {2, 1}};  // eigenvalues 3, -1
+  expectStatus(P, Status::NonConvex, "indefinite H");
+  P.H = Eigen::Matrix2d{{1, 1}, {1, 1}};  // semidefinite
+  expectStatus(P, Status::NonConvex, "semidefinite H");
+  EXPECT_THROW(requireValid(Problem{}), std::invalid_argument);
+}
+
+TEST(QpBadInput, MaxIterationsReported) {
+  Lcg rng(3);
+  const testing::Constructed c = testing::randomKkt(rng, 10, 40);
+  Settings s;
+  s.max_iterations = 1;
+  const Result r = solve(c.P, s);
+  if (c.strongly_active > 1) EXPECT_EQ(r.status, Status::MaxIterations);
+  EXPECT_TRUE(r.x.allFinite());
+}
+
+}  // namespace
+}  // namespace rcbf::qp

@@ -1,0 +1,88 @@
+// Warm start on a perturbed sequence, and no heap allocation in solve() after setup().
+#include "qp_testing.hpp"
+#include "rcbf/qp/solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+// Counting replacement of the global allocation functions (whole test program; only counted, never failed).
+void* operator new(std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) { return operator new(size); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace rcbf::qp {
+namespace {
+
+TEST(QpWarm, SameSolutionFewerIterationsOnPerturbedSequence) {
+  Lcg rng(11);
+  int total_cold = 0, total_warm = 0;
+  for (int seq = 0; seq < 50; ++seq) {
+    const int n = rng.integer(4, 15), m = rng.integer(5, 40);
+    testing::Constructed c = testing::randomKkt(rng, n, m, 4.0);
+    Problem P = c.P;
+    Solver warm, cold;
+    warm.setup(n, P.p(), m, P.lb.size() > 0);
+    Settings no_warm;
+    no_warm.warm_start = false;
+    for (int step = 0; step < 20; ++step) {
+      for (int i = 0; i < n; ++i) P.g[i] = c.P.g[i] + 0.01 * step * std::sin(1.0 + i + seq);  // slow drift
+      const Result rw = warm.solve(P);
+      const Result rc = cold.solve(P, no_warm);
+      ASSERT_EQ(rw.status, Status::Solved);
+      ASSERT_EQ(rc.status, Status::Solved);
+      EXPECT_LT((rw.x - rc.x).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + rc.x.cwiseAbs().maxCoeff()));
+      EXPECT_LT(testing::kkt(P, rw).worst(), 1e-9);
+      if (step > 0) EXPECT_LE(rw.iterations, rc.iterations) << "seq " << seq << " step " << step;
+      if (step > 0) total_warm += rw.iterations, total_cold += rc.iterations;
+    }
+  }
+  std::cout << "[ qp ] perturbed sequences: " << total_warm << " warm vs " << total_cold << " cold iterations\n";
+  EXPECT_LT(total_warm, total_cold);
+}
+
+TEST(QpNoAlloc, SolveAfterSetupDoesNotAllocate) {
+  Lcg rng(5);
+  for (int t = 0; t < 20; ++t) {
+    const int n = rng.integer(1, 20), m = rng.integer(0, 40);
+    const testing::Constructed c = testing::randomKkt(rng, n, m);
+    testing::Constructed d = c;
+    d.P.g *= 0.9;
+    Solver solver;
+    solver.setup(n, c.P.p(), m, c.P.lb.size() > 0);
+    solver.solve(c.P);  // sizes the Result once
+    const long before = g_allocations.load();
+    const Result& r1 = solver.solve(d.P);
+    const Result& r2 = solver.solve(c.P);
+    const long after = g_allocations.load();
+    EXPECT_EQ(after - before, 0) << "n " << n << " m " << m;
+    EXPECT_EQ(r1.status, Status::Solved);
+    EXPECT_EQ(r2.status, Status::Solved);
+  }
+  // Infeasible and invalid problems do not allocate either.
+  Problem P = testing::randomInfeasible(rng, 6, 10, testing::Infeasible::OpposedRows);
+  Solver solver;
+  solver.setup(P.n(), P.p(), P.m(), P.lb.size() > 0);
+  solver.solve(P);
+  const long before = g_allocations.load();
+  EXPECT_EQ(solver.solve(P).status, Status::PrimalInfeasible);
+  P.g[0] = std::nan("");
+  EXPECT_EQ(solver.solve(P).status, Status::InvalidInput);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+}  // namespace
+}  // namespace rcbf::qp
