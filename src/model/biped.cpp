@@ -1,18 +1,24 @@
 // The five-link biped tree from a model description and options.
 #include "rcbf/model/biped.hpp"
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace rcbf::model {
 
 void validate(const Description& d, const Options& o) {
-  if (!(o.load_mass >= 0.0))
-    throw std::invalid_argument(d.source + ": option load mass: expected >= 0 kg, got " + std::to_string(o.load_mass));
+  std::ostringstream msg;
+  if (!(o.load_mass >= 0.0)) {
+    msg << d.source << ": option load mass: expected >= 0 kg, got " << o.load_mass;
+    throw std::invalid_argument(msg.str());
+  }
   const double pos = o.loadPosition(d);
-  if (!(pos >= 0.0 && pos <= d.torso.length))
-    throw std::invalid_argument(d.source + ": option load position: expected in [0, " +
-                                std::to_string(d.torso.length) + "] m along the torso, got " + std::to_string(pos));
+  if (!(pos >= 0.0 && pos <= d.torso.length)) {
+    msg << d.source << ": option load position: expected in [0, " << d.torso.length << "] m along the torso, got "
+        << pos;
+    throw std::invalid_argument(msg.str());
+  }
 }
 
 LinkParams loadedTorso(const Description& d, const Options& o) {

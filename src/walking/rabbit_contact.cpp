@@ -48,18 +48,20 @@ ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
   r.friction_ok = N >= 0.0 && std::abs(F) <= settings.friction * N;
   r.liftoff_ok = r.liftoff_velocity >= 0.0;
   r.valid = r.friction_ok && r.liftoff_ok;
-  std::ostringstream why;
-  if (!r.friction_ok) {
-    if (N < 0.0)
-      why << "impulse pulls the new stance foot (N = " << N << " N s < 0)";
-    else
-      why << "impulse outside the friction cone (|F|/N = " << std::abs(F) / N << " > mu = " << settings.friction
-          << ")";
+  if (!r.valid) {  // the message is built only for a failure (keeps the valid path allocation-free)
+    std::ostringstream why;
+    if (!r.friction_ok) {
+      if (N < 0.0)
+        why << "impulse pulls the new stance foot (N = " << N << " N s < 0)";
+      else
+        why << "impulse outside the friction cone (|F|/N = " << std::abs(F) / N << " > mu = " << settings.friction
+            << ")";
+    }
+    if (!r.liftoff_ok)
+      why << (r.friction_ok ? "" : "; ") << "old stance foot does not lift off (vertical velocity "
+          << r.liftoff_velocity << " m/s < 0)";
+    r.reason = why.str();
   }
-  if (!r.liftoff_ok)
-    why << (r.friction_ok ? "" : "; ") << "old stance foot does not lift off (vertical velocity "
-        << r.liftoff_velocity << " m/s < 0)";
-  r.reason = why.str();
   r.x_plus.head<5>() = relabel(q);
   r.x_plus.tail<5>() = relabel(r.dqe_plus.head<5>());
   return r;

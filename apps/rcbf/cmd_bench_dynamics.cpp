@@ -1,0 +1,130 @@
+// `rcbf bench dynamics`: medians (us) of our planar mass matrix + bias forces and of MuJoCo's mj_forward on the
+// same robot (the 7-DOF floating RABBIT), measured in the same run, plus RABBIT's stance-phase quantities.
+// One JSON object on stdout. Method: 64 random states cycled through so nothing is cached; each sample is the mean
+// of `calls` calls; the median over `samples` samples is reported.
+#include "command.hpp"
+
+#include "rcbf/model/io.hpp"
+#include "rcbf/reference/mujoco_rabbit.hpp"
+#include "rcbf/version.hpp"
+#include "rcbf/walking/rabbit.hpp"
+
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <random>
+#include <vector>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Median over `samples` of the mean time (us) of `calls` calls of f(i), i cycling over the states.
+template <class F>
+double medianUs(int samples, int calls, int states, F&& f) {
+  std::vector<double> t(static_cast<std::size_t>(samples));
+  for (int s = 0; s < samples; ++s) {
+    const auto t0 = Clock::now();
+    for (int c = 0; c < calls; ++c) f(c % states);
+    t[static_cast<std::size_t>(s)] = std::chrono::duration<double, std::micro>(Clock::now() - t0).count() / calls;
+  }
+  std::nth_element(t.begin(), t.begin() + samples / 2, t.end());
+  return t[static_cast<std::size_t>(samples / 2)];
+}
+
+}  // namespace
+
+RCBF_COMMAND(910, [](CLI::App& app, std::function<int()>& run) {
+  struct Args {
+    std::string file;
+    int samples = 101;
+    int calls = 2000;
+    bool rotor = false;
+    double load = 0.0;
+  };
+  auto args = std::make_shared<Args>();
+  CLI::App& bench = rcbf::cli::group(app, "bench", "Benchmarks (JSON on stdout)");
+  auto* sub = bench.add_subcommand("dynamics", "Planar dynamics vs MuJoCo mj_forward on RABBIT (JSON)");
+  sub->add_option("--model", args->file, "model file (default: models/rabbit.yaml)");
+  sub->add_option("--samples", args->samples, "timing samples (the median is reported)")->capture_default_str();
+  sub->add_option("--calls", args->calls, "calls per sample")->capture_default_str();
+  sub->add_option("--load", args->load, "torso load, kg")->capture_default_str();
+  sub->add_flag("--rotor-inertia", args->rotor, "with the reflected rotor inertia");
+  sub->callback([&run, args] {
+    run = [args] {
+      if (args->samples < 1) throw rcbf::cli::InputError("--samples: expected >= 1");
+      if (args->calls < 1) throw rcbf::cli::InputError("--calls: expected >= 1");
+      using namespace rcbf;
+      const model::Description d = model::loadModel(args->file.empty() ? model::defaultModelPath() : args->file);
+      model::Options o;
+      o.load_mass = args->load;
+      o.rotor_inertia = args->rotor;
+      const walking::Rabbit rabbit(d, o);
+      walking::RabbitWorkspace ws(rabbit);
+      reference::MujocoBiped mj(d, o);
+      constexpr int kStates = 64;
+      std::mt19937 rng(1);
+      std::uniform_real_distribution<double> U(-1.0, 1.0);
+      std::vector<Eigen::VectorXd> q(kStates, Eigen::VectorXd(7)), v(kStates, Eigen::VectorXd(7));
+      std::vector<walking::Vec10> x(kStates);
+      std::vector<walking::Vec4> u(kStates);
+      for (int k = 0; k < kStates; ++k) {
+        for (int i = 0; i < 7; ++i) {
+          q[k][i] = 1.5 * U(rng);
+          v[k][i] = 3.0 * U(rng);
+        }
+        for (int i = 0; i < 10; ++i) x[k][i] = (i < 5 ? 1.0 : 2.0) * U(rng);
+        for (int i = 0; i < 4; ++i) u[k][i] = 100.0 * U(rng);
+      }
+      double sink = 0.0;
+      const model::Planar& p = rabbit.floating();
+      const int S = args->samples, C = args->calls;
+      const double ours = medianUs(S, C, kStates, [&](int k) {
+        sink += model::massMatrix(p, ws.floating, q[k])(3, 3);
+        sink += model::biasForces(p, ws.floating, q[k], v[k])[3];
+      });
+      const double ours_M = medianUs(S, C, kStates, [&](int k) { sink += model::massMatrix(p, ws.floating, q[k])(3, 3); });
+      const double ours_h =
+          medianUs(S, C, kStates, [&](int k) { sink += model::biasForces(p, ws.floating, q[k], v[k])[3]; });
+      mjModel* m = mj.model();
+      mjData* md = mj.data();
+      const double mujoco = medianUs(S, C, kStates, [&](int k) {
+        for (int i = 0; i < 7; ++i) {
+          md->qpos[i] = q[k][i];
+          md->qvel[i] = v[k][i];
+        }
+        mj_forward(m, md);
+        sink += md->qfrc_bias[3];
+      });
+      const double pinned = medianUs(S, C, kStates, [&](int k) {
+        walking::pinnedDynamics(rabbit, ws, x[k].head<5>(), x[k].tail<5>());
+        sink += ws.D(0, 0) + ws.H[0];
+      });
+      const double accel = medianUs(S, C, kStates, [&](int k) { sink += walking::acceleration(rabbit, ws, x[k], u[k])[0]; });
+      const double swing = medianUs(S, C, kStates, [&](int k) { sink += walking::swingFoot(rabbit, ws, x[k]).Jdot_dq[0]; });
+      const double grf = medianUs(S, C, kStates, [&](int k) { sink += walking::groundReaction(rabbit, ws, x[k]).b[1]; });
+      const double impact = medianUs(S, C, kStates, [&](int k) { sink += walking::impactMap(rabbit, ws, x[k]).impulse[1]; });
+      nlohmann::json j;
+      j["benchmark"] = "dynamics";
+      j["rcbf"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+      j["mujoco_version"] = mj_version();
+      j["robot"] = d.name + " floating base, nv = 7";
+      j["options"] = {{"load_mass_kg", o.load_mass}, {"rotor_inertia", o.rotor_inertia}};
+      j["method"] = {{"states", kStates}, {"samples", S}, {"calls_per_sample", C}, {"statistic", "median of sample means"}};
+      j["ours_mass_matrix_plus_bias_us"] = ours;
+      j["ours_mass_matrix_us"] = ours_M;
+      j["ours_bias_forces_us"] = ours_h;
+      j["mujoco_mj_forward_us"] = mujoco;
+      j["speedup_vs_mujoco"] = mujoco / ours;
+      j["rabbit_us"] = {{"pinned_dynamics_D_H", pinned}, {"acceleration", accel}, {"swing_foot", swing},
+                        {"ground_reaction_affine", grf}, {"impact_map", impact}};
+      j["checksum"] = sink;
+      std::cout << j.dump(2) << "\n";
+      return cli::kExitOk;
+    };
+  });
+});

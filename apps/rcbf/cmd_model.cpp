@@ -1,0 +1,92 @@
+// `rcbf model`: summary of a biped model file (total mass, link table, actuators, options), text or JSON.
+#include "command.hpp"
+
+#include "rcbf/model/io.hpp"
+#include "rcbf/walking/rabbit.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace {
+
+using namespace rcbf::model;
+
+nlohmann::json linkJson(const char* name, int count, const LinkParams& l) {
+  return {{"name", name}, {"count", count},  {"mass_kg", l.mass},
+          {"length_m", l.length}, {"inertia_kgm2", l.inertia}, {"com_m", l.com}};
+}
+
+nlohmann::json summary(const Description& d, const Options& o, double total_mass) {
+  nlohmann::json j;
+  j["model"] = d.name;
+  j["file"] = d.source;
+  j["total_mass_kg"] = total_mass;
+  j["robot_mass_kg"] = d.totalMass();
+  j["gravity_mps2"] = d.gravity;
+  j["links"] = {linkJson("torso", 1, d.torso), linkJson("femur", 2, d.femur), linkJson("tibia", 2, d.tibia)};
+  j["actuators"] = {{"count", 4},
+                    {"joints", {"hip_1", "hip_2", "knee_1", "knee_2"}},
+                    {"gear_ratio", d.actuators.gear_ratio},
+                    {"rotor_inertia_kgm2", d.actuators.rotor_inertia},
+                    {"reflected_inertia_kgm2", d.actuators.reflectedInertia()}};
+  j["options"] = {{"load_mass_kg", o.load_mass},
+                  {"load_position_m", o.loadPosition(d)},
+                  {"rotor_inertia", o.rotor_inertia}};
+  return j;
+}
+
+void printText(const Description& d, const Options& o, double total_mass) {
+  std::printf("model %s (%s)\n", d.name.c_str(), d.source.c_str());
+  std::printf("total mass %.4g kg (robot %.4g kg + torso load %.4g kg), gravity %.4g m/s^2\n", total_mass,
+              d.totalMass(), o.load_mass, d.gravity);
+  std::printf("%-6s %5s %9s %9s %15s %7s\n", "link", "count", "mass kg", "length m", "inertia kg m^2", "com m");
+  auto row = [](const char* n, int c, const LinkParams& l) {
+    std::printf("%-6s %5d %9.4g %9.4g %15.4g %7.4g\n", n, c, l.mass, l.length, l.inertia, l.com);
+  };
+  row("torso", 1, d.torso);
+  row("femur", 2, d.femur);
+  row("tibia", 2, d.tibia);
+  std::printf("(com: distance from the proximal joint along the link: hip for torso and femur, knee for tibia)\n");
+  std::printf("actuators: 4 (both hips, both knees), gear ratio %.4g, rotor inertia %.4g kg m^2 (reflected %.4g kg m^2)\n",
+              d.actuators.gear_ratio, d.actuators.rotor_inertia, d.actuators.reflectedInertia());
+  std::printf("options: torso load %.4g kg at %.4g m from the hip; reflected rotor inertia %s\n", o.load_mass,
+              o.loadPosition(d), o.rotor_inertia ? "on" : "off");
+}
+
+}  // namespace
+
+RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
+  struct Args {
+    std::string file;
+    double load = 0.0;
+    double load_position = -1.0;
+    bool rotor = false;
+    bool json = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* sub = app.add_subcommand("model", "Summary of a model file: total mass, link table, options");
+  sub->add_option("--model", args->file, "model file (YAML; default: models/rabbit.yaml)");
+  sub->add_option("--load", args->load, "torso point load, kg")->capture_default_str();
+  sub->add_option("--load-position", args->load_position, "load position along the torso from the hip, m "
+                                                          "(default: the torso COM)");
+  sub->add_flag("--rotor-inertia", args->rotor, "add the reflected rotor inertia gear^2 J_rotor at each joint");
+  sub->add_flag("--json", args->json, "print JSON instead of text");
+  sub->callback([&run, args] {
+    run = [args] {
+      const Description d = loadModel(args->file.empty() ? defaultModelPath() : args->file);
+      Options o;
+      o.load_mass = args->load;
+      if (args->load_position >= 0.0) o.load_position = args->load_position;
+      o.rotor_inertia = args->rotor;
+      const rcbf::walking::Rabbit rabbit(d, o);  // validates the options and builds both trees
+      if (args->json)
+        std::cout << summary(d, o, rabbit.totalMass()).dump(2) << "\n";
+      else
+        printText(d, o, rabbit.totalMass());
+      return rcbf::cli::kExitOk;
+    };
+  });
+});
