@@ -58,7 +58,7 @@ class DormandPrince final : public FlowIntegrator {
   const Eigen::VectorXd* u_ = nullptr;
   double h_ = 0.0;  // proposed next step (0: none yet)
   Eigen::VectorXd k1_, k2_, k3_, k4_, k5_, k6_, k7_, y_, ytmp_, yc_, g0_, g1_, gc_;
-  std::vector<std::pair<double, int>> candidates_;
+  std::vector<int> candidates_;  // guards that crossed in the current step
 };
 
 void DormandPrince::stage(double t, const Eigen::VectorXd& x, double h, Eigen::VectorXd& out) {
@@ -147,14 +147,20 @@ Outcome DormandPrince::advance(double t, Eigen::VectorXd& x, double t_stop, cons
     err = std::sqrt(err / n_);
     if (!std::isfinite(err)) err = 1e10;
     const double factor = std::clamp(0.9 * std::pow(std::max(err, 1e-10), -0.2), 0.2, 5.0);
-    if (++taken > st_.max_steps_per_sample || h < 16.0 * std::numeric_limits<double>::epsilon() * std::abs(t)) {
-      message = "Dormand-Prince: step size " + std::to_string(h) + " s or step count " + std::to_string(taken) +
-                " per sample exhausted (error norm " + std::to_string(err) + ")";
+    if (++taken > st_.max_steps_per_sample) {
+      message = "Dormand-Prince: more than " + std::to_string(st_.max_steps_per_sample) +
+                " steps in one sample (error norm " + std::to_string(err) + ")";
       t_fail = t;
       return Outcome::Failure;
     }
-    if (err > 1.0) {  // reject
+    if (err > 1.0) {  // reject and retry shorter
       h_ = h * std::min(factor, 0.9);
+      if (h_ < 16.0 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(t))) {
+        message = "Dormand-Prince: step size " + std::to_string(h_) + " s underflows (error norm " +
+                  std::to_string(err) + ")";
+        t_fail = t;
+        return Outcome::Failure;
+      }
       continue;
     }
     ++steps;
@@ -162,19 +168,18 @@ Outcome DormandPrince::advance(double t, Eigen::VectorXd& x, double t_stop, cons
       guards(t + h, y_, g1_);
       candidates_.clear();
       for (int i = 0; i < ng_; ++i)
-        if (crossed(i, g0_[i], g1_[i])) candidates_.emplace_back(0.0, i);
+        if (crossed(i, g0_[i], g1_[i])) candidates_.push_back(i);
       if (!candidates_.empty()) {
         // Locate each crossing, take the earliest enabled one; disabled crossings are passed over.
         Crossing best;
         best.t = std::numeric_limits<double>::infinity();
         Crossing c;
-        for (auto& [tc, i] : candidates_) {
+        for (int i : candidates_) {
           locate(i, t, x, h, c);
           if (c.t < best.t && sys_.guardEnabled(i, c.t, c.x_minus)) best = c;
         }
         if (best.guard >= 0) {
           crossing = best;
-          h_ = std::max(h, h_);
           return Outcome::Event;
         }
       }
