@@ -267,6 +267,7 @@ struct Controller::Impl {
     fb.C.leftCols(nv) = prob.C;
     fb.l = prob.l;
     fb.u = prob.u;
+    fb.u.head(nd).setConstant(qp::kInf);  // safety first: the CLF rows are dropped (d = 0 by the cost)
     const qp::Result& f = fb_solver.solve(fb, set.qp);
     if (usable(f, nv + ns)) {
       res.fallback = Fallback::SlackQp;

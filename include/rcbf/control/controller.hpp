@@ -48,8 +48,9 @@ struct ControllerSettings {
 // What happened when the main QP was not solved.
 enum class Fallback {
   None,        // main QP solved
-  SlackQp,     // main QP infeasible / failed: solved  min mu'mu + p d^2 + W |s|^2  with every barrier and
-               // constraint row relaxed by s >= 0 and the input bounds kept hard (always feasible)
+  SlackQp,     // main QP infeasible / failed: solved  min mu'mu + W |s|^2  with every barrier and constraint
+               // row relaxed by s >= 0, the CLF rows dropped and the input bounds kept hard (always feasible):
+               // the least (W-weighted) violation of the safety rows with the least effort
   Saturation,  // the slack QP failed too: u = clamp(u*, u_min, u_max), mu = L (u - u*)
 };
 const char* toString(Fallback f);
