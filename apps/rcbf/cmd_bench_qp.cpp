@@ -1,0 +1,142 @@
+// `rcbf bench qp`: solve times of rcbf::qp and of ALGLIB minqp (dense IPM) on the same problems, as one JSON
+// object. DAQP's method: a fixed LCG, fresh data for every solve, best of several passes.
+#include "command.hpp"
+#include "rcbf/qp/random.hpp"
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/version.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <iostream>
+#include <vector>
+
+namespace {
+
+using rcbf::qp::Problem;
+using rcbf::qp::Result;
+
+struct Timing {
+  double median_us = 0.0, p99_us = 0.0;
+};
+
+Timing percentiles(std::vector<double> t) {
+  std::sort(t.begin(), t.end());
+  if (t.empty()) return {};
+  return {t[t.size() / 2], t[std::min(t.size() - 1, static_cast<size_t>(0.99 * t.size()))]};
+}
+
+// Times `solve` on every problem, `passes` times; returns the pass with the lowest median (and the lowest p99).
+template <class Solve>
+Timing bestOfPasses(const std::vector<Problem>& problems, int passes, Solve&& solve) {
+  Timing best{1e300, 1e300};
+  std::vector<double> t(problems.size());
+  for (int pass = 0; pass < passes; ++pass) {
+    for (size_t k = 0; k < problems.size(); ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      solve(problems[k]);
+      t[k] = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    }
+    const Timing tp = percentiles(t);
+    best.median_us = std::min(best.median_us, tp.median_us);
+    best.p99_us = std::min(best.p99_us, tp.p99_us);
+  }
+  return best;
+}
+
+}  // namespace
+
+namespace rcbf::cli {
+
+// One size class: ours (cold start, solver set up once for the largest problem) on all problems, ALGLIB on the
+// first `alglib_count`. This is the hook for recorded problems too (e.g. the QPs of a walking run).
+nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>& problems, int passes,
+                             int alglib_count) {
+  int n = 0, p = 0, m = 0;
+  bool bounds = false;
+  for (const Problem& P : problems) {
+    n = std::max(n, P.n()), p = std::max(p, P.p()), m = std::max(m, P.m());
+    bounds = bounds || P.lb.size() || P.ub.size();
+  }
+  qp::Solver solver;
+  solver.setup(n, p, m, bounds);
+  qp::Settings cold;
+  cold.warm_start = false;
+  const Timing ours = bestOfPasses(problems, passes, [&](const Problem& P) { solver.solve(P, cold); });
+
+  const std::vector<Problem> sub(problems.begin(), problems.begin() + std::min<size_t>(alglib_count, problems.size()));
+  const Timing ref = bestOfPasses(sub, std::max(1, passes / 2), [](const Problem& P) { reference::solveAlglib(P); });
+
+  int solved = 0, iterations = 0, ref_failed = 0;
+  double max_diff = 0.0;
+  for (size_t k = 0; k < problems.size(); ++k) {
+    const Result& r = solver.solve(problems[k], cold);
+    solved += r.status == qp::Status::Solved;
+    iterations += r.iterations;
+    if (k >= sub.size()) continue;
+    const Result a = reference::solveAlglib(problems[k]);
+    if (a.status != qp::Status::Solved || r.status != qp::Status::Solved) {
+      ++ref_failed;
+      continue;
+    }
+    max_diff = std::max(max_diff, (r.x - a.x).cwiseAbs().maxCoeff() / std::max(1.0, a.x.cwiseAbs().maxCoeff()));
+  }
+  return {{"name", name},
+          {"n", n},
+          {"p", p},
+          {"m", m},
+          {"problems", problems.size()},
+          {"ours", {{"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved},
+                    {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()}}},
+          {"alglib", {{"problems", sub.size()}, {"median_us", ref.median_us}, {"p99_us", ref.p99_us},
+                      {"not_both_solved", ref_failed}}},
+          {"ratio_median", ref.median_us / ours.median_us},
+          {"ratio_p99", ref.p99_us / ours.p99_us},
+          {"max_solution_diff_rel", max_diff}};
+}
+
+}  // namespace rcbf::cli
+
+namespace {
+
+void setupBenchQp(CLI::App& app, std::function<int()>& run) {
+  auto& bench = rcbf::cli::group(app, "bench", "Benchmarks (JSON on stdout)");
+  auto* sub = bench.add_subcommand("qp", "QP solve times: rcbf::qp vs ALGLIB minqp on random problems");
+  struct Options {
+    int problems = 2000, alglib = 200, passes = 5;
+    unsigned long seed = 1;
+  };
+  auto opt = std::make_shared<Options>();
+  sub->add_option("--problems", opt->problems, "Problems per size class (fresh data each solve)")->check(CLI::PositiveNumber);
+  sub->add_option("--alglib-problems", opt->alglib, "How many of them ALGLIB solves too")->check(CLI::PositiveNumber);
+  sub->add_option("--passes", opt->passes, "Passes; the best is reported")->check(CLI::PositiveNumber);
+  sub->add_option("--seed", opt->seed, "LCG seed");
+  sub->callback([opt, &run] {
+    run = [opt] {
+      nlohmann::json classes = nlohmann::json::array();
+      rcbf::qp::Lcg rng(opt->seed);
+      for (auto [n, m] : {std::pair{6, 12}, std::pair{10, 20}, std::pair{15, 30}}) {
+        std::vector<rcbf::qp::Problem> problems;
+        problems.reserve(opt->problems);
+        for (int k = 0; k < opt->problems; ++k) problems.push_back(rcbf::qp::randomBenchProblem(rng, n, m));
+        classes.push_back(rcbf::cli::benchProblems("random_n" + std::to_string(n) + "_m" + std::to_string(m),
+                                                   problems, opt->passes, opt->alglib));
+      }
+      const nlohmann::json out = {
+          {"bench", "qp"},
+          {"version", std::string(rcbf::kVersion) + " (" + rcbf::kGitDescribe + ")"},
+          {"method", "cold start, one solver set up per class, fresh LCG data per solve, best of passes; "
+                     "ALGLIB minqp dense IPM eps 1e-12"},
+          {"seed", opt->seed},
+          {"classes", classes}};
+      std::cout << out.dump(2) << "\n";
+      return rcbf::cli::kExitOk;
+    };
+  });
+}
+
+}  // namespace
+
+RCBF_COMMAND(300, setupBenchQp);
