@@ -1,0 +1,313 @@
+// rcbf.walking, experiment part: config files, terrain, one run (Walker, walk.hpp), its output files and the
+// campaign (campaign.hpp, walk_output.hpp), uncertainty bound files (bounds_rabbit.hpp).
+// walk() and run_campaign() release the GIL: they run C++ only (the campaign on its own worker threads).
+#include "bindings.hpp"
+#include "rcbf/walking/bounds_rabbit.hpp"
+#include "rcbf/walking/campaign.hpp"
+#include "rcbf/walking/experiment_config.hpp"
+#include "rcbf/walking/terrain.hpp"
+#include "rcbf/walking/walk.hpp"
+#include "rcbf/walking/walk_monitor.hpp"
+#include "rcbf/walking/walk_output.hpp"
+
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+namespace py = pybind11;
+
+namespace rcbf::python {
+
+namespace {
+
+using namespace rcbf::walking;
+
+// The recorded trajectory as a dict of numpy arrays, one row per control sample: t, step, gait, stance_x,
+// x (N x 10), u (N x 4), lambda (N x 2, [F, N]), swing (N x 2), g1, g2, h1, h2, V, fallback.
+py::dict trajectoryArrays(const WalkResult& r) {
+  const auto n = static_cast<Eigen::Index>(r.trajectory.size());
+  Eigen::VectorXd t(n), stance_x(n), V(n), g1(n), g2(n), h1(n), h2(n);
+  Eigen::VectorXi step(n), gait(n), fallback(n);
+  Eigen::Matrix<double, Eigen::Dynamic, kNx, Eigen::RowMajor> x(n, kNx);
+  Eigen::Matrix<double, Eigen::Dynamic, kNu, Eigen::RowMajor> u(n, kNu);
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> lambda(n, 2), swing(n, 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const WalkSample& s = r.trajectory[i];
+    t(i) = s.t;
+    step(i) = s.step;
+    gait(i) = s.gait;
+    stance_x(i) = s.stance_x;
+    x.row(i) = s.x.transpose();
+    u.row(i) = s.u.transpose();
+    lambda.row(i) = s.lambda.transpose();
+    swing.row(i) = s.swing.transpose();
+    g1(i) = s.footstep.g1;
+    g2(i) = s.footstep.g2;
+    h1(i) = s.footstep.h1;
+    h2(i) = s.footstep.h2;
+    V(i) = s.V;
+    fallback(i) = s.fallback;
+  }
+  py::dict d;
+  d["t"] = t;
+  d["step"] = step;
+  d["gait"] = gait;
+  d["stance_x"] = stance_x;
+  d["x"] = x;
+  d["u"] = u;
+  d["lambda"] = lambda;
+  d["swing"] = swing;
+  d["g1"] = g1;
+  d["g2"] = g2;
+  d["h1"] = h1;
+  d["h2"] = h2;
+  d["V"] = V;
+  d["fallback"] = fallback;
+  return d;
+}
+
+void bindConfig(py::module_& m) {
+  py::class_<TerrainSettings>(m, "TerrainSettings")
+      .def(py::init<>())
+      .def_readwrite("stones", &TerrainSettings::stones)
+      .def_readwrite("step_min", &TerrainSettings::step_min)
+      .def_readwrite("step_max", &TerrainSettings::step_max)
+      .def_readwrite("width", &TerrainSettings::width);
+  py::class_<Stone>(m, "Stone")
+      .def_readonly("center", &Stone::center)
+      .def_readonly("width", &Stone::width)
+      .def("lo", &Stone::lo)
+      .def("hi", &Stone::hi)
+      .def("contains", &Stone::contains, py::arg("x"));
+  py::class_<Terrain>(m, "Terrain", "stones[0] under the start foot at x = 0, stones[1..n] the targets")
+      .def_readonly("seed", &Terrain::seed)
+      .def_readonly("stones", &Terrain::stones)
+      .def("steps", &Terrain::steps)
+      .def("mean_step_length", &Terrain::meanStepLength);
+  m.def("make_terrain", &makeTerrain, py::arg("settings"), py::arg("seed"));
+  m.def("derive_seed", &deriveSeed, py::arg("seed"), py::arg("stream"));
+
+  py::class_<ControllerTuning>(m, "ControllerTuning")
+      .def(py::init<>())
+      .def_readwrite("eps", &ControllerTuning::eps)
+      .def_readwrite("p", &ControllerTuning::p)
+      .def_readwrite("p1", &ControllerTuning::p1)
+      .def_readwrite("p2", &ControllerTuning::p2)
+      .def_readwrite("gamma", &ControllerTuning::gamma)
+      .def_readwrite("gamma_b", &ControllerTuning::gamma_b)
+      .def_readwrite("reciprocal", &ControllerTuning::reciprocal)
+      .def_readwrite("torque_limit", &ControllerTuning::torque_limit)
+      .def_readwrite("contact_normal_min", &ControllerTuning::contact_normal_min)
+      .def_readwrite("contact_friction", &ControllerTuning::contact_friction);
+  py::class_<FailureCriteria>(m, "FailureCriteria")
+      .def(py::init<>())
+      .def_readwrite("normal_min", &FailureCriteria::normal_min)
+      .def_readwrite("friction", &FailureCriteria::friction)
+      .def_readwrite("hip_height_min", &FailureCriteria::hip_height_min)
+      .def_readwrite("torso_angle_max", &FailureCriteria::torso_angle_max)
+      .def_readwrite("time_limit", &FailureCriteria::time_limit);
+  py::class_<GaitChoice>(m, "GaitChoice")
+      .def(py::init<>())
+      .def_readwrite("files", &GaitChoice::files);
+  py::class_<ExperimentConfig>(m, "ExperimentConfig", "config/experiment.yaml (docs/experiment.md)")
+      .def(py::init<>())
+      .def_readwrite("source", &ExperimentConfig::source)
+      .def_readwrite("controller", &ExperimentConfig::controller)
+      .def_readwrite("terrain", &ExperimentConfig::terrain)
+      .def_readwrite("load_min", &ExperimentConfig::load_min)
+      .def_readwrite("load_max", &ExperimentConfig::load_max)
+      .def_readwrite("load_position", &ExperimentConfig::load_position)
+      .def_readwrite("rotor_inertia", &ExperimentConfig::rotor_inertia)
+      .def_readwrite("model", &ExperimentConfig::model)
+      .def_readwrite("bounds", &ExperimentConfig::bounds)
+      .def_readwrite("gaits", &ExperimentConfig::gaits)
+      .def_readwrite("failure", &ExperimentConfig::failure)
+      .def_readwrite("control_period", &ExperimentConfig::control_period)
+      .def("validate", &ExperimentConfig::validate);
+  m.def("load_experiment_config", &loadExperimentConfig, py::arg("path"));
+  m.def("parse_experiment_config", &parseExperimentConfig, py::arg("yaml_text"), py::arg("source") = "<string>");
+  m.def("config_to_yaml", py::overload_cast<const ExperimentConfig&>(&toYaml), py::arg("config"));
+  m.def("config_to_json", py::overload_cast<const ExperimentConfig&>(&toJson), py::arg("config"));
+  m.def("resolve_path", &resolvePath, py::arg("path"), "a relative path resolved against the source tree");
+
+  py::class_<BoundsFile>(m, "BoundsFile", "config/bounds_15kg.yaml: uncertainty bounds of the robust controllers")
+      .def_readwrite("bounds", &BoundsFile::bounds)
+      .def_readwrite("raw", &BoundsFile::raw)
+      .def_readonly("margin", &BoundsFile::margin)
+      .def_readonly("load_max", &BoundsFile::load_max)
+      .def_readonly("loads", &BoundsFile::loads)
+      .def_readonly("load_position", &BoundsFile::load_position)
+      .def_readonly("n_states", &BoundsFile::n_states)
+      .def_readonly("method", &BoundsFile::method)
+      .def_readonly("version", &BoundsFile::version);
+  m.def("load_bounds_file", &loadBoundsFile, py::arg("path"));
+  m.def("bounds_for", &boundsFor, py::arg("file"), py::arg("dims"));
+}
+
+void bindWalker(py::module_& m) {
+  py::enum_<ControllerKind>(m, "ControllerKind")
+      .value("Nominal", ControllerKind::Nominal)
+      .value("Robust", ControllerKind::Robust)
+      .value("Clf", ControllerKind::Clf)
+      .value("RobustClf", ControllerKind::RobustClf)
+      .def("__str__", [](ControllerKind k) { return std::string(toString(k)); }, py::prepend());
+  m.def("controller_kind_from_string", &controllerKindFromString, py::arg("name"),
+        "'nominal', 'robust', 'clf' or 'robust-clf'");
+  m.def("uses_footstep_barriers", &usesFootstepBarriers, py::arg("kind"));
+  m.def("is_robust", &isRobust, py::arg("kind"));
+  m.def("controller_settings", &controllerSettings, py::arg("config"), py::arg("kind"), py::arg("n_barriers"));
+
+  py::enum_<FailureReason>(m, "FailureReason")
+      .value("None_", FailureReason::None)
+      .value("OutsideStone", FailureReason::OutsideStone)
+      .value("NormalForce", FailureReason::NormalForce)
+      .value("Friction", FailureReason::Friction)
+      .value("HipHeight", FailureReason::HipHeight)
+      .value("TorsoAngle", FailureReason::TorsoAngle)
+      .value("GroundContact", FailureReason::GroundContact)
+      .value("InvalidImpact", FailureReason::InvalidImpact)
+      .value("TimeLimit", FailureReason::TimeLimit)
+      .value("Simulation", FailureReason::Simulation)
+      .def("__str__", [](FailureReason r) { return std::string(toString(r)); }, py::prepend());
+  py::class_<Failure>(m, "Failure")
+      .def_readonly("reason", &Failure::reason)
+      .def_readonly("t", &Failure::t)
+      .def_readonly("step", &Failure::step)
+      .def_readonly("value", &Failure::value)
+      .def_readonly("limit", &Failure::limit)
+      .def_readonly("margin", &Failure::margin)
+      .def_readonly("detail", &Failure::detail);
+  py::class_<Landing>(m, "Landing")
+      .def_readonly("step", &Landing::step)
+      .def_readonly("t", &Landing::t)
+      .def_readonly("foot_x", &Landing::foot_x)
+      .def_readonly("stone_lo", &Landing::stone_lo)
+      .def_readonly("stone_hi", &Landing::stone_hi)
+      .def_readonly("step_length", &Landing::step_length)
+      .def_readonly("margin", &Landing::margin)
+      .def_readonly("inside", &Landing::inside)
+      .def_readonly("impact_valid", &Landing::impact_valid);
+  py::class_<RunExtremes>(m, "RunExtremes")
+      .def_readonly("min_normal_ratio", &RunExtremes::min_normal_ratio)
+      .def_readonly("max_friction_ratio", &RunExtremes::max_friction_ratio)
+      .def_readonly("max_abs_u", &RunExtremes::max_abs_u)
+      .def_readonly("min_h1", &RunExtremes::min_h1)
+      .def_readonly("min_h2", &RunExtremes::min_h2)
+      .def_readonly("min_g1", &RunExtremes::min_g1)
+      .def_readonly("min_g2", &RunExtremes::min_g2)
+      .def_readonly("min_hip_height", &RunExtremes::min_hip_height)
+      .def_readonly("max_abs_torso", &RunExtremes::max_abs_torso)
+      .def_readonly("samples", &RunExtremes::samples);
+
+  py::class_<WalkOptions>(m, "WalkOptions")
+      .def(py::init([](ControllerKind controller, double load, std::uint64_t seed, bool record) {
+             return WalkOptions{controller, load, seed, record};
+           }),
+           py::arg("controller") = ControllerKind::Robust, py::arg("load") = 15.0, py::arg("seed") = 3,
+           py::arg("record") = false)
+      .def_readwrite("controller", &WalkOptions::controller)
+      .def_readwrite("load", &WalkOptions::load)
+      .def_readwrite("seed", &WalkOptions::seed)
+      .def_readwrite("record", &WalkOptions::record);
+  py::class_<WalkResult>(m, "WalkResult")
+      .def_readonly("options", &WalkResult::options)
+      .def_readonly("terrain", &WalkResult::terrain)
+      .def_readonly("success", &WalkResult::success)
+      .def_readonly("failure", &WalkResult::failure)
+      .def_readonly("landings", &WalkResult::landings)
+      .def_readonly("extremes", &WalkResult::extremes)
+      .def_readonly("control_steps", &WalkResult::control_steps)
+      .def_readonly("qp_fallbacks", &WalkResult::qp_fallbacks)
+      .def_readonly("sim_time", &WalkResult::sim_time)
+      .def_readonly("wall_time", &WalkResult::wall_time)
+      .def_readonly("gait_per_step", &WalkResult::gait_per_step)
+      .def("trajectory", &trajectoryArrays, "recorded samples (WalkOptions.record) as a dict of numpy arrays");
+
+  py::class_<Walker>(m, "Walker", "Runs walks of the stepping-stone experiment (one Walker per thread)")
+      .def(py::init<const ExperimentConfig&>(), py::arg("config"))
+      .def("walk", &Walker::walk, py::arg("options"), py::call_guard<py::gil_scoped_release>())
+      .def("set_bounds", &Walker::setBounds, py::arg("bounds"))
+      .def_property_readonly("config", &Walker::config)
+      .def_property_readonly("gaits", &Walker::gaits)
+      .def_property_readonly("nominal", &Walker::nominal)
+      .def("select_gait", &Walker::selectGait, py::arg("distance"));
+
+  m.def("write_trajectory_csv", &writeTrajectoryCsv, py::arg("result"), py::arg("nominal_mass"),
+        py::arg("gravity"), py::arg("path"));
+  m.def("write_impacts_csv", &writeImpactsCsv, py::arg("result"), py::arg("path"));
+  m.def("summary_json", &summaryJson, py::arg("result"), py::arg("config"));
+}
+
+void bindCampaign(py::module_& m) {
+  py::class_<RunDraw>(m, "RunDraw")
+      .def_readonly("index", &RunDraw::index)
+      .def_readonly("seed", &RunDraw::seed)
+      .def_readonly("load", &RunDraw::load);
+  m.def("draw_run", &drawRun, py::arg("campaign_seed"), py::arg("index"), py::arg("config"));
+  py::class_<RunRecord>(m, "RunRecord", "one line of runs.csv")
+      .def_readonly("run", &RunRecord::run)
+      .def_readonly("seed", &RunRecord::seed)
+      .def_readonly("load", &RunRecord::load)
+      .def_readonly("mean_step", &RunRecord::mean_step)
+      .def_readonly("controller", &RunRecord::controller)
+      .def_readonly("success", &RunRecord::success)
+      .def_readonly("reason", &RunRecord::reason)
+      .def_readonly("fail_time", &RunRecord::fail_time)
+      .def_readonly("fail_step", &RunRecord::fail_step)
+      .def_readonly("fail_value", &RunRecord::fail_value)
+      .def_readonly("fail_margin", &RunRecord::fail_margin)
+      .def_readonly("steps", &RunRecord::steps)
+      .def_readonly("min_landing_margin", &RunRecord::min_landing_margin)
+      .def_readonly("min_h1", &RunRecord::min_h1)
+      .def_readonly("min_h2", &RunRecord::min_h2)
+      .def_readonly("min_normal_ratio", &RunRecord::min_normal_ratio)
+      .def_readonly("max_friction_ratio", &RunRecord::max_friction_ratio)
+      .def_readonly("max_abs_u", &RunRecord::max_abs_u)
+      .def_readonly("qp_fallbacks", &RunRecord::qp_fallbacks)
+      .def_readonly("sim_time", &RunRecord::sim_time);
+  m.def("run_columns", &runColumns);
+  m.def("format_run_line", &formatRunLine, py::arg("record"));
+  m.def("parse_run_line", &parseRunLine, py::arg("line"), py::arg("source") = "<string>");
+  m.def("read_runs", &readRuns, py::arg("path"));
+  m.def("to_run_record", &toRunRecord, py::arg("result"), py::arg("draw"));
+
+  py::class_<CampaignSettings>(m, "CampaignSettings")
+      .def(py::init<>())
+      .def_readwrite("runs", &CampaignSettings::runs)
+      .def_readwrite("seed", &CampaignSettings::seed)
+      .def_readwrite("jobs", &CampaignSettings::jobs)
+      .def_readwrite("controllers", &CampaignSettings::controllers)
+      .def_readwrite("out_dir", &CampaignSettings::out_dir)
+      .def_readwrite("resume", &CampaignSettings::resume)
+      .def_readwrite("stop_after", &CampaignSettings::stop_after)
+      .def_readwrite("progress", &CampaignSettings::progress)
+      .def("validate", &CampaignSettings::validate);
+  py::class_<ControllerSummary>(m, "ControllerSummary")
+      .def_readonly("runs", &ControllerSummary::runs)
+      .def_readonly("successes", &ControllerSummary::successes)
+      .def_readonly("success_rate", &ControllerSummary::success_rate)
+      .def_readonly("failures", &ControllerSummary::failures);
+  py::class_<CampaignResult>(m, "CampaignResult")
+      .def_readonly("records", &CampaignResult::records)
+      .def_readonly("controllers", &CampaignResult::controllers)
+      .def_readonly("new_records", &CampaignResult::new_records)
+      .def_readonly("complete", &CampaignResult::complete)
+      .def_readonly("wall_time", &CampaignResult::wall_time);
+  m.def("summarise", &summarise, py::arg("records"));
+  m.def("run_campaign", [](const CampaignSettings& s, const ExperimentConfig& c) {
+        return runCampaign(s, c, walkWorkers(c));
+      }, py::arg("settings"), py::arg("config"), py::call_guard<py::gil_scoped_release>(),
+      "the paper's campaign with Walker workers: writes OUT/runs.csv and OUT/summary.json");
+}
+
+}  // namespace
+
+void bindWalk(py::module_& m) {
+  bindConfig(m);
+  bindWalker(m);
+  bindCampaign(m);
+}
+
+}  // namespace rcbf::python
