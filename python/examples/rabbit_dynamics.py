@@ -16,7 +16,7 @@ def main():
     ws = walking.RabbitWorkspace(rabbit)
     a = 0.22  # rad: straight legs, stance foot behind the hip, swing foot on the ground in front
     q = np.array([a, -a, 0.0, 0.0, 0.0])
-    dq = np.array([-1.0, 1.5, 0.0, -0.4, 0.1])
+    dq = np.array([-0.5, 0.5, 0.0, 0.0, 1.2])  # the whole robot pitching forward about the stance foot
     x = np.concatenate([q, dq])
     D, H = walking.pinned_dynamics(rabbit, ws, q, dq)
     print(f"total mass {rabbit.total_mass():.1f} kg; eig(D) = {np.round(np.linalg.eigvalsh(D), 4)}")

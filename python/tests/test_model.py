@@ -234,6 +234,18 @@ class RabbitDynamics(unittest.TestCase):
         self.assertEqual(imp.valid, imp.friction_ok and imp.liftoff_ok)
         self.assertEqual(imp.friction_ok, bool(imp.impulse[1] >= 0 and abs(imp.impulse[0]) <= 0.8 * imp.impulse[1]))
 
+    def test_forward_rotation_gives_valid_impact(self):
+        # Rigid straight legs pitching forward about the stance foot land with a compressive impulse inside the
+        # friction cone, and the old stance foot lifts off.
+        a = 0.22
+        x = np.array([a, -a, 0.0, 0.0, 0.0, -0.5, 0.5, 0.0, 0.0, 1.2])
+        self.assertLess(walking.swing_foot(self.r, self.ws, x).v[1], 0.0)
+        imp = walking.impact_map(self.r, self.ws, x)
+        self.assertTrue(imp.valid, imp.reason)
+        self.assertGreater(imp.impulse[1], 0.0)
+        self.assertGreaterEqual(imp.liftoff_velocity, 0.0)
+        self.assertEqual(imp.reason, "")
+
     def test_bad_sizes_raise(self):
         with self.assertRaises(TypeError):
             walking.pinned_dynamics(self.r, self.ws, np.zeros(4), np.zeros(5))
