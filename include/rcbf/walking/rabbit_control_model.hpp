@@ -92,6 +92,7 @@ class RabbitControlModel final : public control::AffineSystem {
   // Scratch: evaluate() is const for the AffineSystem interface; one model per thread.
   mutable RabbitWorkspace ws_;
   mutable OutputTerms outputs_;
+  mutable StanceContext ctx_;
 };
 
 }  // namespace rcbf::walking

@@ -1,0 +1,177 @@
+// `rcbf gait optimize|check|library`: design RABBIT gaits on the hybrid zero dynamics, check a gait file, and
+// build the step-length library (docs/gait.md).
+#include "command.hpp"
+
+#include "rcbf/model/io.hpp"
+#include "rcbf/walking/gait_check.hpp"
+#include "rcbf/walking/gait_optimizer.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+using namespace rcbf::walking;
+namespace fs = std::filesystem;
+
+// The model path as recorded in gait files: relative to the source tree when inside it.
+std::string recordedModelPath(const std::string& path) {
+  const fs::path src = fs::weakly_canonical(RCBF_SOURCE_DIR);
+  const fs::path p = fs::weakly_canonical(path);
+  const fs::path rel = p.lexically_relative(src);
+  return (!rel.empty() && *rel.begin() != "..") ? rel.string() : p.string();
+}
+
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+struct OptimizeArgs {
+  double step_length = 0.45;
+  double speed = 0.0;  // 0: free
+  int degree = 5;
+  double max_seconds = 240.0;
+  std::string model;
+  std::string out;
+  std::string init;
+};
+
+void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
+  sub->add_option("--speed", a.speed, "Walking speed (m/s), an equality constraint; default: free")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--degree", a.degree, "Bezier degree of the virtual constraints")->check(CLI::Range(4, 12));
+  sub->add_option("--model", a.model, "Model file (default: models/rabbit.yaml)");
+  sub->add_option("--max-seconds", a.max_seconds, "Optimisation time budget per gait (s)")->check(CLI::PositiveNumber);
+}
+
+GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
+  GaitOptimizerSettings s;
+  s.step_length = step_length;
+  if (a.speed > 0.0) s.speed = a.speed;
+  s.degree = a.degree;
+  s.max_seconds = a.max_seconds;
+  return s;
+}
+
+std::string command(const OptimizeArgs& a, double step_length, const std::string& out) {
+  std::string c = "rcbf gait optimize --step-length " + shortNumber(step_length);
+  if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
+  c += " --degree " + std::to_string(a.degree);
+  if (!a.model.empty()) c += " --model " + a.model;
+  if (!a.init.empty()) c += " --init " + a.init;
+  return c + " --out " + out;
+}
+
+// Optimises one gait, writes it, prints a one-line summary; returns whether it is feasible.
+bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length, const std::string& out,
+                 const std::optional<Eigen::VectorXd>& initial) {
+  GaitOptimizerSettings s = settingsFor(a, step_length);
+  s.initial = initial;
+  const GaitOptimizerResult r = optimizeGait(rabbit, s, &std::cerr);
+  const std::string model_path = a.model.empty() ? rcbf::model::defaultModelPath() : a.model;
+  const GaitFile f = gaitFile(r, s, rabbit, recordedModelPath(model_path), command(a, step_length, out));
+  if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
+  saveGait(f, out);
+  const GaitProperties& P = f.properties;
+  std::cout << out << ": " << (r.feasible ? "feasible" : "INFEASIBLE") << ", step " << P.step_length << " m, speed "
+            << P.speed << " m/s, max |u| " << P.max_abs_torque << " N m, min N " << P.min_normal_force
+            << " m g, max |F/N| " << P.max_friction_ratio << ", cost " << r.objective << " N^2 m s, "
+            << r.evaluations << " evaluations, " << std::fixed << std::setprecision(1) << r.seconds << " s\n"
+            << std::defaultfloat;
+  if (!r.feasible) std::cerr << "rcbf gait optimize: no feasible gait (max violation " << r.max_violation << ")\n";
+  return r.feasible;
+}
+
+Rabbit loadRabbit(const std::string& path) {
+  return Rabbit::load(path.empty() ? rcbf::model::defaultModelPath() : path);
+}
+
+void setupGait(CLI::App& app, std::function<int()>& run) {
+  CLI::App& gait = rcbf::cli::group(app, "gait", "Design and check walking gaits (hybrid zero dynamics)");
+
+  static OptimizeArgs opt;
+  auto* o = gait.add_subcommand("optimize", "Optimise a periodic gait for one step length and write its YAML file");
+  o->add_option("--step-length", opt.step_length, "Step length (m)")->check(CLI::PositiveNumber);
+  addDesignOptions(o, opt);
+  o->add_option("--init", opt.init, "Gait file to start from (same degree)");
+  o->add_option("--out", opt.out, "Output gait file (YAML)")->required();
+  o->callback([&run] {
+    run = [] {
+      const Rabbit rabbit = loadRabbit(opt.model);
+      std::optional<Eigen::VectorXd> init;
+      if (!opt.init.empty()) {
+        const GaitFile g = loadGait(opt.init);
+        init = gaitParameters(g.gait, g.properties.dtheta_plus);
+      }
+      return optimizeOne(opt, rabbit, opt.step_length, opt.out, init) ? rcbf::cli::kExitOk
+                                                                        : rcbf::cli::kExitFailure;
+    };
+  });
+
+  static OptimizeArgs lib;
+  auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart)");
+  addDesignOptions(l, lib);
+  l->add_option("--out", lib.out, "Output folder")->required();
+  l->callback([&run] {
+    run = [] {
+      const Rabbit rabbit = loadRabbit(lib.model);
+      bool all = true;
+      // From the middle outwards, each gait starting from its neighbour's solution.
+      std::optional<Eigen::VectorXd> from_mid;
+      for (int dir : {-1, +1}) {
+        std::optional<Eigen::VectorXd> init = dir < 0 ? std::nullopt : from_mid;
+        for (int k = dir < 0 ? 3 : 4; k >= 0 && k <= 6; k += dir) {
+          const double L = 0.30 + 0.05 * k;
+          std::ostringstream name;
+          name << "rabbit_" << std::fixed << std::setprecision(2) << L << ".yaml";
+          const std::string out = (fs::path(lib.out) / name.str()).string();
+          all = optimizeOne(lib, rabbit, L, out, init) && all;
+          const GaitFile g = loadGait(out);
+          init = gaitParameters(g.gait, g.properties.dtheta_plus);
+          if (k == 3) from_mid = init;
+        }
+      }
+      return all ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+    };
+  });
+
+  static std::string check_file, check_model;
+  static bool check_json = false;
+  auto* c = gait.add_subcommand("check", "Re-evaluate a gait file: orbit properties and the Poincare map under the "
+                                         "CLF-QP tracking controller");
+  c->add_option("--gait", check_file, "Gait file (YAML)")->required();
+  c->add_option("--model", check_model, "Model file (default: the one recorded in the gait file)");
+  c->add_flag("--json", check_json, "Print one JSON object");
+  c->callback([&run] {
+    run = [] {
+      const GaitFile g = loadGait(check_file);
+      std::string model = check_model;
+      if (model.empty()) {
+        model = g.model_file;
+        if (fs::path(model).is_relative()) model = (fs::path(RCBF_SOURCE_DIR) / model).string();
+      }
+      rcbf::model::Options options;
+      options.load_mass = g.load_mass;
+      options.rotor_inertia = g.rotor_inertia;
+      const Rabbit rabbit = Rabbit::load(model, options);
+      const GaitCheck chk = checkGait(rabbit, g);
+      const nlohmann::json j = toJson(chk);
+      if (check_json)
+        std::cout << j.dump(2) << "\n";
+      else
+        std::cout << summary(chk);
+      return chk.ok ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+    };
+  });
+}
+
+}  // namespace
+
+RCBF_COMMAND(300, setupGait);
