@@ -11,6 +11,7 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <string>
 
 namespace py = pybind11;
@@ -20,6 +21,24 @@ namespace rcbf::python {
 namespace {
 
 using namespace rcbf::walking;
+
+// Lets Python classes derive from StanceBarrier (extra barrier rows of RabbitControlModel): count(), name(i) and
+// evaluate(ctx, h, Lfh, Lgh), which writes its rows into the numpy views h, Lfh (count) and Lgh (count x 4) of the
+// model's AffineTerms storage. ctx and the views are only valid during the call.
+class PyStanceBarrier : public StanceBarrier {
+ public:
+  using StanceBarrier::StanceBarrier;
+  int count() const override { PYBIND11_OVERRIDE_PURE(int, StanceBarrier, count, ); }
+  std::string name(int i) const override { PYBIND11_OVERRIDE_PURE(std::string, StanceBarrier, name, i); }
+  void evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
+                Eigen::Ref<Eigen::MatrixXd> Lgh) const override {
+    py::gil_scoped_acquire gil;
+    py::function override = py::get_override(static_cast<const StanceBarrier*>(this), "evaluate");
+    if (!override) py::pybind11_fail("StanceBarrier.evaluate(ctx, h, Lfh, Lgh) is not implemented");
+    const auto ref = py::return_value_policy::reference;
+    override(py::cast(&ctx, ref), py::cast(h, ref), py::cast(Lfh, ref), py::cast(Lgh, ref));
+  }
+};
 
 void bindRabbit(py::module_& m) {
   m.attr("NQ") = kNq;
@@ -195,6 +214,26 @@ void bindGait(py::module_& m) {
   m.def("gait_to_yaml", &gaitToYaml, py::arg("file"));
   m.def("default_gait_path", &defaultGaitPath);
 
+  py::class_<SwingFootState>(m, "SwingFootState",
+                             "swing foot r = (l_f, h_f) from the stance foot, r', J (2 x 5), J' dq, D^-1 B, D^-1 H")
+      .def_readonly("r", &SwingFootState::r)
+      .def_readonly("r_dot", &SwingFootState::r_dot)
+      .def_readonly("J", &SwingFootState::J)
+      .def_readonly("Jdot_dq", &SwingFootState::Jdot_dq)
+      .def_readonly("Dinv_B", &SwingFootState::Dinv_B)
+      .def_readonly("Dinv_H", &SwingFootState::Dinv_H);
+  py::class_<StanceContext>(m, "StanceContext", "what a StanceBarrier sees at one state (nominal model)")
+      .def_readonly("q", &StanceContext::q)
+      .def_readonly("dq", &StanceContext::dq)
+      .def_readonly("swing", &StanceContext::swing);
+  py::class_<StanceBarrier, PyStanceBarrier, std::shared_ptr<StanceBarrier>>(
+      m, "StanceBarrier",
+      "Base class of extra barrier rows of RabbitControlModel: override count(), name(i) and "
+      "evaluate(ctx, h, Lfh, Lgh) writing h[i], Lfh[i], Lgh[i, :] in place (call super().__init__())")
+      .def(py::init<>())
+      .def("count", &StanceBarrier::count)
+      .def("name", &StanceBarrier::name, py::arg("i"));
+
   py::class_<RabbitControlSettings>(m, "RabbitControlSettings")
       .def(py::init<>())
       .def_readwrite("contact_constraints", &RabbitControlSettings::contact_constraints)
@@ -205,6 +244,8 @@ void bindGait(py::module_& m) {
       m, "RabbitControlModel", "RABBIT tracking a gait as a control.AffineSystem (x = [q; dq], 4 outputs)")
       .def(py::init<const Rabbit&, const Gait&, const RabbitControlSettings&>(), py::arg("rabbit"),
            py::arg("gait"), py::arg("settings") = RabbitControlSettings(), py::keep_alive<1, 2>())
+      .def("add_barrier", [](RabbitControlModel& model, std::shared_ptr<StanceBarrier> b) { model.addBarrier(b); },
+           py::arg("barrier"), py::keep_alive<1, 2>(), "appends the barrier's rows (before building controllers)")
       .def("barrier_names", &RabbitControlModel::barrierNames)
       .def("apply_torque_bounds", &RabbitControlModel::applyTorqueBounds, py::arg("settings"),
            "sets settings.u_min / u_max to -/+ torque_limit")

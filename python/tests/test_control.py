@@ -244,6 +244,36 @@ class Uncertainty(unittest.TestCase):
         self.assertEqual((est.n_states, est.n_models), (3, 1))
 
 
+class FootHeight(walking.StanceBarrier):
+    """A stance barrier written in Python: swing foot height h_f + c >= 0 as an eq. (20) row."""
+
+    def __init__(self, clearance, gamma_b):
+        super().__init__()
+        self.c, self.gamma_b = clearance, gamma_b
+
+    def count(self):
+        return 1
+
+    def name(self, i):
+        return "foot_height"
+
+    def evaluate(self, ctx, h, Lfh, Lgh):
+        s = ctx.swing
+        pb = control.position_barrier(self.gamma_b, s.r[1] + self.c, s.r_dot[1], (s.Jdot_dq - s.J @ s.Dinv_H)[1])
+        h[0], Lfh[0] = pb.h, pb.Lfh
+        Lgh[0, :] = (s.J @ s.Dinv_B)[1]
+
+
+def make_gait(r):
+    gait = walking.Gait()
+    gait.alpha = np.array([[0.20, 0.15, 0.05, -0.10, -0.20, -0.25],
+                           [-0.25, -0.20, -0.05, 0.10, 0.15, 0.20],
+                           [0.30, 0.35, 0.50, 0.40, 0.30, 0.25],
+                           [0.25, 0.30, 0.60, 0.50, 0.30, 0.30]])
+    gait.phase = walking.make_phase_variable(r, -0.22, 0.22)
+    return gait
+
+
 class RabbitSystem(unittest.TestCase):
     """The C++ system RabbitControlModel through Python: its Lie derivatives against finite differences of its
     own outputs along the stance vector fields."""
@@ -251,13 +281,7 @@ class RabbitSystem(unittest.TestCase):
     def test_lie_derivatives(self):
         r = walking.Rabbit.load(model.default_model_path())
         ws = walking.RabbitWorkspace(r)
-        gait = walking.Gait()
-        gait.alpha = np.array([[0.20, 0.15, 0.05, -0.10, -0.20, -0.25],
-                               [-0.25, -0.20, -0.05, 0.10, 0.15, 0.20],
-                               [0.30, 0.35, 0.50, 0.40, 0.30, 0.25],
-                               [0.25, 0.30, 0.60, 0.50, 0.30, 0.30]])
-        gait.phase = walking.make_phase_variable(r, -0.22, 0.22)
-        sys = walking.RabbitControlModel(r, gait)
+        sys = walking.RabbitControlModel(r, make_gait(r))
         dims = sys.dimensions()
         self.assertEqual((dims.n_state, dims.n_outputs, dims.n_constraints), (10, 4, 3))
         x = np.array([0.1, -0.15, 0.35, 0.4, 0.05, -0.8, 1.1, 0.2, -0.5, 0.1])
@@ -289,6 +313,43 @@ class RabbitSystem(unittest.TestCase):
         b = control.Controller(dims, s).compute(t)
         np.testing.assert_allclose(a.u, b.u, rtol=0, atol=1e-12)
         self.assertTrue(np.all(np.abs(a.u) <= 150.0 + 1e-9))
+
+    def test_python_stance_barrier(self):
+        r = walking.Rabbit.load(model.default_model_path())
+        ws = walking.RabbitWorkspace(r)
+        sys = walking.RabbitControlModel(r, make_gait(r))
+        sys.add_barrier(FootHeight(0.05, 20.0))
+        self.assertEqual(sys.dimensions().n_barriers, 1)
+        self.assertEqual(sys.barrier_names(), ["foot_height"])
+        x = np.array([0.1, -0.15, 0.35, 0.4, 0.05, -0.8, 1.1, 0.2, -0.5, 0.1])
+        t = sys.terms(x)
+        sf = walking.swing_foot(r, ws, x)
+        self.assertAlmostEqual(t.h[0], 20.0 * (sf.p[1] + 0.05) + sf.v[1], places=12)
+        # h' along the closed-loop flow x' = f + g u equals Lfh + Lgh u (central difference in time).
+        u = np.array([20.0, -10.0, 5.0, 15.0])
+        f, g = walking.stance_vector_fields(r, ws, x)
+        xdot = f + g @ u
+        step = 1e-6
+        hdot = (sys.terms(x + step * xdot).h[0] - sys.terms(x - step * xdot).h[0]) / (2 * step)
+        self.assertAlmostEqual(t.Lfh[0] + t.Lgh[0] @ u, hdot, delta=1e-5 * (1 + abs(hdot)))
+        # The controller enforces the Python barrier's row h' >= -gamma h. With clearance -0.03 m the row is
+        # violated at x (h < 0) and binding: the step differs from the barrier-free one and the margin is zero.
+        low = walking.RabbitControlModel(r, make_gait(r))
+        low.add_barrier(FootHeight(-0.03, 20.0))
+        s = control.ControllerSettings()
+        s.barriers = [control.BarrierSettings(control.BarrierKind.Exponential, 10.0)]
+        low.apply_torque_bounds(s)
+        res = control.Controller(low.dimensions(), s).compute(low, x)
+        free = control.Controller(sys.dimensions(), s).compute(sys, x)  # clearance 0.05: row inactive at x
+        tl = low.terms(x)
+        self.assertLess(tl.h[0], 0.0)
+        self.assertEqual(res.fallback, control.Fallback.None_)
+        margin = tl.Lfh[0] + tl.Lgh[0] @ res.u + 10.0 * tl.h[0]
+        self.assertAlmostEqual(res.barrier_margin[0], margin, delta=1e-9)
+        self.assertLess(abs(margin), 1e-8)
+        self.assertGreater(free.barrier_margin[0], 1.0)
+        self.assertGreater(np.abs(res.u - free.u).max(), 1.0)
+        self.assertAlmostEqual(res.barrier_h[0], tl.h[0], places=12)
 
 
 if __name__ == "__main__":

@@ -104,6 +104,13 @@ class Files(unittest.TestCase):
         with self.assertRaises(ValueError):
             loosened.validate()
 
+    def test_walker_names_a_missing_gait_file(self):
+        cfg = walking.ExperimentConfig()
+        cfg.gaits.files = ["gaits/no_such_gait.yaml"]
+        with self.assertRaises(ValueError) as ctx:
+            walking.Walker(cfg)
+        self.assertIn("no_such_gait.yaml", str(ctx.exception))
+
     def test_run_line_round_trip(self):
         header = walking.run_columns()
         self.assertEqual(header[:5], ["run", "seed", "load", "mean_step", "controller"])
