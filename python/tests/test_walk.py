@@ -1,5 +1,5 @@
 """rcbf.walking experiment entry points from Python: seeded terrain and run draws against a pure-Python
-mt19937_64 / SplitMix64, config and runs.csv round trips, and (when the gait and bounds files exist) one walk
+mt19937_64 / SplitMix64, config and runs.csv round trips, and (when the gait file exists) one nominal walk
 whose logged contact forces are recomputed on the loaded true plant."""
 import os
 import unittest
@@ -121,13 +121,12 @@ class Files(unittest.TestCase):
         self.assertEqual(walking.format_run_line(again), walking.format_run_line(rec))
 
 
-def experiment_files_present():
-    cfg = walking.ExperimentConfig()
-    paths = [walking.resolve_path(p) for p in cfg.gaits.files] + [walking.resolve_path(cfg.bounds)]
-    return all(os.path.exists(p) for p in paths)
+def gait_files_present():
+    # The nominal controller needs the gait file(s) only (the bounds file is read by the robust kinds).
+    return all(os.path.exists(walking.resolve_path(p)) for p in walking.ExperimentConfig().gaits.files)
 
 
-@unittest.skipUnless(experiment_files_present(), "gait or bounds file not in the source tree yet")
+@unittest.skipUnless(gait_files_present(), "gait file not in the source tree yet")
 class OneWalk(unittest.TestCase):
     def test_nominal_walk_logs_true_contact_forces(self):
         cfg = walking.ExperimentConfig()
@@ -153,6 +152,12 @@ class OneWalk(unittest.TestCase):
         for l, a, b in zip(res.landings, stance[:-1], stance[1:]):
             self.assertAlmostEqual(l.step_length, b - a, places=12)
         self.assertEqual(res.success, res.failure is None)
+        # The run's extremes are those of the logged true-plant forces (m g of the nominal 32 kg robot).
+        normal = tr["lambda"][:, 1] / (32.0 * 9.81)
+        self.assertAlmostEqual(res.extremes.min_normal_ratio, normal.min(), places=12)
+        if res.failure is not None and res.failure.reason == walking.FailureReason.NormalForce:
+            self.assertAlmostEqual(res.failure.value, normal[-1], places=12)
+            self.assertLess(res.failure.value, cfg.failure.normal_min)
 
 
 if __name__ == "__main__":
