@@ -1,7 +1,9 @@
 """rcbf.walking experiment entry points from Python: seeded terrain and run draws against a pure-Python
 mt19937_64 / SplitMix64, config and runs.csv round trips, and (when the gait file exists) one nominal walk
 whose logged contact forces are recomputed on the loaded true plant."""
+import json
 import os
+import tempfile
 import unittest
 
 import numpy as np
@@ -158,6 +160,32 @@ class OneWalk(unittest.TestCase):
         if res.failure is not None and res.failure.reason == walking.FailureReason.NormalForce:
             self.assertAlmostEqual(res.failure.value, normal[-1], places=12)
             self.assertLess(res.failure.value, cfg.failure.normal_min)
+
+    def test_campaign_repeats_single_walks(self):
+        # Every campaign record equals the single walk on its draw (`rcbf walk --seed S --load L` repeats a run).
+        cfg = walking.ExperimentConfig()
+        cfg.terrain.stones = 2
+        with tempfile.TemporaryDirectory() as out:
+            s = walking.CampaignSettings()
+            s.runs, s.seed, s.jobs, s.controllers, s.out_dir, s.progress = 2, 5, 2, ["nominal"], out, False
+            res = walking.run_campaign(s, cfg)
+            self.assertTrue(res.complete)
+            self.assertEqual(res.new_records, 2)
+            on_disk = walking.read_runs(os.path.join(out, "runs.csv"))
+            with open(os.path.join(out, "summary.json")) as f:
+                summary = json.load(f)
+        self.assertEqual([walking.format_run_line(r) for r in on_disk],
+                         [walking.format_run_line(r) for r in res.records])
+        walker = walking.Walker(cfg)
+        for i, rec in enumerate(res.records):
+            draw = walking.draw_run(5, i, cfg)
+            self.assertEqual((rec.run, rec.seed, rec.load), (i, split_mix(5, i), draw.load))
+            single = walker.walk(walking.WalkOptions(walking.ControllerKind.Nominal, load=draw.load, seed=draw.seed))
+            self.assertEqual(walking.format_run_line(walking.to_run_record(single, draw)),
+                             walking.format_run_line(rec))
+        nominal = res.controllers["nominal"]
+        self.assertEqual(nominal.successes, sum(r.success for r in res.records))
+        self.assertAlmostEqual(summary["controllers"]["nominal"]["success_rate"], nominal.success_rate, places=12)
 
 
 if __name__ == "__main__":
