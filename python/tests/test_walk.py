@@ -174,6 +174,7 @@ class OneWalk(unittest.TestCase):
             on_disk = walking.read_runs(os.path.join(out, "runs.csv"))
             with open(os.path.join(out, "summary.json")) as f:
                 summary = json.load(f)
+        on_disk = sorted(on_disk, key=lambda r: (r.run, r.controller))  # appended in completion order
         self.assertEqual([walking.format_run_line(r) for r in on_disk],
                          [walking.format_run_line(r) for r in res.records])
         walker = walking.Walker(cfg)
