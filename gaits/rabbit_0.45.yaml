@@ -32,14 +32,14 @@ properties:
 provenance:
   command: rcbf gait optimize --step-length 0.45 --degree 5 --out gaits/rabbit_0.45.yaml
   rcbf_version: 0.1.0
-  git: 7c04bc9-dirty
-  date: 2026-12-13T12:13:45Z
+  git: c93301f-dirty
+  date: 2026-12-13T12:17:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 244.642
   max_constraint_violation: 3.2015e-06
   feasible: true
   evaluations: 4201
-  seconds: 3.04466
+  seconds: 2.98128
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free
@@ -51,7 +51,9 @@ provenance:
   settings.clearance_floor: 0.02
   settings.max_eigenvalue: 0.9
   settings.samples: 26
-  settings.steps: 100 (final evaluation 400)
+  settings.steps: 100
+  settings.final_steps: 400
+  settings.final_samples: 201
   constraint.periodicity: -3.2015e-06
   constraint.eigenvalue: -0.285816
   constraint.phase_velocity: -4.46399
