@@ -144,11 +144,18 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
 
   static std::string check_file, check_model;
   static bool check_json = false;
+  static GaitCheckSettings check_settings;
   auto* c = gait.add_subcommand("check", "Re-evaluate a gait file: orbit properties and the Poincare map under the "
                                          "CLF-QP tracking controller");
   c->add_option("--gait", check_file, "Gait file (YAML)")->required();
   c->add_option("--model", check_model, "Model file (default: the one recorded in the gait file)");
   c->add_flag("--json", check_json, "Print one JSON object");
+  c->add_option("--eps", check_settings.tracking_settings.controller.eps, "RES-CLF eps of the tracking CLF-QP")
+      ->check(CLI::Range(1e-6, 0.999999));
+  c->add_option("--p", check_settings.tracking_settings.controller.p, "CLF slack weight p of the tracking CLF-QP")
+      ->check(CLI::PositiveNumber);
+  c->add_flag("--no-tracking", [](std::int64_t) { check_settings.tracking = false; },
+              "Skip the Poincare map under the CLF-QP");
   c->callback([&run] {
     run = [] {
       const GaitFile g = loadGait(check_file);
@@ -161,7 +168,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       options.load_mass = g.load_mass;
       options.rotor_inertia = g.rotor_inertia;
       const Rabbit rabbit = Rabbit::load(model, options);
-      const GaitCheck chk = checkGait(rabbit, g);
+      const GaitCheck chk = checkGait(rabbit, g, check_settings);
       const nlohmann::json j = toJson(chk);
       if (check_json)
         std::cout << j.dump(2) << "\n";

@@ -54,6 +54,9 @@ GaitCheck checkGait(const Rabbit& rabbit, const GaitFile& file, const GaitCheckS
   if (st.tracking && c.orbit.exists) {
     const Vec10 x_plus = c.orbit.impact.x_plus;
     c.tracking = trackingFixedPoint(rabbit, file.gait, st.tracking_settings, x_plus);
+    c.tracking_eps = st.tracking_settings.controller.eps;
+    c.tracking_p = st.tracking_settings.controller.p;
+    c.tracking_period = st.tracking_settings.simulation.control_period;
     c.ok = c.ok && c.tracking->converged;
   }
   return c;
@@ -86,6 +89,10 @@ nlohmann::json toJson(const GaitCheck& c) {
     const TrackingFixedPoint& t = *c.tracking;
     nlohmann::json k;
     k["converged"] = t.converged;
+    k["clf_eps"] = c.tracking_eps;
+    k["clf_p"] = c.tracking_p;
+    k["control_period_s"] = c.tracking_period;
+    k["stable"] = !t.eigenvalue_moduli.empty() && t.eigenvalue_moduli.front() < 1.0;
     if (!t.message.empty()) k["message"] = t.message;
     k["newton_iterations"] = t.iterations;
     k["residual"] = t.residual;
@@ -115,7 +122,8 @@ std::string summary(const GaitCheck& c) {
     << ", recorded properties agree to " << c.max_recorded_difference << " (" << c.worst_recorded << ")\n";
   if (c.tracking) {
     const TrackingFixedPoint& t = *c.tracking;
-    s << "CLF-QP Poincare map: " << (t.converged ? "fixed point" : "NOT converged: " + t.message) << ", residual "
+    s << "CLF-QP (eps " << c.tracking_eps << ", p " << c.tracking_p << ") Poincare map: "
+      << (t.converged ? "fixed point" : "NOT converged: " + t.message) << ", residual "
       << t.residual << ", |eig| =";
     for (double m : t.eigenvalue_moduli) s << " " << m;
     s << "\n";

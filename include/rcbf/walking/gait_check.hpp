@@ -28,6 +28,7 @@ struct GaitCheck {
   double hybrid_invariance_residual = 0.0;
   double min_swing_clearance = 0.0;     // m, over s in [window, 1 - window]
   std::optional<TrackingFixedPoint> tracking;
+  double tracking_eps = 0.0, tracking_p = 0.0, tracking_period = 0.0;  // the CLF-QP tuning used
   bool ok = false;                      // orbit exists (and, if computed, the tracking fixed point converged)
 };
 
