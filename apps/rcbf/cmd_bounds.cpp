@@ -19,6 +19,7 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--margin", args->s.margin, "factor on every raw maximum (>= 1)")->capture_default_str();
   sub->add_option("--walks", args->s.walks_per_load, "walks (terrains) per load")->capture_default_str();
   sub->add_option("--stride", args->s.state_stride, "keep every n-th control sample")->capture_default_str();
+  sub->add_option("--cutoff", args->s.cutoff, "leave out the last seconds before a failure (s)")->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_option("--out", args->out, "bounds file to write (YAML)")->required();
   sub->add_flag("--quiet", args->quiet, "no progress lines");

@@ -70,8 +70,8 @@ control::UncertaintyBounds readBounds(const YAML::Node& n, const std::string& sr
   control::UncertaintyBounds b;
   b.delta_H_max = number(n, "delta_H_max", src);
   b.delta_G_max = number(n, "delta_G_max", src);
-  b.barrier_delta1 = vector(n, "barrier_delta1", 2, src);
-  b.barrier_delta2 = vector(n, "barrier_delta2", 2, src);
+  b.barrier_delta1 = vector(n, "barrier_delta1", 3, src);
+  b.barrier_delta2 = vector(n, "barrier_delta2", 3, src);
   b.constraint_delta1 = vector(n, "constraint_delta1", 3, src);
   b.constraint_delta2 = vector(n, "constraint_delta2", 3, src);
   return b;
@@ -134,7 +134,7 @@ std::string boundsToYaml(const BoundsFile& f) {
   e << YAML::Key << "n_states" << YAML::Value << f.n_states;
   e << YAML::Key << "margin" << YAML::Value << f.margin;
   e << YAML::Key << "rows" << YAML::Value << YAML::BeginMap << YAML::Key << "barriers" << YAML::Value << YAML::Flow
-    << std::vector<std::string>{"h1", "h2"} << YAML::Key << "constraints" << YAML::Value << YAML::Flow
+    << std::vector<std::string>{"h1", "h2", "h3"} << YAML::Key << "constraints" << YAML::Value << YAML::Flow
     << std::vector<std::string>{"normal N >= 0.1 m g", "F <= k_f N", "-F <= k_f N"} << YAML::EndMap;
   e << YAML::Key << "bounds" << YAML::Value;
   writeBounds(e, f.bounds);
@@ -160,6 +160,8 @@ void BoundsSettings::validate() const {
     throw std::invalid_argument("--margin: expected a value in [1, 10], got " + std::to_string(margin));
   if (walks_per_load < 1 || walks_per_load > 100)
     throw std::invalid_argument("--walks: expected 1..100, got " + std::to_string(walks_per_load));
+  if (!(cutoff >= 0.0 && cutoff < 5.0))
+    throw std::invalid_argument("bounds cutoff: expected a value in [0, 5) s, got " + std::to_string(cutoff));
   if (state_stride < 1) throw std::invalid_argument("--stride: expected >= 1, got " + std::to_string(state_stride));
 }
 
@@ -231,14 +233,16 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
         o.seed = settings.seed + static_cast<std::uint64_t>(w);
         o.record = true;
         const WalkResult r = walker.walk(o);
+        // States of walking, not of falling: drop the last settings.cutoff seconds before a failure.
+        const double t_end = r.failure ? r.failure->t - settings.cutoff : 1e300;
         // Group the kept states by step (one barrier window and gait per step).
         std::size_t i = 0;
-        while (i < r.trajectory.size()) {
+        while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
           const int step = r.trajectory[i].step;
           const int gait = r.trajectory[i].gait;
           const double stance_x = r.trajectory[i].stance_x;
           std::vector<Eigen::VectorXd> states;
-          for (; i < r.trajectory.size() && r.trajectory[i].step == step; ++i)
+          for (; i < r.trajectory.size() && r.trajectory[i].step == step && r.trajectory[i].t <= t_end; ++i)
             if (i % static_cast<std::size_t>(settings.state_stride) == 0) states.push_back(r.trajectory[i].x);
           if (states.empty() || step + 1 > r.terrain.steps()) continue;
           barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
@@ -256,7 +260,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
       }
     }
   };
-  collect(ControllerKind::Nominal);
+  collect(ControllerKind::Clf);
   BoundsFile f;
   f.raw = raw;
   f.margin = settings.margin;
@@ -275,7 +279,8 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   m << "control::estimateUncertainty (eqs. 24, 49-51) between the nominal 32 kg model and loaded models ("
     << loads.size() << " loads 0.." << settings.load_max << " kg at the torso, position " << f.load_position
     << ") over " << n_states << " states (every " << settings.state_stride
-    << "th control sample) of walks with the nominal CBF-CLF-QP, then the robust one with the first-pass bounds ("
+    << "th control sample) of walks with the CLF-QP (no footstep barriers), then the robust CBF-CLF-QP with the first-pass bounds, the last "
+    << settings.cutoff << " s before a failure left out ("
     << settings.walks_per_load << " terrains per load, seeds from " << settings.seed
     << "); barrier rows on each step's window; raw maxima times margin " << settings.margin;
   f.method = m.str();

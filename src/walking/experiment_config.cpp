@@ -96,6 +96,8 @@ void ExperimentConfig::validate() const {
   check(barriers.R1 > 0, s, "barriers.R1", "> 0 m", barriers.R1);
   check(barriers.clearance > 0 && barriers.clearance < 0.1, s, "barriers.clearance", "a value in (0, 0.1) m",
         barriers.clearance);
+  check(barriers.angle2 > 0 && barriers.angle2 < 1.5707963267948966, s, "barriers.angle2_deg", "a value in (0, 90) deg",
+        barriers.angle2 * 180.0 / M_PI);
   check(barriers.inset >= 0 && 2 * barriers.inset < terrain.width, s, "barriers.inset",
         "a value in [0, terrain.width / 2) m", barriers.inset);
   try {
@@ -156,7 +158,10 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.number(n, "controller", "contact_friction", c.contact_friction);
   }
   if (const auto n = root["barriers"]) {
-    r.keys(n, "barriers", {"R1", "clearance", "inset"});
+    r.keys(n, "barriers", {"R1", "clearance", "angle2_deg", "inset"});
+    double deg = cfg.barriers.angle2 * 180.0 / M_PI;
+    r.number(n, "barriers", "angle2_deg", deg);
+    cfg.barriers.angle2 = deg * M_PI / 180.0;
     r.number(n, "barriers", "R1", cfg.barriers.R1);
     r.number(n, "barriers", "clearance", cfg.barriers.clearance);
     r.number(n, "barriers", "inset", cfg.barriers.inset);
@@ -231,7 +236,8 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::Value << c.controller.contact_normal_min << YAML::Key << "contact_friction" << YAML::Value
     << c.controller.contact_friction << YAML::EndMap;
   e << YAML::Key << "barriers" << YAML::Value << YAML::BeginMap << YAML::Key << "R1" << YAML::Value << c.barriers.R1
-    << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "inset" << YAML::Value
+    << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "angle2_deg" << YAML::Value
+    << c.barriers.angle2 * 180.0 / M_PI << YAML::Key << "inset" << YAML::Value
     << c.barriers.inset << YAML::EndMap;
   e << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap << YAML::Key << "stones" << YAML::Value
     << c.terrain.stones << YAML::Key << "step_min" << YAML::Value << c.terrain.step_min << YAML::Key << "step_max"
@@ -268,7 +274,10 @@ std::string toJson(const ExperimentConfig& c) {
                      {"torque_limit", c.controller.torque_limit},
                      {"contact_normal_min", c.controller.contact_normal_min},
                      {"contact_friction", c.controller.contact_friction}};
-  j["barriers"] = {{"R1", c.barriers.R1}, {"clearance", c.barriers.clearance}, {"inset", c.barriers.inset}};
+  j["barriers"] = {{"R1", c.barriers.R1},
+                   {"clearance", c.barriers.clearance},
+                   {"angle2_deg", c.barriers.angle2 * 180.0 / M_PI},
+                   {"inset", c.barriers.inset}};
   j["terrain"] = {{"stones", c.terrain.stones},
                   {"step_min", c.terrain.step_min},
                   {"step_max", c.terrain.step_max},

@@ -25,21 +25,25 @@ PositionBarrier circleBarrier(const Eigen::Vector2d& r, const Eigen::Vector2d& c
 FootstepWindow barrierWindow(const FootstepWindow& stone, const FootstepBarrierShape& shape) {
   if (!(shape.inset >= 0.0)) throw std::invalid_argument("footstep barriers: inset must be >= 0, got " + std::to_string(shape.inset));
   if (!(shape.R1 > 0.0)) throw std::invalid_argument("footstep barriers: R1 must be > 0, got " + std::to_string(shape.R1));
-  if (!(shape.clearance > 0.0))
-    throw std::invalid_argument("footstep barriers: clearance must be > 0, got " + std::to_string(shape.clearance));
   FootstepWindow w{stone.l_min + shape.inset, stone.l_max - shape.inset};
   if (!(w.l_max > w.l_min))
     throw std::invalid_argument("footstep barriers: window [" + std::to_string(stone.l_min) + ", " +
                                 std::to_string(stone.l_max) + "] is empty after inset " + std::to_string(shape.inset));
+  footstepCircle3(w, shape);  // validates clearance, angle2 and the room for O3
   return w;
 }
 
-double footstepRadius2(const FootstepWindow& window, double clearance) {
-  const double a = 0.5 * window.l_min;
-  if (!(clearance > 0.0) || !(a > clearance))
-    throw std::invalid_argument("footstep barriers: need l_min > 2 * clearance > 0, got l_min " +
-                                std::to_string(window.l_min) + ", clearance " + std::to_string(clearance));
-  return (a * a - clearance * clearance) / (2.0 * clearance);
+Circle footstepCircle2(const FootstepWindow& window, const FootstepBarrierShape& shape) {
+  if (!(shape.clearance > 0.0))
+    throw std::invalid_argument("footstep barriers: clearance must be > 0, got " + std::to_string(shape.clearance));
+  if (!(shape.angle2 > 0.0 && shape.angle2 < 1.5707963267948966))
+    throw std::invalid_argument("footstep barriers: angle2 must be in (0, pi/2) rad, got " + std::to_string(shape.angle2));
+  const double cs = std::cos(shape.angle2);
+  const double d = shape.clearance * cs / (1.0 - cs);
+  Circle c;
+  c.center = Eigen::Vector2d(window.l_min - d * std::tan(shape.angle2), -d);
+  c.radius = d / cs;
+  return c;
 }
 
 PositionBarrier footstepG1(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
@@ -47,9 +51,26 @@ PositionBarrier footstepG1(const FootstepWindow& window, const FootstepBarrierSh
 }
 
 PositionBarrier footstepG2(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
-  const double a = 0.5 * window.l_min;
-  const double R2 = footstepRadius2(window, shape.clearance);
-  return circleBarrier(r, Eigen::Vector2d(a, -R2), std::sqrt(R2 * R2 + a * a), 1.0);
+  const Circle c = footstepCircle2(window, shape);
+  return circleBarrier(r, c.center, c.radius, 1.0);
+}
+
+Circle footstepCircle3(const FootstepWindow& window, const FootstepBarrierShape& shape) {
+  const double a = 0.5 * footstepCircle2(window, shape).center.x();
+  const double c = shape.clearance;
+  if (!(a > c))
+    throw std::invalid_argument("footstep barriers: circle O3 needs l_min - clearance-dependent offset > 2 clearance; "
+                                "got l_min " + std::to_string(window.l_min) + ", clearance " + std::to_string(c));
+  const double R3 = (a * a - c * c) / (2.0 * c);
+  Circle o;
+  o.center = Eigen::Vector2d(a, -R3);
+  o.radius = std::sqrt(R3 * R3 + a * a);
+  return o;
+}
+
+PositionBarrier footstepG3(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
+  const Circle c = footstepCircle3(window, shape);
+  return circleBarrier(r, c.center, c.radius, 1.0);
 }
 
 void relativeDegreeTwoRow(const PositionBarrier& g, const SwingFootState& s, double gamma_b, BarrierRow& out) {

@@ -16,8 +16,9 @@ void FootstepStanceBarrier::setStoneWindow(const FootstepWindow& stone) { window
 
 void FootstepStanceBarrier::evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h,
                                      Eigen::Ref<Eigen::VectorXd> Lfh, Eigen::Ref<Eigen::MatrixXd> Lgh) const {
-  const PositionBarrier g[2] = {footstepG1(window_, shape_, ctx.swing.r), footstepG2(window_, shape_, ctx.swing.r)};
-  for (int i = 0; i < 2; ++i) {
+  const PositionBarrier g[3] = {footstepG1(window_, shape_, ctx.swing.r), footstepG2(window_, shape_, ctx.swing.r),
+                                footstepG3(window_, shape_, ctx.swing.r)};
+  for (int i = 0; i < 3; ++i) {
     relativeDegreeTwoRow(g[i], ctx.swing, gamma_b_, row_);  // eq. (20)
     h[i] = row_.h;
     Lfh[i] = row_.Lf_h;

@@ -8,6 +8,7 @@
 #include "rcbf/walking/footstep_stance_barrier.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -115,11 +116,14 @@ struct Walker::Impl {
     rs.min_normal_fraction = config.controller.contact_normal_min;
     rs.friction = config.controller.contact_friction;
     rs.torque_limit = config.controller.torque_limit;
-    for (const auto& f : config.gaits.files) {
-      gaits.push_back(loadGait(resolvePath(f)));
-      with_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, gaits.back().gait, rs));
+    for (const auto& f : config.gaits.files) gaits.push_back(loadGait(resolvePath(f)));
+    std::stable_sort(gaits.begin(), gaits.end(), [](const GaitFile& a, const GaitFile& b) {
+      return a.properties.step_length < b.properties.step_length;
+    });
+    for (const auto& g : gaits) {
+      with_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, g.gait, rs));
       with_barriers.back()->addBarrier(barrier);
-      without_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, gaits.back().gait, rs));
+      without_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, g.gait, rs));
     }
   }
 
@@ -146,6 +150,37 @@ struct Walker::Impl {
           std::abs(gaits[best].properties.step_length - distance))
         best = i;
     return best;
+  }
+
+  // The gait for a step of `distance`: the library gait closest to it, or (library of >= 2 gaits of one degree,
+  // sorted by step length) the linear blend of the two neighbours' Bezier coefficients and phase range.
+  Gait gaitFor(double distance, double& dtheta_plus) const {
+    const int n = static_cast<int>(gaits.size());
+    int lo = -1;
+    for (int i = 0; i + 1 < n; ++i)
+      if (gaits[i].properties.step_length <= distance && distance <= gaits[i + 1].properties.step_length) lo = i;
+    if (lo < 0 || gaits[lo].gait.degree() != gaits[lo + 1].gait.degree()) {
+      const GaitFile& g = gaits[static_cast<std::size_t>(selectGait(distance))];
+      dtheta_plus = g.properties.dtheta_plus;
+      return g.gait;
+    }
+    const GaitFile& a = gaits[static_cast<std::size_t>(lo)];
+    const GaitFile& b = gaits[static_cast<std::size_t>(lo + 1)];
+    const double l = (distance - a.properties.step_length) / (b.properties.step_length - a.properties.step_length);
+    Gait g = a.gait;
+    g.alpha = (1.0 - l) * a.gait.alpha + l * b.gait.alpha;
+    g.phase.theta_plus = (1.0 - l) * a.gait.phase.theta_plus + l * b.gait.phase.theta_plus;
+    g.phase.theta_minus = (1.0 - l) * a.gait.phase.theta_minus + l * b.gait.phase.theta_minus;
+    dtheta_plus = (1.0 - l) * a.properties.dtheta_plus + l * b.properties.dtheta_plus;
+    return g;
+  }
+
+  RabbitControlSettings controlSettings() const {
+    RabbitControlSettings rs;
+    rs.min_normal_fraction = config.controller.contact_normal_min;
+    rs.friction = config.controller.contact_friction;
+    rs.torque_limit = config.controller.torque_limit;
+    return rs;
   }
 };
 
@@ -198,26 +233,29 @@ WalkResult Walker::walk(const WalkOptions& options) {
   const Rabbit truth(I.description, model::Options{options.load, I.config.load_position, I.config.rotor_inertia});
   WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
   const bool barriers = usesFootstepBarriers(options.controller);
-  auto& models = barriers ? I.with_barriers : I.without_barriers;
   control::Controller& ctrl = I.controller(options.controller);
-  Feedback feedback(ctrl, models[0]->dimensions());
+  Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)[0]->dimensions());
 
   int gait = 0;
+  double dtheta_plus = 0.0;
+  std::unique_ptr<RabbitControlModel> step_model;
   auto beginStep = [&] {
     const int target = monitor.stepsDone() + 1;
     if (target > res.terrain.steps()) return;
-    gait = I.selectGait(res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX());
+    const double distance = res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX();
+    gait = I.selectGait(distance);
     res.gait_per_step.push_back(gait);
     I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
-    feedback.setModel(models[static_cast<std::size_t>(gait)].get());
+    step_model = std::make_unique<RabbitControlModel>(I.nominal, I.gaitFor(distance, dtheta_plus), I.controlSettings());
+    if (barriers) step_model->addBarrier(I.barrier);
+    feedback.setModel(step_model.get());
   };
   beginStep();
 
-  // Start on the first gait's periodic orbit, just after an impact.
-  const GaitFile& g0 = I.gaits[static_cast<std::size_t>(gait)];
-  const SurfacePoint sp = surfacePoint(g0.gait, g0.gait.phase.theta_plus);
+  // Start on the first step's gait surface, just after an impact, at its phase velocity.
+  const SurfacePoint sp = surfacePoint(step_model->gait(), step_model->gait().phase.theta_plus);
   Vec10 x0;
-  x0 << sp.q, sp.dq_dtheta * g0.properties.dtheta_plus;
+  x0 << sp.q, sp.dq_dtheta * dtheta_plus;
 
   struct Obs final : hybrid::Observer {
     WalkMonitor& monitor;

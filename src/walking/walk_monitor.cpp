@@ -50,13 +50,16 @@ FootstepWindow WalkMonitor::currentWindow() const {
 FootstepValues WalkMonitor::footstep(const Vec10& x) {
   const FootstepWindow w = currentWindow();
   const SwingFoot sf = swingFoot(truth_, ws_, x);
-  const PositionBarrier b1 = footstepG1(w, config_.barriers, sf.p), b2 = footstepG2(w, config_.barriers, sf.p);
+  const PositionBarrier b1 = footstepG1(w, config_.barriers, sf.p), b2 = footstepG2(w, config_.barriers, sf.p),
+                        b3 = footstepG3(w, config_.barriers, sf.p);
   const double gb = config_.controller.gamma_b;
   FootstepValues v;
   v.g1 = b1.g;
   v.g2 = b2.g;
   v.h1 = gb * b1.g + b1.dg.dot(sf.v);  // eq. (20)
   v.h2 = gb * b2.g + b2.dg.dot(sf.v);
+  v.g3 = b3.g;
+  v.h3 = gb * b3.g + b3.dg.dot(sf.v);
   return v;
 }
 
@@ -107,6 +110,8 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
   e.min_g2 = std::min(e.min_g2, fv.g2);
   e.min_h1 = std::min(e.min_h1, fv.h1);
   e.min_h2 = std::min(e.min_h2, fv.h2);
+  e.min_g3 = std::min(e.min_g3, fv.g3);
+  e.min_h3 = std::min(e.min_h3, fv.h3);
   return true;
 }
 

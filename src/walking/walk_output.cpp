@@ -16,7 +16,7 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
   for (const char* n : kCoordinateNames) cols.push_back(n);
   for (const char* n : kCoordinateNames) cols.push_back(std::string("d") + n);
   for (const char* n : {"u31", "u32", "u41", "u42"}) cols.push_back(n);
-  for (const char* n : {"F", "N", "N_over_mg", "F_over_N", "swing_x", "swing_z", "g1", "g2", "h1", "h2", "V",
+  for (const char* n : {"F", "N", "N_over_mg", "F_over_N", "swing_x", "swing_z", "g1", "g2", "g3", "h1", "h2", "h3", "V",
                         "fallback"})
     cols.push_back(n);
   hybrid::CsvWriter csv(path, cols);
@@ -26,7 +26,8 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
     csv.add(Eigen::VectorXd(s.x)).add(Eigen::VectorXd(s.u));
     csv.add(s.lambda[0]).add(s.lambda[1]).add(s.lambda[1] / mg).add(s.lambda[0] / s.lambda[1]);
     csv.add(s.swing[0]).add(s.swing[1]);
-    csv.add(s.footstep.g1).add(s.footstep.g2).add(s.footstep.h1).add(s.footstep.h2).add(s.V).add(s.fallback);
+    csv.add(s.footstep.g1).add(s.footstep.g2).add(s.footstep.g3);
+    csv.add(s.footstep.h1).add(s.footstep.h2).add(s.footstep.h3).add(s.V).add(s.fallback);
     csv.endRow();
   }
 }
@@ -83,6 +84,8 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   const RunExtremes& e = r.extremes;
   j["min_h1"] = finiteOr(e.min_h1, 0.0);
   j["min_h2"] = finiteOr(e.min_h2, 0.0);
+  j["min_h3"] = finiteOr(e.min_h3, 0.0);
+  j["min_g3"] = finiteOr(e.min_g3, 0.0);
   j["min_g1"] = finiteOr(e.min_g1, 0.0);
   j["min_g2"] = finiteOr(e.min_g2, 0.0);
   j["min_normal_ratio"] = finiteOr(e.min_normal_ratio, 0.0);
@@ -116,7 +119,7 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   for (const auto& l : r.landings) m = std::min(m, l.margin);
   rec.min_landing_margin = m;
   rec.min_h1 = finiteOr(r.extremes.min_h1, 0.0);
-  rec.min_h2 = finiteOr(r.extremes.min_h2, 0.0);
+  rec.min_h2 = std::min(finiteOr(r.extremes.min_h2, 0.0), finiteOr(r.extremes.min_h3, 0.0));
   rec.min_normal_ratio = finiteOr(r.extremes.min_normal_ratio, 0.0);
   rec.max_friction_ratio = r.extremes.max_friction_ratio;
   rec.max_abs_u = r.extremes.max_abs_u;

@@ -11,7 +11,7 @@ using namespace rcbf::walking;
 
 namespace {
 
-const FootstepBarrierShape kShape{0.5, 0.02, 0.0};
+const FootstepBarrierShape kShape{0.5, 0.02, 1.0471975511965976, 0.0};
 const FootstepWindow kWin{0.40, 0.45};
 
 void expectDerivatives(const std::function<PositionBarrier(const Eigen::Vector2d&)>& f, const Eigen::Vector2d& r) {
@@ -29,21 +29,41 @@ void expectDerivatives(const std::function<PositionBarrier(const Eigen::Vector2d
 
 }  // namespace
 
-TEST(FootstepBarriers, CirclesPassThroughTheWindowEdges) {
+TEST(FootstepBarriers, CirclesMeetTheGroundAtTheWindowEdges) {
   EXPECT_NEAR(footstepG1(kWin, kShape, {kWin.l_max, 0.0}).g, 0.0, 1e-15);
-  EXPECT_NEAR(footstepG2(kWin, kShape, {0.0, 0.0}).g, 0.0, 1e-15);
   EXPECT_NEAR(footstepG2(kWin, kShape, {kWin.l_min, 0.0}).g, 0.0, 1e-15);
-  // Apex of O2 at mid-window: the swing-foot clearance c.
-  EXPECT_NEAR(footstepG2(kWin, kShape, {0.5 * kWin.l_min, kShape.clearance}).g, 0.0, 1e-15);
-  EXPECT_LT(footstepG2(kWin, kShape, {0.5 * kWin.l_min, 0.99 * kShape.clearance}).g, 0.0);
-  const double R2 = footstepRadius2(kWin, kShape.clearance);
-  EXPECT_NEAR(std::sqrt(R2 * R2 + 0.04) - R2, kShape.clearance, 1e-15);
+  // Apex of O2 above its centre: the clearance.
+  const Circle c = footstepCircle2(kWin, kShape);
+  EXPECT_NEAR(c.center.y() + c.radius, kShape.clearance, 1e-15);
+  EXPECT_NEAR(footstepG2(kWin, kShape, {c.center.x(), kShape.clearance}).g, 0.0, 1e-15);
+  EXPECT_LT(footstepG2(kWin, kShape, {c.center.x(), 0.99 * kShape.clearance}).g, 0.0);
+  // O2's wall meets the ground at angle2: the gradient of g2 at (l_min, 0) is the wall's outward normal.
+  const Eigen::Vector2d n = footstepG2(kWin, kShape, {kWin.l_min, 0.0}).dg;
+  EXPECT_NEAR(std::atan2(n.y(), n.x()), 0.5 * M_PI - kShape.angle2, 1e-12);
+  // O1's wall is vertical at l_max: the gradient points along -x.
+  const Eigen::Vector2d n1 = footstepG1(kWin, kShape, {kWin.l_max, 0.0}).dg;
+  EXPECT_NEAR(n1.x(), -1.0, 1e-15);
+  EXPECT_NEAR(n1.y(), 0.0, 1e-15);
+}
+
+TEST(FootstepBarriers, RabbitMdCircleIsTheShallowSpecialCase) {
+  // rabbit.md's O2 passes through (0,0) and (l_min,0): angle2 = atan(a / R2), R2 = (a^2 - c^2) / (2c), a = l_min/2.
+  const double a = 0.5 * kWin.l_min, c = 0.02, R2 = (a * a - c * c) / (2 * c);
+  FootstepBarrierShape s = kShape;
+  s.angle2 = std::atan(a / R2);
+  EXPECT_NEAR(footstepG2(kWin, s, {0.0, 0.0}).g, 0.0, 1e-12);
+  EXPECT_NEAR(footstepCircle2(kWin, s).center.x(), a, 1e-12);
+  // Its g2 at a touchdown in the middle of the window is tiny compared with the steep construction's.
+  const Eigen::Vector2d mid(0.5 * (kWin.l_min + kWin.l_max), 0.0);
+  EXPECT_LT(footstepG2(kWin, s, mid).g, 0.3 * footstepG2(kWin, kShape, mid).g);
+  EXPECT_GT(footstepG2(kWin, kShape, mid).g, 0.02);
 }
 
 TEST(FootstepBarriers, AtTouchdownBothHoldExactlyInsideTheWindow) {
   for (double x = -0.4495; x <= 0.8; x += 0.001) {
     const bool inside = x >= kWin.l_min && x <= kWin.l_max;
-    const bool safe = footstepG1(kWin, kShape, {x, 0.0}).g >= -1e-14 && footstepG2(kWin, kShape, {x, 0.0}).g >= -1e-14;
+    const bool safe = footstepG1(kWin, kShape, {x, 0.0}).g >= -1e-14 &&
+                      footstepG2(kWin, kShape, {x, 0.0}).g >= -1e-14 && footstepG3(kWin, kShape, {x, 0.0}).g >= -1e-14;
     if (std::abs(x - kWin.l_min) > 1e-9 && std::abs(x - kWin.l_max) > 1e-9 && std::abs(x) > 1e-9) {
       EXPECT_EQ(inside || x < 0.0, safe) << "x = " << x;
     }
@@ -51,15 +71,24 @@ TEST(FootstepBarriers, AtTouchdownBothHoldExactlyInsideTheWindow) {
   // Behind the stance foot on the ground (lift-off) both barriers are positive.
   EXPECT_GT(footstepG1(kWin, kShape, {-0.45, 0.0}).g, 0.0);
   EXPECT_GT(footstepG2(kWin, kShape, {-0.45, 0.0}).g, 0.0);
+  EXPECT_GT(footstepG3(kWin, kShape, {-0.45, 0.0}).g, 0.0);
+  // O3 passes through the stance foot and through the abscissa of O2's centre (where O2 is at its apex).
+  EXPECT_NEAR(footstepG3(kWin, kShape, {0.0, 0.0}).g, 0.0, 1e-15);
+  EXPECT_NEAR(footstepG3(kWin, kShape, {footstepCircle2(kWin, kShape).center.x(), 0.0}).g, 0.0, 1e-14);
 }
 
 TEST(FootstepBarriers, InsetShrinksTheWindowAndRejectsEmptyOnes) {
-  const FootstepWindow w = barrierWindow({0.40, 0.45}, {0.5, 0.02, 0.005});
+  FootstepBarrierShape s = kShape;
+  s.inset = 0.005;
+  const FootstepWindow w = barrierWindow({0.40, 0.45}, s);
   EXPECT_DOUBLE_EQ(w.l_min, 0.405);
   EXPECT_DOUBLE_EQ(w.l_max, 0.445);
-  EXPECT_THROW(barrierWindow({0.40, 0.409}, {0.5, 0.02, 0.005}), std::invalid_argument);
-  EXPECT_THROW(barrierWindow({0.40, 0.45}, {-1.0, 0.02, 0.0}), std::invalid_argument);
-  EXPECT_THROW(footstepRadius2({0.03, 0.1}, 0.02), std::invalid_argument);
+  EXPECT_THROW(barrierWindow({0.40, 0.409}, s), std::invalid_argument);
+  s.R1 = -1.0;
+  EXPECT_THROW(barrierWindow({0.40, 0.45}, s), std::invalid_argument);
+  s = kShape;
+  s.angle2 = 1.6;
+  EXPECT_THROW(barrierWindow({0.40, 0.45}, s), std::invalid_argument);
 }
 
 TEST(FootstepBarriers, GradientAndHessianMatchFiniteDifferences) {
@@ -67,6 +96,7 @@ TEST(FootstepBarriers, GradientAndHessianMatchFiniteDifferences) {
                                   Eigen::Vector2d(0.6, -0.02)}) {
     expectDerivatives([](const Eigen::Vector2d& x) { return footstepG1(kWin, kShape, x); }, r);
     expectDerivatives([](const Eigen::Vector2d& x) { return footstepG2(kWin, kShape, x); }, r);
+    expectDerivatives([](const Eigen::Vector2d& x) { return footstepG3(kWin, kShape, x); }, r);
   }
 }
 
@@ -147,7 +177,9 @@ TEST(FootstepBarriers, RowMatchesTheDerivativeOfHAlongSimulatedMotion) {
   // h(t) along an RK4 integration with constant u; compare (h(t+dt)-h(t-dt))/(2dt) with Lf_h + Lg_h u.
   auto hOf = [&](int which, const Eigen::Vector3d& qq, const Eigen::Vector3d& vv) {
     const SwingFootState s = c.state(qq, vv);
-    const PositionBarrier g = which == 1 ? footstepG1(win, kShape, s.r) : footstepG2(win, kShape, s.r);
+    const PositionBarrier g = which == 1   ? footstepG1(win, kShape, s.r)
+                              : which == 2 ? footstepG2(win, kShape, s.r)
+                                           : footstepG3(win, kShape, s.r);
     BarrierRow row;
     relativeDegreeTwoRow(g, s, gamma_b, row);
     return row;
@@ -167,7 +199,7 @@ TEST(FootstepBarriers, RowMatchesTheDerivativeOfHAlongSimulatedMotion) {
     Eigen::Vector3d qm = q, vm = dq, qp = q, vp = dq;
     rk4(qm, vm, -dt);
     rk4(qp, vp, dt);
-    for (int which : {1, 2}) {
+    for (int which : {1, 2, 3}) {
       const BarrierRow row = hOf(which, q, dq);
       const double hdot_fd = (hOf(which, qp, vp).h - hOf(which, qm, vm).h) / (2 * dt);
       const double hdot = row.Lf_h + row.Lg_h.dot(u.transpose());

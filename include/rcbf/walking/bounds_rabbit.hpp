@@ -14,7 +14,7 @@ namespace rcbf::walking {
 // A bounds file: the bounds for the model with the footstep barriers (rows h1, h2) and the three contact rows,
 // and how they were made.
 struct BoundsFile {
-  control::UncertaintyBounds bounds;  // n_b = 2 (h1, h2), k = 3 (contact rows); margin applied
+  control::UncertaintyBounds bounds;  // n_b = 3 (h1, h2, h3), k = 3 (contact rows); margin applied
   control::UncertaintyBounds raw;     // before the margin
   double margin = 1.0;
   double load_max = 0.0;              // kg
@@ -25,7 +25,7 @@ struct BoundsFile {
   std::string version;                // rcbf version that wrote it
 };
 
-// The bounds for a controller of dimensions `dims`: all of them for n_b = 2, k = 3; the barrier entries dropped
+// The bounds for a controller of dimensions `dims`: all of them for n_b = 3, k = 3; the barrier entries dropped
 // for n_b = 0 (clf, robust-clf). Throws std::invalid_argument for other sizes.
 control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims);
 
@@ -41,11 +41,12 @@ struct BoundsSettings {
   int walks_per_load = 2;   // walks (terrain seeds 1..walks_per_load) per load that generate the states
   int state_stride = 5;     // keep every state_stride-th control sample
   std::uint64_t seed = 1000;  // first terrain seed
+  double cutoff = 0.2;      // s: states of the last `cutoff` seconds before a failure are left out (a fall)
   void validate() const;    // std::invalid_argument naming the field
 };
 
-// Generates states by walking the loaded true plants with the nominal CBF-CLF-QP (A) and then with the robust
-// controller (B) using the first-pass bounds, and returns the largest uncertainty over (state, load) pairs times
+// Generates states by walking the loaded true plants with the CLF-QP (no footstep barriers) and then with the
+// robust controller (B) using the first-pass bounds (states of the last `cutoff` s before a failure left out), and returns the largest uncertainty over (state, load) pairs times
 // the margin (eqs. 24, 49-51 via control::estimateUncertainty). Progress lines go to `log` if not null.
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
                                 std::ostream* log = nullptr);

@@ -38,7 +38,7 @@ struct RunRecord {
   double fail_margin = 0.0;    // signed, < 0 on failure
   int steps = 0;               // landings
   double min_landing_margin = 0.0;  // m, min over landings of the distance inside the stone edge
-  double min_h1 = 0.0, min_h2 = 0.0;
+  double min_h1 = 0.0, min_h2 = 0.0;  // min_h2: the lesser of h2 and h3 (the two rows of the l_min side)
   double min_normal_ratio = 0.0;    // min N / (m g), true plant
   double max_friction_ratio = 0.0;  // max |F/N|, true plant
   double max_abs_u = 0.0;           // N m

@@ -4,8 +4,23 @@
 //
 // r = (l_f, h_f): swing foot position relative to the stance foot, in the world frame (x forward, z up), m.
 // The next stone spans l_min <= l_f <= l_max at touchdown (h_f = 0).
-//   g1(r) = R1 + l_max - || r - (-R1, 0) ||                   >= 0  (inside circle O1, which meets the ground at l_max)
-//   g2(r) = || r - (l_min/2, -R2) || - sqrt(R2^2 + l_min^2/4)  >= 0  (outside circle O2 through (0,0) and (l_min,0))
+//   g1(r) = R1 + l_max - || r - (-R1, 0) ||  >= 0   inside circle O1 (centre on the ground), whose wall meets the
+//                                                  ground vertically at l_max;
+//   g2(r) = || r - c2 || - rho2              >= 0   outside circle O2 through (l_min, 0), with its apex
+//                                                  `clearance` above the ground and its wall meeting the ground at
+//                                                  `angle2` from the horizontal: c2 = (l_min - d tan(angle2), -d),
+//                                                  rho2 = d / cos(angle2), d = clearance cos(angle2) / (1 - cos(angle2)).
+// rabbit.md's O2 (through (0,0) and (l_min,0)) is the special case tan(angle2) = (l_min/2) / R2: its wall meets the
+// ground at a shallow angle (~10 deg), so that g2 ~ 1 mm at a touchdown inside the window and h2 = gamma_b g2 + g2'
+// >= 0 forbids any touchdown speed. A steep wall (default 60 deg) keeps g2 of the order of the distance from l_min
+// and lets the foot come down (docs/experiment.md, with drawings).
+// A steep O2 alone would leave the ground between the stance foot and O2's left crossing open, so a third circle
+// covers it:
+//   g3(r) = || r - (a3, -R3) || - sqrt(R3^2 + a3^2) >= 0   outside circle O3 through (0,0) and (x_c2, 0), the
+//                                                  abscissa of O2's centre, apex `clearance`:
+//                                                  a3 = x_c2 / 2, R3 = (a3^2 - c^2) / (2c)  (rabbit.md's O2 shape).
+// Inside O2 or O3 covers the ground on (0, l_min); at touchdown (h_f = 0, l_f > 0) the three give
+// l_min <= l_f <= l_max.
 // Each g has relative degree two; the barrier used by the QP is h = gamma_b g + g_dot (eq. 20).
 #include <Eigen/Dense>
 
@@ -19,12 +34,14 @@ struct FootstepWindow {
 
 // Shape of the two barrier circles.
 //   R1: radius offset of O1 (its centre is at (-R1, 0)); larger R1 makes the wall at l_max more vertical.
-//   clearance: apex height of O2 above the ground, m; R2 follows per step from it (see footstepRadius2).
+//   clearance: apex height of O2 above the ground, m.
+//   angle2: angle between O2's wall and the ground at (l_min, 0), rad, in (0, pi/2).
 //   inset: the window used by the barriers is [l_min + inset, l_max - inset] (a controller design margin
 //          against sampling; the failure check always uses the true stone edges).
 struct FootstepBarrierShape {
   double R1 = 0.5;
   double clearance = 0.02;
+  double angle2 = 1.0471975511965976;  // 60 deg
   double inset = 0.005;
 };
 
@@ -39,15 +56,24 @@ struct PositionBarrier {
 // Throws std::invalid_argument if the shrunk window is empty or the shape is invalid.
 FootstepWindow barrierWindow(const FootstepWindow& stone, const FootstepBarrierShape& shape);
 
-// R2 of circle O2 for a window: the circle through (0,0) and (l_min,0) whose apex is `clearance` above ground,
-// R2 = (a^2 - c^2) / (2c), a = l_min / 2 (so that c = sqrt(R2^2 + a^2) - R2). Requires l_min > 2c.
-double footstepRadius2(const FootstepWindow& window, double clearance);
+// Circle O2 of a window (see the header comment): centre c2 (m, relative to the stance foot) and radius rho2 (m).
+struct Circle {
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  double radius = 0.0;
+};
+Circle footstepCircle2(const FootstepWindow& window, const FootstepBarrierShape& shape);
 
 // g1 and its derivatives at swing foot position r (window already inset).
 PositionBarrier footstepG1(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r);
 
 // g2 and its derivatives at swing foot position r (window already inset).
 PositionBarrier footstepG2(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r);
+
+// g3 and its derivatives at swing foot position r (window already inset). Requires x_c2 > 2 clearance.
+PositionBarrier footstepG3(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r);
+
+// Circle O3 of a window.
+Circle footstepCircle3(const FootstepWindow& window, const FootstepBarrierShape& shape);
 
 // Swing foot kinematics and the pinned stance dynamics at one state, for n joints and m inputs:
 // r, r_dot = J dq, J (2 x n), Jdot_dq = J'(q,dq) dq, and ddq = Dinv_B u - Dinv_H (D ddq + H = B u).

@@ -1,6 +1,7 @@
 #pragma once
-// The footstep barriers h1, h2 (footstep_barriers.hpp) as a StanceBarrier of RabbitControlModel: two rows
-// h = gamma_b g + g' (eq. 20) for the current step's window, updated by the walker at every impact.
+// The footstep barriers h1, h2, h3 (footstep_barriers.hpp: O1, steep O2, shallow O3) as a StanceBarrier of
+// RabbitControlModel: three rows h = gamma_b g + g' (eq. 20) for the current step's window, updated by the walker
+// at every impact.
 #include "rcbf/walking/footstep_barriers.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
 
@@ -16,8 +17,8 @@ class FootstepStanceBarrier final : public StanceBarrier {
   void setStoneWindow(const FootstepWindow& stone);
   const FootstepWindow& window() const { return window_; }  // inset window in use
 
-  int count() const override { return 2; }
-  std::string name(int i) const override { return i == 0 ? "h1" : "h2"; }
+  int count() const override { return 3; }
+  std::string name(int i) const override { return "h" + std::to_string(i + 1); }
   void evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
                 Eigen::Ref<Eigen::MatrixXd> Lgh) const override;
 

@@ -47,7 +47,7 @@ struct WalkOptions {
 struct WalkSample {
   double t = 0.0;
   int step = 0;           // landings so far
-  int gait = 0;           // index of the tracked gait in the config's gait list
+  int gait = 0;           // index of the closest library gait (gaits() order)
   double stance_x = 0.0;  // world x of the stance foot
   Vec10 x = Vec10::Zero();
   Vec4 u = Vec4::Zero();
@@ -91,7 +91,10 @@ class Walker {
   const ExperimentConfig& config() const;
   const std::vector<GaitFile>& gaits() const;
   const Rabbit& nominal() const;  // the controller's model (no load)
-  // Index of the gait whose step length is closest to `distance` (m): the gait library rule.
+  // Index (into gaits(), sorted by step length) of the gait whose step length is closest to `distance` (m).
+  // Each step tracks the blend of the two library gaits around the distance from the stance foot to the next
+  // stone's centre (linear in the Bezier coefficients and the phase range; outside the library's range, or
+  // with one gait, the closest gait itself).
   int selectGait(double distance) const;
 
  private:

@@ -55,8 +55,8 @@ struct RunExtremes {
   double min_normal_ratio = 1e300;   // min N / (m g)
   double max_friction_ratio = 0.0;   // max |F/N|
   double max_abs_u = 0.0;            // N m
-  double min_h1 = 1e300, min_h2 = 1e300;  // eq. (20) barriers on the barrier windows
-  double min_g1 = 1e300, min_g2 = 1e300;  // position barriers
+  double min_h1 = 1e300, min_h2 = 1e300, min_h3 = 1e300;  // eq. (20) barriers on the barrier windows
+  double min_g1 = 1e300, min_g2 = 1e300, min_g3 = 1e300;  // position barriers
   double min_hip_height = 1e300;     // m
   double max_abs_torso = 0.0;        // rad
   long samples = 0;
@@ -64,7 +64,7 @@ struct RunExtremes {
 
 // Barrier values at one state of step `target` (h = gamma_b g + g', eq. 20), for logs and plots.
 struct FootstepValues {
-  double g1 = 0, g2 = 0, h1 = 0, h2 = 0;
+  double g1 = 0, g2 = 0, g3 = 0, h1 = 0, h2 = 0, h3 = 0;
 };
 
 // The true plant's contact force and kinematics at control samples and impacts, checked against the criteria.

@@ -1,0 +1,39 @@
+# The stepping-stone experiment of the paper (section V). Every key is optional (defaults in
+# include/rcbf/walking/experiment_config.hpp); meanings and choices: docs/experiment.md.
+controller:             # shared by nominal (A), robust (B), clf and robust-clf
+  eps: 0.1              # RES-CLF eps, eq. (9)
+  p: 100                # CLF slack weight, eqs. (13, 18)
+  p1: 100               # robust CLF slack weights, eqs. (42, 59)
+  p2: 100
+  gamma: 400            # CBF gain (exponential CBF h' >= -gamma h), 1/s (tuned: docs/results.md)
+  gamma_b: 400          # h = gamma_b g + g', eq. (20), 1/s
+  reciprocal: false     # true: reciprocal CBF of eq. (17)
+  torque_limit: 150     # N m, hard model-free rows (Remark 2)
+  contact_normal_min: 0.15  # QP row N >= 0.15 m g, eq. (60) (failure at 0.1: a design margin)
+  contact_friction: 0.7     # QP rows |F| <= 0.7 N, eq. (61) (failure at 0.8: a design margin)
+barriers:               # footstep barriers h1, h2 (rabbit.md section 6)
+  R1: 0.5               # m, centre of circle O1 at (-R1, 0)
+  clearance: 0.005      # m, apex of circles O2 and O3 above the ground
+  angle2_deg: 75        # angle of O2's wall with the ground at l_min (rabbit.md's O2 is ~10 deg)
+  inset: 0.005          # m, barrier window = stone edges shrunk by this on each side
+terrain:
+  stones: 10
+  step_min: 0.35
+  step_max: 0.55
+  width: 0.05
+load:
+  min: 5                # kg, campaign draws U[min, max]
+  max: 15
+model: models/rabbit.yaml
+rotor_inertia: false
+bounds: config/bounds_15kg.yaml
+gaits:
+  - gaits/rabbit_0.45.yaml
+failure:                # may be tightened, never loosened
+  normal_min: 0.1       # N >= 0.1 m g (true plant, every control sample)
+  friction: 0.8         # |F/N| <= 0.8
+  hip_height_min: 0.5   # m
+  torso_angle_max: 0.8  # rad
+  time_limit: 8         # s for the 10 steps
+simulation:
+  control_period: 0.001 # s (1 kHz zero-order hold)

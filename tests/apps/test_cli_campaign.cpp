@@ -1,0 +1,151 @@
+// `rcbf campaign` / `rcbf walk` end to end with the real walking pipeline: outputs exist and parse, counts are
+// right, J = 1 and J = 2 give the same runs, --resume after an interruption gives the same runs, and bad flags or
+// configs get a one-line error and exit code 2.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Output {
+  int code = -1;
+  std::string text;  // stdout and stderr
+};
+
+Output rcbf(const std::string& args) {
+  const std::string cmd = std::string(RCBF_BINARY_DIR) + "/rcbf " + args + " 2>&1";
+  Output o;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return o;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), p)) o.text += buf.data();
+  const int status = pclose(p);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+fs::path tempDir(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / ("rcbf_test_cli_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+std::vector<std::string> sortedLines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> lines;
+  std::string l;
+  while (std::getline(in, l)) lines.push_back(l);
+  std::sort(lines.begin(), lines.end());
+  return lines;
+}
+
+int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+}  // namespace
+
+TEST(CliCampaign, FourRunsProduceCompleteParseableOutputs) {
+  const fs::path dir = tempDir("four");
+  const Output o = rcbf("campaign --runs 4 --seed 21 --jobs 2 --no-plots --no-progress --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto lines = sortedLines(dir / "runs.csv");
+  ASSERT_EQ(lines.size(), 1u + 8u);  // header + 4 runs x 2 controllers
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* c : {"nominal", "robust"}) {
+    const auto& s = j["controllers"][c];
+    EXPECT_EQ(s["runs"].get<int>(), 4);
+    int failures = 0;
+    for (const auto& [reason, n] : s["failures"].items()) failures += n.get<int>();
+    EXPECT_EQ(s["successes"].get<int>() + failures, 4);
+    EXPECT_DOUBLE_EQ(s["success_rate"].get<double>(), s["successes"].get<int>() / 4.0);
+  }
+  EXPECT_EQ(j["seed"].get<int>(), 21);
+  EXPECT_TRUE(j.contains("version"));
+  EXPECT_TRUE(j["config"].contains("controller"));
+}
+
+TEST(CliCampaign, OneAndTwoJobsGiveIdenticalRuns) {
+  const fs::path a = tempDir("j1"), b = tempDir("j2");
+  ASSERT_EQ(rcbf("campaign --runs 3 --seed 5 --jobs 1 --no-plots --no-progress --out " + a.string()).code, 0);
+  ASSERT_EQ(rcbf("campaign --runs 3 --seed 5 --jobs 2 --no-plots --no-progress --out " + b.string()).code, 0);
+  EXPECT_EQ(sortedLines(a / "runs.csv"), sortedLines(b / "runs.csv"));
+}
+
+TEST(CliCampaign, ResumeAfterAnInterruptionGivesTheSameRuns) {
+  const fs::path full = tempDir("full"), part = tempDir("part");
+  ASSERT_EQ(rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --out " + full.string()).code, 0);
+  const Output stopped =
+      rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --stop-after 2 --out " + part.string());
+  ASSERT_EQ(stopped.code, 0) << stopped.text;
+  EXPECT_NE(stopped.text.find("incomplete"), std::string::npos);
+  EXPECT_EQ(sortedLines(part / "runs.csv").size(), 1u + 2u);
+  EXPECT_FALSE(fs::exists(part / "summary.json"));
+  const Output resumed = rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --resume --out " + part.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.text;
+  EXPECT_NE(resumed.text.find("4 new runs"), std::string::npos) << resumed.text;
+  EXPECT_EQ(sortedLines(part / "runs.csv"), sortedLines(full / "runs.csv"));
+  std::ifstream ia(full / "summary.json"), ib(part / "summary.json");
+  EXPECT_EQ(nlohmann::json::parse(ia)["controllers"], nlohmann::json::parse(ib)["controllers"]);
+}
+
+TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
+  const fs::path dir = tempDir("bad");
+  struct Case {
+    std::string args, needle;
+  };
+  fs::create_directories(dir);
+  { std::ofstream(dir / "bad.yaml") << "controller: {eps: 2}\n"; }
+  { std::ofstream(dir / "loose.yaml") << "failure: {friction: 0.95}\n"; }
+  const std::vector<Case> cases{
+      {"campaign --runs 0 --out " + dir.string(), "--runs"},
+      {"campaign --runs 2 --jobs 0 --out " + dir.string(), "--jobs"},
+      {"campaign --runs 2 --controllers robust,magic --out " + dir.string(), "magic"},
+      {"campaign --runs 2 --config " + (dir / "bad.yaml").string() + " --out " + dir.string(), "controller.eps"},
+      {"campaign --runs 2 --config " + (dir / "loose.yaml").string() + " --out " + dir.string(), "never loosened"},
+      {"campaign --runs 2 --config /nonexistent.yaml --out " + dir.string(), "/nonexistent.yaml"},
+      {"walk --controller fast --out " + dir.string(), "controller"},
+      {"walk --load -3 --out " + dir.string(), "--load"},
+      {"bounds --load-max -1 --out " + (dir / "b.yaml").string(), "--load-max"},
+  };
+  for (const auto& c : cases) {
+    const Output o = rcbf(c.args);
+    EXPECT_EQ(o.code, 2) << c.args << "\n" << o.text;
+    EXPECT_EQ(countLines(o.text), 1) << c.args << "\n" << o.text;
+    EXPECT_NE(o.text.find(c.needle), std::string::npos) << c.args << "\n" << o.text;
+  }
+}
+
+TEST(CliWalk, WritesTheRunFilesAndFigures) {
+  const fs::path dir = tempDir("walk");
+  const Output o = rcbf("walk --controller robust --load 15 --seed 3 --out " + dir.string());
+  ASSERT_TRUE(o.code == 0 || o.code == 1) << o.text;
+  for (const char* f : {"trajectory.csv", "impacts.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["success"].get<bool>(), o.code == 0);
+  EXPECT_EQ(j["controller"], "robust");
+  EXPECT_EQ(j["load_kg"].get<double>(), 15.0);
+  EXPECT_EQ(j["landings"].size(), j["steps"].get<std::size_t>());
+  EXPECT_LE(j["max_abs_u"].get<double>(), 150.0 + 1e-9);  // torque limits are hard rows (Remark 2)
+  if (j["success"].get<bool>()) {
+    EXPECT_EQ(j["steps"].get<int>(), 10);
+    for (const auto& l : j["landings"]) EXPECT_TRUE(l["inside"].get<bool>());
+    EXPECT_GE(j["min_normal_ratio"].get<double>(), 0.1);
+    EXPECT_LE(j["max_friction_ratio"].get<double>(), 0.8);
+  }
+  // Figures, when /usr/bin/python3 has matplotlib.
+  if (std::system("/usr/bin/python3 -c 'import matplotlib' > /dev/null 2>&1") == 0) {
+    for (const char* f : {"fig1_stick.png", "fig2_cbf.png", "fig3_contact.png"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  }
+}
