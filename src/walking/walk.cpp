@@ -233,6 +233,9 @@ WalkResult Walker::walk(const WalkOptions& options) {
   const Rabbit truth(I.description, model::Options{options.load, I.config.load_position, I.config.rotor_inertia});
   WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
   const bool barriers = usesFootstepBarriers(options.controller);
+  // A fresh controller per walk: its QP warm start must not carry over from the previous run, so that a run's
+  // result does not depend on which runs the same worker did before (campaign results identical for any J).
+  I.controllers.erase(options.controller);
   control::Controller& ctrl = I.controller(options.controller);
   Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)[0]->dimensions());
 
