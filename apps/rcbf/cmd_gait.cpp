@@ -71,12 +71,13 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
 
 // Optimises one gait, writes it, prints a one-line summary; returns whether it is feasible.
 bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length, const std::string& out,
-                 const std::optional<Eigen::VectorXd>& initial) {
+                 const std::optional<Eigen::VectorXd>& initial, const std::string& how = "") {
   GaitOptimizerSettings s = settingsFor(a, step_length);
   s.initial = initial;
   const GaitOptimizerResult r = optimizeGait(rabbit, s, &std::cerr);
   const std::string model_path = a.model.empty() ? rcbf::model::defaultModelPath() : a.model;
-  const GaitFile f = gaitFile(r, s, rabbit, recordedModelPath(model_path), command(a, step_length, out));
+  const GaitFile f =
+      gaitFile(r, s, rabbit, recordedModelPath(model_path), how.empty() ? command(a, step_length, out) : how);
   if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
   saveGait(f, out);
   const GaitProperties& P = f.properties;
@@ -84,7 +85,7 @@ bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length
             << P.speed << " m/s, max |u| " << P.max_abs_torque << " N m, min N " << P.min_normal_force
             << " m g, max |F/N| " << P.max_friction_ratio << ", cost " << r.objective << " N^2 m s, "
             << r.evaluations << " evaluations, " << std::fixed << std::setprecision(1) << r.seconds << " s\n"
-            << std::defaultfloat;
+            << std::defaultfloat << std::setprecision(6);
   if (!r.feasible) std::cerr << "rcbf gait optimize: no feasible gait (max violation " << r.max_violation << ")\n";
   return r.feasible;
 }
@@ -125,17 +126,23 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       bool all = true;
       // From the middle outwards, each gait starting from its neighbour's solution.
       std::optional<Eigen::VectorXd> from_mid;
+      std::string mid_name;
       for (int dir : {-1, +1}) {
         std::optional<Eigen::VectorXd> init = dir < 0 ? std::nullopt : from_mid;
+        std::string from = dir < 0 ? "" : mid_name;
         for (int k = dir < 0 ? 3 : 4; k >= 0 && k <= 6; k += dir) {
           const double L = 0.30 + 0.05 * k;
           std::ostringstream name;
           name << "rabbit_" << std::fixed << std::setprecision(2) << L << ".yaml";
           const std::string out = (fs::path(lib.out) / name.str()).string();
-          all = optimizeOne(lib, rabbit, L, out, init) && all;
+          std::string how = "rcbf gait library --out " + lib.out + " (step " + shortNumber(L) + " m, degree " +
+                            std::to_string(lib.degree) +
+                            (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
+          all = optimizeOne(lib, rabbit, L, out, init, how) && all;
           const GaitFile g = loadGait(out);
           init = gaitParameters(g.gait, g.properties.dtheta_plus);
-          if (k == 3) from_mid = init;
+          from = name.str();
+          if (k == 3) from_mid = init, mid_name = from;
         }
       }
       return all ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;

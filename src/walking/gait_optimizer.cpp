@@ -252,7 +252,7 @@ GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettin
       *progress << "gait optimize: " << std::setw(6) << evaluations << " evaluations  " << std::fixed
                 << std::setprecision(1) << secs << " s  best cost " << std::setprecision(2) << best_f * f_scale
                 << " N^2 m s  best max violation " << std::scientific << std::setprecision(2) << best_violation
-                << std::defaultfloat << "\n";
+                << std::defaultfloat << std::setprecision(6) << "\n";
     }
   };
   auto evaluate = [&](const double* x, bool need_grad) {
