@@ -22,6 +22,8 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--cutoff", args->s.cutoff, "leave out the last seconds before a failure (s)")->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_option("--out", args->out, "bounds file to write (YAML)")->required();
+  sub->add_flag("--observed-torque-box", args->s.observed_torque_box,
+                "bound the off-axis uncertainty over the torques the walks used instead of the full torque box");
   sub->add_flag("--quiet", args->quiet, "no progress lines");
   sub->callback([&run, args] {
     run = [args] {

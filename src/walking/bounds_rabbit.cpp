@@ -221,6 +221,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   es.margin = 1.0;
   es.u_min = Eigen::VectorXd::Constant(kNu, -config.controller.torque_limit);
   es.u_max = Eigen::VectorXd::Constant(kNu, config.controller.torque_limit);
+  if (settings.observed_torque_box) {
+    es.u_min.setZero();
+    es.u_max.setZero();
+  }
 
   control::UncertaintyBounds raw = control::UncertaintyBounds::zero(dims);
   int n_states = 0;
@@ -233,6 +237,16 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
         o.seed = settings.seed + static_cast<std::uint64_t>(w);
         o.record = true;
         const WalkResult r = walker.walk(o);
+        if (settings.observed_torque_box) {
+          // The box of torques the walks actually used (before the cutoff), instead of the full +-torque_limit.
+          const double t_keep = r.failure ? r.failure->t - settings.cutoff : 1e300;
+          for (const auto& smp : r.trajectory)
+            if (smp.t <= t_keep) {
+              const Eigen::VectorXd a = smp.u.cwiseAbs();
+              es.u_max = es.u_max.cwiseMax(a);
+            }
+          es.u_min = -es.u_max;
+        }
         // States of walking, not of falling: drop the last settings.cutoff seconds before a failure.
         const double t_end = r.failure ? r.failure->t - settings.cutoff : 1e300;
         // Group the kept states by step (one barrier window and gait per step).
@@ -282,7 +296,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
     << "th control sample) of walks with the CLF-QP (no footstep barriers), then the robust CBF-CLF-QP with the first-pass bounds, the last "
     << settings.cutoff << " s before a failure left out ("
     << settings.walks_per_load << " terrains per load, seeds from " << settings.seed
-    << "); barrier rows on each step's window; raw maxima times margin " << settings.margin;
+    << "); barrier rows on each step's window; the off-axis part r mu bounded over "
+    << (settings.observed_torque_box ? "the box of torques used by the walks (max |u_i| so far)"
+                                     : "the full torque box")
+    << "; raw maxima times margin " << settings.margin;
   f.method = m.str();
   return f;
 }

@@ -41,6 +41,7 @@ struct BoundsSettings {
   int walks_per_load = 2;   // walks (terrain seeds 1..walks_per_load) per load that generate the states
   int state_stride = 5;     // keep every state_stride-th control sample
   std::uint64_t seed = 1000;  // first terrain seed
+  bool observed_torque_box = false;  // bound r mu over the torques the walks used, not the full +-150 N m box
   double cutoff = 0.2;      // s: states of the last `cutoff` seconds before a failure are left out (a fall)
   void validate() const;    // std::invalid_argument naming the field
 };
