@@ -26,10 +26,12 @@ struct Solver::Impl {
   int n = 0, p = 0, m = 0;
   bool has_bounds = false;
   Eigen::MatrixXd L, J, R;      // ld x ld: Cholesky factor, J = L^-T Q, upper-triangular R
-  Eigen::MatrixXd At, Ct;       // n x p, n x m: constraint normals as contiguous columns
+  Eigen::MatrixXd At;           // n x p: equality normals as contiguous columns
+  const double* Cm = nullptr;   // the problem's C (m x n, column-major), read in place
   Eigen::VectorXd lo, hi;       // p + m + n: GI bounds per constraint id (equalities: lo = hi = b)
   Eigen::VectorXd scale;        // p + m + n: ||normal|| per constraint id
-  Eigen::VectorXd x0, x, zdir, d, r, np, u, tmp;
+  Eigen::VectorXd tol_lo, tol_hi, inv_scale;  // p + m + n: violation thresholds per side, 1 / ||normal||
+  Eigen::VectorXd x0, x, zdir, d, r, np, u, tmp, cx;
   std::vector<int> state;       // p + m + n: kInactive, +1 lower side active, -1 upper side active, kExcluded
   std::vector<int> act, side;   // active constraint ids and sides, in factor order (size <= n)
   std::vector<int> dep_eq;      // equalities found dependent on the earlier ones
@@ -44,7 +46,7 @@ struct Solver::Impl {
 
   void allocate(int n_, int p_, int m_, bool bounds_);
   const char* factorize(const Problem& P, double zero_tol);
-  void loadData(const Problem& P);
+  void loadData(const Problem& P, double tol);
   double normal(int id, int s, double* out) const;
   double bound(int id, int s) const { return s > 0 ? lo[id] : -hi[id]; }
   void computeD(int id, int s);
@@ -53,7 +55,8 @@ struct Solver::Impl {
   void subspaceSolve();
   int dependentEquality(const Problem& P, double tol);
   void certificate(int id, int s);
-  bool mostViolated(double tol, int& id, int& s, double& slack);
+  void rowProducts();
+  bool mostViolated(int& id, int& s, double& slack);
   void finish(const Problem& P, Status status);
 };
 
@@ -67,11 +70,14 @@ void Solver::Impl::allocate(int n_, int p_, int m_, bool bounds_) {
   J.setZero(ld, ld);
   R.setZero(ld, ld);
   At.resize(nmax, pmax);
-  Ct.resize(nmax, mmax);
   const int nc = pmax + mmax + nmax;
   lo.resize(nc);
   hi.resize(nc);
   scale.resize(nc);
+  tol_lo.resize(nc);
+  tol_hi.resize(nc);
+  inv_scale.resize(nc);
+  cx.resize(std::max(mmax, 1));
   x0.resize(nmax);
   x.resize(nmax);
   zdir.resize(nmax);
@@ -102,6 +108,24 @@ const char* Solver::Impl::factorize(const Problem& P, double zero_tol) {
   double hmax = 0.0;
   for (int i = 0; i < n; ++i) hmax = std::max(hmax, std::abs(H[i + i * n]));
   const double pivot_min = zero_tol * std::max(hmax, 1e-300);
+  bool diagonal = true;  // the controllers' H: skip the Cholesky, J = diag(1 / sqrt(H_ii)), x0 = -g ./ H_ii
+  for (int j = 0; j < n && diagonal; ++j)
+    for (int i = j + 1; i < n; ++i)
+      if (H[i + j * n] != 0.0) {
+        diagonal = false;
+        break;
+      }
+  if (diagonal) {
+    for (int j = 0; j < n; ++j) {
+      const double h = H[j + j * n];
+      if (!(h > pivot_min)) return "H: not positive definite (Cholesky pivot <= zero_tol * max|H_ii|)";
+      double* Jj = Jc(j);
+      for (int i = 0; i < n; ++i) Jj[i] = 0.0;
+      Jj[j] = 1.0 / std::sqrt(h);
+      x0[j] = -P.g[j] / h;
+    }
+    return nullptr;
+  }
   for (int j = 0; j < n; ++j) {
     double* Lj = Lm + j * ld;
     for (int i = j; i < n; ++i) Lj[i] = H[i + j * n];
@@ -145,8 +169,9 @@ const char* Solver::Impl::factorize(const Problem& P, double zero_tol) {
   return nullptr;
 }
 
-// Copies the constraint normals into contiguous columns and the bounds into one table indexed by id.
-void Solver::Impl::loadData(const Problem& P) {
+// Copies the equality normals into contiguous columns and the bounds into one table indexed by id; the
+// violation thresholds tol * (||n|| + |bound|) of both sides and 1 / ||n|| are tabulated once per solve.
+void Solver::Impl::loadData(const Problem& P, double tol) {
   const double* A = P.A.data();
   const double* C = P.C.data();
   for (int j = 0; j < p; ++j) {
@@ -159,16 +184,17 @@ void Solver::Impl::loadData(const Problem& P) {
     lo[j] = hi[j] = P.b[j];
     scale[j] = std::sqrt(s);
   }
+  Cm = C;
+  double* sc = scale.data() + p;
+  for (int i = 0; i < m; ++i) sc[i] = 0.0;
+  for (int k = 0; k < n; ++k) {  // row norms column by column (contiguous, vectorises)
+    const double* col = C + static_cast<Eigen::Index>(k) * m;
+    for (int i = 0; i < m; ++i) sc[i] += col[i] * col[i];
+  }
   for (int i = 0; i < m; ++i) {
-    double* c = Ct.data() + i * n;
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) {
-      c[k] = C[i + k * m];
-      s += c[k] * c[k];
-    }
+    sc[i] = std::sqrt(sc[i]);
     lo[p + i] = P.l[i];
     hi[p + i] = P.u[i];
-    scale[p + i] = std::sqrt(s);
   }
   const int nb = has_bounds ? n : 0;
   for (int k = 0; k < nb; ++k) {
@@ -176,14 +202,22 @@ void Solver::Impl::loadData(const Problem& P) {
     hi[p + m + k] = P.ub.size() ? P.ub[k] : kInf;
     scale[p + m + k] = 1.0;
   }
-  for (int id = 0; id < p + m + nb; ++id) state[id] = kInactive;
+  for (int id = 0; id < p + m + nb; ++id) {
+    state[id] = kInactive;
+    tol_lo[id] = tol * (scale[id] + std::abs(lo[id]));
+    tol_hi[id] = tol * (scale[id] + std::abs(hi[id]));
+    inv_scale[id] = 1.0 / std::max(scale[id], 1e-300);
+  }
 }
 
 // The normal of constraint (id, side s) into `out`; returns its right-hand side.
 double Solver::Impl::normal(int id, int s, double* out) const {
-  if (id < p + m) {
-    const double* c = id < p ? At.data() + id * n : Ct.data() + (id - p) * n;
-    for (int k = 0; k < n; ++k) out[k] = s * c[k];
+  if (id < p) {
+    const double* a = At.data() + id * n;
+    for (int k = 0; k < n; ++k) out[k] = s * a[k];
+  } else if (id < p + m) {
+    const double* c = Cm + (id - p);
+    for (int k = 0; k < n; ++k) out[k] = s * c[static_cast<Eigen::Index>(k) * m];
   } else {
     for (int k = 0; k < n; ++k) out[k] = 0.0;
     out[id - p - m] = s;
@@ -202,11 +236,13 @@ void Solver::Impl::computeD(int id, int s) {
     return;
   }
   normal(id, s, np.data());
+  const double* __restrict v = np.data();
+  double* __restrict dv = d.data();
   for (int k = 0; k < n; ++k) {
-    const double* Jk = Jc(k);
+    const double* __restrict Jk = Jc(k);
     double acc = 0.0;
-    for (int i = 0; i < n; ++i) acc += Jk[i] * np[i];
-    d[k] = acc;
+    for (int i = 0; i < n; ++i) acc += Jk[i] * v[i];
+    dv[k] = acc;
   }
 }
 
@@ -233,8 +269,8 @@ bool Solver::Impl::addToFactor(double dependency_tol) {
       d[j - 1] = h;
     }
     const double xny = ss / (1.0 + cc);
-    double* J0 = Jc(j - 1);
-    double* J1 = Jc(j);
+    double* __restrict J0 = Jc(j - 1);
+    double* __restrict J1 = Jc(j);
     for (int k = 0; k < n; ++k) {
       const double t1 = J0[k], t2 = J1[k];
       J0[k] = t1 * cc + t2 * ss;
@@ -247,7 +283,8 @@ bool Solver::Impl::addToFactor(double dependency_tol) {
 }
 
 // Removes active constraint k (factor position): shifts R's columns and the multipliers u (including the
-// pending multiplier u[q]), then restores R to upper-triangular form with rotations applied to J.
+// pending multiplier u[q]), then restores R to upper-triangular form with rotations applied to J and to
+// d = J' n (so d stays valid for the constraint being added without recomputing it).
 void Solver::Impl::dropFromFactor(int k) {
   state[act[k]] = kInactive;
   for (int i = k; i < q - 1; ++i) {
@@ -280,13 +317,16 @@ void Solver::Impl::dropFromFactor(int k) {
       Rij(j, c) = t1 * cc + t2 * ss;
       Rij(j + 1, c) = xny * (t1 + Rij(j, c)) - t2;
     }
-    double* J0 = Jc(j);
-    double* J1 = Jc(j + 1);
+    double* __restrict J0 = Jc(j);
+    double* __restrict J1 = Jc(j + 1);
     for (int row = 0; row < n; ++row) {
       const double t1 = J0[row], t2 = J1[row];
       J0[row] = t1 * cc + t2 * ss;
       J1[row] = xny * (J0[row] + t1) - t2;
     }
+    const double t1 = d[j], t2 = d[j + 1];
+    d[j] = t1 * cc + t2 * ss;
+    d[j + 1] = xny * (d[j] + t1) - t2;
   }
 }
 
@@ -314,33 +354,63 @@ void Solver::Impl::subspaceSolve() {
   u[q] = 0.0;
 }
 
+// cx = C x, column by column (contiguous, vectorises).
+void Solver::Impl::rowProducts() {
+  double* __restrict v = cx.data();
+  const double* __restrict xv = x.data();
+  const double* __restrict C = Cm;
+  const Eigen::Index ldc = m;
+  int k = 0;
+  if (n >= 2) {  // two columns per sweep: half the passes over v
+    const double x0v = xv[0], x1v = xv[1];
+    for (int i = 0; i < m; ++i) v[i] = C[i] * x0v + C[i + ldc] * x1v;
+    k = 2;
+  } else {
+    const double x0v = xv[0];
+    for (int i = 0; i < m; ++i) v[i] = C[i] * x0v;
+    k = 1;
+  }
+  for (; k + 1 < n; k += 2) {
+    const double* __restrict c0 = C + k * ldc;
+    const double* __restrict c1 = c0 + ldc;
+    const double xa = xv[k], xb = xv[k + 1];
+    for (int i = 0; i < m; ++i) v[i] += c0[i] * xa + c1[i] * xb;
+  }
+  if (k < n) {
+    const double* __restrict c0 = C + k * ldc;
+    const double xa = xv[k];
+    for (int i = 0; i < m; ++i) v[i] += c0[i] * xa;
+  }
+}
+
 // Most violated inactive constraint (largest violation / ||normal||); false if none exceeds the tolerance.
-bool Solver::Impl::mostViolated(double tol, int& id_out, int& s_out, double& slack_out) {
+bool Solver::Impl::mostViolated(int& id_out, int& s_out, double& slack_out) {
+  rowProducts();
   double best = 0.0;
   bool found = false;
   const int nb = has_bounds ? n : 0;
+  const double* __restrict lov = lo.data();
+  const double* __restrict hiv = hi.data();
+  const double* __restrict tl = tol_lo.data();
+  const double* __restrict th = tol_hi.data();
   for (int id = p; id < p + m + nb; ++id) {
-    if (state[id] != kInactive) continue;
-    double v;
-    if (id < p + m) {
-      const double* c = Ct.data() + (id - p) * n;
-      v = 0.0;
-      for (int k = 0; k < n; ++k) v += c[k] * x[k];
-    } else {
-      v = x[id - p - m];
+    const double v = id < p + m ? cx[id - p] : x[id - p - m];
+    // Violations of the two sides (at most one is positive since lo <= hi; an infinite side gives -inf).
+    double e = lov[id] - v, t = tl[id];
+    bool lower = true;
+    if (v - hiv[id] > e) {
+      e = v - hiv[id];
+      t = th[id];
+      lower = false;
     }
-    const double sl = v - lo[id], su = hi[id] - v;  // slacks of the two sides (-inf side never violated)
-    const int s = sl < su ? 1 : -1;
-    const double slack = s > 0 ? sl : su;
-    const double rhs = s > 0 ? lo[id] : hi[id];
-    if (!(slack < -tol * (scale[id] + std::abs(rhs)))) continue;
-    const double measure = slack / std::max(scale[id], 1e-300);
-    if (!found || measure < best) {
+    if (!(e > t) || state[id] != kInactive) continue;
+    const double measure = e * inv_scale[id];
+    if (measure > best) {
       found = true;
       best = measure;
       id_out = id;
-      s_out = s;
-      slack_out = slack;
+      s_out = lower ? 1 : -1;
+      slack_out = -e;
     }
   }
   return found;
@@ -413,25 +483,33 @@ void Solver::Impl::finish(const Problem& P, Status status) {
   }
   double obj = 0.0, dual = 0.0;
   for (int i = 0; i < n; ++i) obj += x[i] * (0.5 * hx[i] + P.g[i]);
-  for (int i = 0; i < n; ++i) {
-    double s = hx[i] + P.g[i] + res.w[i];
-    for (int j = 0; j < p; ++j) s += At.data()[i + j * n] * res.y[j];
-    for (int j = 0; j < m; ++j) s += Ct.data()[i + j * n] * res.z[j];
-    dual = std::max(dual, std::abs(s));
+  // Stationarity H x + g + A'y + C'z + w; z is zero off the active set, so only active rows contribute.
+  double* st = np.data();
+  for (int i = 0; i < n; ++i) st[i] = hx[i] + P.g[i] + res.w[i];
+  for (int j = 0; j < p; ++j) {
+    const double* a = At.data() + j * n;
+    const double yj = res.y[j];
+    for (int i = 0; i < n; ++i) st[i] += a[i] * yj;
   }
+  for (int k = 0; k < q; ++k) {
+    const int i_row = act[k] - p;
+    if (i_row < 0 || i_row >= m) continue;
+    const double zi = res.z[i_row];
+    const double* c = Cm + i_row;
+    for (int i = 0; i < n; ++i) st[i] += c[static_cast<Eigen::Index>(i) * m] * zi;
+  }
+  for (int i = 0; i < n; ++i) dual = std::max(dual, std::abs(st[i]));
   double primal = 0.0;
-  const int nb = has_bounds ? n : 0;
-  for (int id = 0; id < p + m + nb; ++id) {
-    double v;
-    if (id < p + m) {
-      const double* c = id < p ? At.data() + id * n : Ct.data() + (id - p) * n;
-      v = 0.0;
-      for (int k = 0; k < n; ++k) v += c[k] * x[k];
-    } else {
-      v = x[id - p - m];
-    }
-    primal = std::max({primal, lo[id] - v, v - hi[id]});
+  for (int j = 0; j < p; ++j) {
+    const double* a = At.data() + j * n;
+    double v = 0.0;
+    for (int k = 0; k < n; ++k) v += a[k] * x[k];
+    primal = std::max(primal, std::abs(v - lo[j]));
   }
+  rowProducts();
+  for (int i = 0; i < m; ++i) primal = std::max({primal, lo[p + i] - cx[i], cx[i] - hi[p + i]});
+  const int nb = has_bounds ? n : 0;
+  for (int k = 0; k < nb; ++k) primal = std::max({primal, lo[p + m + k] - x[k], x[k] - hi[p + m + k]});
   res.objective = obj;
   res.primal_residual = primal;
   res.dual_residual = dual;
@@ -484,7 +562,7 @@ const Result& Solver::solve(const Problem& P, const Settings& S) {
     res.message = msg;
     return res;
   }
-  w.loadData(P);
+  w.loadData(P, S.feasibility_tol);
   w.q = 0;
   for (int k = 0; k <= n; ++k) w.u[k] = 0.0;
 
@@ -543,8 +621,9 @@ const Result& Solver::solve(const Problem& P, const Settings& S) {
   double* d = w.d.data();
   int id = 0, s = 1;
   double slack = 0.0;
-  while (w.mostViolated(S.feasibility_tol, id, s, slack)) {
+  while (w.mostViolated(id, s, slack)) {
     u[w.q] = 0.0;
+    w.computeD(id, s);  // d = J' n; kept current through drops by dropFromFactor
     bool added = false;
     while (!added) {
       if (res.iterations >= S.max_iterations) {
@@ -553,22 +632,26 @@ const Result& Solver::solve(const Problem& P, const Settings& S) {
       }
       ++res.iterations;
       const int q = w.q;
-      w.computeD(id, s);
       // Primal direction z = J2 d2 and dual direction r = R^-1 d1.
       double dn2 = 0.0, zn = 0.0;
       for (int k = 0; k < q; ++k) dn2 += d[k] * d[k];
       for (int k = q; k < n; ++k) zn += d[k] * d[k];
       dn2 += zn;
-      for (int i = 0; i < n; ++i) z[i] = 0.0;
-      for (int k = q; k < n; ++k) {
-        const double* Jk = w.Jc(k);
-        const double dk = d[k];
-        for (int i = 0; i < n; ++i) z[i] += Jk[i] * dk;
+      {
+        double* __restrict zz = z;
+        for (int i = 0; i < n; ++i) zz[i] = 0.0;
+        for (int k = q; k < n; ++k) {
+          const double* __restrict Jk = w.Jc(k);
+          const double dk = d[k];
+          for (int i = 0; i < n; ++i) zz[i] += Jk[i] * dk;
+        }
       }
-      for (int k = q - 1; k >= 0; --k) {
-        double acc = d[k];
-        for (int c = k + 1; c < q; ++c) acc -= w.Rij(k, c) * r[c];
-        r[k] = acc / w.Rij(k, k);
+      // Column-oriented back substitution (contiguous columns of R).
+      for (int k = 0; k < q; ++k) r[k] = d[k];
+      for (int c = q - 1; c >= 0; --c) {
+        const double* __restrict Rc = w.R.data() + static_cast<Eigen::Index>(c) * w.ld;
+        const double rc = r[c] /= Rc[c];
+        for (int i = 0; i < c; ++i) r[i] -= Rc[i] * rc;
       }
       // Step lengths: t1 keeps the active inequality multipliers >= 0, t2 makes the new constraint active.
       double t1 = kInf;

@@ -150,6 +150,10 @@ TEST(QpBadInput, ClearStatusNoNan) {
   expectStatus(P, Status::NonConvex, "indefinite H");
   P.H = Eigen::Matrix2d{{1, 1}, {1, 1}};  // semidefinite
   expectStatus(P, Status::NonConvex, "semidefinite H");
+  P.H = Eigen::Vector2d(1, -1).asDiagonal();  // diagonal H takes the no-Cholesky path
+  expectStatus(P, Status::NonConvex, "indefinite diagonal H");
+  P.H = Eigen::Vector2d(2, 0).asDiagonal();
+  expectStatus(P, Status::NonConvex, "semidefinite diagonal H");
   EXPECT_THROW(requireValid(Problem{}), std::invalid_argument);
 }
 
@@ -161,6 +165,24 @@ TEST(QpBadInput, MaxIterationsReported) {
   const Result r = solve(c.P, s);
   if (c.strongly_active > 1) EXPECT_EQ(r.status, Status::MaxIterations);
   EXPECT_TRUE(r.x.allFinite());
+}
+
+// The diagonal-H fast path (no Cholesky) against the dense path: the same problem with one off-diagonal entry
+// of 1e-300 (numerically the same H) must give the same x, and both must satisfy the KKT conditions.
+TEST(QpHand, DiagonalFastPathMatchesDensePath) {
+  Lcg rng(11);
+  for (int k = 0; k < 200; ++k) {
+    const int n = rng.integer(2, 12);
+    testing::Constructed c = testing::randomKkt(rng, n, rng.integer(0, 2 * n), 4.0);  // cond(H) <= 1e4
+    c.P.H = Eigen::MatrixXd(c.P.H.diagonal().asDiagonal());
+    Problem dense = c.P;
+    dense.H(1, 0) = dense.H(0, 1) = 1e-300;
+    const Result a = solve(c.P), b = solve(dense);
+    ASSERT_EQ(a.status, Status::Solved);
+    ASSERT_EQ(b.status, Status::Solved);
+    EXPECT_LE((a.x - b.x).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, b.x.cwiseAbs().maxCoeff()));
+    EXPECT_LE(testing::kkt(c.P, a).worst(), 1e-9);
+  }
 }
 
 }  // namespace
