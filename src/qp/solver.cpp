@@ -387,15 +387,17 @@ void Solver::Impl::rowProducts() {
 bool Solver::Impl::mostViolated(int& id_out, int& s_out, double& slack_out) {
   rowProducts();
   double best = 0.0;
-  bool found = false;
-  const int nb = has_bounds ? n : 0;
+  int best_id = -1;
+  bool best_lower = true;
   const double* __restrict lov = lo.data();
   const double* __restrict hiv = hi.data();
   const double* __restrict tl = tol_lo.data();
   const double* __restrict th = tol_hi.data();
-  for (int id = p; id < p + m + nb; ++id) {
-    const double v = id < p + m ? cx[id - p] : x[id - p - m];
-    // Violations of the two sides (at most one is positive since lo <= hi; an infinite side gives -inf).
+  const double* __restrict isc = inv_scale.data();
+  const int* __restrict st = state.data();
+  // Violations of the two sides of constraint id at value v (at most one is positive since lo <= hi; an
+  // infinite side gives -inf); keeps the largest violation / ||normal|| above its threshold.
+  auto consider = [&](int id, double v) {
     double e = lov[id] - v, t = tl[id];
     bool lower = true;
     if (v - hiv[id] > e) {
@@ -403,17 +405,26 @@ bool Solver::Impl::mostViolated(int& id_out, int& s_out, double& slack_out) {
       t = th[id];
       lower = false;
     }
-    if (!(e > t) || state[id] != kInactive) continue;
-    const double measure = e * inv_scale[id];
+    if (!(e > t) || st[id] != kInactive) return;
+    const double measure = e * isc[id];
     if (measure > best) {
-      found = true;
       best = measure;
-      id_out = id;
-      s_out = lower ? 1 : -1;
-      slack_out = -e;
+      best_id = id;
+      best_lower = lower;
     }
+  };
+  const double* __restrict v = cx.data();
+  for (int i = 0; i < m; ++i) consider(p + i, v[i]);
+  if (has_bounds) {
+    const double* __restrict xv = x.data();
+    for (int k = 0; k < n; ++k) consider(p + m + k, xv[k]);
   }
-  return found;
+  if (best_id < 0) return false;
+  id_out = best_id;
+  s_out = best_lower ? 1 : -1;
+  const double val = best_id < p + m ? v[best_id - p] : x[best_id - p - m];
+  slack_out = best_lower ? val - lov[best_id] : hiv[best_id] - val;
+  return true;
 }
 
 // Farkas certificate for the violated constraint (id, s) whose normal is N r with r_k <= 0 on inequalities:
