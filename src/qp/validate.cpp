@@ -6,11 +6,20 @@
 namespace rcbf::qp {
 namespace {
 
-bool allFinite(const Eigen::MatrixXd& M) {
-  const double* a = M.data();
-  for (Eigen::Index k = 0; k < M.size(); ++k)
-    if (!std::isfinite(a[k])) return false;
-  return true;
+// a * 0 is 0 for finite a and NaN for +-inf and NaN, so the sums stay 0 exactly when every entry is finite
+// (branch-free, four independent accumulators). Takes a pointer so that a VectorXd argument is not copied
+// into a temporary MatrixXd (which heap-allocated on every solve).
+bool allFinite(const double* a, Eigen::Index size) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  Eigen::Index k = 0;
+  for (; k + 3 < size; k += 4) {
+    s0 += a[k] * 0.0;
+    s1 += a[k + 1] * 0.0;
+    s2 += a[k + 2] * 0.0;
+    s3 += a[k + 3] * 0.0;
+  }
+  for (; k < size; ++k) s0 += a[k] * 0.0;
+  return s0 + s1 + s2 + s3 == 0.0;
 }
 
 bool anyNan(const Eigen::VectorXd& v) {
@@ -44,11 +53,11 @@ const char* validate(const Problem& P) {
   if (P.u.size() != m) return "u: expected size m = l.size()";
   if (P.lb.size() != 0 && P.lb.size() != n) return "lb: expected size n or empty";
   if (P.ub.size() != 0 && P.ub.size() != n) return "ub: expected size n or empty";
-  if (!allFinite(P.H)) return "H: expected finite entries";
-  if (!allFinite(P.g)) return "g: expected finite entries";
-  if (!allFinite(P.A)) return "A: expected finite entries";
-  if (!allFinite(P.b)) return "b: expected finite entries";
-  if (!allFinite(P.C)) return "C: expected finite entries";
+  if (!allFinite(P.H.data(), P.H.size())) return "H: expected finite entries";
+  if (!allFinite(P.g.data(), P.g.size())) return "g: expected finite entries";
+  if (!allFinite(P.A.data(), P.A.size())) return "A: expected finite entries";
+  if (!allFinite(P.b.data(), P.b.size())) return "b: expected finite entries";
+  if (!allFinite(P.C.data(), P.C.size())) return "C: expected finite entries";
   if (anyNan(P.l) || anyNan(P.u)) return "l, u: expected no NaN";
   if (anyNan(P.lb) || anyNan(P.ub)) return "lb, ub: expected no NaN";
   if (!sidesOk(P.l, P.u)) return "l, u: expected l <= u, l < +inf, u > -inf";

@@ -12,9 +12,16 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-// Counting replacement of the global allocation functions (whole test program; only counted, never failed).
-void* operator new(std::size_t size) {
+// Counting malloc (glibc: the executable's definition interposes libc's). Eigen allocates with std::malloc,
+// not operator new, so counting operator new alone would miss Eigen temporaries. Only counted, never failed.
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+
+// operator new goes through the counting malloc above.
+void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
 }
