@@ -25,8 +25,10 @@ test: build
 # The paper's experiment: nominal vs robust CBF-CLF-QP on RUNS random (load, stones) draws, and the 15 kg figures.
 demo: build
 	@$(BUILD)/rcbf campaign --runs $(RUNS) --seed $(SEED) --jobs $(JOBS) --out $(OUT)/campaign --resume
-	@$(BUILD)/rcbf walk --controller robust --load 15 --seed 3 --out $(OUT)/walk_robust_15kg
-	@$(BUILD)/rcbf walk --controller nominal --load 15 --seed 3 --out $(OUT)/walk_nominal_15kg || true
+	@# A walk that fails its constraints exits 1: that is a result (see its summary.json), not a build error.
+	-@$(BUILD)/rcbf walk --controller robust --load 15 --seed 3 --out $(OUT)/walk_robust_15kg
+	-@$(BUILD)/rcbf walk --controller nominal --load 15 --seed 3 --out $(OUT)/walk_nominal_15kg
+	@echo "demo: results in $(OUT)/ (campaign/summary.json, walk_*_15kg/summary.json and fig*.png)"
 
 bench: build
 	@$(BUILD)/rcbf bench qp
