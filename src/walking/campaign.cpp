@@ -17,6 +17,8 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+
+#include <unistd.h>
 #include <stdexcept>
 #include <thread>
 
@@ -200,16 +202,19 @@ std::string campaignIdentity(const CampaignSettings& s, const ExperimentConfig& 
   return j.dump(2);
 }
 
+// On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
 void progressBar(int done, int total, const std::map<std::string, ControllerSummary>& live, double elapsed) {
+  static const bool tty = ::isatty(::fileno(stderr)) != 0;
+  if (!tty && done != total && (total < 10 || done % (total / 10) != 0)) return;
   const int width = 30;
   const int fill = total ? done * width / total : width;
   std::string bar(fill, '#');
   bar.resize(width, '.');
-  std::fprintf(stderr, "\r[%s] %d/%d", bar.c_str(), done, total);
+  std::fprintf(stderr, tty ? "\r[%s] %d/%d" : "[%s] %d/%d", bar.c_str(), done, total);
   for (const auto& [name, c] : live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
   const double eta = done ? elapsed / done * (total - done) : 0.0;
   std::fprintf(stderr, "  %.0f s, ETA %.0f s   ", elapsed, eta);
-  if (done == total) std::fprintf(stderr, "\n");
+  if (done == total || !tty) std::fprintf(stderr, "\n");
   std::fflush(stderr);
 }
 
