@@ -13,8 +13,17 @@
 
 namespace rcbf::walking {
 
+// The default CLF slack weight of gait tracking is p = 1e4: with the control layer's generic p = 1e2 the relaxed
+// CLF row is cheap to violate and the tracking orbit of gaits/rabbit_0.45.yaml is unstable (largest eigenvalue
+// moduli 2.75 and 1.005); at p = 1e4 the largest is 0.616, the zero dynamics' own (docs/gait.md).
+inline control::ControllerSettings defaultTrackingController() {
+  control::ControllerSettings c;
+  c.p = 1e4;
+  return c;
+}
+
 struct TrackingSettings {
-  control::ControllerSettings controller;  // default: Mode::Nominal, eps = 0.1, p = 1e2 (control/controller.hpp)
+  control::ControllerSettings controller = defaultTrackingController();  // Mode::Nominal, eps = 0.1, p = 1e4
   RabbitControlSettings model;             // contact rows 0.1 m g / 0.8, |u| <= 150 N m
   hybrid::SimulationSettings simulation;   // control period 1 ms; t_final and max_events are set per step
   double max_step_time = 3.0;              // s, a step that takes longer is a failure
