@@ -1,6 +1,7 @@
 // `rcbf campaign` / `rcbf walk` end to end with the real walking pipeline: outputs exist and parse, counts are
 // right, J = 1 and J = 2 give the same runs, --resume after an interruption gives the same runs, and bad flags or
 // configs get a one-line error and exit code 2.
+#include "../common/files.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,7 @@ struct Output {
   std::string text;  // stdout and stderr
 };
 
-Output rcbf(const std::string& args) {
+Output runRcbf(const std::string& args) {
   const std::string cmd = std::string(RCBF_BINARY_DIR) + "/rcbf " + args + " 2>&1";
   Output o;
   FILE* p = popen(cmd.c_str(), "r");
@@ -35,20 +36,8 @@ Output rcbf(const std::string& args) {
   return o;
 }
 
-fs::path tempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rcbf_test_cli_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-std::vector<std::string> sortedLines(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::string> lines;
-  std::string l;
-  while (std::getline(in, l)) lines.push_back(l);
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_cli_", name); }
+using rcbf::testing::sortedLines;
 
 int countLines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
@@ -56,7 +45,7 @@ int countLines(const std::string& s) { return static_cast<int>(std::count(s.begi
 
 TEST(CliCampaign, FourRunsProduceCompleteParseableOutputs) {
   const fs::path dir = tempDir("four");
-  const Output o = rcbf("campaign --runs 4 --seed 21 --jobs 2 --no-plots --no-progress --out " + dir.string());
+  const Output o = runRcbf("campaign --runs 4 --seed 21 --jobs 2 --no-plots --no-progress --out " + dir.string());
   ASSERT_EQ(o.code, 0) << o.text;
   const auto lines = sortedLines(dir / "runs.csv");
   ASSERT_EQ(lines.size(), 1u + 8u);  // header + 4 runs x 2 controllers
@@ -77,21 +66,21 @@ TEST(CliCampaign, FourRunsProduceCompleteParseableOutputs) {
 
 TEST(CliCampaign, OneAndTwoJobsGiveIdenticalRuns) {
   const fs::path a = tempDir("j1"), b = tempDir("j2");
-  ASSERT_EQ(rcbf("campaign --runs 3 --seed 5 --jobs 1 --no-plots --no-progress --out " + a.string()).code, 0);
-  ASSERT_EQ(rcbf("campaign --runs 3 --seed 5 --jobs 2 --no-plots --no-progress --out " + b.string()).code, 0);
+  ASSERT_EQ(runRcbf("campaign --runs 3 --seed 5 --jobs 1 --no-plots --no-progress --out " + a.string()).code, 0);
+  ASSERT_EQ(runRcbf("campaign --runs 3 --seed 5 --jobs 2 --no-plots --no-progress --out " + b.string()).code, 0);
   EXPECT_EQ(sortedLines(a / "runs.csv"), sortedLines(b / "runs.csv"));
 }
 
 TEST(CliCampaign, ResumeAfterAnInterruptionGivesTheSameRuns) {
   const fs::path full = tempDir("full"), part = tempDir("part");
-  ASSERT_EQ(rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --out " + full.string()).code, 0);
+  ASSERT_EQ(runRcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --out " + full.string()).code, 0);
   const Output stopped =
-      rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --stop-after 2 --out " + part.string());
+      runRcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --stop-after 2 --out " + part.string());
   ASSERT_EQ(stopped.code, 0) << stopped.text;
   EXPECT_NE(stopped.text.find("incomplete"), std::string::npos);
   EXPECT_EQ(sortedLines(part / "runs.csv").size(), 1u + 2u);
   EXPECT_FALSE(fs::exists(part / "summary.json"));
-  const Output resumed = rcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --resume --out " + part.string());
+  const Output resumed = runRcbf("campaign --runs 3 --seed 9 --jobs 2 --no-plots --no-progress --resume --out " + part.string());
   ASSERT_EQ(resumed.code, 0) << resumed.text;
   EXPECT_NE(resumed.text.find("4 new runs"), std::string::npos) << resumed.text;
   EXPECT_EQ(sortedLines(part / "runs.csv"), sortedLines(full / "runs.csv"));
@@ -119,7 +108,7 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
       {"bounds --load-max -1 --out " + (dir / "b.yaml").string(), "--load-max"},
   };
   for (const auto& c : cases) {
-    const Output o = rcbf(c.args);
+    const Output o = runRcbf(c.args);
     EXPECT_EQ(o.code, 2) << c.args << "\n" << o.text;
     EXPECT_EQ(countLines(o.text), 1) << c.args << "\n" << o.text;
     EXPECT_NE(o.text.find(c.needle), std::string::npos) << c.args << "\n" << o.text;
@@ -128,7 +117,7 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
 
 TEST(CliWalk, WritesTheRunFilesAndFigures) {
   const fs::path dir = tempDir("walk");
-  const Output o = rcbf("walk --controller robust --load 15 --seed 3 --out " + dir.string());
+  const Output o = runRcbf("walk --controller robust --load 15 --seed 3 --out " + dir.string());
   ASSERT_TRUE(o.code == 0 || o.code == 1) << o.text;
   for (const char* f : {"trajectory.csv", "impacts.csv", "summary.json"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   std::ifstream in(dir / "summary.json");

@@ -1,5 +1,6 @@
 // Campaign machinery with a cheap deterministic worker: draws, J-independence, resume, partial-line recovery,
 // summary counts. (The real walking pipeline is exercised by tests/apps/test_cli_campaign.cpp.)
+#include "../common/files.hpp"
 #include "rcbf/walking/campaign.hpp"
 
 #include <gtest/gtest.h>
@@ -37,20 +38,8 @@ WorkerFactory fake() {
   return [] { return std::make_unique<FakeWorker>(); };
 }
 
-fs::path tempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("rcbf_test_campaign_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-std::vector<std::string> sortedLines(const fs::path& p) {
-  std::ifstream in(p);
-  std::vector<std::string> lines;
-  std::string l;
-  while (std::getline(in, l)) lines.push_back(l);
-  std::sort(lines.begin(), lines.end());
-  return lines;
-}
+fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_campaign_", name); }
+using rcbf::testing::sortedLines;
 
 }  // namespace
 
