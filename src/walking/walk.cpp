@@ -208,10 +208,12 @@ class Feedback final : public hybrid::Controller {
     model_->evaluate(x, terms_);
     last_ = &ctrl_.compute(terms_);
     if (last_->fallback != control::Fallback::None) ++fallbacks;
+    if (on_step) on_step(ctrl_);
     return last_->u;
   }
   const control::ControlResult* last() const { return last_; }
   long fallbacks = 0;
+  std::function<void(const control::Controller&)> on_step;
 
  private:
   control::Controller& ctrl_;
@@ -238,6 +240,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
   I.controllers.erase(options.controller);
   control::Controller& ctrl = I.controller(options.controller);
   Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)[0]->dimensions());
+  feedback.on_step = options.on_control_step;
 
   int gait = 0;
   double dtheta_plus = 0.0;

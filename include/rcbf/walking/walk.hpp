@@ -14,6 +14,7 @@
 #include "rcbf/walking/walk_monitor.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -41,6 +42,9 @@ struct WalkOptions {
   double load = 15.0;          // kg, point load on the torso of the true plant
   std::uint64_t seed = 3;      // terrain seed (makeTerrain)
   bool record = false;         // keep the trajectory (one sample per control step)
+  // Called after every control step with the controller that just ran (e.g. to record its QP:
+  // controller.lastProblem()). Empty = none.
+  std::function<void(const control::Controller&)> on_control_step;
 };
 
 // One control sample of the run, world frame where said (m, rad, N m, N).
