@@ -4,6 +4,7 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -56,6 +57,33 @@ void splitRow(const Eigen::RowVectorXd& c_n, double f_n, const Eigen::RowVectorX
   const Eigen::RowVectorXd r_u = c_t - (1.0 + delta2) * c_n;      // r mu = r_u (u - u*)
   d2 = std::abs(delta2);
   d1 = std::abs(b_t - (1.0 + delta2) * b) + boxMax(r_u, io.u_star, u_min, u_max);
+}
+
+Dimensions checkFamily(const char* who, const AffineSystem& nominal, const std::vector<const AffineSystem*>& truths) {
+  if (truths.empty()) throw std::invalid_argument(std::string(who) + ": no true models given");
+  const Dimensions dims = nominal.dimensions();
+  validate(dims);
+  for (std::size_t t = 0; t < truths.size(); ++t) {
+    if (truths[t] == nullptr)
+      throw std::invalid_argument(std::string(who) + ": true model " + std::to_string(t) + " is null");
+    const Dimensions d = truths[t]->dimensions();
+    if (d.n_state != dims.n_state || d.n_outputs != dims.n_outputs || d.n_inputs != dims.n_inputs ||
+        d.n_barriers != dims.n_barriers || d.n_constraints != dims.n_constraints)
+      throw std::invalid_argument(std::string(who) + ": true model " + std::to_string(t) +
+                                  " has different dimensions from the nominal model");
+  }
+  return dims;
+}
+
+UncertaintyBounds scaled(UncertaintyBounds b, double margin) {
+  b.margin = margin;
+  b.delta_H_max *= margin;
+  b.delta_G_max *= margin;
+  b.barrier_delta1 *= margin;
+  b.barrier_delta2 *= margin;
+  b.constraint_delta1 *= margin;
+  b.constraint_delta2 *= margin;
+  return b;
 }
 
 }  // namespace
@@ -123,16 +151,7 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
   if (states.empty()) throw std::invalid_argument("estimateUncertainty: no states given");
   if (!(s.margin >= 1.0) || !std::isfinite(s.margin))
     throw std::invalid_argument("EstimatorSettings.margin = " + std::to_string(s.margin) + ", expected >= 1");
-  const Dimensions dims = nominal.dimensions();
-  validate(dims);
-  for (std::size_t t = 0; t < truths.size(); ++t) {
-    if (truths[t] == nullptr) throw std::invalid_argument("estimateUncertainty: true model " + std::to_string(t) + " is null");
-    const Dimensions d = truths[t]->dimensions();
-    if (d.n_state != dims.n_state || d.n_outputs != dims.n_outputs || d.n_inputs != dims.n_inputs ||
-        d.n_barriers != dims.n_barriers || d.n_constraints != dims.n_constraints)
-      throw std::invalid_argument("estimateUncertainty: true model " + std::to_string(t) +
-                                  " has different dimensions from the nominal model");
-  }
+  const Dimensions dims = checkFamily("estimateUncertainty", nominal, truths);
   UncertaintyEstimate est;
   est.raw = UncertaintyBounds::zero(dims);
   AffineTerms nom(dims), tru(dims);
@@ -157,15 +176,143 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
   }
   est.n_states = static_cast<int>(states.size());
   est.n_models = static_cast<int>(truths.size());
-  est.bounds = est.raw;
-  est.bounds.margin = s.margin;
-  est.bounds.delta_H_max *= s.margin;
-  est.bounds.delta_G_max *= s.margin;
-  est.bounds.barrier_delta1 *= s.margin;
-  est.bounds.barrier_delta2 *= s.margin;
-  est.bounds.constraint_delta1 *= s.margin;
-  est.bounds.constraint_delta2 *= s.margin;
+  est.bounds = scaled(est.raw, s.margin);
   return est;
+}
+
+void fitRowBound(const std::vector<double>& error, const std::vector<double>& abs_rate, double max_delta2,
+                 double& delta1, double& delta2) {
+  if (error.size() != abs_rate.size())
+    throw std::invalid_argument("fitRowBound: error has " + std::to_string(error.size()) +
+                                " entries, abs_rate " + std::to_string(abs_rate.size()));
+  if (error.empty()) throw std::invalid_argument("fitRowBound: no samples");
+  if (!(max_delta2 >= 0.0 && max_delta2 < 1.0))
+    throw std::invalid_argument("fitRowBound: max_delta2 = " + std::to_string(max_delta2) + ", expected [0, 1)");
+  // Only the upper-left Pareto front of the points (rate, error) can be the maximiser of error - D2 rate.
+  std::vector<std::pair<double, double>> pts(error.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double e = error[i], r = abs_rate[i];
+    if (!(r >= 0.0) || !std::isfinite(e) || !std::isfinite(r))
+      throw std::invalid_argument("fitRowBound: sample " + std::to_string(i) + ": rate negative or not finite");
+    pts[i] = {r, e};
+  }
+  std::sort(pts.begin(), pts.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second > b.second);
+  });
+  std::vector<std::pair<double, double>> front;
+  double best_e = -std::numeric_limits<double>::infinity();
+  for (const auto& p : pts)
+    if (p.second > best_e) {
+      front.push_back(p);
+      best_e = p.second;
+    }
+  auto d1Of = [&](double d2) {
+    double d1 = 0.0;
+    for (const auto& p : front) d1 = std::max(d1, p.second - d2 * p.first);
+    return d1;
+  };
+  auto tightening = [&](double d2) { return d1Of(d2) / (1.0 - d2); };
+  // Coarse grid, then a fine grid around the best point (the objective is piecewise smooth in D2).
+  const int n = 400;
+  double best = 0.0, best_val = tightening(0.0);
+  for (int i = 1; i <= n; ++i) {
+    const double d2 = max_delta2 * i / n;
+    const double v = tightening(d2);
+    if (v < best_val) best_val = v, best = d2;
+  }
+  const double lo = std::max(0.0, best - max_delta2 / n), hi = std::min(max_delta2, best + max_delta2 / n);
+  for (int i = 0; i <= n; ++i) {
+    const double d2 = lo + (hi - lo) * i / n;
+    const double v = tightening(d2);
+    if (v < best_val) best_val = v, best = d2;
+  }
+  delta2 = best;
+  delta1 = d1Of(best);
+}
+
+SampleEstimator::SampleEstimator(const Dimensions& dims)
+    : dims_(dims), err_(static_cast<std::size_t>(dims.n_barriers + dims.n_constraints)), rate_(err_.size()) {
+  validate(dims);
+}
+
+void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const AffineSystem*>& truths,
+                          const std::vector<InputSample>& samples) {
+  const char* who = "SampleEstimator::add";
+  const Dimensions dims = checkFamily(who, nominal, truths);
+  if (dims.n_state != dims_.n_state || dims.n_inputs != dims_.n_inputs || dims.n_barriers != dims_.n_barriers ||
+      dims.n_constraints != dims_.n_constraints || dims.n_outputs != dims_.n_outputs)
+    throw std::invalid_argument(std::string(who) + ": the models' dimensions differ from the estimator's");
+  const int nb = dims.n_barriers, k = dims.n_constraints;
+  AffineTerms nom(dims), tru(dims);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const InputSample& smp = samples[i];
+    if (smp.x.size() != dims.n_state || !smp.x.allFinite())
+      throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + ": x must be finite with " +
+                                  std::to_string(dims.n_state) + " entries");
+    if (smp.u.size() != dims.n_inputs || !smp.u.allFinite())
+      throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + ": u must be finite with " +
+                                  std::to_string(dims.n_inputs) + " entries");
+    nominal.evaluate(smp.x, nom);
+    for (const AffineSystem* truth : truths) {
+      truth->evaluate(smp.x, tru);
+      const PointUncertainty pu = pointUncertainty(nom, tru, dims);  // eq. (24) part (state only)
+      delta_H_ = std::max(delta_H_, pu.delta1.norm());
+      delta_G_ = std::max(delta_G_, Eigen::JacobiSVD<Eigen::MatrixXd>(pu.delta2).singularValues()(0));
+      for (int j = 0; j < nb; ++j) {  // h' = Lfh + Lgh u
+        const double nu = nom.Lfh(j) + nom.Lgh.row(j).dot(smp.u);
+        const double nu_t = tru.Lfh(j) + tru.Lgh.row(j).dot(smp.u);
+        // Signed so that > 0 makes the row worse: B' = scale h' with scale = dB/dh < 0 (barrier.hpp).
+        err_[static_cast<std::size_t>(j)].push_back(nu - nu_t);
+        rate_[static_cast<std::size_t>(j)].push_back(std::abs(nu));
+      }
+      for (int c = 0; c < k; ++c) {  // row value A u - b
+        const double nu = nom.Acu.row(c).dot(smp.u) - nom.bcu(c);
+        const double nu_t = tru.Acu.row(c).dot(smp.u) - tru.bcu(c);
+        err_[static_cast<std::size_t>(nb + c)].push_back(nu_t - nu);  // > 0 makes A u - b <= 0 worse
+        rate_[static_cast<std::size_t>(nb + c)].push_back(std::abs(nu));
+      }
+    }
+  }
+  n_samples_ += static_cast<int>(samples.size());
+  n_models_ = std::max(n_models_, static_cast<int>(truths.size()));
+}
+
+UncertaintyEstimate SampleEstimator::estimate(const SampleEstimatorSettings& s) const {
+  if (n_samples_ == 0) throw std::invalid_argument("SampleEstimator: no samples given");
+  if (!(s.margin >= 1.0) || !std::isfinite(s.margin))
+    throw std::invalid_argument("SampleEstimatorSettings.margin = " + std::to_string(s.margin) + ", expected >= 1");
+  if (!(s.max_delta2 >= 0.0 && s.max_delta2 < 1.0))
+    throw std::invalid_argument("SampleEstimatorSettings.max_delta2 = " + std::to_string(s.max_delta2) +
+                                ", expected [0, 1)");
+  const int nb = dims_.n_barriers, k = dims_.n_constraints;
+  UncertaintyEstimate est;
+  est.raw = UncertaintyBounds::zero(dims_);
+  est.raw.delta_H_max = delta_H_;
+  est.raw.delta_G_max = delta_G_;
+  for (int r = 0; r < nb + k; ++r) {
+    double d1 = 0.0, d2 = 0.0;
+    std::vector<double> e = err_[static_cast<std::size_t>(r)];
+    if (!s.one_sided)
+      for (double& v : e) v = std::abs(v);
+    fitRowBound(e, rate_[static_cast<std::size_t>(r)], s.max_delta2, d1, d2);
+    (r < nb ? est.raw.barrier_delta1(r) : est.raw.constraint_delta1(r - nb)) = d1;
+    (r < nb ? est.raw.barrier_delta2(r) : est.raw.constraint_delta2(r - nb)) = d2;
+  }
+  est.n_states = n_samples_;
+  est.n_models = n_models_;
+  est.bounds = scaled(est.raw, s.margin);
+  est.bounds.barrier_delta2 = est.bounds.barrier_delta2.cwiseMin(s.max_delta2);
+  est.bounds.constraint_delta2 = est.bounds.constraint_delta2.cwiseMin(s.max_delta2);
+  return est;
+}
+
+UncertaintyEstimate estimateUncertaintyFromSamples(const AffineSystem& nominal,
+                                                   const std::vector<const AffineSystem*>& truths,
+                                                   const std::vector<InputSample>& samples,
+                                                   const SampleEstimatorSettings& settings) {
+  SampleEstimator est(nominal.dimensions());
+  est.add(nominal, truths, samples);
+  return est.estimate(settings);
 }
 
 }  // namespace rcbf::control

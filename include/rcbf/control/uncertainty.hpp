@@ -68,4 +68,69 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
                                         const std::vector<Eigen::VectorXd>& states,
                                         const EstimatorSettings& settings = {});
 
+// ---------------------------------------------------------------------------------------------------------------
+// Row bounds fitted to closed-loop samples (the method the walking experiment uses).
+//
+// The projection split above bounds the off-axis part r mu over the whole input box; for a row as sensitive to u
+// as a ground reaction force that bound exceeds the row's own range (hundreds of newtons for RABBIT) and the
+// robust QP has no solution. Eq. (49) only needs, for the rate nu = a mu + b of a row (nominal h' or A u - b) and
+// its true value nu_t at the same (x, u), that  nu_t - nu = D1 + D2 nu  with |D1| <= Delta_1, |D2| <= Delta_2.
+// Such D1, D2 exist at a sample exactly when  |nu_t - nu| <= Delta_1 + Delta_2 |nu|  (two-sided, the paper's
+// norm bound 51). The robust rows (57-58) use only the side that makes the row worse: for a row nu <= rhs the
+// worst case is nu_t = nu + Delta_1 + Delta_2 |nu|, so one-sided bounds  nu_t - nu <= Delta_1 + Delta_2 |nu|
+// (constraint rows A u - b <= 0: nu_t > nu; barrier rows B' = scale h' <= kappa with scale < 0: h'_t < h')
+// give the same rows and the same guarantee with less conservatism (a load that always adds to the normal force
+// never has to be assumed to remove it). fitRowBound() returns the pair that holds at every sample and minimises
+// the tightening of the robust row at its boundary, Delta_1 / (1 - Delta_2), over Delta_2 in [0, max_delta2],
+// with Delta_1 >= 0. A load that scales a contact force (N_t ~ (1 + load/m) N) becomes a Delta_2, not a Delta_1 of
+// the size of the force. The bound holds on the sampled (x, u) distribution, which is why the samples come from
+// closed-loop runs of the controllers that use it (walking/bounds_rabbit.hpp iterates: walks, fit, walks with the
+// fitted bounds, re-fit).
+
+// A state and the input applied there.
+struct InputSample {
+  Eigen::VectorXd x;
+  Eigen::VectorXd u;
+};
+
+// The smallest-tightening (Delta_1 >= 0, Delta_2 in [0, max_delta2]) with error[i] <= Delta_1 + Delta_2
+// abs_rate[i] for all i (see above; pass |error| for the two-sided bound). Throws std::invalid_argument on size
+// mismatch, empty input, non-finite entries, a negative rate, or max_delta2 outside [0, 1).
+void fitRowBound(const std::vector<double>& error, const std::vector<double>& abs_rate, double max_delta2,
+                 double& delta1, double& delta2);
+
+struct SampleEstimatorSettings {
+  double margin = 1.2;       // >= 1: multiplies every fitted bound (Delta_2 capped at max_delta2 afterwards)
+  double max_delta2 = 0.9;   // in [0, 1): the robust rows keep the sign of nu (1 - Delta_2 > 0)
+  bool one_sided = true;     // bound the error on the side that makes each row worse (false: |error|, eq. 51)
+};
+
+// Collects (error, rate) pairs of every row over (true model, sample) pairs from any number of families (e.g. one
+// per walking step: its gait and barrier window), then fits the bounds: delta_H_max, delta_G_max as in
+// estimateUncertainty (state-only, eq. 24), barrier and constraint bounds by fitRowBound.
+class SampleEstimator {
+ public:
+  explicit SampleEstimator(const Dimensions& dims);
+  // Throws std::invalid_argument like estimateUncertainty (empty family, dimension mismatch) and on a sample
+  // whose x or u is non-finite or of the wrong length.
+  void add(const AffineSystem& nominal, const std::vector<const AffineSystem*>& truths,
+           const std::vector<InputSample>& samples);
+  int samples() const { return n_samples_; }
+  // Throws std::invalid_argument without samples or on bad settings.
+  UncertaintyEstimate estimate(const SampleEstimatorSettings& settings = {}) const;
+
+ private:
+  Dimensions dims_;
+  int n_samples_ = 0;
+  int n_models_ = 0;
+  double delta_H_ = 0.0, delta_G_ = 0.0;
+  std::vector<std::vector<double>> err_, rate_;  // per row: barriers, then constraints
+};
+
+// One family: SampleEstimator(dims).add(...), estimate(settings).
+UncertaintyEstimate estimateUncertaintyFromSamples(const AffineSystem& nominal,
+                                                   const std::vector<const AffineSystem*>& truths,
+                                                   const std::vector<InputSample>& samples,
+                                                   const SampleEstimatorSettings& settings = {});
+
 }  // namespace rcbf::control
