@@ -144,7 +144,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
   r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "failure", "simulation"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
-                             "contact_normal_min", "contact_friction"});
+                             "contact_normal_min", "contact_friction", "post_impact_correction"});
     auto& c = cfg.controller;
     r.number(n, "controller", "eps", c.eps);
     r.number(n, "controller", "p", c.p);
@@ -156,6 +156,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.number(n, "controller", "torque_limit", c.torque_limit);
     r.number(n, "controller", "contact_normal_min", c.contact_normal_min);
     r.number(n, "controller", "contact_friction", c.contact_friction);
+    r.boolean(n, "controller", "post_impact_correction", c.post_impact_correction);
   }
   if (const auto n = root["barriers"]) {
     r.keys(n, "barriers", {"R1", "clearance", "angle2_deg", "inset"});
@@ -234,7 +235,8 @@ std::string toYaml(const ExperimentConfig& c) {
     << c.controller.gamma_b << YAML::Key << "reciprocal" << YAML::Value << c.controller.reciprocal << YAML::Key
     << "torque_limit" << YAML::Value << c.controller.torque_limit << YAML::Key << "contact_normal_min"
     << YAML::Value << c.controller.contact_normal_min << YAML::Key << "contact_friction" << YAML::Value
-    << c.controller.contact_friction << YAML::EndMap;
+    << c.controller.contact_friction << YAML::Key << "post_impact_correction" << YAML::Value
+    << c.controller.post_impact_correction << YAML::EndMap;
   e << YAML::Key << "barriers" << YAML::Value << YAML::BeginMap << YAML::Key << "R1" << YAML::Value << c.barriers.R1
     << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "angle2_deg" << YAML::Value
     << c.barriers.angle2 * 180.0 / M_PI << YAML::Key << "inset" << YAML::Value
@@ -273,7 +275,8 @@ std::string toJson(const ExperimentConfig& c) {
                      {"reciprocal", c.controller.reciprocal},
                      {"torque_limit", c.controller.torque_limit},
                      {"contact_normal_min", c.controller.contact_normal_min},
-                     {"contact_friction", c.controller.contact_friction}};
+                     {"contact_friction", c.controller.contact_friction},
+                     {"post_impact_correction", c.controller.post_impact_correction}};
   j["barriers"] = {{"R1", c.barriers.R1},
                    {"clearance", c.barriers.clearance},
                    {"angle2_deg", c.barriers.angle2 * 180.0 / M_PI},

@@ -99,4 +99,15 @@ double hybridInvarianceResidual(const Rabbit& rabbit, RabbitWorkspace& ws, const
                    std::abs(out.phase.s)});
 }
 
+bool startGaitAt(Gait& gait, const Vec10& x_plus) {
+  const Vec5 q = x_plus.head<5>(), dq = x_plus.tail<5>();
+  const PhaseState ph = phaseState(gait.phase, q, dq);
+  if (!(ph.dtheta > 0.0) || !(ph.theta < gait.phase.theta_minus)) return false;
+  const int M = gait.degree();
+  gait.phase.theta_plus = ph.theta;
+  gait.alpha.col(0) = q.head<4>();
+  gait.alpha.col(1) = gait.alpha.col(0) + (gait.phase.range() / M) * dq.head<4>() / ph.dtheta;
+  return true;
+}
+
 }  // namespace rcbf::walking

@@ -245,18 +245,23 @@ WalkResult Walker::walk(const WalkOptions& options) {
   int gait = 0;
   double dtheta_plus = 0.0;
   std::unique_ptr<RabbitControlModel> step_model;
-  auto beginStep = [&] {
+  // A step's gait: the library gait (or blend) for the distance to the next stone; after an impact, started at
+  // the post-impact state x+ when config.controller.post_impact_correction.
+  auto beginStep = [&](const Vec10* x_plus) {
     const int target = monitor.stepsDone() + 1;
     if (target > res.terrain.steps()) return;
     const double distance = res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX();
     gait = I.selectGait(distance);
     res.gait_per_step.push_back(gait);
     I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
-    step_model = std::make_unique<RabbitControlModel>(I.nominal, I.gaitFor(distance, dtheta_plus), I.controlSettings());
+    Gait step_gait = I.gaitFor(distance, dtheta_plus);
+    if (x_plus && I.config.controller.post_impact_correction) startGaitAt(step_gait, *x_plus);
+    res.step_gaits.push_back(step_gait);
+    step_model = std::make_unique<RabbitControlModel>(I.nominal, step_gait, I.controlSettings());
     if (barriers) step_model->addBarrier(I.barrier);
     feedback.setModel(step_model.get());
   };
-  beginStep();
+  beginStep(nullptr);
 
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
   const SurfacePoint sp = surfacePoint(step_model->gait(), step_model->gait().phase.theta_plus);
@@ -265,10 +270,12 @@ WalkResult Walker::walk(const WalkOptions& options) {
 
   struct Obs final : hybrid::Observer {
     WalkMonitor& monitor;
-    std::function<void()> begin;
-    Obs(WalkMonitor& m, std::function<void()> b) : monitor(m), begin(std::move(b)) {}
+    std::function<void(const Vec10*)> begin;
+    Obs(WalkMonitor& m, std::function<void(const Vec10*)> b) : monitor(m), begin(std::move(b)) {}
     void onEvent(const hybrid::Event& e) override {
-      if (monitor.impact(e.t, Vec10(e.x_minus))) begin();
+      if (!monitor.impact(e.t, Vec10(e.x_minus))) return;
+      const Vec10 x_plus = e.reset.x_plus;
+      begin(&x_plus);
     }
   } observer(monitor, beginStep);
 

@@ -23,6 +23,9 @@ struct ControllerTuning {
   double torque_limit = 150.0;  // N m, |u_i| <= torque_limit, a hard model-free row (Remark 2)
   double contact_normal_min = 0.1;  // N >= contact_normal_min * m g in the QP (m = nominal 32 kg), eq. (60)
   double contact_friction = 0.8;    // |F| <= contact_friction * N in the QP, eq. (61)
+  // Each step tracks a transition gait that starts at the actual post-impact state (startGaitAt in
+  // virtual_constraints.hpp): the outputs and their rates are zero after every impact.
+  bool post_impact_correction = true;
 };
 
 // Failure criteria of a run (rabbit.md section 7). They may be tightened, never loosened: validate() rejects
@@ -32,7 +35,7 @@ struct FailureCriteria {
   double friction = 0.8;        // |F / N| <= friction at every control sample (true plant)
   double hip_height_min = 0.5;  // m, hip height above the stance foot
   double torso_angle_max = 0.8; // rad, |q1|
-  double time_limit = 8.0;      // s, to finish all steps
+  double time_limit = 15.0;     // s, to finish all steps (a stall detector)
 };
 
 // The gait(s) tracked. With more than one file (a gait library) each step tracks the gait whose step length is

@@ -50,4 +50,12 @@ ImpactResult imposeHybridInvariance(const Rabbit& rabbit, RabbitWorkspace& ws, G
 // built by imposeHybridInvariance.
 double hybridInvarianceResidual(const Rabbit& rabbit, RabbitWorkspace& ws, const Gait& gait);
 
+// A transition gait that starts at the actual post-impact state x+ = [q+; dq+] (post-impact correction, as in
+// the HZD literature's gait transitions): theta+ := theta(q+), alpha_0 := q+_a, alpha_1 := alpha_0 +
+// (range / M) dq+_a / theta'+, so that y(x+) = 0 and y'(x+) = 0; alpha_2..alpha_M and theta- are kept (the
+// step still ends on `gait`). Without it the error left by an off-orbit impact (barriers, a gait switch, an
+// unknown load) restarts the CLF far from zero at every step. Returns false and leaves `gait` unchanged when
+// theta'+ <= 0 or theta(q+) >= theta- (no forward step left).
+bool startGaitAt(Gait& gait, const Vec10& x_plus);
+
 }  // namespace rcbf::walking

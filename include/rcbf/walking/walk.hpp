@@ -74,7 +74,8 @@ struct WalkResult {
   double sim_time = 0.0;   // s simulated
   double wall_time = 0.0;  // s
   std::vector<WalkSample> trajectory;  // when options.record
-  std::vector<int> gait_per_step;      // gait index used for each step
+  std::vector<int> gait_per_step;      // index of the closest library gait for each step
+  std::vector<Gait> step_gaits;        // the gait tracked in each step (blend, post-impact correction)
 };
 
 // Runs walks; the robust controllers read their uncertainty bounds from config.bounds (bounds_rabbit.hpp).
