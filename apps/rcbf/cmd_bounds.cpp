@@ -4,12 +4,14 @@
 #include "rcbf/walking/bounds_rabbit.hpp"
 
 #include <iostream>
+#include <stdexcept>
 
 RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::BoundsSettings s;
     std::string config;
     std::string out;
+    std::string method = "samples";
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
@@ -22,12 +24,30 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--cutoff", args->s.cutoff, "leave out the last seconds before a failure (s)")->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_option("--out", args->out, "bounds file to write (YAML)")->required();
+  sub->add_option("--method", args->method,
+                  "samples: row bounds fitted to the walks' (state, torque) samples; projection: off-axis part "
+                  "bounded over a torque box (control/uncertainty.hpp)")
+      ->capture_default_str();
+  sub->add_option("--max-delta2", args->s.max_delta2, "samples: cap on a row's fitted Delta_2, in [0, 1)")
+      ->capture_default_str();
+  sub->add_flag("--two-sided", args->s.two_sided,
+                "samples: fit |true - nominal| (the paper's norm bound, eq. 51) instead of the side that makes each "
+                "row worse");
+  sub->add_option("--robust-passes", args->s.robust_passes,
+                  "walks of the robust controller with the bounds so far, each followed by a re-fit")
+      ->capture_default_str();
   sub->add_flag("--observed-torque-box", args->s.observed_torque_box,
-                "bound the off-axis uncertainty over the torques the walks used instead of the full torque box");
+                "projection: bound the off-axis part over the torques the walks used instead of the full box");
   sub->add_flag("--quiet", args->quiet, "no progress lines");
   sub->callback([&run, args] {
     run = [args] {
       using namespace rcbf::walking;
+      if (args->method == "samples")
+        args->s.method = BoundsMethod::Samples;
+      else if (args->method == "projection")
+        args->s.method = BoundsMethod::Projection;
+      else
+        throw std::invalid_argument("--method: expected samples or projection, got '" + args->method + "'");
       args->s.validate();
       const ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);

@@ -163,6 +163,10 @@ void BoundsSettings::validate() const {
   if (!(cutoff >= 0.0 && cutoff < 5.0))
     throw std::invalid_argument("bounds cutoff: expected a value in [0, 5) s, got " + std::to_string(cutoff));
   if (state_stride < 1) throw std::invalid_argument("--stride: expected >= 1, got " + std::to_string(state_stride));
+  if (!(max_delta2 >= 0.0 && max_delta2 < 1.0))
+    throw std::invalid_argument("--max-delta2: expected a value in [0, 1), got " + std::to_string(max_delta2));
+  if (robust_passes < 0 || robust_passes > 10)
+    throw std::invalid_argument("--robust-passes: expected 0..10, got " + std::to_string(robust_passes));
 }
 
 namespace {
@@ -198,25 +202,32 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   std::vector<Rabbit> truths;
   for (double l : loads) truths.emplace_back(desc, model::Options{l, config.load_position, config.rotor_inertia});
 
-  // Nominal and true control models for each gait, sharing one footstep barrier (its window is set per step).
+  // Each step of a walk is evaluated on the gait it tracked and its barrier window (one shared barrier object).
   auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
   RabbitControlSettings rs;
   rs.min_normal_fraction = config.controller.contact_normal_min;
   rs.friction = config.controller.contact_friction;
   rs.torque_limit = config.controller.torque_limit;
   Walker walker(config);
-  std::vector<std::unique_ptr<RabbitControlModel>> nominal_models;
-  std::vector<std::vector<std::unique_ptr<RabbitControlModel>>> true_models;
-  for (const auto& g : walker.gaits()) {
-    nominal_models.push_back(std::make_unique<RabbitControlModel>(nominal, g.gait, rs));
-    nominal_models.back()->addBarrier(barrier);
-    true_models.emplace_back();
+  struct Family {
+    std::unique_ptr<RabbitControlModel> nominal;
+    std::vector<std::unique_ptr<RabbitControlModel>> truths;
+    std::vector<const control::AffineSystem*> pointers;
+  };
+  auto family = [&](const Gait& gait) {
+    Family f;
+    f.nominal = std::make_unique<RabbitControlModel>(nominal, gait, rs);
+    f.nominal->addBarrier(barrier);
     for (const auto& t : truths) {
-      true_models.back().push_back(std::make_unique<RabbitControlModel>(t, g.gait, rs));
-      true_models.back().back()->addBarrier(barrier);
+      f.truths.push_back(std::make_unique<RabbitControlModel>(t, gait, rs));
+      f.truths.back()->addBarrier(barrier);
+      f.pointers.push_back(f.truths.back().get());
     }
-  }
-  const control::Dimensions dims = nominal_models[0]->dimensions();
+    return f;
+  };
+  const control::Dimensions dims = family(walker.gaits()[0].gait).nominal->dimensions();
+
+  // Projection method (control::estimateUncertainty): the off-axis part bounded over a torque box.
   control::EstimatorSettings es;
   es.margin = 1.0;
   es.u_min = Eigen::VectorXd::Constant(kNu, -config.controller.torque_limit);
@@ -225,9 +236,11 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
     es.u_min.setZero();
     es.u_max.setZero();
   }
-
   control::UncertaintyBounds raw = control::UncertaintyBounds::zero(dims);
+  // Sample method (control::SampleEstimator): fitted to the (state, torque) pairs of the walks.
+  control::SampleEstimator samples(dims);
   int n_states = 0;
+
   auto collect = [&](ControllerKind kind) {
     for (double load : loads) {
       for (int w = 0; w < settings.walks_per_load; ++w) {
@@ -237,69 +250,90 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
         o.seed = settings.seed + static_cast<std::uint64_t>(w);
         o.record = true;
         const WalkResult r = walker.walk(o);
-        if (settings.observed_torque_box) {
-          // The box of torques the walks actually used (before the cutoff), instead of the full +-torque_limit.
-          const double t_keep = r.failure ? r.failure->t - settings.cutoff : 1e300;
-          for (const auto& smp : r.trajectory)
-            if (smp.t <= t_keep) {
-              const Eigen::VectorXd a = smp.u.cwiseAbs();
-              es.u_max = es.u_max.cwiseMax(a);
-            }
-          es.u_min = -es.u_max;
-        }
         // States of walking, not of falling: drop the last settings.cutoff seconds before a failure.
         const double t_end = r.failure ? r.failure->t - settings.cutoff : 1e300;
-        // Group the kept states by step (one barrier window and gait per step).
+        if (settings.observed_torque_box) {
+          // The box of torques the walks actually used (before the cutoff), instead of the full +-torque_limit.
+          for (const auto& smp : r.trajectory)
+            if (smp.t <= t_end) es.u_max = es.u_max.cwiseMax(smp.u.cwiseAbs());
+          es.u_min = -es.u_max;
+        }
+        // Group the kept samples by step (one gait and barrier window per step).
         std::size_t i = 0;
         while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
           const int step = r.trajectory[i].step;
-          const int gait = r.trajectory[i].gait;
           const double stance_x = r.trajectory[i].stance_x;
-          std::vector<Eigen::VectorXd> states;
+          std::vector<control::InputSample> kept;
           for (; i < r.trajectory.size() && r.trajectory[i].step == step && r.trajectory[i].t <= t_end; ++i)
-            if (i % static_cast<std::size_t>(settings.state_stride) == 0) states.push_back(r.trajectory[i].x);
-          if (states.empty() || step + 1 > r.terrain.steps()) continue;
+            if (i % static_cast<std::size_t>(settings.state_stride) == 0)
+              kept.push_back({r.trajectory[i].x, r.trajectory[i].u});
+          if (kept.empty() || step + 1 > r.terrain.steps() || step >= static_cast<int>(r.step_gaits.size())) continue;
           barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
-          std::vector<const control::AffineSystem*> family;
-          for (const auto& m : true_models[static_cast<std::size_t>(gait)]) family.push_back(m.get());
-          const control::UncertaintyEstimate est =
-              control::estimateUncertainty(*nominal_models[static_cast<std::size_t>(gait)], family, states, es);
-          maxInto(raw, est.raw);
-          n_states += static_cast<int>(states.size());
+          const Family f = family(r.step_gaits[static_cast<std::size_t>(step)]);
+          if (settings.method == BoundsMethod::Samples) {
+            samples.add(*f.nominal, f.pointers, kept);
+          } else {
+            std::vector<Eigen::VectorXd> states;
+            for (const auto& k : kept) states.push_back(k.x);
+            maxInto(raw, control::estimateUncertainty(*f.nominal, f.pointers, states, es).raw);
+          }
+          n_states += static_cast<int>(kept.size());
         }
         if (log)
           *log << "bounds: " << toString(kind) << " walk, load " << load << " kg, seed " << o.seed << ": "
                << r.landings.size() << " steps, " << (r.success ? "success" : toString(r.failure->reason))
-               << ", states so far " << n_states << "\n";
+               << ", samples so far " << n_states << "\n";
       }
     }
   };
-  collect(ControllerKind::Clf);
   BoundsFile f;
-  f.raw = raw;
-  f.margin = settings.margin;
-  f.bounds = scaled(raw, settings.margin);
-  walker.setBounds(f);
-  collect(ControllerKind::Robust);
-  f.raw = raw;
-  f.raw.margin = 1.0;
-  f.bounds = scaled(raw, settings.margin);
+  auto update = [&] {
+    if (settings.method == BoundsMethod::Samples) {
+      control::SampleEstimatorSettings ss;
+      ss.margin = settings.margin;
+      ss.max_delta2 = settings.max_delta2;
+      ss.one_sided = !settings.two_sided;
+      const control::UncertaintyEstimate e = samples.estimate(ss);
+      f.raw = e.raw;
+      f.bounds = e.bounds;
+    } else {
+      f.raw = raw;
+      f.bounds = scaled(raw, settings.margin);
+    }
+    f.raw.margin = 1.0;
+    f.margin = settings.margin;
+    walker.setBounds(f);
+  };
+  // Pass 1: the controllers that need no bounds file; then the robust controller with the bounds so far.
+  const std::vector<ControllerKind> first = {ControllerKind::Clf, ControllerKind::Nominal};
+  for (ControllerKind k : first) collect(k);
+  update();
+  for (int pass = 0; pass < settings.robust_passes; ++pass) {
+    collect(ControllerKind::Robust);
+    update();
+  }
   f.load_max = settings.load_max;
   f.loads = loads;
   f.load_position = config.load_position ? std::to_string(*config.load_position) : "torso_com";
   f.n_states = n_states;
   f.version = std::string(kVersion) + " (" + kGitDescribe + ")";
   std::ostringstream m;
-  m << "control::estimateUncertainty (eqs. 24, 49-51) between the nominal 32 kg model and loaded models ("
-    << loads.size() << " loads 0.." << settings.load_max << " kg at the torso, position " << f.load_position
-    << ") over " << n_states << " states (every " << settings.state_stride
-    << "th control sample) of walks with the CLF-QP (no footstep barriers), then the robust CBF-CLF-QP with the first-pass bounds, the last "
-    << settings.cutoff << " s before a failure left out ("
-    << settings.walks_per_load << " terrains per load, seeds from " << settings.seed
-    << "); barrier rows on each step's window; the off-axis part r mu bounded over "
-    << (settings.observed_torque_box ? "the box of torques used by the walks (max |u_i| so far)"
-                                     : "the full torque box")
-    << "; raw maxima times margin " << settings.margin;
+  m << (settings.method == BoundsMethod::Samples
+            ? std::string("control::SampleEstimator (eqs. 24, 49-51): CLF bounds at every sample, row bounds "
+                          "(Delta_1, Delta_2) fitted so that ") +
+                  (settings.two_sided ? "|true - nominal row|" : "the worsening part of (true - nominal row)") +
+                  " <= Delta_1 + Delta_2 |nominal row| at every (state, torque) sample with the least tightening "
+                  "Delta_1 / (1 - Delta_2), Delta_2 <= " + std::to_string(settings.max_delta2)
+            : std::string("control::estimateUncertainty (eqs. 24, 49-51), projection split, the off-axis part "
+                          "bounded over ") +
+                  (settings.observed_torque_box ? "the box of torques used by the walks" : "the full torque box"))
+    << "; between the nominal 32 kg model and loaded models (" << loads.size() << " loads 0.." << settings.load_max
+    << " kg at the torso, position " << f.load_position << ") over " << n_states << " samples (every "
+    << settings.state_stride << "th control sample) of walks with the CLF-QP and the CBF-CLF-QP, then "
+    << settings.robust_passes << " pass(es) of the robust CBF-CLF-QP with the bounds so far; the last "
+    << settings.cutoff << " s before a failure left out (" << settings.walks_per_load
+    << " terrains per load, seeds from " << settings.seed << "); each step on its own gait and barrier window; margin "
+    << settings.margin;
   f.method = m.str();
   return f;
 }

@@ -34,21 +34,31 @@ BoundsFile loadBoundsFile(const std::string& path);
 std::string boundsToYaml(const BoundsFile& file);
 void saveBoundsFile(const BoundsFile& file, const std::string& path);
 
+enum class BoundsMethod {
+  Samples,     // control::SampleEstimator: row bounds fitted to the walks' (state, torque) samples (default)
+  Projection,  // control::estimateUncertainty: projection split, off-axis part over a torque box
+};
+
 struct BoundsSettings {
+  BoundsMethod method = BoundsMethod::Samples;
+  double max_delta2 = 0.9;  // Samples: cap on the fitted Delta_2 of a row, in [0, 1)
+  bool two_sided = false;   // Samples: fit |error| (the paper's norm bound) instead of the worsening side only
+  int robust_passes = 2;    // walks of the robust controller with the bounds so far, each followed by a re-fit
   double load_max = 15.0;   // kg; family: loads 0, load_max/n, ..., load_max (n = load_steps)
   int load_steps = 6;
   double margin = 1.2;      // >= 1, multiplies every raw maximum
   int walks_per_load = 2;   // walks (terrain seeds 1..walks_per_load) per load that generate the states
   int state_stride = 5;     // keep every state_stride-th control sample
   std::uint64_t seed = 1000;  // first terrain seed
-  bool observed_torque_box = false;  // bound r mu over the torques the walks used, not the full +-150 N m box
+  bool observed_torque_box = false;  // Projection: bound r mu over the torques the walks used, not +-150 N m
   double cutoff = 0.2;      // s: states of the last `cutoff` seconds before a failure are left out (a fall)
   void validate() const;    // std::invalid_argument naming the field
 };
 
-// Generates states by walking the loaded true plants with the CLF-QP (no footstep barriers) and then with the
-// robust controller (B) using the first-pass bounds (states of the last `cutoff` s before a failure left out), and returns the largest uncertainty over (state, load) pairs times
-// the margin (eqs. 24, 49-51 via control::estimateUncertainty). Progress lines go to `log` if not null.
+// Walks the loaded true plants (loads 0..load_max) with the CLF-QP and the CBF-CLF-QP, fits the bounds to their
+// samples, then `robust_passes` times walks them with the robust controller (B) using the bounds so far and
+// re-fits over all samples (the last `cutoff` s before a failure left out). Each step is evaluated on the gait it
+// tracked and on its barrier window. Margin applied. Progress lines go to `log` if not null.
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
                                 std::ostream* log = nullptr);
 
