@@ -38,6 +38,8 @@ struct OptimizeArgs {
   double speed = 0.0;  // 0: free
   int degree = 5;
   double max_seconds = 240.0;
+  double clearance_floor = GaitOptimizerSettings{}.clearance_floor;
+  double descent_rate = GaitOptimizerSettings{}.descent_rate;
   std::string model;
   std::string out;
   std::string init;
@@ -49,6 +51,13 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--degree", a.degree, "Bezier degree of the virtual constraints")->check(CLI::Range(4, 12));
   sub->add_option("--model", a.model, "Model file (default: models/rabbit.yaml)");
   sub->add_option("--max-seconds", a.max_seconds, "Optimisation time budget per gait (s)")->check(CLI::PositiveNumber);
+  sub->add_option("--clearance-floor", a.clearance_floor,
+                  "Swing foot height h(s) >= c 4 s (1 - s) at the samples (m)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  sub->add_option("--descent-rate", a.descent_rate, "Swing foot dh/dtheta <= -rate at impact (m/rad)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
@@ -57,6 +66,8 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
   if (a.speed > 0.0) s.speed = a.speed;
   s.degree = a.degree;
   s.max_seconds = a.max_seconds;
+  s.clearance_floor = a.clearance_floor;
+  s.descent_rate = a.descent_rate;
   return s;
 }
 
@@ -64,6 +75,7 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
   std::string c = "rcbf gait optimize --step-length " + shortNumber(step_length);
   if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
   c += " --degree " + std::to_string(a.degree);
+  c += " --clearance-floor " + shortNumber(a.clearance_floor) + " --descent-rate " + shortNumber(a.descent_rate);
   if (!a.model.empty()) c += " --model " + a.model;
   if (!a.init.empty()) c += " --init " + a.init;
   return c + " --out " + out;
@@ -135,8 +147,9 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
           std::ostringstream name;
           name << "rabbit_" << std::fixed << std::setprecision(2) << L << ".yaml";
           const std::string out = (fs::path(lib.out) / name.str()).string();
-          std::string how = "rcbf gait library --out " + lib.out + " (step " + shortNumber(L) + " m, degree " +
-                            std::to_string(lib.degree) +
+          std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
+                            " --descent-rate " + shortNumber(lib.descent_rate) + " --out " + lib.out + " (step " +
+                            shortNumber(L) + " m, degree " + std::to_string(lib.degree) +
                             (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
           all = optimizeOne(lib, rabbit, L, out, init, how) && all;
           const GaitFile g = loadGait(out);
