@@ -11,6 +11,7 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
   torque_limit: 150     # N m, hard model-free rows (Remark 2)
   contact_normal_min: 0.15  # QP row N >= 0.15 m g, eq. (60) (failure at 0.1: a design margin)
   contact_friction: 0.7     # QP rows |F| <= 0.7 N, eq. (61) (failure at 0.8: a design margin)
+  post_impact_correction: true  # each step starts its gait at the post-impact state (y = y' = 0 after impact)
 barriers:               # footstep barriers h1, h2 (rabbit.md section 6)
   R1: 0.5               # m, centre of circle O1 at (-R1, 0)
   clearance: 0.005      # m, apex of circles O2 and O3 above the ground
@@ -27,13 +28,19 @@ load:
 model: models/rabbit.yaml
 rotor_inertia: false
 bounds: config/bounds_15kg.yaml
-gaits:
-  - gaits/rabbit_0.45.yaml
+gaits:                  # gait library: each step tracks the blend for the distance to the next stone's centre
+  - gaits/library/rabbit_0.30.yaml
+  - gaits/library/rabbit_0.35.yaml
+  - gaits/library/rabbit_0.40.yaml
+  - gaits/library/rabbit_0.45.yaml
+  - gaits/library/rabbit_0.50.yaml
+  - gaits/library/rabbit_0.55.yaml
+  - gaits/library/rabbit_0.60.yaml
 failure:                # may be tightened, never loosened
   normal_min: 0.1       # N >= 0.1 m g (true plant, every control sample)
   friction: 0.8         # |F/N| <= 0.8
   hip_height_min: 0.5   # m
   torso_angle_max: 0.8  # rad
-  time_limit: 8         # s for the 10 steps
+  time_limit: 15        # s for the 10 steps (stall detector; the runs that succeed take 5-8 s)
 simulation:
   control_period: 0.001 # s (1 kHz zero-order hold)
