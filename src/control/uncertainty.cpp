@@ -221,10 +221,10 @@ void fitRowBound(const std::vector<double>& error, const std::vector<double>& ab
     if (v < best_val) best_val = v, best = d2;
   }
   const double lo = std::max(0.0, best - max_delta2 / n), hi = std::min(max_delta2, best + max_delta2 / n);
-  for (int i = 0; i <= n; ++i) {
+  for (int i = 0; i <= n; ++i) {  // ties go to the smaller D2 (a larger one only tightens the row elsewhere)
     const double d2 = lo + (hi - lo) * i / n;
     const double v = tightening(d2);
-    if (v < best_val) best_val = v, best = d2;
+    if (v < best_val || (v == best_val && d2 < best)) best_val = v, best = d2;
   }
   delta2 = best;
   delta1 = d1Of(best);
