@@ -6,6 +6,7 @@
 namespace rcbf::model {
 
 void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q) {
+  if (ws.fk_revision == model.revision() && ws.fk_q.size() == q.size() && ws.fk_q == q) return;
   const int n = model.linkCount();
   for (int i = 0; i < n; ++i) {
     const Link& L = model.links()[i];
@@ -15,10 +16,13 @@ void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q)
       ws.origin[0] = model.base() == Base::Floating ? Vec2(q[0], q[1]) : model.rootPosition();
     } else {
       ws.phi[i] = ws.phi[L.parent] + qi;
-      ws.origin[i] = ws.origin[L.parent] + detail::rotate(ws.phi[L.parent], L.joint);
+      ws.origin[i] = ws.origin[L.parent] + detail::rotate(ws.cs[L.parent], L.joint);
     }
-    ws.com[i] = ws.origin[i] + detail::rotate(ws.phi[i], L.com);
+    ws.cs[i] = Vec2(std::cos(ws.phi[i]), std::sin(ws.phi[i]));
+    ws.com[i] = ws.origin[i] + detail::rotate(ws.cs[i], L.com);
   }
+  ws.fk_revision = model.revision();
+  ws.fk_q = q;
 }
 
 void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v) {
@@ -43,7 +47,7 @@ void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q,
 Vec2 pointPosition(const Planar& model, Workspace& ws, const ConstVecRef& q, int point) {
   forwardKinematics(model, ws, q);
   const Point& P = model.point(point);
-  return ws.origin[P.link] + detail::rotate(ws.phi[P.link], P.offset);
+  return ws.origin[P.link] + detail::rotate(ws.cs[P.link], P.offset);
 }
 
 const Jacobian& pointJacobian(const Planar& model, Workspace& ws, const ConstVecRef& q, int point) {
@@ -63,7 +67,7 @@ Vec2 pointVelocity(const Planar& model, Workspace& ws, const ConstVecRef& q, con
 Vec2 pointJdotQdot(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v, int point) {
   forwardKinematics(model, ws, q, v);
   const Point& P = model.point(point);
-  const Vec2 p = ws.origin[P.link] + detail::rotate(ws.phi[P.link], P.offset);
+  const Vec2 p = ws.origin[P.link] + detail::rotate(ws.cs[P.link], P.offset);
   // With a = 0 only centripetal terms remain: each link on the chain contributes -omega^2 times the segment from
   // its frame origin to the next origin on the chain (or to the point).
   Vec2 acc = Vec2::Zero();

@@ -1,12 +1,19 @@
 // model::Planar (the immutable tree description) and model::Workspace.
 #include "rcbf/model/planar.hpp"
 
+#include <atomic>
 #include <stdexcept>
 
 namespace rcbf::model {
+namespace {
+std::uint64_t nextRevision() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+}  // namespace
 
 Planar::Planar(Base base, Vec2 gravity, Vec2 root_position)
-    : base_(base), gravity_(gravity), root_position_(root_position) {
+    : revision_(nextRevision()), base_(base), gravity_(gravity), root_position_(root_position) {
   if (!gravity.allFinite()) throw std::invalid_argument("Planar: gravity: expected finite numbers");
 }
 
@@ -29,6 +36,7 @@ int Planar::addLink(const Link& link) {
   for (const Link& l : links_)
     if (l.name == link.name) throw std::invalid_argument(who + "name: already used");
   links_.push_back(link);
+  revision_ = nextRevision();
   return linkCount() - 1;
 }
 
@@ -63,6 +71,7 @@ Workspace::Workspace(const Planar& model)
     : M(MatrixX::Zero(model.nv(), model.nv())),
       h(VectorX::Zero(model.nv())),
       tau(VectorX::Zero(model.nv())),
-      J(Jacobian::Zero(2, model.nv())) {}
+      J(Jacobian::Zero(2, model.nv())),
+      fk_q(VectorX::Zero(model.nq())) {}
 
 }  // namespace rcbf::model

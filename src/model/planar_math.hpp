@@ -11,6 +11,10 @@ inline Vec2 rotate(double phi, const Vec2& b) {
   const double c = std::cos(phi), s = std::sin(phi);
   return {c * b.x() + s * b.y(), -s * b.x() + c * b.y()};
 }
+// The same with (cos phi, sin phi) precomputed (Workspace::cs).
+inline Vec2 rotate(const Vec2& cs, const Vec2& b) {
+  return {cs.x() * b.x() + cs.y() * b.y(), -cs.y() * b.x() + cs.x() * b.y()};
+}
 // omega x r for a unit angular velocity about +y: the velocity of r's tip per rad/s.
 inline Vec2 perp(const Vec2& r) { return {r.y(), -r.x()}; }
 // (r x f)_y, the y moment of force f applied at r.

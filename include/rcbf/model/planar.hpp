@@ -17,6 +17,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -83,8 +84,12 @@ class Planar {
   // Index of the link called `name`; throws std::invalid_argument if there is none.
   int linkIndex(const std::string& name) const;
   double totalMass() const;             // kg
+  // Identifies the link data: unique per constructed or modified model, kept by copies (same data). Lets a
+  // Workspace skip a repeated position pass (forwardKinematics).
+  std::uint64_t revision() const { return revision_; }
 
  private:
+  std::uint64_t revision_;
   Base base_;
   Vec2 gravity_;
   Vec2 root_position_;
@@ -103,12 +108,18 @@ struct Workspace {
   // Link kinematics of the last call (world frame): absolute angle, angular velocity and acceleration,
   // frame origin, COM position, COM velocity and acceleration.
   std::array<double, kMaxLinks> phi{}, omega{}, alpha{};
+  std::array<Vec2, kMaxLinks> cs{};       // (cos phi, sin phi) of each link, computed once per forwardKinematics
+  // The configuration (and model) of the last position pass: forwardKinematics(q) returns at once when called
+  // again with the same model and the same q (the algorithms below each start with it).
+  std::uint64_t fk_revision = 0;  // Planar::revision() of the last pass (0: none)
+  VectorX fk_q;
   std::array<Vec2, kMaxLinks> origin{}, com{}, com_vel{}, com_acc{};
   std::array<Vec2, kMaxLinks> force{};    // rnea backward pass: force transmitted through each joint, N
   std::array<double, kMaxLinks> moment{}; // rnea backward pass: moment about each joint, N m
 };
 
-// Positions of all link frames and COMs: fills ws.phi, ws.origin, ws.com.
+// Positions of all link frames and COMs: fills ws.phi, ws.cs, ws.origin, ws.com (skipped when q and the model
+// are those of the previous call on ws).
 void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q);
 // Positions and velocities: also fills ws.omega, ws.com_vel.
 void forwardKinematics(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v);
