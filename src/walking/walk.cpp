@@ -7,6 +7,7 @@
 #include "rcbf/walking/bounds_rabbit.hpp"
 #include "rcbf/walking/footstep_stance_barrier.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
+#include "rcbf/walking/rabbit_system.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -36,47 +37,6 @@ ControllerKind controllerKindFromString(const std::string& name) {
 
 bool usesFootstepBarriers(ControllerKind k) { return k == ControllerKind::Nominal || k == ControllerKind::Robust; }
 bool isRobust(ControllerKind k) { return k == ControllerKind::Robust || k == ControllerKind::RobustClf; }
-
-namespace {
-
-// The true plant as a hybrid system: pinned stance flow, swing-foot guard, impact map with relabelling.
-class TruePlant final : public hybrid::HybridSystem {
- public:
-  TruePlant(const Rabbit& rabbit, double friction) : rabbit_(rabbit), ws_(rabbit), impact_{friction} {}
-  int stateSize() const override { return kNx; }
-  int inputSize() const override { return kNu; }
-  void flow(double, const hybrid::ConstVecRef& x, const hybrid::ConstVecRef& u, hybrid::VecRef xdot) override {
-    const Vec10 xs = x;
-    const Vec4 us = u;
-    xdot.head<kNq>() = xs.tail<kNq>();
-    xdot.tail<kNq>() = acceleration(rabbit_, ws_, xs, us);
-  }
-  int guardCount() const override { return 1; }
-  void guards(double, const hybrid::ConstVecRef& x, hybrid::VecRef g) override {
-    const Vec5 q = x.head<kNq>();
-    g[0] = swingFootHeight(rabbit_, ws_, q);
-  }
-  bool guardEnabled(int, double, const hybrid::ConstVecRef& x) override {
-    const Vec10 xs = x;
-    return guardArmed(rabbit_, ws_, xs);
-  }
-  hybrid::ResetResult reset(int, double, const hybrid::ConstVecRef& x_minus) override {
-    const ImpactResult imp = impactMap(rabbit_, ws_, Vec10(x_minus), impact_);
-    hybrid::ResetResult r;
-    r.x_plus = imp.x_plus;
-    r.valid = imp.valid;
-    r.reason = imp.reason;
-    r.diagnostics = {{"step_length", imp.step_length}, {"impulse_F", imp.impulse[0]}, {"impulse_N", imp.impulse[1]}};
-    return r;
-  }
-
- private:
-  const Rabbit& rabbit_;
-  RabbitWorkspace ws_;
-  ImpactSettings impact_;
-};
-
-}  // namespace
 
 control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
   control::ControllerSettings s;
@@ -279,7 +239,9 @@ WalkResult Walker::walk(const WalkOptions& options) {
     }
   } observer(monitor, beginStep);
 
-  TruePlant plant(truth, I.config.failure.friction);
+  RabbitSystemSettings plant_settings;
+  plant_settings.impact.friction = I.config.failure.friction;
+  RabbitSystem plant(truth, plant_settings);
   hybrid::SimulationSettings ss;
   ss.t_final = I.config.failure.time_limit;
   ss.control_period = I.config.control_period;
