@@ -5,12 +5,15 @@
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/reference/alglib_qp.hpp"
 #include "rcbf/version.hpp"
+#include "rcbf/walking/walk.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <map>
+#include <tuple>
 #include <vector>
 
 namespace {
@@ -56,10 +59,17 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
                              int alglib_count) {
   int n = 0, p = 0, m = 0;
   bool bounds = false;
+  std::map<std::tuple<int, int, int, bool>, int> sizes;  // (n, p, m, bounds) -> how many problems
   for (const Problem& P : problems) {
     n = std::max(n, P.n()), p = std::max(p, P.p()), m = std::max(m, P.m());
-    bounds = bounds || P.lb.size() || P.ub.size();
+    const bool b = P.lb.size() || P.ub.size();
+    bounds = bounds || b;
+    ++sizes[{P.n(), P.p(), P.m(), b}];
   }
+  nlohmann::json size_list = nlohmann::json::array();
+  for (const auto& [key, count] : sizes)
+    size_list.push_back({{"n", std::get<0>(key)}, {"p", std::get<1>(key)}, {"m", std::get<2>(key)},
+                         {"bounds", std::get<3>(key)}, {"problems", count}});
   qp::Solver solver;
   solver.setup(n, p, m, bounds);
   qp::Settings cold;
@@ -70,10 +80,12 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
   const Timing ref = bestOfPasses(sub, std::max(1, passes / 2), [](const Problem& P) { reference::solveAlglib(P); });
 
   int solved = 0, iterations = 0, ref_failed = 0;
+  std::map<std::string, int> statuses;
   double max_diff = 0.0;
   for (size_t k = 0; k < problems.size(); ++k) {
     const Result& r = solver.solve(problems[k], cold);
     solved += r.status == qp::Status::Solved;
+    ++statuses[qp::toString(r.status)];
     iterations += r.iterations;
     if (k >= sub.size()) continue;
     const Result a = reference::solveAlglib(problems[k]);
@@ -87,14 +99,51 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
           {"n", n},
           {"p", p},
           {"m", m},
+          {"bounds", bounds},
+          {"sizes", size_list},
           {"problems", problems.size()},
-          {"ours", {{"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved},
+          {"ours", {{"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved}, {"statuses", statuses},
                     {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()}}},
           {"alglib", {{"problems", sub.size()}, {"median_us", ref.median_us}, {"p99_us", ref.p99_us},
                       {"not_both_solved", ref_failed}}},
           {"ratio_median", ref.median_us / ours.median_us},
           {"ratio_p99", ref.p99_us / ours.p99_us},
           {"max_solution_diff_rel", max_diff}};
+}
+
+// The main QPs of walking runs (nominal controller with no load, robust controller with 15 kg), recorded with
+// WalkOptions::on_control_step from Controller::lastProblem(): at most max_problems / 2 a run, evenly spaced
+// over the run. A run that fails early still contributes the QPs it solved; `runs` reports how far each got.
+std::vector<Problem> recordWalkingQps(const std::string& config_path, std::uint64_t seed, int max_problems,
+                                      nlohmann::json& runs) {
+  using namespace rcbf::walking;
+  const ExperimentConfig cfg = loadExperimentConfig(config_path.empty() ? resolvePath("config/experiment.yaml")
+                                                                        : config_path);
+  Walker walker(cfg);
+  std::vector<Problem> problems;
+  for (auto [kind, load] : {std::pair{ControllerKind::Nominal, 0.0}, std::pair{ControllerKind::Robust, 15.0}}) {
+    WalkOptions o;
+    o.controller = kind;
+    o.load = load;
+    o.seed = seed;
+    std::vector<Problem> run;
+    o.on_control_step = [&run](const control::Controller& c) { run.push_back(c.lastProblem()); };
+    const WalkResult r = walker.walk(o);
+    const size_t keep = std::min(run.size(), static_cast<size_t>(std::max(1, max_problems / 2)));
+    for (size_t k = 0; k < keep; ++k) problems.push_back(std::move(run[k * run.size() / keep]));
+    runs.push_back({{"controller", toString(kind)},
+                    {"load_kg", load},
+                    {"terrain_seed", seed},
+                    {"success", r.success},
+                    {"failure", r.failure ? std::string(toString(r.failure->reason)) + ": " + r.failure->detail : ""},
+                    {"steps", r.landings.size()},
+                    {"sim_time_s", r.sim_time},
+                    {"control_steps", r.control_steps},
+                    {"qp_fallbacks", r.qp_fallbacks},
+                    {"qps_recorded", run.size()},
+                    {"qps_benchmarked", keep}});
+  }
+  return problems;
 }
 
 }  // namespace rcbf::cli
@@ -107,12 +156,20 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
   struct Options {
     int problems = 2000, alglib = 200, passes = 5;
     unsigned long seed = 1;
+    int walking = 4000;
+    std::uint64_t terrain_seed = 3;
+    std::string config;
   };
   auto opt = std::make_shared<Options>();
   sub->add_option("--problems", opt->problems, "Problems per size class (fresh data each solve)")->check(CLI::PositiveNumber);
   sub->add_option("--alglib-problems", opt->alglib, "How many of them ALGLIB solves too")->check(CLI::PositiveNumber);
   sub->add_option("--passes", opt->passes, "Passes; the best is reported")->check(CLI::PositiveNumber);
   sub->add_option("--seed", opt->seed, "LCG seed");
+  sub->add_option("--walking-problems", opt->walking,
+                  "At most this many QPs recorded from walking runs (0: skip the walking class)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--terrain-seed", opt->terrain_seed, "Terrain seed of the walking runs");
+  sub->add_option("--config", opt->config, "Experiment config YAML of the walking runs (default: config/experiment.yaml)");
   sub->callback([opt, &run] {
     run = [opt] {
       nlohmann::json classes = nlohmann::json::array();
@@ -123,6 +180,16 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
         for (int k = 0; k < opt->problems; ++k) problems.push_back(rcbf::qp::randomBenchProblem(rng, n, m));
         classes.push_back(rcbf::cli::benchProblems("random_n" + std::to_string(n) + "_m" + std::to_string(m),
                                                    problems, opt->passes, opt->alglib));
+      }
+      nlohmann::json runs = nlohmann::json::array();
+      if (opt->walking > 0) {
+        const std::vector<rcbf::qp::Problem> walking =
+            rcbf::cli::recordWalkingQps(opt->config, opt->terrain_seed, opt->walking, runs);
+        if (!walking.empty()) {
+          nlohmann::json c = rcbf::cli::benchProblems("walking", walking, opt->passes, opt->alglib);
+          c["runs"] = runs;
+          classes.push_back(c);
+        }
       }
       const nlohmann::json out = {
           {"bench", "qp"},
