@@ -5,8 +5,8 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
   p: 100                # CLF slack weight, eqs. (13, 18)
   p1: 100               # robust CLF slack weights, eqs. (42, 59)
   p2: 100
-  gamma: 400            # CBF gain (exponential CBF h' >= -gamma h), 1/s (tuned: docs/results.md)
-  gamma_b: 400          # h = gamma_b g + g', eq. (20), 1/s
+  gamma: 800            # CBF gain (exponential CBF h' >= -gamma h), 1/s (tuned: docs/results.md)
+  gamma_b: 800          # h = gamma_b g + g', eq. (20), 1/s
   reciprocal: false     # true: reciprocal CBF of eq. (17)
   torque_limit: 150     # N m, hard model-free rows (Remark 2)
   contact_normal_min: 0.15  # QP row N >= 0.15 m g, eq. (60) (failure at 0.1: a design margin)
