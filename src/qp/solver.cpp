@@ -102,14 +102,14 @@ struct Solver::Impl {
   int nmax = 0, pmax = 0, mmax = 0;
   bool bounds = false;
   int ld = 0;
-  // Sizes of the current problem; mt = m + (bounds ? n : 0) rows of Mt.
-  int n = 0, p = 0, m = 0, mt = 0;
+  // Sizes of the current problem; mt = m + (bounds ? n : 0) rows and bounds (the scan), ldm = p + mt.
+  int n = 0, p = 0, m = 0, mt = 0, ldm = 0;
   int nn = 0;                   // n rounded up to a multiple of 4: length of the padded v-space vectors
   bool has_bounds = false;
   bool diagonal = false;        // H diagonal: L = diag(sqrt(H_ii)), no Cholesky
   Eigen::MatrixXd L;            // ld x ld: Cholesky factor of H (lower triangle)
   Eigen::VectorXd dinv;         // n: 1 / L_jj
-  Eigen::VectorXd Mt;           // mt x n column-major: v-space normals of rows and bounds, [C; I] L^-T
+  Eigen::VectorXd Mt;           // ldm x n column-major, row = constraint id: v-space normals [A; C; I] L^-T
   Eigen::MatrixXd Q;            // ld x ld: columns 0..q-1 orthonormal basis of the active v-space normals
   Eigen::MatrixXd R;            // ld x ld: upper triangular, M_A = Q1 R
   Eigen::MatrixXd At;           // n x p: equality normals as contiguous columns
@@ -190,7 +190,7 @@ void Solver::Impl::allocate(int n_, int p_, int m_, bool bounds_) {
   ld = (nmax + 3) & ~3;
   L.setZero(ld, ld);
   dinv.resize(nmax);
-  Mt.resize(static_cast<Eigen::Index>(mmax + nmax) * nmax);
+  Mt.resize(static_cast<Eigen::Index>(pmax + mmax + nmax) * nmax);
   Q.setZero(ld, ld);
   R.setZero(ld, ld);
   At.resize(nmax, pmax);
@@ -304,8 +304,8 @@ void Solver::Impl::ltsolve(double* __restrict w) const {
 }
 
 // Equality normals into contiguous columns, raw and v-space bounds into tables indexed by id, the violation
-// thresholds tol * (||n|| + |bound|) of both sides and 1 / ||n||, and Mt = [C; I] L^-T (Mt L' = [C; I], solved
-// column by column: contiguous axpys of length mt).
+// thresholds tol * (||n|| + |bound|) of both sides and 1 / ||n||, and Mt = [A; C; I] L^-T (Mt L' = [A; C; I],
+// solved column by column: contiguous axpys of length ldm).
 void Solver::Impl::loadData(const Problem& P, double tol) {
   const double* A = P.A.data();
   const double* C = P.C.data();
@@ -324,45 +324,47 @@ void Solver::Impl::loadData(const Problem& P, double tol) {
   Cm = C;
   const int nb = has_bounds ? n : 0;
   mt = m + nb;
+  ldm = p + mt;
   double* __restrict Mv = Mt.data();
-  for (int k = 0; k < n; ++k) {
-    double* __restrict col = Mv + static_cast<Eigen::Index>(k) * mt;
+  double* __restrict sc = scale.data() + p;
+  for (int i = 0; i < m; ++i) sc[i] = 0.0;
+  for (int k = 0; k < n; ++k) {  // copy [A; C; I] column by column; row norms of C on the way
+    double* __restrict col = Mv + static_cast<Eigen::Index>(k) * ldm;
+    const double* __restrict ak = A + static_cast<Eigen::Index>(k) * p;
     const double* __restrict ck = C + static_cast<Eigen::Index>(k) * m;
-    for (int i = 0; i < m; ++i) col[i] = ck[i];
-    for (int j = 0; j < nb; ++j) col[m + j] = 0.0;
-    if (nb) col[m + k] = 1.0;
+    for (int i = 0; i < p; ++i) col[i] = ak[i];
+    for (int i = 0; i < m; ++i) {
+      col[p + i] = ck[i];
+      sc[i] += ck[i] * ck[i];
+    }
+    for (int j = 0; j < nb; ++j) col[p + m + j] = 0.0;
+    if (nb) col[p + m + k] = 1.0;
   }
   if (diagonal) {
     for (int k = 0; k < n; ++k) {
-      double* __restrict col = Mv + static_cast<Eigen::Index>(k) * mt;
+      double* __restrict col = Mv + static_cast<Eigen::Index>(k) * ldm;
       const double f = dinv[k];
-      for (int i = 0; i < mt; ++i) col[i] *= f;
+      for (int i = 0; i < ldm; ++i) col[i] *= f;
     }
   } else {
     const double* Lm = L.data();
-    for (int k = 0; k < n; ++k) {  // column k of Mt L' = [C; I]: col_k = (B_k - sum_j<k L_kj col_j) / L_kk
-      double* __restrict col = Mv + static_cast<Eigen::Index>(k) * mt;
+    for (int k = 0; k < n; ++k) {  // column k of Mt L' = [A; C; I]: col_k = (B_k - sum_j<k L_kj col_j) / L_kk
+      double* __restrict col = Mv + static_cast<Eigen::Index>(k) * ldm;
       int j = 0;
       for (; j + 1 < k; j += 2) {
         const double f0 = Lm[k + static_cast<Eigen::Index>(j) * ld], f1 = Lm[k + static_cast<Eigen::Index>(j + 1) * ld];
-        const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * mt;
-        const double* __restrict c1 = c0 + mt;
-        for (int i = 0; i < mt; ++i) col[i] -= f0 * c0[i] + f1 * c1[i];
+        const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
+        const double* __restrict c1 = c0 + ldm;
+        for (int i = 0; i < ldm; ++i) col[i] -= f0 * c0[i] + f1 * c1[i];
       }
       if (j < k) {
         const double f0 = Lm[k + static_cast<Eigen::Index>(j) * ld];
-        const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * mt;
-        for (int i = 0; i < mt; ++i) col[i] -= f0 * c0[i];
+        const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
+        for (int i = 0; i < ldm; ++i) col[i] -= f0 * c0[i];
       }
       const double f = dinv[k];
-      for (int i = 0; i < mt; ++i) col[i] *= f;
+      for (int i = 0; i < ldm; ++i) col[i] *= f;
     }
-  }
-  double* sc = scale.data() + p;
-  for (int i = 0; i < m; ++i) sc[i] = 0.0;
-  for (int k = 0; k < n; ++k) {  // row norms column by column (contiguous, vectorises)
-    const double* col = C + static_cast<Eigen::Index>(k) * m;
-    for (int i = 0; i < m; ++i) sc[i] += col[i] * col[i];
   }
   double* cx0 = tmp.data();
   if (m) matVec(C, m, m, n, x0.data(), cx0);
@@ -398,14 +400,8 @@ void Solver::Impl::loadData(const Problem& P, double tol) {
 // outside the span (cancellation: the first pass leaves mp off orthogonal by ~eps ||m|| / ||mp||).
 void Solver::Impl::prepare(int id, int s) {
   double* __restrict m_ = mq.data();
-  if (id < p) {
-    const double* a = At.data() + id * n;
-    for (int k = 0; k < n; ++k) m_[k] = s * a[k];
-    lsolve(m_);
-  } else {
-    const double* row = Mt.data() + (id - p);
-    for (int k = 0; k < n; ++k) m_[k] = s * row[static_cast<Eigen::Index>(k) * mt];
-  }
+  const double* row = Mt.data() + id;
+  for (int k = 0; k < n; ++k) m_[k] = s * row[static_cast<Eigen::Index>(k) * ldm];
   for (int k = n; k < nn; ++k) m_[k] = 0.0;
   dn2 = dotP(m_, m_, nn);
   double* __restrict dv = d.data();
@@ -609,7 +605,7 @@ void Solver::Impl::refine(const Problem& P) {
 // of row i is l_i - c_i'x or c_i'x - u_i and the threshold tol * (||c_i|| + |bound|); false if there is none.
 // The values n'x - n'x0 of all rows and bounds are Mt v. Branch-free: one pass of max operations.
 bool Solver::Impl::mostViolated(int& id_out, int& s_out, double& slack_out) {
-  matVec(Mt.data(), mt, mt, n, v.data(), sv.data());
+  matVec(Mt.data() + p, mt, ldm, n, v.data(), sv.data());
   const double* __restrict lov = elo.data();
   const double* __restrict hiv = ehi.data();
   const double* __restrict isc = inv_scale.data() + p;

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <iostream>
 
 namespace rcbf::qp {
@@ -57,7 +58,9 @@ TEST(QpRandom, TenThousandConstructedProblems) {
         // ALGLIB's interior point stops short on degenerate / ill-conditioned problems: the known solution x*
         // decides. Ours must be the closer one, by far, and ALGLIB must not reach a lower objective while feasible.
         EXPECT_LT(100.0 * star, relDiff(a.x, c.x_star)) << "problem " << t << " differs from ALGLIB by " << diff;
-        if (kkt(c.P, a).primal < 1e-9) EXPECT_LE(r.objective, a.objective + 1e-9 * (1.0 + std::abs(a.objective))) << t;
+        if (kkt(c.P, a).primal < 1e-9) {
+          EXPECT_LE(r.objective, a.objective + 1e-9 * (1.0 + std::abs(a.objective))) << t;
+        }
         worst_disagree = std::max(worst_disagree, diff);
       }
     }
@@ -69,6 +72,30 @@ TEST(QpRandom, TenThousandConstructedProblems) {
             << worst_disagree << "\n";
   // ALGLIB's dense IPM reaches 1e-6 on about 90 % of these problems (measured); a drop means a regression.
   EXPECT_GE(agree, 0.85 * compared);
+}
+
+// The same construction with three more seeds, ours only (no ALGLIB): 30 000 problems more, KKT from the raw
+// data and the known x* on every one.
+TEST(QpRandom, ThreeMoreSeeds) {
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    Lcg rng(seed);
+    Solver solver;
+    double worst_kkt = 0, worst_star = 0;
+    for (int t = 0; t < 10000; ++t) {
+      const int n = rng.integer(1, 30), m = rng.integer(0, 60);
+      const Constructed c = randomKkt(rng, n, m);
+      const Result& r = solver.solve(c.P);
+      ASSERT_EQ(r.status, Status::Solved) << "seed " << seed << " problem " << t << " n " << n << " m " << m;
+      const auto k = kkt(c.P, r);
+      EXPECT_LT(k.worst(), 1e-9) << "seed " << seed << " problem " << t << ": " << k.str() << " cond " << c.cond;
+      const double star = relDiff(r.x, c.x_star);
+      EXPECT_LT(star, 1e-6) << "seed " << seed << " problem " << t << " cond " << c.cond;
+      worst_kkt = std::max(worst_kkt, k.worst());
+      worst_star = std::max(worst_star, star);
+    }
+    std::cout << "[ qp ] seed " << seed << ": 10000 solved, worst KKT " << worst_kkt << ", worst |x - x*| "
+              << worst_star << "\n";
+  }
 }
 
 }  // namespace
