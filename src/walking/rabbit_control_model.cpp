@@ -56,31 +56,32 @@ void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms
     throw std::invalid_argument("rabbit control model: state must have length 10, got " + std::to_string(x.size()));
   const Vec10 xs = x;
   const Vec5 q = xs.head<5>(), dq = xs.tail<5>();
+  // One pinned-dynamics evaluation and one factorisation of D for the outputs and the barriers.
   pinnedDynamics(rabbit_, ws_, q, dq);
-  outputDynamics(gait_, q, dq, ws_.D, ws_.H, outputs_);
+  const Eigen::LDLT<Mat5> ldlt(ws_.D);
+  ctx.swing.Dinv_B = ldlt.solve(inputMatrix());
+  ctx.swing.Dinv_H = ldlt.solve(ws_.H);
+  outputDynamicsFromSolved(gait_, q, dq, ctx.swing.Dinv_B, ctx.swing.Dinv_H, outputs_);
   out.y = outputs_.y;
   out.dy = outputs_.dy;
   out.Lf2y = outputs_.Lf2y;
   out.LgLfy = outputs_.LgLfy;
+  if (!barriers_.empty()) {
+    ctx.q = q;
+    ctx.dq = dq;
+    ctx.outputs = &outputs_;
+    const SwingFoot sf = swingFoot(rabbit_, ws_, xs);
+    ctx.swing.r = sf.p;
+    ctx.swing.r_dot = sf.v;
+    ctx.swing.J = sf.J;
+    ctx.swing.Jdot_dq = sf.Jdot_dq;
+  }
   if (settings_.contact_constraints) {
     const ContactRows rows = contactRows(groundReaction(rabbit_, ws_, xs), limits_);
     out.Acu = rows.A;
     out.bcu = rows.b;
   }
   if (barriers_.empty()) return;
-  // The barriers' context (pinnedDynamics is recomputed: groundReaction may have reused the workspace).
-  pinnedDynamics(rabbit_, ws_, q, dq);
-  const Eigen::LDLT<Mat5> ldlt(ws_.D);
-  ctx.q = q;
-  ctx.dq = dq;
-  ctx.outputs = &outputs_;
-  const SwingFoot sf = swingFoot(rabbit_, ws_, xs);
-  ctx.swing.r = sf.p;
-  ctx.swing.r_dot = sf.v;
-  ctx.swing.J = sf.J;
-  ctx.swing.Jdot_dq = sf.Jdot_dq;
-  ctx.swing.Dinv_B = ldlt.solve(inputMatrix());
-  ctx.swing.Dinv_H = ldlt.solve(ws_.H);
   int row = 0;
   for (const auto& b : barriers_) {
     const int n = b->count();

@@ -29,10 +29,13 @@ void outputKinematics(const Gait& gait, const Vec5& q, const Vec5& dq, OutputTer
 
 void outputDynamics(const Gait& gait, const Vec5& q, const Vec5& dq, const Mat5& D, const Vec5& H,
                     OutputTerms& out) {
-  outputKinematics(gait, q, dq, out);
   const Eigen::LDLT<Mat5> ldlt(D);
-  const Vec5 Dinv_H = ldlt.solve(H);
-  const Mat54 Dinv_B = ldlt.solve(inputMatrix());
+  outputDynamicsFromSolved(gait, q, dq, ldlt.solve(inputMatrix()), ldlt.solve(H), out);
+}
+
+void outputDynamicsFromSolved(const Gait& gait, const Vec5& q, const Vec5& dq, const Mat54& Dinv_B,
+                              const Vec5& Dinv_H, OutputTerms& out) {
+  outputKinematics(gait, q, dq, out);
   const double ds = out.phase.ds;
   out.Lf2y = -out.Jy * Dinv_H - out.ddhd * (ds * ds) - out.dhd * (out.phase.drift / gait.phase.range());
   out.LgLfy = out.Jy * Dinv_B;

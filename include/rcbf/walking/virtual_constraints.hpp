@@ -30,6 +30,9 @@ void outputKinematics(const Gait& gait, const Vec5& q, const Vec5& dq, OutputTer
 //   Lf2y = -Jy D^-1 H - h_d''(s) s'^2 - h_d'(s) drift / (theta- - theta+),  LgLfy = Jy D^-1 B.
 void outputDynamics(const Gait& gait, const Vec5& q, const Vec5& dq, const Mat5& D, const Vec5& H,
                     OutputTerms& out);
+// The same from ddq = Dinv_B u - Dinv_H (D^-1 B and D^-1 H already computed by the caller).
+void outputDynamicsFromSolved(const Gait& gait, const Vec5& q, const Vec5& dq, const Mat54& Dinv_B,
+                              const Vec5& Dinv_H, OutputTerms& out);
 
 // The point of Z at phase angle theta: q = Phi(theta) (y = 0) and the derivatives Phi', Phi'' in theta, so that
 // on Z  dq = Phi' theta'  and  ddq = Phi' theta'' + Phi'' theta'^2.
