@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 namespace {
 
@@ -53,14 +54,16 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--max-seconds", a.max_seconds, "Optimisation time budget per gait (s)")->check(CLI::PositiveNumber);
   sub->add_option("--clearance-floor", a.clearance_floor,
                   "Swing foot height h(s) >= c 4 s (1 - s) at the samples (m)")
-      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   sub->add_option("--descent-rate", a.descent_rate, "Swing foot dh/dtheta <= -rate at impact (m/rad)")
-      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 }
 
 GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
+  if (!(a.clearance_floor >= 0.0 && a.clearance_floor < 1.0))
+    throw std::invalid_argument("--clearance-floor: expected a value in [0, 1) m, got " + shortNumber(a.clearance_floor));
+  if (!(a.descent_rate > 0.0 && a.descent_rate < 10.0))
+    throw std::invalid_argument("--descent-rate: expected a value in (0, 10) m/rad, got " + shortNumber(a.descent_rate));
   GaitOptimizerSettings s;
   s.step_length = step_length;
   if (a.speed > 0.0) s.speed = a.speed;

@@ -60,6 +60,7 @@ void GaitOptimizerSettings::validate() const {
   positive(friction, "friction");
   positive(clearance_mid, "clearance_mid");
   if (!(clearance_floor >= 0.0)) throw std::invalid_argument("gait optimizer: clearance_floor must be >= 0");
+  positive(descent_rate, "descent_rate");
   if (!(max_eigenvalue > 0.0 && max_eigenvalue < 1.0))
     throw std::invalid_argument("gait optimizer: max_eigenvalue must be in (0, 1), got " + fmt(max_eigenvalue));
   positive(min_phase_velocity, "min_phase_velocity");

@@ -106,6 +106,10 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
       {"walk --controller fast --out " + dir.string(), "controller"},
       {"walk --load -3 --out " + dir.string(), "--load"},
       {"bounds --load-max -1 --out " + (dir / "b.yaml").string(), "--load-max"},
+      {"bounds --method guess --out " + (dir / "b.yaml").string(), "--method"},
+      {"bounds --max-delta2 1 --out " + (dir / "b.yaml").string(), "--max-delta2"},
+      {"bounds --robust-passes 11 --out " + (dir / "b.yaml").string(), "--robust-passes"},
+      {"gait optimize --clearance-floor -0.1 --out " + (dir / "g.yaml").string(), "--clearance-floor"},
   };
   for (const auto& c : cases) {
     const Output o = runRcbf(c.args);
