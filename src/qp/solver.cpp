@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 namespace rcbf::qp {
@@ -469,11 +470,12 @@ void Solver::Impl::dropFromFactor(int k, bool candidate) {
     act[i] = act[i + 1];
     side[i] = side[i + 1];
     u[i] = u[i + 1];
-    for (int row = 0; row <= i + 1; ++row) Rij(row, i) = Rij(row, i + 1);
   }
+  // Columns k+1..q-1 of R move left by one: one contiguous block (zeros below the subdiagonal move along).
+  if (k < q - 1) std::memmove(Rc(k), Rc(k + 1), sizeof(double) * static_cast<size_t>(q - 1 - k) * ld);
   u[q - 1] = u[q];
   u[q] = 0.0;
-  for (int row = 0; row < n; ++row) Rij(row, q - 1) = 0.0;
+  std::memset(Rc(q - 1), 0, sizeof(double) * ld);
   --q;
   for (int j = k; j < q; ++j) {
     double cc = Rij(j, j), ss = Rij(j + 1, j);
