@@ -87,10 +87,17 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
       j["control_step_us"] = {{"nominal", medianControlStep(cfg, walker, rec, ControllerKind::Nominal)},
                               {"robust", medianControlStep(cfg, walker, rec, ControllerKind::Robust)},
                               {"states", rec.trajectory.size()}};
+      // Best of several passes (the machine may be shared): the same walk, no recording.
       o.record = false;
-      const WalkResult w = walker.walk(o);
+      const int passes = 5;
+      WalkResult w = walker.walk(o);
+      for (int p = 1; p < passes; ++p) {
+        const WalkResult again = walker.walk(o);
+        if (again.wall_time < w.wall_time) w = again;
+      }
       j["walk"] = {{"controller", "robust"}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
-                   {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time}};
+                   {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time},
+                   {"passes", passes}};
       const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
       for (int jobs : {1, 2}) {
         std::filesystem::remove_all(dir);
