@@ -217,6 +217,40 @@ void bindControl(py::module_& m) {
         return estimateUncertainty(nominal, truths, states, s);
       }, py::arg("nominal"), py::arg("truths"), py::arg("states"), py::arg("settings") = EstimatorSettings());
 
+  // Row bounds fitted to closed-loop (state, input) samples (uncertainty.hpp, eq. 49 per row).
+  py::class_<InputSample>(m, "InputSample", "a state x and the input u applied there")
+      .def(py::init([](const VectorXd& x, const VectorXd& u) { return InputSample{x, u}; }), py::arg("x"),
+           py::arg("u"))
+      .def_readwrite("x", &InputSample::x)
+      .def_readwrite("u", &InputSample::u);
+  m.def("fit_row_bound", [](const std::vector<double>& error, const std::vector<double>& abs_rate,
+                            double max_delta2) {
+        double delta1 = 0.0, delta2 = 0.0;
+        fitRowBound(error, abs_rate, max_delta2, delta1, delta2);
+        return py::make_tuple(delta1, delta2);
+      }, py::arg("error"), py::arg("abs_rate"), py::arg("max_delta2"),
+      "(Delta_1, Delta_2): error[i] <= Delta_1 + Delta_2 abs_rate[i] for all i with the least tightening "
+      "Delta_1 / (1 - Delta_2), Delta_1 >= 0, Delta_2 in [0, max_delta2] (ties: the smaller Delta_2)");
+  py::class_<SampleEstimatorSettings>(m, "SampleEstimatorSettings")
+      .def(py::init([](double margin, double max_delta2, bool one_sided) {
+             return SampleEstimatorSettings{margin, max_delta2, one_sided};
+           }),
+           py::arg("margin") = 1.2, py::arg("max_delta2") = 0.9, py::arg("one_sided") = true)
+      .def_readwrite("margin", &SampleEstimatorSettings::margin)
+      .def_readwrite("max_delta2", &SampleEstimatorSettings::max_delta2)
+      .def_readwrite("one_sided", &SampleEstimatorSettings::one_sided);
+  py::class_<SampleEstimator>(m, "SampleEstimator",
+                              "collects (error, rate) pairs of every row over families of (nominal, truths, "
+                              "samples), then fits the bounds (fit_row_bound per row)")
+      .def(py::init<const Dimensions&>(), py::arg("dims"))
+      .def("add", &SampleEstimator::add, py::arg("nominal"), py::arg("truths"), py::arg("samples"),
+           "evaluates every true model and the nominal one at each sample (list of InputSample)")
+      .def("samples", &SampleEstimator::samples, "number of samples added so far")
+      .def("estimate", &SampleEstimator::estimate, py::arg("settings") = SampleEstimatorSettings());
+  m.def("estimate_uncertainty_from_samples", &estimateUncertaintyFromSamples, py::arg("nominal"),
+        py::arg("truths"), py::arg("samples"), py::arg("settings") = SampleEstimatorSettings(),
+        "one family: SampleEstimator(dims).add(...).estimate(settings)");
+
   // The controller.
   py::enum_<Mode>(m, "Mode")
       .value("Nominal", Mode::Nominal)
