@@ -1,6 +1,7 @@
 // rcbf.walking, experiment part: config files, terrain, one run (Walker, walk.hpp), its output files and the
-// campaign (campaign.hpp, walk_output.hpp), uncertainty bound files (bounds_rabbit.hpp).
-// walk() and run_campaign() release the GIL: they run C++ only (the campaign on its own worker threads).
+// campaign (campaign.hpp, walk_output.hpp), uncertainty bound files and their estimate (bounds_rabbit.hpp).
+// walk(), run_campaign() and estimate_rabbit_bounds() release the GIL: they run C++ only (the campaign on its own
+// worker threads), except a WalkOptions.on_control_step callable, which takes the GIL back for each call.
 #include "bindings.hpp"
 #include "rcbf/walking/bounds_rabbit.hpp"
 #include "rcbf/walking/campaign.hpp"
@@ -14,6 +15,8 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace py = pybind11;
@@ -23,6 +26,57 @@ namespace rcbf::python {
 namespace {
 
 using namespace rcbf::walking;
+
+// What WalkOptions.on_control_step receives: the const part of the walking controller (last_problem(), result(),
+// settings, bounds, dimensions). The controller is only alive during the call, so the view is invalidated when
+// the callback returns: a view kept by Python raises RuntimeError instead of reading freed memory, and the
+// callback cannot run compute() on (and so change the input of) the controller that is walking.
+struct ControllerView {
+  const control::Controller* controller = nullptr;
+  const control::Controller& get() const {
+    if (!controller) throw std::runtime_error("ControllerView: used after its on_control_step call returned");
+    return *controller;
+  }
+};
+
+// A Python callable as WalkOptions.on_control_step. walk() runs without the GIL and copies its options (into the
+// result and the feedback), so the copies share one reference through a shared_ptr (no Python reference counting
+// without the GIL); the last copy drops the callable with the GIL held, and each call takes the GIL. An exception
+// raised by the callable propagates out of walk() unchanged.
+struct PyStepHook {
+  std::shared_ptr<py::object> fn;
+
+  explicit PyStepHook(py::object f)
+      : fn(new py::object(std::move(f)), [](py::object* p) {
+          py::gil_scoped_acquire gil;
+          delete p;
+        }) {}
+  void operator()(const control::Controller& c) const {
+    py::gil_scoped_acquire gil;
+    py::object view = py::cast(ControllerView{&c});
+    struct Invalidate {
+      ControllerView* v;
+      ~Invalidate() { v->controller = nullptr; }
+    } invalidate{view.cast<ControllerView*>()};
+    (*fn)(view);
+  }
+};
+
+py::object stepHook(const WalkOptions& o) {
+  if (const auto* h = o.on_control_step.target<PyStepHook>()) return *h->fn;
+  return py::none();
+}
+
+void setStepHook(WalkOptions& o, const py::object& f) {
+  if (f.is_none()) {
+    o.on_control_step = nullptr;
+    return;
+  }
+  if (!PyCallable_Check(f.ptr()))
+    throw py::type_error("on_control_step: expected a callable f(controller) or None, got " +
+                         std::string(py::str(py::type::of(f).attr("__name__"))));
+  o.on_control_step = PyStepHook(f);
+}
 
 // The recorded trajectory as a dict of numpy arrays, one row per control sample: t, step, gait, stance_x,
 // x (N x 10), u (N x 4), lambda (N x 2, [F, N]), swing (N x 2), g1, g2, h1, h2, V, fallback.
@@ -100,7 +154,9 @@ void bindConfig(py::module_& m) {
       .def_readwrite("reciprocal", &ControllerTuning::reciprocal)
       .def_readwrite("torque_limit", &ControllerTuning::torque_limit)
       .def_readwrite("contact_normal_min", &ControllerTuning::contact_normal_min)
-      .def_readwrite("contact_friction", &ControllerTuning::contact_friction);
+      .def_readwrite("contact_friction", &ControllerTuning::contact_friction)
+      .def_readwrite("post_impact_correction", &ControllerTuning::post_impact_correction,
+                     "each step's gait starts at the actual post-impact state (start_gait_at)");
   py::class_<FailureCriteria>(m, "FailureCriteria")
       .def(py::init<>())
       .def_readwrite("normal_min", &FailureCriteria::normal_min)
@@ -144,6 +200,30 @@ void bindConfig(py::module_& m) {
       .def_readonly("version", &BoundsFile::version);
   m.def("load_bounds_file", &loadBoundsFile, py::arg("path"));
   m.def("bounds_for", &boundsFor, py::arg("file"), py::arg("dims"));
+  m.def("bounds_to_yaml", &boundsToYaml, py::arg("file"));
+
+  py::enum_<BoundsMethod>(m, "BoundsMethod")
+      .value("Samples", BoundsMethod::Samples)
+      .value("Projection", BoundsMethod::Projection);
+  py::class_<BoundsSettings>(m, "BoundsSettings", "estimate_rabbit_bounds settings (the options of rcbf bounds)")
+      .def(py::init<>())
+      .def_readwrite("method", &BoundsSettings::method)
+      .def_readwrite("max_delta2", &BoundsSettings::max_delta2)
+      .def_readwrite("two_sided", &BoundsSettings::two_sided)
+      .def_readwrite("robust_passes", &BoundsSettings::robust_passes)
+      .def_readwrite("load_max", &BoundsSettings::load_max)
+      .def_readwrite("load_steps", &BoundsSettings::load_steps)
+      .def_readwrite("margin", &BoundsSettings::margin)
+      .def_readwrite("walks_per_load", &BoundsSettings::walks_per_load)
+      .def_readwrite("state_stride", &BoundsSettings::state_stride)
+      .def_readwrite("seed", &BoundsSettings::seed)
+      .def_readwrite("observed_torque_box", &BoundsSettings::observed_torque_box)
+      .def_readwrite("cutoff", &BoundsSettings::cutoff)
+      .def("validate", &BoundsSettings::validate);
+  m.def("estimate_rabbit_bounds", [](const ExperimentConfig& config, const BoundsSettings& settings) {
+        return estimateRabbitBounds(config, settings);
+      }, py::arg("config"), py::arg("settings") = BoundsSettings(), py::call_guard<py::gil_scoped_release>(),
+      "the bounds file of rcbf bounds: walks of the loaded plants, row bounds fitted to their samples");
 }
 
 void bindWalker(py::module_& m) {
@@ -201,16 +281,35 @@ void bindWalker(py::module_& m) {
       .def_readonly("max_abs_torso", &RunExtremes::max_abs_torso)
       .def_readonly("samples", &RunExtremes::samples);
 
+  py::class_<ControllerView>(m, "ControllerView",
+                             "the walking controller as on_control_step sees it (valid during the call only)")
+      .def("last_problem", [](const ControllerView& v) { return v.get().lastProblem(); },
+           "a copy of the main QP of this step (rcbf.qp.Problem)")
+      .def("result", [](const ControllerView& v) { return v.get().result(); }, "a copy of this step's ControlResult")
+      .def_property_readonly("settings", [](const ControllerView& v) { return v.get().settings(); })
+      .def_property_readonly("bounds", [](const ControllerView& v) { return v.get().bounds(); })
+      .def_property_readonly("dimensions", [](const ControllerView& v) { return v.get().dimensions(); })
+      .def_property_readonly("valid", [](const ControllerView& v) { return v.controller != nullptr; });
+
   py::class_<WalkOptions>(m, "WalkOptions")
-      .def(py::init([](ControllerKind controller, double load, std::uint64_t seed, bool record) {
-             return WalkOptions{controller, load, seed, record};
+      .def(py::init([](ControllerKind controller, double load, std::uint64_t seed, bool record,
+                       const py::object& on_control_step) {
+             WalkOptions o;
+             o.controller = controller;
+             o.load = load;
+             o.seed = seed;
+             o.record = record;
+             setStepHook(o, on_control_step);
+             return o;
            }),
            py::arg("controller") = ControllerKind::Robust, py::arg("load") = 15.0, py::arg("seed") = 3,
-           py::arg("record") = false)
+           py::arg("record") = false, py::arg("on_control_step") = py::none())
       .def_readwrite("controller", &WalkOptions::controller)
       .def_readwrite("load", &WalkOptions::load)
       .def_readwrite("seed", &WalkOptions::seed)
-      .def_readwrite("record", &WalkOptions::record);
+      .def_readwrite("record", &WalkOptions::record)
+      .def_property("on_control_step", &stepHook, &setStepHook,
+                    "None or f(view: ControllerView), called after every control step with the GIL held");
   py::class_<WalkResult>(m, "WalkResult")
       .def_readonly("options", &WalkResult::options)
       .def_readonly("terrain", &WalkResult::terrain)
@@ -223,6 +322,8 @@ void bindWalker(py::module_& m) {
       .def_readonly("sim_time", &WalkResult::sim_time)
       .def_readonly("wall_time", &WalkResult::wall_time)
       .def_readonly("gait_per_step", &WalkResult::gait_per_step)
+      .def_readonly("step_gaits", &WalkResult::step_gaits,
+                    "the Gait tracked in each step started (blend, post-impact correction)")
       .def("trajectory", &trajectoryArrays, "recorded samples (WalkOptions.record) as a dict of numpy arrays");
 
   py::class_<Walker>(m, "Walker", "Runs walks of the stepping-stone experiment (one Walker per thread)")

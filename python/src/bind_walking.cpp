@@ -1,5 +1,6 @@
 // rcbf.walking: RABBIT (include/rcbf/walking/rabbit.hpp): stance and extended dynamics, impact map, ground
-// reaction, energies; the phase variable, gait files and the controllers' nominal model RabbitControlModel.
+// reaction, energies; the phase variable, gait files, the virtual constraints (output kinematics, the zero dynamics
+// surface, post-impact correction) and the controllers' nominal model RabbitControlModel.
 #include "bindings.hpp"
 #include "rcbf/control/controller.hpp"
 #include "rcbf/walking/contact.hpp"
@@ -7,6 +8,7 @@
 #include "rcbf/walking/phase.hpp"
 #include "rcbf/walking/rabbit.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
+#include "rcbf/walking/virtual_constraints.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -142,7 +144,8 @@ void bindRabbit(py::module_& m) {
       .def_readonly("A", &GroundReaction::A)
       .def_readonly("b", &GroundReaction::b)
       .def("__call__", &GroundReaction::operator(), py::arg("u"));
-  m.def("ground_reaction", &groundReaction, py::arg("rabbit"), py::arg("ws"), py::arg("x"));
+  m.def("ground_reaction", py::overload_cast<const Rabbit&, RabbitWorkspace&, const Vec10&>(&groundReaction),
+        py::arg("rabbit"), py::arg("ws"), py::arg("x"));
   m.def("ground_reaction_force", &groundReactionForce, py::arg("rabbit"), py::arg("ws"), py::arg("x"),
         py::arg("u"));
   m.def("kinetic_energy", &kineticEnergy, py::arg("rabbit"), py::arg("ws"), py::arg("x"), "1/2 dq' D dq (J)");
@@ -213,6 +216,35 @@ void bindGait(py::module_& m) {
   m.def("parse_gait", &parseGait, py::arg("yaml_text"), py::arg("source") = "<string>");
   m.def("gait_to_yaml", &gaitToYaml, py::arg("file"));
   m.def("default_gait_path", &defaultGaitPath);
+
+  // Virtual constraints y = H0 q - h_d(s(q)) (virtual_constraints.hpp).
+  py::class_<OutputTerms>(m, "OutputTerms", "y = H0 q - h_d(s) and y' = Jy dq of a gait at (q, dq) (rad, rad/s)")
+      .def_readonly("phase", &OutputTerms::phase)
+      .def_readonly("hd", &OutputTerms::hd)
+      .def_readonly("dhd", &OutputTerms::dhd)
+      .def_readonly("ddhd", &OutputTerms::ddhd)
+      .def_readonly("y", &OutputTerms::y)
+      .def_readonly("dy", &OutputTerms::dy)
+      .def_readonly("Jy", &OutputTerms::Jy);
+  m.def("output_selection", &outputSelection, "H0 (4 x 5): the actuated joints of q");
+  m.def("output_kinematics", [](const Gait& gait, const Vec5& q, const Vec5& dq) {
+        OutputTerms out;
+        outputKinematics(gait, q, dq, out);
+        return out;
+      }, py::arg("gait"), py::arg("q"), py::arg("dq"), "phase, h_d and its s-derivatives, y, y', Jy (no dynamics)");
+  py::class_<SurfacePoint>(m, "SurfacePoint", "q = Phi(theta) on Z = {y = 0, y' = 0}, Phi', Phi''")
+      .def_readonly("q", &SurfacePoint::q)
+      .def_readonly("dq_dtheta", &SurfacePoint::dq_dtheta)
+      .def_readonly("ddq_dtheta2", &SurfacePoint::ddq_dtheta2);
+  m.def("surface_point", &surfacePoint, py::arg("gait"), py::arg("theta"));
+  m.def("start_gait_at", [](const Gait& gait, const Vec10& x_plus) {
+        Gait started = gait;
+        const bool ok = startGaitAt(started, x_plus);
+        return py::make_tuple(ok, started);
+      }, py::arg("gait"), py::arg("x_plus"),
+      "post-impact correction: (ok, started) with `started` a copy of `gait` whose theta+, alpha_0, alpha_1 make "
+      "y(x_plus) = 0 and y'(x_plus) = 0; ok False (and `started` equal to `gait`) when theta'+ <= 0 or "
+      "theta(q+) >= theta-. `gait` itself is never modified.");
 
   py::class_<SwingFootState>(m, "SwingFootState",
                              "swing foot r = (l_f, h_f) from the stance foot, r', J (2 x 5), J' dq, D^-1 B, D^-1 H")
