@@ -208,6 +208,33 @@ class WalkHooks(unittest.TestCase):
         self.assertLess(errors[0], 1e-10)
         self.assertGreater(min(errors[1:]), 1e-3, errors)
 
+    def test_callbacks_from_threads(self):
+        # walk() releases the GIL and each callback takes it back: walks with callbacks on two Python threads
+        # give the same runs as one after the other.
+        import threading
+        cfg = walking.load_experiment_config(walking.resolve_path(CONFIG))
+        cfg.terrain.stones = 4
+        out = {}
+
+        def run(seed):
+            n = [0]
+
+            def hook(view):
+                n[0] += 1
+
+            r = walking.Walker(cfg).walk(walking.WalkOptions(walking.ControllerKind.Robust, 15.0, seed,
+                                                             on_control_step=hook))
+            out[seed] = (n[0], r.control_steps, r.sim_time)
+
+        threads = [threading.Thread(target=run, args=(seed,)) for seed in (1, 2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        for seed in (1, 2):
+            alone = walking.Walker(cfg).walk(walking.WalkOptions(walking.ControllerKind.Robust, 15.0, seed))
+            self.assertEqual(out[seed], (alone.control_steps, alone.control_steps, alone.sim_time))
+
 
 if __name__ == "__main__":
     unittest.main()
