@@ -352,6 +352,15 @@ void Solver::Impl::loadData(const Problem& P, double tol) {
     for (int k = 0; k < n; ++k) {  // column k of Mt L' = [A; C; I]: col_k = (B_k - sum_j<k L_kj col_j) / L_kk
       double* __restrict col = Mv + static_cast<Eigen::Index>(k) * ldm;
       int j = 0;
+      for (; j + 3 < k; j += 4) {
+        const double* Lr = Lm + k;
+        const double f0 = Lr[j * ld], f1 = Lr[(j + 1) * ld], f2 = Lr[(j + 2) * ld], f3 = Lr[(j + 3) * ld];
+        const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
+        const double* __restrict c1 = c0 + ldm;
+        const double* __restrict c2 = c1 + ldm;
+        const double* __restrict c3 = c2 + ldm;
+        for (int i = 0; i < ldm; ++i) col[i] -= (f0 * c0[i] + f1 * c1[i]) + (f2 * c2[i] + f3 * c3[i]);
+      }
       for (; j + 1 < k; j += 2) {
         const double f0 = Lm[k + static_cast<Eigen::Index>(j) * ld], f1 = Lm[k + static_cast<Eigen::Index>(j + 1) * ld];
         const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
@@ -402,9 +411,13 @@ void Solver::Impl::loadData(const Problem& P, double tol) {
 void Solver::Impl::prepare(int id, int s) {
   double* __restrict m_ = mq.data();
   const double* row = Mt.data() + id;
-  for (int k = 0; k < n; ++k) m_[k] = s * row[static_cast<Eigen::Index>(k) * ldm];
+  double s2 = 0.0;
+  for (int k = 0; k < n; ++k) {
+    m_[k] = s * row[static_cast<Eigen::Index>(k) * ldm];
+    s2 += m_[k] * m_[k];
+  }
   for (int k = n; k < nn; ++k) m_[k] = 0.0;
-  dn2 = dotP(m_, m_, nn);
+  dn2 = s2;
   double* __restrict dv = d.data();
   double* __restrict w = mp.data();
   dotColumns(Q.data(), ld, nn, q, m_, dv);
