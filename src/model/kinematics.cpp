@@ -105,6 +105,35 @@ Vec2 centerOfMass(const Planar& model, Workspace& ws, const ConstVecRef& q) {
   return c / model.totalMass();
 }
 
+const Jacobian& comJacobian(const Planar& model, Workspace& ws, const ConstVecRef& q) {
+  forwardKinematics(model, ws, q);
+  ws.J.setZero(2, model.nv());
+  if (model.base() == Base::Floating) ws.J.leftCols<2>().setIdentity();
+  const double M = model.totalMass();
+  for (int i = 0; i < model.linkCount(); ++i) {
+    const double w = model.links()[i].mass / M;
+    for (int j = i; j >= 0; j = model.links()[j].parent)
+      ws.J.col(model.angleIndex(j)) += w * detail::perp(ws.com[i] - ws.origin[j]);
+  }
+  return ws.J;
+}
+
+Vec2 comJdotQdot(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v) {
+  forwardKinematics(model, ws, q, v);
+  // Each link COM as in pointJdotQdot, weighted by its mass.
+  Vec2 acc = Vec2::Zero();
+  for (int i = 0; i < model.linkCount(); ++i) {
+    Vec2 a = Vec2::Zero();
+    Vec2 tip = ws.com[i];
+    for (int j = i; j >= 0; j = model.links()[j].parent) {
+      a -= ws.omega[j] * ws.omega[j] * (tip - ws.origin[j]);
+      tip = ws.origin[j];
+    }
+    acc += model.links()[i].mass * a;
+  }
+  return acc / model.totalMass();
+}
+
 Vec2 linearMomentum(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v) {
   forwardKinematics(model, ws, q, v);
   Vec2 p = Vec2::Zero();

@@ -68,21 +68,23 @@ ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
 }
 
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x) {
-  // Extended model with the stance foot held: De ddqe + He = Be u + E' lambda, E ddqe + E' dqe = 0, so
-  // lambda = Lambda (E De^-1 (He - Be u) - E'dqe),  Lambda = (E De^-1 E')^-1.
-  const Vec5 q = x.head<5>();
-  const Vec7 qe = extendedCoordinates(rabbit, ws, q);
-  const Vec7 dqe = extendedVelocity(rabbit, ws, q, x.tail<5>());
-  extendedDynamics(rabbit, ws, qe, dqe);
-  const Mat27 E = extendedFootJacobian(rabbit, ws, qe, false);
-  const Vec2 Edq = extendedFootJdotQdot(rabbit, ws, qe, dqe, false);
-  const Eigen::LLT<Mat7> De(ws.De);
-  const Eigen::Matrix<double, 7, 2> DinvEt = De.solve(E.transpose());
-  const Eigen::Matrix2d Lambda = (E * DinvEt).inverse();
-  // E De^-1 = (De^-1 E')' since De is symmetric.
+  pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());
+  const Eigen::LDLT<Mat5> ldlt(ws.D);
+  return groundReaction(rabbit, ws, x, ldlt.solve(inputMatrix()), ldlt.solve(ws.H));
+}
+
+GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Mat54& Dinv_B,
+                              const Vec5& Dinv_H) {
+  // Newton for the whole robot: lambda + m g = m a_com,  a_com = J_c ddq + J_c' dq,  ddq = Dinv_B u - Dinv_H.
+  static const Mat5 T = detail::pinnedMap();
+  const Vec5 th = detail::toPinned(x.head<5>()), dth = detail::toPinned(x.tail<5>());
+  const model::Planar& p = rabbit.pinned();
+  const Eigen::Matrix<double, 2, 5> Jc = model::comJacobian(p, ws.pinned, th).leftCols<5>() * T;
+  const Vec2 jd = model::comJdotQdot(p, ws.pinned, th, dth);
+  const double m = p.totalMass();
   GroundReaction g;
-  g.A = -Lambda * DinvEt.transpose() * extendedInputMatrix();
-  g.b = Lambda * (DinvEt.transpose() * ws.He - Edq);
+  g.A.noalias() = m * Jc * Dinv_B;
+  g.b.noalias() = m * (jd - Jc * Dinv_H - p.gravity());
   return g;
 }
 

@@ -77,7 +77,7 @@ void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms
     ctx.swing.Jdot_dq = sf.Jdot_dq;
   }
   if (settings_.contact_constraints) {
-    const ContactRows rows = contactRows(groundReaction(rabbit_, ws_, xs), limits_);
+    const ContactRows rows = contactRows(groundReaction(rabbit_, ws_, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_);
     out.Acu = rows.A;
     out.bcu = rows.b;
   }

@@ -150,6 +150,10 @@ double kineticEnergy(const Planar& model, Workspace& ws, const ConstVecRef& q, c
 double potentialEnergy(const Planar& model, Workspace& ws, const ConstVecRef& q);
 // Whole-body centre of mass (m).
 Vec2 centerOfMass(const Planar& model, Workspace& ws, const ConstVecRef& q);
+// Jacobian of the whole-body centre of mass d(centerOfMass)/dq (2 x nv) into ws.J.
+const Jacobian& comJacobian(const Planar& model, Workspace& ws, const ConstVecRef& q);
+// The velocity-product acceleration J_c'(q, v) v of the centre of mass (m/s^2): its acceleration is J_c a + J_c' v.
+Vec2 comJdotQdot(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v);
 // Whole-body linear momentum sum(m v_com) (kg m/s).
 Vec2 linearMomentum(const Planar& model, Workspace& ws, const ConstVecRef& q, const ConstVecRef& v);
 // Whole-body angular momentum about the world point `about` (y component, kg m^2/s); armature is not included

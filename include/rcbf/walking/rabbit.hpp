@@ -162,14 +162,19 @@ struct ImpactResult {
 ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x_minus,
                        const ImpactSettings& settings = {});
 
-// Stance-foot ground reaction lambda = [F; N] (N; F tangential along +x, N normal along +z) from the extended
-// model with the stance foot held, affine in the torque: lambda = A(x) u + b(x) (rabbit.md section 3).
+// Stance-foot ground reaction lambda = [F; N] (N; F tangential along +x, N normal along +z) on the robot, affine in
+// the torque: lambda = A(x) u + b(x) (rabbit.md section 3). Computed by Newton for the whole robot on the pinned
+// model, lambda = m (J_c ddq + J_c' dq - g) with ddq = D^-1 (B u - H); equal to the multiplier of the extended
+// model with the stance foot held (tested to 1e-9).
 struct GroundReaction {
   Mat24 A;
   Vec2 b;
   Vec2 operator()(const Vec4& u) const { return A * u + b; }
 };
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x);
+// The same with D^-1 B and D^-1 H of the pinned dynamics at x already computed by the caller.
+GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Mat54& Dinv_B,
+                              const Vec5& Dinv_H);
 // lambda = [F; N] for the torque u.
 Vec2 groundReactionForce(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u);
 
