@@ -30,6 +30,15 @@ TEST(ExperimentConfig, EmptyTextGivesThePaperDefaults) {
   EXPECT_EQ(c.load_max, 15.0);
 }
 
+// The built-in defaults are the committed experiment (config/experiment.yaml): a program that builds an
+// ExperimentConfig{} runs the tuned experiment, not a stale one.
+TEST(ExperimentConfig, DefaultsEqualTheCommittedConfigFile) {
+  ExperimentConfig file = loadExperimentConfig(resolvePath("config/experiment.yaml"));
+  ExperimentConfig defaults = parseExperimentConfig("", "empty");
+  file.source = defaults.source = "";
+  EXPECT_EQ(toYaml(defaults), toYaml(file));
+}
+
 TEST(ExperimentConfig, YamlRoundTripKeepsEveryValue) {
   ExperimentConfig c = parseExperimentConfig(
       "controller: {eps: 0.2, p: 300, gamma: 70, gamma_b: 40, reciprocal: true}\n"

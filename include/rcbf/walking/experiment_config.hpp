@@ -1,7 +1,8 @@
 #pragma once
 // The configuration of the stepping-stone experiment (paper section V): controller tuning, barrier shape,
 // terrain, load range, failure criteria and run limits. Read from YAML (config/experiment.yaml; every key is
-// documented in docs/experiment.md); every key is optional and defaults to the values below.
+// documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
+// config/experiment.yaml.
 #include "rcbf/walking/footstep_barriers.hpp"
 #include "rcbf/walking/terrain.hpp"
 
@@ -17,12 +18,12 @@ struct ControllerTuning {
   double eps = 0.1;          // RES-CLF eps in (0, 1), eq. (9)
   double p = 1e2;            // CLF slack weight, eqs. (13, 18)
   double p1 = 1e2, p2 = 1e2; // robust CLF slack weights, eqs. (42, 59)
-  double gamma = 50.0;       // CBF gain, 1/s: exponential CBF  h' >= -gamma h
-  double gamma_b = 50.0;     // relative-degree-two construction h = gamma_b g + g', 1/s, eq. (20)
+  double gamma = 800.0;      // CBF gain, 1/s: exponential CBF  h' >= -gamma h
+  double gamma_b = 800.0;    // relative-degree-two construction h = gamma_b g + g', 1/s, eq. (20)
   bool reciprocal = false;   // true: reciprocal CBF of eq. (17) instead of the exponential form
   double torque_limit = 150.0;  // N m, |u_i| <= torque_limit, a hard model-free row (Remark 2)
-  double contact_normal_min = 0.1;  // N >= contact_normal_min * m g in the QP (m = nominal 32 kg), eq. (60)
-  double contact_friction = 0.8;    // |F| <= contact_friction * N in the QP, eq. (61)
+  double contact_normal_min = 0.15; // N >= contact_normal_min * m g in the QP (m = nominal 32 kg), eq. (60)
+  double contact_friction = 0.7;    // |F| <= contact_friction * N in the QP, eq. (61)
   // Each step tracks a transition gait that starts at the actual post-impact state (startGaitAt in
   // virtual_constraints.hpp): the outputs and their rates are zero after every impact.
   bool post_impact_correction = true;
@@ -38,16 +39,20 @@ struct FailureCriteria {
   double time_limit = 15.0;     // s, to finish all steps (a stall detector)
 };
 
-// The gait(s) tracked. With more than one file (a gait library) each step tracks the gait whose step length is
-// closest to the distance from the stance foot to the next stone's centre (docs/experiment.md).
+// The gait(s) tracked. With more than one file (a gait library, sorted by step length) each step tracks the blend
+// of the two library gaits around the distance from the stance foot to the next stone's centre
+// (docs/experiment.md).
 struct GaitChoice {
-  std::vector<std::string> files{"gaits/rabbit_0.45.yaml"};  // relative paths: to the source tree
+  std::vector<std::string> files{"gaits/library/rabbit_0.30.yaml", "gaits/library/rabbit_0.35.yaml",
+                                 "gaits/library/rabbit_0.40.yaml", "gaits/library/rabbit_0.45.yaml",
+                                 "gaits/library/rabbit_0.50.yaml", "gaits/library/rabbit_0.55.yaml",
+                                 "gaits/library/rabbit_0.60.yaml"};  // relative paths: to the source tree
 };
 
 struct ExperimentConfig {
   std::string source = "<defaults>";  // file the config was read from
   ControllerTuning controller;
-  FootstepBarrierShape barriers;
+  FootstepBarrierShape barriers{0.5, 0.005, 75.0 * 3.14159265358979323846 / 180.0, 0.005};
   TerrainSettings terrain;
   double load_min = 5.0;            // kg, campaign load ~ U[load_min, load_max]
   double load_max = 15.0;           // kg
