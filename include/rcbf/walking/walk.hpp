@@ -5,7 +5,9 @@
 //   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2
 //   clf         CLF-QP with contact constraints (eq. 13), no footstep barriers (ablation)
 //   robust-clf  robust CLF-QP (eq. 42) with nominal contact constraints, no footstep barriers (ablation)
-// Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Failure criteria:
+// Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Each step tracks the library gait
+// (or blend) for the distance to the next stone's centre, started at the post-impact state
+// (config.controller.post_impact_correction, virtual_constraints.hpp startGaitAt). Failure criteria:
 // walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
 #include "rcbf/control/controller.hpp"
 #include "rcbf/control/uncertainty.hpp"
