@@ -63,6 +63,20 @@ inline double dotP(const double* __restrict a, const double* __restrict b, int n
   return (s0 + s2) + (s1 + s3);
 }
 
+// a'b for unpadded vectors (four partial sums and a remainder).
+inline double dot(const double* __restrict a, const double* __restrict b, int n) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int i = 0;
+  for (; i + 3 < n; i += 4) {
+    s0 += a[i] * b[i];
+    s1 += a[i + 1] * b[i + 1];
+    s2 += a[i + 2] * b[i + 2];
+    s3 += a[i + 3] * b[i + 3];
+  }
+  for (; i < n; ++i) s0 += a[i] * b[i];
+  return (s0 + s2) + (s1 + s3);
+}
+
 // y += a x (padded).
 inline void axpyP(double* __restrict y, double a, const double* __restrict x, int nn) {
   for (int i = 0; i < nn; i += 4) {
@@ -257,10 +271,17 @@ const char* Solver::Impl::factorize(const Problem& P, double zero_tol) {
   for (int j = 0; j < n; ++j) {
     double* Lj = Lm + j * ld;
     for (int i = j; i < n; ++i) Lj[i] = H[i + j * n];
-    for (int k = 0; k < j; ++k) {
-      const double* Lk = Lm + k * ld;
-      const double f = Lk[j];
-      for (int i = j; i < n; ++i) Lj[i] -= f * Lk[i];
+    int k = 0;
+    for (; k + 1 < j; k += 2) {  // two previous columns per sweep over column j
+      const double* __restrict L0 = Lm + k * ld;
+      const double* __restrict L1 = L0 + ld;
+      const double f0 = L0[j], f1 = L1[j];
+      for (int i = j; i < n; ++i) Lj[i] -= f0 * L0[i] + f1 * L1[i];
+    }
+    if (k < j) {
+      const double* __restrict L0 = Lm + k * ld;
+      const double f0 = L0[j];
+      for (int i = j; i < n; ++i) Lj[i] -= f0 * L0[i];
     }
     if (!(Lj[j] > pivot_min)) return "H: not positive definite (Cholesky pivot <= zero_tol * max|H_ii|)";
     const double s = std::sqrt(Lj[j]);
@@ -312,15 +333,10 @@ void Solver::Impl::loadData(const Problem& P, double tol) {
   const double* C = P.C.data();
   for (int j = 0; j < p; ++j) {
     double* a = At.data() + j * n;
-    double s = 0.0, ax = 0.0;
-    for (int k = 0; k < n; ++k) {
-      a[k] = A[j + k * p];
-      s += a[k] * a[k];
-      ax += a[k] * x0[k];
-    }
+    for (int k = 0; k < n; ++k) a[k] = A[j + k * p];
     lo[j] = hi[j] = P.b[j];
-    slo[j] = shi[j] = P.b[j] - ax;
-    scale[j] = std::sqrt(s);
+    slo[j] = shi[j] = P.b[j] - dot(a, x0.data(), n);
+    scale[j] = std::sqrt(dot(a, a, n));
   }
   Cm = C;
   const int nb = has_bounds ? n : 0;
@@ -532,17 +548,14 @@ void Solver::Impl::dropFromFactor(int k, bool candidate) {
 // the candidate's multiplier held at uc (GI's partial steps): M_A'v = b'_A with v = M_A u + uc m and
 // M_A'm = R'd:  w = R^-T b'_A - uc d,  u = R^-1 w,  v = Q1 w + uc m.
 void Solver::Impl::subspaceSolve(double uc) {
-  for (int k = 0; k < q; ++k) {
-    double s = bound(act[k], side[k]);
-    for (int i = 0; i < k; ++i) s -= Rij(i, k) * r[i];
-    r[k] = s / Rij(k, k);
-  }
+  for (int k = 0; k < q; ++k) r[k] = (bound(act[k], side[k]) - dot(Rc(k), r.data(), k)) / Rij(k, k);
   if (uc != 0.0)
     for (int k = 0; k < q; ++k) r[k] -= uc * d[k];
-  for (int k = q - 1; k >= 0; --k) {
-    double s = r[k];
-    for (int c = k + 1; c < q; ++c) s -= Rij(k, c) * u[c];
-    u[k] = s / Rij(k, k);
+  for (int k = 0; k < q; ++k) u[k] = r[k];
+  for (int c = q - 1; c >= 0; --c) {  // u = R^-1 r, column-oriented (contiguous columns of R)
+    const double* __restrict Rk = Rc(c);
+    const double uc_ = u[c] /= Rk[c];
+    for (int i = 0; i < c; ++i) u[i] -= Rk[i] * uc_;
   }
   u[q] = uc;
   for (int i = 0; i < nn; ++i) v[i] = 0.0;
@@ -723,9 +736,7 @@ void Solver::Impl::finish(const Problem& P, Status status) {
   double primal = 0.0;
   for (int j = 0; j < p; ++j) {
     const double* a = At.data() + j * n;
-    double v = 0.0;
-    for (int k = 0; k < n; ++k) v += a[k] * x[k];
-    primal = std::max(primal, std::abs(v - lo[j]));
+    primal = std::max(primal, std::abs(dot(a, x.data(), n) - lo[j]));
   }
   double* cx = sv.data();
   if (m) matVec(Cm, m, m, n, x.data(), cx);
