@@ -75,17 +75,6 @@ Dimensions checkFamily(const char* who, const AffineSystem& nominal, const std::
   return dims;
 }
 
-UncertaintyBounds scaled(UncertaintyBounds b, double margin) {
-  b.margin = margin;
-  b.delta_H_max *= margin;
-  b.delta_G_max *= margin;
-  b.barrier_delta1 *= margin;
-  b.barrier_delta2 *= margin;
-  b.constraint_delta1 *= margin;
-  b.constraint_delta2 *= margin;
-  return b;
-}
-
 }  // namespace
 
 UncertaintyBounds UncertaintyBounds::zero(const Dimensions& dims) {
@@ -105,6 +94,17 @@ void UncertaintyBounds::validate(const Dimensions& dims) const {
   checkVector("barrier_delta2", barrier_delta2, dims.n_barriers);
   checkVector("constraint_delta1", constraint_delta1, dims.n_constraints);
   checkVector("constraint_delta2", constraint_delta2, dims.n_constraints);
+}
+
+UncertaintyBounds scaled(UncertaintyBounds b, double margin) {
+  b.margin = margin;
+  b.delta_H_max *= margin;
+  b.delta_G_max *= margin;
+  b.barrier_delta1 *= margin;
+  b.barrier_delta2 *= margin;
+  b.constraint_delta1 *= margin;
+  b.constraint_delta2 *= margin;
+  return b;
 }
 
 PointUncertainty pointUncertainty(const AffineTerms& nom, const AffineTerms& tru, const Dimensions& dims,

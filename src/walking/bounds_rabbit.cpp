@@ -180,17 +180,6 @@ void maxInto(control::UncertaintyBounds& acc, const control::UncertaintyBounds& 
   acc.constraint_delta2 = acc.constraint_delta2.cwiseMax(b.constraint_delta2);
 }
 
-control::UncertaintyBounds scaled(control::UncertaintyBounds b, double m) {
-  b.delta_H_max *= m;
-  b.delta_G_max *= m;
-  b.barrier_delta1 *= m;
-  b.barrier_delta2 *= m;
-  b.constraint_delta1 *= m;
-  b.constraint_delta2 *= m;
-  b.margin = m;
-  return b;
-}
-
 }  // namespace
 
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings, std::ostream* log) {
@@ -298,7 +287,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
       f.bounds = e.bounds;
     } else {
       f.raw = raw;
-      f.bounds = scaled(raw, settings.margin);
+      f.bounds = control::scaled(raw, settings.margin);
     }
     f.raw.margin = 1.0;
     f.margin = settings.margin;

@@ -34,6 +34,9 @@ struct UncertaintyBounds {
   void validate(const Dimensions& dims) const;
 };
 
+// Every bound multiplied by `margin` (and margin recorded), e.g. raw estimates times a safety factor.
+UncertaintyBounds scaled(UncertaintyBounds bounds, double margin);
+
 // The uncertainty at one state between a nominal and a true model (both evaluated at the same x; y, dy, h must
 // agree since they are functions of the state). u_min/u_max: the model-free input box (may be empty = unbounded,
 // then the r mu part of d1 is +inf unless r == 0).
