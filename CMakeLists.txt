@@ -23,14 +23,16 @@ find_package(NLopt REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(ALGLIB REQUIRED)
 
-# Version string recorded in every result file.
-execute_process(COMMAND git describe --always --dirty --tags
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE RCBF_GIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT RCBF_GIT)
-  set(RCBF_GIT "unknown")
-endif()
+# Version recorded in every result file: the project version (configure time) and the git revision (every build).
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rcbf/version.hpp @ONLY)
+set(RCBF_GIT_CPP ${CMAKE_BINARY_DIR}/generated/version_git.cpp)
+add_custom_target(rcbf_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${RCBF_GIT_CPP} -P ${CMAKE_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${RCBF_GIT_CPP}
+  COMMENT "git describe")
+add_library(rcbf_version STATIC ${RCBF_GIT_CPP})
+add_dependencies(rcbf_version rcbf_git_describe)
+target_include_directories(rcbf_version PUBLIC ${CMAKE_BINARY_DIR}/generated)
 
 include(cmake/rcbf_layer.cmake)
 
@@ -39,7 +41,7 @@ rcbf_layer(qp      DEPS Eigen3::Eigen)
 rcbf_layer(model   DEPS rcbf_qp yaml-cpp)
 rcbf_layer(hybrid  DEPS rcbf_model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 rcbf_layer(control DEPS rcbf_hybrid)
-rcbf_layer(walking DEPS rcbf_control NLopt::nlopt nlohmann_json::nlohmann_json)
+rcbf_layer(walking DEPS rcbf_control rcbf_version NLopt::nlopt nlohmann_json::nlohmann_json)
 add_library(rcbf INTERFACE)
 target_link_libraries(rcbf INTERFACE rcbf_walking)
 
