@@ -122,7 +122,9 @@ TEST(QpBadInput, ClearStatusNoNan) {
     EXPECT_EQ(r.status, s) << what;
     EXPECT_NE(std::string(r.message), "") << what;
     EXPECT_TRUE(r.x.allFinite()) << what;
-    if (s == Status::InvalidInput) EXPECT_EQ(reference::solveAlglib(P).status, Status::InvalidInput) << what;
+    if (s == Status::InvalidInput) {
+      EXPECT_EQ(reference::solveAlglib(P).status, Status::InvalidInput) << what;
+    }
   };
   Problem P = good;
   P.H(0, 1) = std::nan("");
@@ -163,7 +165,9 @@ TEST(QpBadInput, MaxIterationsReported) {
   Settings s;
   s.max_iterations = 1;
   const Result r = solve(c.P, s);
-  if (c.strongly_active > 1) EXPECT_EQ(r.status, Status::MaxIterations);
+  if (c.strongly_active > 1) {
+    EXPECT_EQ(r.status, Status::MaxIterations);
+  }
   EXPECT_TRUE(r.x.allFinite());
 }
 

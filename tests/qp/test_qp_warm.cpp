@@ -53,7 +53,9 @@ TEST(QpWarm, SameSolutionFewerIterationsOnPerturbedSequence) {
       ASSERT_EQ(rc.status, Status::Solved);
       EXPECT_LT((rw.x - rc.x).cwiseAbs().maxCoeff(), 1e-9 * (1.0 + rc.x.cwiseAbs().maxCoeff()));
       EXPECT_LT(testing::kkt(P, rw).worst(), 1e-9);
-      if (step > 0) EXPECT_LE(rw.iterations, rc.iterations) << "seq " << seq << " step " << step;
+      if (step > 0) {
+        EXPECT_LE(rw.iterations, rc.iterations) << "seq " << seq << " step " << step;
+      }
       if (step > 0) total_warm += rw.iterations, total_cold += rc.iterations;
     }
   }
