@@ -18,7 +18,11 @@ class FootstepStanceBarrier final : public StanceBarrier {
   const FootstepWindow& window() const { return window_; }  // inset window in use
 
   int count() const override { return 3; }
-  std::string name(int i) const override { return "h" + std::to_string(i + 1); }
+  // "h1", "h2", "h3" (rows g1, g2, g3 of footstep_barriers.hpp).
+  std::string name(int i) const override {
+    static const char* const names[] = {"h1", "h2", "h3"};
+    return i >= 0 && i < 3 ? names[i] : "h?";
+  }
   void evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
                 Eigen::Ref<Eigen::MatrixXd> Lgh) const override;
 
