@@ -25,10 +25,7 @@ using Clock = std::chrono::steady_clock;
 // Median wall time (us) of model.evaluate + controller.compute over the recorded states.
 double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec, ControllerKind kind) {
   auto barrier = std::make_shared<FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b);
-  RabbitControlSettings rs;
-  rs.min_normal_fraction = cfg.controller.contact_normal_min;
-  rs.friction = cfg.controller.contact_friction;
-  rs.torque_limit = cfg.controller.torque_limit;
+  const RabbitControlSettings rs = rabbitControlSettings(cfg);
   std::vector<std::unique_ptr<RabbitControlModel>> models;
   for (const auto& g : walker.gaits()) {
     models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));

@@ -193,10 +193,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
 
   // Each step of a walk is evaluated on the gait it tracked and its barrier window (one shared barrier object).
   auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
-  RabbitControlSettings rs;
-  rs.min_normal_fraction = config.controller.contact_normal_min;
-  rs.friction = config.controller.contact_friction;
-  rs.torque_limit = config.controller.torque_limit;
+  const RabbitControlSettings rs = rabbitControlSettings(config);
   Walker walker(config);
   struct Family {
     std::unique_ptr<RabbitControlModel> nominal;

@@ -58,6 +58,13 @@ SurfacePoint surfacePoint(const Gait& gait, double theta) {
   return p;
 }
 
+Vec10 surfaceState(const Gait& gait, double theta, double dtheta) {
+  const SurfacePoint p = surfacePoint(gait, theta);
+  Vec10 x;
+  x << p.q, p.dq_dtheta * dtheta;
+  return x;
+}
+
 ImpactResult imposeHybridInvariance(const Rabbit& rabbit, RabbitWorkspace& ws, Gait& gait) {
   const int M = gait.degree();
   if (M < kMinGaitDegree)

@@ -55,14 +55,23 @@ control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, Cont
   return s;
 }
 
+RabbitControlSettings rabbitControlSettings(const ExperimentConfig& cfg) {
+  RabbitControlSettings rs;
+  rs.min_normal_fraction = cfg.controller.contact_normal_min;
+  rs.friction = cfg.controller.contact_friction;
+  rs.torque_limit = cfg.controller.torque_limit;
+  return rs;
+}
+
 struct Walker::Impl {
   ExperimentConfig config;
   model::Description description;
   Rabbit nominal;
   std::vector<GaitFile> gaits;
   std::shared_ptr<FootstepStanceBarrier> barrier;
-  // Nominal control models per gait: with the footstep barriers and without.
-  std::vector<std::unique_ptr<RabbitControlModel>> with_barriers, without_barriers;
+  // The controllers' dimensions and torque bounds, with the footstep barriers and without (each step builds its
+  // own model on its gait).
+  std::unique_ptr<RabbitControlModel> with_barriers, without_barriers;
   std::map<ControllerKind, std::unique_ptr<control::Controller>> controllers;
   std::optional<BoundsFile> bounds;
 
@@ -72,25 +81,20 @@ struct Walker::Impl {
         nominal(description, model::Options{0.0, cfg.load_position, cfg.rotor_inertia}) {
     config.validate();
     barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
-    RabbitControlSettings rs;
-    rs.min_normal_fraction = config.controller.contact_normal_min;
-    rs.friction = config.controller.contact_friction;
-    rs.torque_limit = config.controller.torque_limit;
+    const RabbitControlSettings rs = rabbitControlSettings(config);
     for (const auto& f : config.gaits.files) gaits.push_back(loadGait(resolvePath(f)));
     std::stable_sort(gaits.begin(), gaits.end(), [](const GaitFile& a, const GaitFile& b) {
       return a.properties.step_length < b.properties.step_length;
     });
-    for (const auto& g : gaits) {
-      with_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, g.gait, rs));
-      with_barriers.back()->addBarrier(barrier);
-      without_barriers.push_back(std::make_unique<RabbitControlModel>(nominal, g.gait, rs));
-    }
+    with_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
+    with_barriers->addBarrier(barrier);
+    without_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
   }
 
   control::Controller& controller(ControllerKind kind) {
     auto it = controllers.find(kind);
     if (it != controllers.end()) return *it->second;
-    RabbitControlModel& m = usesFootstepBarriers(kind) ? *with_barriers[0] : *without_barriers[0];
+    const RabbitControlModel& m = usesFootstepBarriers(kind) ? *with_barriers : *without_barriers;
     const control::Dimensions dims = m.dimensions();
     control::ControllerSettings s = controllerSettings(config, kind, dims.n_barriers);
     m.applyTorqueBounds(s);
@@ -135,13 +139,6 @@ struct Walker::Impl {
     return g;
   }
 
-  RabbitControlSettings controlSettings() const {
-    RabbitControlSettings rs;
-    rs.min_normal_fraction = config.controller.contact_normal_min;
-    rs.friction = config.controller.contact_friction;
-    rs.torque_limit = config.controller.torque_limit;
-    return rs;
-  }
 };
 
 Walker::Walker(const ExperimentConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -199,7 +196,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
   // result does not depend on which runs the same worker did before (campaign results identical for any J).
   I.controllers.erase(options.controller);
   control::Controller& ctrl = I.controller(options.controller);
-  Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)[0]->dimensions());
+  Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)->dimensions());
   feedback.on_step = options.on_control_step;
 
   int gait = 0;
@@ -217,16 +214,14 @@ WalkResult Walker::walk(const WalkOptions& options) {
     Gait step_gait = I.gaitFor(distance, dtheta_plus);
     if (x_plus && I.config.controller.post_impact_correction) startGaitAt(step_gait, *x_plus);
     res.step_gaits.push_back(step_gait);
-    step_model = std::make_unique<RabbitControlModel>(I.nominal, step_gait, I.controlSettings());
+    step_model = std::make_unique<RabbitControlModel>(I.nominal, step_gait, rabbitControlSettings(I.config));
     if (barriers) step_model->addBarrier(I.barrier);
     feedback.setModel(step_model.get());
   };
   beginStep(nullptr);
 
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
-  const SurfacePoint sp = surfacePoint(step_model->gait(), step_model->gait().phase.theta_plus);
-  Vec10 x0;
-  x0 << sp.q, sp.dq_dtheta * dtheta_plus;
+  const Vec10 x0 = surfaceState(step_model->gait(), step_model->gait().phase.theta_plus, dtheta_plus);
 
   struct Obs final : hybrid::Observer {
     WalkMonitor& monitor;

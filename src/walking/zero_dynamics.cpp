@@ -38,13 +38,6 @@ ZeroDynamicsPoint zeroDynamicsPoint(const Rabbit& rabbit, RabbitWorkspace& ws, c
   return z;
 }
 
-Vec10 surfaceState(const Gait& gait, double theta, double dtheta) {
-  const SurfacePoint p = surfacePoint(gait, theta);
-  Vec10 x;
-  x << p.q, p.dq_dtheta * dtheta;
-  return x;
-}
-
 ZeroDynamics integrateZeroDynamics(const Rabbit& rabbit, RabbitWorkspace& ws, const Gait& gait,
                                    const ZeroDynamicsSettings& st) {
   st.validate();

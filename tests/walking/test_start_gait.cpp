@@ -22,13 +22,6 @@ const GaitFile& gaitFile() {
   return g;
 }
 
-// The state on Z at theta with phase velocity dtheta.
-Vec10 onSurface(const Gait& g, double theta, double dtheta) {
-  const SurfacePoint p = surfacePoint(g, theta);
-  Vec10 x;
-  x << p.q, p.dq_dtheta * dtheta;
-  return x;
-}
 
 // x + amplitude * a fixed pattern (velocities 5x the positions).
 Vec10 perturbed(const Vec10& x, double amplitude) {
@@ -68,14 +61,14 @@ TEST(StartGait, PerturbedPostImpactStateIsOnTheNewSurface) {
   const Gait& gait = gaitFile().gait;
   RabbitWorkspace ws(rabbit());
   const double dtheta_minus = gaitFile().properties.dtheta_plus * 1.1;
-  const Vec10 x_plus = impactMap(rabbit(), ws, onSurface(gait, gait.phase.theta_minus, dtheta_minus)).x_plus;
+  const Vec10 x_plus = impactMap(rabbit(), ws, surfaceState(gait, gait.phase.theta_minus, dtheta_minus)).x_plus;
   for (double a : {0.005, 0.02}) expectStartsAt(gait, perturbed(x_plus, a), "perturbed x+");
 }
 
 TEST(StartGait, ImpactOfAPerturbedPreImpactState) {
   const Gait& gait = gaitFile().gait;
   RabbitWorkspace ws(rabbit());
-  const Vec10 x_minus = onSurface(gait, gait.phase.theta_minus - 0.01, 0.9 * gaitFile().properties.dtheta_plus);
+  const Vec10 x_minus = surfaceState(gait, gait.phase.theta_minus - 0.01, 0.9 * gaitFile().properties.dtheta_plus);
   for (double a : {0.01, -0.02}) {
     const ImpactResult imp = impactMap(rabbit(), ws, perturbed(x_minus, a));
     expectStartsAt(gait, imp.x_plus, "impact of perturbed x-");
@@ -85,7 +78,7 @@ TEST(StartGait, ImpactOfAPerturbedPreImpactState) {
 TEST(StartGait, PeriodicOrbitLeavesTheGaitUnchanged) {
   const Gait& gait = gaitFile().gait;
   // The gait's own post-impact point of Z: startGaitAt must reproduce theta+, alpha_0, alpha_1.
-  const Vec10 x_plus = onSurface(gait, gait.phase.theta_plus, gaitFile().properties.dtheta_plus);
+  const Vec10 x_plus = surfaceState(gait, gait.phase.theta_plus, gaitFile().properties.dtheta_plus);
   Gait g = gait;
   ASSERT_TRUE(startGaitAt(g, x_plus));
   EXPECT_NEAR(g.phase.theta_plus, gait.phase.theta_plus, 1e-12);
@@ -94,7 +87,7 @@ TEST(StartGait, PeriodicOrbitLeavesTheGaitUnchanged) {
   // so the transition gait is the same gait (measured: 1e-17).
   RabbitWorkspace ws(rabbit());
   const double dtheta_minus = 1.3;
-  const Vec10 x_imp = impactMap(rabbit(), ws, onSurface(gait, gait.phase.theta_minus, dtheta_minus)).x_plus;
+  const Vec10 x_imp = impactMap(rabbit(), ws, surfaceState(gait, gait.phase.theta_minus, dtheta_minus)).x_plus;
   Gait h = gait;
   ASSERT_TRUE(startGaitAt(h, x_imp));
   EXPECT_NEAR(h.phase.theta_plus, gait.phase.theta_plus, 1e-12);
@@ -104,12 +97,12 @@ TEST(StartGait, PeriodicOrbitLeavesTheGaitUnchanged) {
 TEST(StartGait, RefusesStatesWithoutAForwardStep) {
   const Gait& gait = gaitFile().gait;
   const double w = gaitFile().properties.dtheta_plus;
-  const Vec10 start = onSurface(gait, gait.phase.theta_plus, w);
+  const Vec10 start = surfaceState(gait, gait.phase.theta_plus, w);
   Vec10 backwards = start, still = start;
   backwards.tail<5>() *= -1.0;  // theta' < 0
   still.tail<5>().setZero();    // theta' = 0
-  const Vec10 at_end = onSurface(gait, gait.phase.theta_minus, w);        // theta = theta-
-  const Vec10 past_end = onSurface(gait, gait.phase.theta_minus + 0.05, w);  // theta > theta-
+  const Vec10 at_end = surfaceState(gait, gait.phase.theta_minus, w);        // theta = theta-
+  const Vec10 past_end = surfaceState(gait, gait.phase.theta_minus + 0.05, w);  // theta > theta-
   ASSERT_GE(phaseAngle(gait.phase, at_end.head<5>()), gait.phase.theta_minus);
   for (const Vec10& x : {backwards, still, at_end, past_end}) {
     Gait g = gait;

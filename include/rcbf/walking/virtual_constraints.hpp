@@ -40,6 +40,8 @@ struct SurfacePoint {
   Vec5 q, dq_dtheta, ddq_dtheta2;
 };
 SurfacePoint surfacePoint(const Gait& gait, double theta);
+// The state x = [q; dq] on Z at phase angle theta with phase velocity dtheta: [Phi(theta); Phi'(theta) dtheta].
+Vec10 surfaceState(const Gait& gait, double theta, double dtheta);
 
 // Hybrid invariance by construction: given alpha_{M-1}, alpha_M and theta_minus, sets theta_plus = theta(R q-),
 // alpha_0 = H0 R q- (position relabelling) and alpha_1 = alpha_0 + (theta- - theta+)/M H0 dq+ / theta+'

@@ -13,6 +13,7 @@
 #include "rcbf/control/uncertainty.hpp"
 #include "rcbf/walking/experiment_config.hpp"
 #include "rcbf/walking/gait.hpp"
+#include "rcbf/walking/rabbit_control_model.hpp"
 #include "rcbf/walking/walk_monitor.hpp"
 
 #include <cstdint>
@@ -38,6 +39,8 @@ bool isRobust(ControllerKind kind);
 // slack weights, one barrier setting (exponential or reciprocal CBF, gamma) per barrier row, VIOL form.
 // The torque bounds are added by RabbitControlModel::applyTorqueBounds.
 control::ControllerSettings controllerSettings(const ExperimentConfig& config, ControllerKind kind, int n_barriers);
+// The nominal control model's contact rows (eq. 60-61 with the config's design margins) and torque limit.
+RabbitControlSettings rabbitControlSettings(const ExperimentConfig& config);
 
 struct WalkOptions {
   ControllerKind controller = ControllerKind::Robust;

@@ -84,7 +84,4 @@ Orbit evaluateStep(const Rabbit& rabbit, RabbitWorkspace& ws, const Gait& gait, 
 Orbit periodicOrbit(const Rabbit& rabbit, RabbitWorkspace& ws, const Gait& gait,
                     const ZeroDynamicsSettings& settings = {});
 
-// The state x = [q; dq] on Z at phase angle theta with phase velocity dtheta.
-Vec10 surfaceState(const Gait& gait, double theta, double dtheta);
-
 }  // namespace rcbf::walking
