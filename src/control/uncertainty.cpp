@@ -107,6 +107,32 @@ UncertaintyBounds scaled(UncertaintyBounds b, double margin) {
   return b;
 }
 
+namespace {
+
+// y, dy and h are functions of the state: the two models must agree on them at the same x.
+void checkSameState(const AffineTerms& nom, const AffineTerms& tru, const Dimensions& dims) {
+  const double tol = 1e-9;
+  auto sameFunction = [&](const char* f, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    if ((a - b).cwiseAbs().maxCoeff() > tol * (1.0 + a.cwiseAbs().maxCoeff()))
+      throw std::invalid_argument(std::string("pointUncertainty: ") + f +
+                                  " differs between the nominal and the true model (it must be a function of the state only)");
+  };
+  if (dims.n_outputs > 0) {
+    sameFunction("y", nom.y, tru.y);
+    sameFunction("dy", nom.dy, tru.dy);
+  }
+  if (dims.n_barriers > 0) sameFunction("h", nom.h, tru.h);
+}
+
+// eq. (24): D1 = Lf2y_t - L_t L^-1 Lf2y = Lf2y_t + L_t u*,  D2 = L_t L^-1 - I  (io: the nominal linearisation).
+void outputUncertainty(const AffineTerms& tru, const IoLinearization& io, int m, Eigen::VectorXd& delta1,
+                       Eigen::MatrixXd& delta2) {
+  delta1 = tru.Lf2y + tru.LgLfy * io.u_star;
+  delta2 = tru.LgLfy * io.LgLfy_inv - Eigen::MatrixXd::Identity(m, m);
+}
+
+}  // namespace
+
 PointUncertainty pointUncertainty(const AffineTerms& nom, const AffineTerms& tru, const Dimensions& dims,
                                   const Eigen::VectorXd& u_min, const Eigen::VectorXd& u_max) {
   nom.validate(dims);
@@ -114,24 +140,11 @@ PointUncertainty pointUncertainty(const AffineTerms& nom, const AffineTerms& tru
   const int m = dims.n_outputs;
   if (u_min.size() != u_max.size() || (u_min.size() != 0 && u_min.size() != m))
     throw std::invalid_argument("pointUncertainty: u_min / u_max must both be empty or of size " + std::to_string(m));
-  const double tol = 1e-9;
-  auto sameFunction = [&](const char* f, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    if ((a - b).cwiseAbs().maxCoeff() > tol * (1.0 + a.cwiseAbs().maxCoeff()))
-      throw std::invalid_argument(std::string("pointUncertainty: ") + f +
-                                  " differs between the nominal and the true model (it must be a function of the state only)");
-  };
-  if (m > 0) {
-    sameFunction("y", nom.y, tru.y);
-    sameFunction("dy", nom.dy, tru.dy);
-  }
-  if (dims.n_barriers > 0) sameFunction("h", nom.h, tru.h);
-
+  checkSameState(nom, tru, dims);
   IoLinearization io(m);
   io.compute(nom.LgLfy, nom.Lf2y);
   PointUncertainty out;
-  // eq. (24): D1 = Lf2y_t - L_t L^-1 Lf2y = Lf2y_t + L_t u*,  D2 = L_t L^-1 - I.
-  out.delta1 = tru.Lf2y + tru.LgLfy * io.u_star;
-  out.delta2 = tru.LgLfy * io.LgLfy_inv - Eigen::MatrixXd::Identity(m, m);
+  outputUncertainty(tru, io, m, out.delta1, out.delta2);
   out.barrier_delta1.resize(dims.n_barriers);
   out.barrier_delta2.resize(dims.n_barriers);
   for (int j = 0; j < dims.n_barriers; ++j)
@@ -242,8 +255,11 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
   if (dims.n_state != dims_.n_state || dims.n_inputs != dims_.n_inputs || dims.n_barriers != dims_.n_barriers ||
       dims.n_constraints != dims_.n_constraints || dims.n_outputs != dims_.n_outputs)
     throw std::invalid_argument(std::string(who) + ": the models' dimensions differ from the estimator's");
-  const int nb = dims.n_barriers, k = dims.n_constraints;
+  const int nb = dims.n_barriers, k = dims.n_constraints, m = dims.n_outputs;
   AffineTerms nom(dims), tru(dims);
+  IoLinearization io(m);
+  Eigen::VectorXd delta1(m);
+  Eigen::MatrixXd delta2(m, m);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     const InputSample& smp = samples[i];
     if (smp.x.size() != dims.n_state || !smp.x.allFinite())
@@ -253,11 +269,15 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
       throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + ": u must be finite with " +
                                   std::to_string(dims.n_inputs) + " entries");
     nominal.evaluate(smp.x, nom);
+    nom.validate(dims);
+    io.compute(nom.LgLfy, nom.Lf2y);
     for (const AffineSystem* truth : truths) {
       truth->evaluate(smp.x, tru);
-      const PointUncertainty pu = pointUncertainty(nom, tru, dims);  // eq. (24) part (state only)
-      delta_H_ = std::max(delta_H_, pu.delta1.norm());
-      delta_G_ = std::max(delta_G_, Eigen::JacobiSVD<Eigen::MatrixXd>(pu.delta2).singularValues()(0));
+      tru.validate(dims);
+      checkSameState(nom, tru, dims);
+      outputUncertainty(tru, io, m, delta1, delta2);  // eq. (24), state only
+      delta_H_ = std::max(delta_H_, delta1.norm());
+      delta_G_ = std::max(delta_G_, Eigen::JacobiSVD<Eigen::MatrixXd>(delta2).singularValues()(0));
       for (int j = 0; j < nb; ++j) {  // h' = Lfh + Lgh u
         const double nu = nom.Lfh(j) + nom.Lgh.row(j).dot(smp.u);
         const double nu_t = tru.Lfh(j) + tru.Lgh.row(j).dot(smp.u);
