@@ -13,6 +13,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -56,7 +57,7 @@ namespace rcbf::cli {
 // One size class: ours (cold start, solver set up once for the largest problem) on all problems, ALGLIB on the
 // first `alglib_count`. This is the hook for recorded problems too (e.g. the QPs of a walking run).
 nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>& problems, int passes,
-                             int alglib_count) {
+                             int alglib_count, qp::Kernel kernel) {
   int n = 0, p = 0, m = 0;
   bool bounds = false;
   std::map<std::tuple<int, int, int, bool>, int> sizes;  // (n, p, m, bounds) -> how many problems
@@ -70,7 +71,7 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
   for (const auto& [key, count] : sizes)
     size_list.push_back({{"n", std::get<0>(key)}, {"p", std::get<1>(key)}, {"m", std::get<2>(key)},
                          {"bounds", std::get<3>(key)}, {"problems", count}});
-  qp::Solver solver;
+  qp::Solver solver(kernel);
   solver.setup(n, p, m, bounds);
   qp::Settings cold;
   cold.warm_start = false;
@@ -102,7 +103,7 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
           {"bounds", bounds},
           {"sizes", size_list},
           {"problems", problems.size()},
-          {"ours", {{"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved}, {"statuses", statuses},
+          {"ours", {{"kernel", qp::toString(solver.kernel())}, {"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved}, {"statuses", statuses},
                     {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()}}},
           {"alglib", {{"problems", sub.size()}, {"median_us", ref.median_us}, {"p99_us", ref.p99_us},
                       {"not_both_solved", ref_failed}}},
@@ -159,6 +160,7 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
     int walking = 4000;
     std::uint64_t terrain_seed = 3;
     std::string config;
+    std::string kernel = "auto";
   };
   auto opt = std::make_shared<Options>();
   sub->add_option("--problems", opt->problems, "Problems per size class (fresh data each solve)")->check(CLI::PositiveNumber);
@@ -170,8 +172,16 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--terrain-seed", opt->terrain_seed, "Terrain seed of the walking runs");
   sub->add_option("--config", opt->config, "Experiment config YAML of the walking runs (default: config/experiment.yaml)");
+  sub->add_option("--kernel", opt->kernel,
+                  "Instruction set of our solver: auto (AVX2 + FMA where the CPU has them), generic or avx2-fma")
+      ->check(CLI::IsMember({"auto", "generic", "avx2-fma"}));
   sub->callback([opt, &run] {
     run = [opt] {
+      const rcbf::qp::Kernel kernel = opt->kernel == "generic"    ? rcbf::qp::Kernel::Generic
+                                      : opt->kernel == "avx2-fma" ? rcbf::qp::Kernel::Avx2Fma
+                                                                  : rcbf::qp::Kernel::Auto;
+      if (!rcbf::qp::kernelAvailable(kernel))
+        throw std::invalid_argument("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
       nlohmann::json classes = nlohmann::json::array();
       rcbf::qp::Lcg rng(opt->seed);
       for (auto [n, m] : {std::pair{6, 12}, std::pair{10, 20}, std::pair{15, 30}}) {
@@ -179,14 +189,14 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
         problems.reserve(opt->problems);
         for (int k = 0; k < opt->problems; ++k) problems.push_back(rcbf::qp::randomBenchProblem(rng, n, m));
         classes.push_back(rcbf::cli::benchProblems("random_n" + std::to_string(n) + "_m" + std::to_string(m),
-                                                   problems, opt->passes, opt->alglib));
+                                                   problems, opt->passes, opt->alglib, kernel));
       }
       nlohmann::json runs = nlohmann::json::array();
       if (opt->walking > 0) {
         const std::vector<rcbf::qp::Problem> walking =
             rcbf::cli::recordWalkingQps(opt->config, opt->terrain_seed, opt->walking, runs);
         if (!walking.empty()) {
-          nlohmann::json c = rcbf::cli::benchProblems("walking", walking, opt->passes, opt->alglib);
+          nlohmann::json c = rcbf::cli::benchProblems("walking", walking, opt->passes, opt->alglib, kernel);
           c["runs"] = runs;
           classes.push_back(c);
         }
@@ -197,6 +207,7 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
           {"method", "cold start, one solver set up per class, fresh LCG data per solve, best of passes; "
                      "ALGLIB minqp dense IPM eps 1e-12"},
           {"seed", opt->seed},
+          {"kernel", rcbf::qp::toString(rcbf::qp::Solver(kernel).kernel())},
           {"classes", classes}};
       std::cout << out.dump(2) << "\n";
       return rcbf::cli::kExitOk;

@@ -98,8 +98,16 @@ void bindQp(py::module_& m) {
                " iterations=" + std::to_string(r.iterations) + ">";
       });
 
+  py::enum_<qp::Kernel>(m, "Kernel", "Instruction set of the solver: AUTO picks AVX2_FMA where the CPU has it")
+      .value("AUTO", qp::Kernel::Auto)
+      .value("GENERIC", qp::Kernel::Generic)
+      .value("AVX2_FMA", qp::Kernel::Avx2Fma);
+  m.def("kernel_available", &qp::kernelAvailable, py::arg("kernel"), "whether this build and CPU can run the kernel");
+
   py::class_<qp::Solver>(m, "Solver", "Reusable dual active-set solver (Goldfarb-Idnani) with warm start")
-      .def(py::init<>())
+      .def(py::init<qp::Kernel>(), py::arg("kernel") = qp::Kernel::Auto,
+           "raises ValueError for a kernel this CPU or build cannot run")
+      .def_property_readonly("kernel", &qp::Solver::kernel, "the instruction set it runs on (GENERIC or AVX2_FMA)")
       .def("setup", &qp::Solver::setup, py::arg("n"), py::arg("p"), py::arg("m"), py::arg("bounds"),
            "allocates for at most n variables, p equalities, m rows (and bounds); forgets the warm start")
       .def("solve", [](qp::Solver& s, const qp::Problem& p, const qp::Settings& st) { return s.solve(p, st); },

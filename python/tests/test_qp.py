@@ -120,6 +120,24 @@ class RandomKkt(unittest.TestCase):
         self.assertLessEqual(second.iterations, first.iterations)
         np.testing.assert_allclose(solver.result().x, second.x, atol=0)
 
+    def test_kernels_agree(self):
+        self.assertTrue(qp.kernel_available(qp.Kernel.GENERIC))
+        self.assertEqual(qp.Solver(qp.Kernel.GENERIC).kernel, qp.Kernel.GENERIC)
+        self.assertNotEqual(qp.Solver().kernel, qp.Kernel.AUTO)
+        if not qp.kernel_available(qp.Kernel.AVX2_FMA):
+            with self.assertRaises(ValueError):
+                qp.Solver(qp.Kernel.AVX2_FMA)
+            return
+        rng = qp.Lcg(11)
+        generic, avx2 = qp.Solver(qp.Kernel.GENERIC), qp.Solver(qp.Kernel.AVX2_FMA)
+        self.assertEqual(avx2.kernel, qp.Kernel.AVX2_FMA)
+        for _ in range(20):
+            prob = qp.random_bench_problem(rng, 10, 20)
+            a, b = generic.solve(prob), avx2.solve(prob)
+            self.assertEqual((a.status, b.status), (qp.Status.Solved, qp.Status.Solved))
+            np.testing.assert_allclose(b.x, a.x, rtol=0, atol=1e-9 * (1 + np.abs(a.x).max()))
+            self.assertEqual(sorted(a.active_set), sorted(b.active_set))
+
 
 class Failures(unittest.TestCase):
     def test_infeasible_has_farkas_certificate(self):

@@ -8,6 +8,17 @@
 
 namespace rcbf::qp {
 
+namespace detail {
+struct SolverEngine;  // the workspace and algorithm, one build per instruction set (src/qp/solver.cpp)
+}
+
+// The instruction set a Solver runs on. Both builds run the same algorithm and agree to round-off (FMA rounds once
+// where the generic build rounds twice). Auto picks Avx2Fma where the build (GCC, x86-64) and the CPU allow it,
+// unless the environment variable RCBF_QP_KERNEL=generic is set.
+enum class Kernel { Auto, Generic, Avx2Fma };
+const char* toString(Kernel kernel);  // "auto", "generic", "avx2-fma"
+bool kernelAvailable(Kernel kernel);   // Generic and Auto always; Avx2Fma if this build and CPU have it
+
 // A reusable solver. setup() allocates the workspace for at most n variables, p equalities, m rows (and bounds
 // if `bounds`); solve() then does no heap allocation as long as the problem fits and its sizes equal the
 // previous solve's (the Result vectors keep their size). A larger problem makes solve() grow the workspace.
@@ -15,7 +26,8 @@ namespace rcbf::qp {
 // solution's active set (skipping rows that became linearly dependent and dropping negative multipliers).
 class Solver {
  public:
-  Solver();
+  // Throws std::invalid_argument for a kernel that is not available (kernelAvailable).
+  explicit Solver(Kernel kernel = Kernel::Auto);
   ~Solver();
   Solver(Solver&&) noexcept;
   Solver& operator=(Solver&&) noexcept;
@@ -25,10 +37,10 @@ class Solver {
   // Solves `problem`; the returned reference stays valid until the next solve() or setup().
   const Result& solve(const Problem& problem, const Settings& settings = {});
   const Result& result() const;
+  Kernel kernel() const;  // the one it runs on: Generic or Avx2Fma
 
  private:
-  struct Impl;
-  Impl* impl_;
+  detail::SolverEngine* impl_;
 };
 
 // One-shot convenience: setup + solve (allocates).
