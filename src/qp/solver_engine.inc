@@ -111,6 +111,10 @@ struct Engine final : detail::SolverEngine {
   Eigen::MatrixXd Q;            // ld x ld: columns 0..q-1 orthonormal basis of the active v-space normals
   Eigen::MatrixXd R;            // ld x ld: upper triangular, M_A = Q1 R
   Eigen::VectorXd rinv;         // n + 1: 1 / R_kk (the triangular solves multiply: a division's latency is ~4x)
+  // ld x ld: R^-1, upper triangular, zero outside the leading q x q block, updated with R. The dual direction
+  // R^-1 d is then a matrix-vector product (independent, vectorised operations) instead of a back substitution
+  // (a chain of dependent ones).
+  Eigen::MatrixXd Ri;
   Eigen::MatrixXd At;           // n x p: equality normals as contiguous columns
   const double* Cm = nullptr;   // the problem's C (m x n, column-major), read in place
   Eigen::VectorXd lo, hi;       // p + m + n: raw bounds per constraint id (equalities: lo = hi = b)
@@ -150,7 +154,8 @@ struct Engine final : detail::SolverEngine {
   void project(const double* a, const double* c);
   void direction();
   bool dependent(double dependency_tol) const { return q >= n || zn <= dependency_tol * dependency_tol * dn2; }
-  void append();
+  void append(bool r_current);
+  double* Ric(int k) { return Ri.data() + static_cast<Eigen::Index>(k) * ld; }
   // Marks constraint id active on side s (rows and bounds leave the scan) / inactive again.
   void activate(int id, int s) {
     state[id] = s;
@@ -198,6 +203,8 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   Q.setZero(ld, ld);
   R.setZero(ld, ld);
   rinv.setZero(nmax + 1);
+  Ri.setZero(ld, ld);
+  q = 0;
   At.resize(nmax, pmax);
   const int nc = pmax + mmax + nmax;
   lo.resize(nc);
@@ -216,8 +223,8 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   v.setZero(ld);
   mq.setZero(ld);
   mp.setZero(ld);
-  d.resize(nmax + 1);
-  r.resize(nmax + 1);
+  d.setZero(ld + 4);  // read up to q rounded up to 4 (Ri's zero rows meet it)
+  r.setZero(ld + 4);
   u.resize(nmax + 1);
   tmp.resize(std::max({nc, mmax + nmax, ld}));
   state.assign(nc, kInactive);
@@ -457,24 +464,21 @@ void Engine::project(const double* a, const double* c) {
   zn = dotP(w, w, nn);
 }
 
-// Dual direction r = R^-1 d (column-oriented back substitution on the contiguous columns of R).
-void Engine::direction() {
-  double* __restrict rv = r.data();
-  for (int k = 0; k < q; ++k) rv[k] = d[k];
-  for (int c = q - 1; c >= 0; --c) {
-    const double* __restrict Rk = Rc(c);
-    const double rc = rv[c] *= rinv[c];
-    for (int i = 0; i < c; ++i) rv[i] -= Rk[i] * rc;
-  }
-}
+// Dual direction r = R^-1 d (rows up to q rounded up to 4, zero beyond q).
+void Engine::direction() { matVec(Ri.data(), (q + 3) & ~3, ld, q, d.data(), r.data()); }
 
-// The candidate joins the active set: column q of R is [d; ||mp||], column q of Q is mp / ||mp||.
-void Engine::append() {
+// The candidate joins the active set: column q of R is [d; ||mp||], column q of Q is mp / ||mp||, and
+// R^-1 gains the column [-R^-1 d / h; 1 / h]. r = R^-1 d is computed unless it is current.
+void Engine::append(bool r_current) {
+  if (!r_current) direction();
   const double h = std::sqrt(zn), inv = 1.0 / h;
   double* Rq = Rc(q);
   for (int i = 0; i < q; ++i) Rq[i] = d[i];
   Rq[q] = h;
   rinv[q] = inv;
+  double* Riq = Ric(q);
+  for (int i = 0; i < q; ++i) Riq[i] = -r[i] * inv;
+  Riq[q] = inv;
   double* Qq = Qc(q);
   for (int i = 0; i < nn; ++i) Qq[i] = mp[i] * inv;
   ++q;
@@ -493,6 +497,15 @@ void Engine::dropFromFactor(int k, bool candidate) {
   }
   // Columns k+1..q-1 of R move left by one: one contiguous block (zeros below the subdiagonal move along).
   if (k < q - 1) std::memmove(Rc(k), Rc(k + 1), sizeof(double) * static_cast<size_t>(q - 1 - k) * ld);
+  // R_new = G (R without column k) with the reflections G_j below, so R_new^-1 = (R^-1 without row k) G_k G_k+1 ...
+  // without its last column: row k of R^-1 leaves (columns k+1.. move up by one row), the same reflections act on
+  // its columns j, j+1, and column q-1 is cleared at the end.
+  for (int c = k + 1; c < q; ++c) {
+    double* col = Ric(c);
+    for (int i = k; i < c; ++i) col[i] = col[i + 1];
+    col[c] = 0.0;
+  }
+  Ric(k)[k] = 0.0;  // column k keeps rows 0..k-1 only
   u[q - 1] = u[q];
   u[q] = 0.0;
   std::memset(Rc(q - 1), 0, sizeof(double) * ld);
@@ -523,10 +536,18 @@ void Engine::dropFromFactor(int k, bool candidate) {
       Q0[row] = t1 * cc + t2 * ss;
       Q1[row] = t1 * ss - t2 * cc;
     }
+    double* __restrict I0 = Ric(j);
+    double* __restrict I1 = Ric(j + 1);
+    for (int row = 0; row <= j; ++row) {  // columns j, j+1 of R^-1 without row k: nonzero in rows 0..j
+      const double t1 = I0[row], t2 = I1[row];
+      I0[row] = t1 * cc + t2 * ss;
+      I1[row] = t1 * ss - t2 * cc;
+    }
     const double t1 = d[j], t2 = d[j + 1];
     d[j] = t1 * cc + t2 * ss;
     d[j + 1] = t1 * ss - t2 * cc;
   }
+  std::memset(Ric(q), 0, sizeof(double) * ld);  // the last column belongs to the removed dimension
   if (!candidate) return;
   const double* __restrict Qq = Qc(q);
   double* __restrict w = mp.data();
@@ -774,6 +795,7 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
     return res;
   }
   w.loadData(P, S.feasibility_tol);
+  for (int k = 0; k < w.q; ++k) std::memset(w.Ric(k), 0, sizeof(double) * w.ld);  // Ri of the previous solve
   w.q = 0;
   for (int k = 0; k <= n; ++k) w.u[k] = 0.0;
   for (int k = 0; k < w.nn; ++k) w.v[k] = 0.0;
@@ -783,7 +805,7 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   for (int j = 0; j < p; ++j) {
     w.prepare(j, 1);
     if (!w.dependent(S.dependency_tol)) {
-      w.append();
+      w.append(false);
       w.act[w.q - 1] = j;
       w.side[w.q - 1] = 1;
       w.activate(j, 1);
@@ -809,7 +831,7 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
     if (w.state[id] != kInactive || w.q >= n || !std::isfinite(w.bound(id, s))) continue;
     w.prepare(id, s);
     if (w.dependent(S.dependency_tol)) continue;
-    w.append();
+    w.append(false);
     w.act[w.q - 1] = id;
     w.side[w.q - 1] = s;
     w.activate(id, s);
@@ -889,7 +911,7 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
         axpyP(v, t, z, w.nn);
       if (t2 <= t1) {
         // Full step (t2 finite, so the candidate is independent): constraint (id, s) joins the active set.
-        w.append();
+        w.append(true);
         w.act[w.q - 1] = id;
         w.side[w.q - 1] = s;
         w.activate(id, s);
