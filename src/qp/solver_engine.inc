@@ -434,6 +434,11 @@ void Engine::prepare(int id, int s) {
   double* __restrict dv = d.data();
   double* __restrict w = mp.data();
   dotColumns(Q.data(), ld, nn, q, m_, dv);
+  if (q >= n) {  // Q1 spans the whole space: m is dependent, mp = 0 (no projection, no re-orthogonalisation)
+    for (int i = 0; i < nn; ++i) w[i] = 0.0;
+    zn = 0.0;
+    return;
+  }
   project(m_, dv);
   if (q > 0 && zn <= 1e-2 * dn2) {
     double* __restrict c = r.data();  // scratch: r is recomputed by direction()
@@ -892,7 +897,8 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
       double ub = kInf, rb = 1.0;
       int drop = -1;
       for (int k = q_eq; k < q; ++k) {
-        const bool smaller = (r[k] > 0.0) & (u[k] * rb < ub * r[k]);  // & : no short-circuit branch
+        // Unpredictable: GCC then keeps the selects (cmov / blend) instead of a branch.
+        const bool smaller = __builtin_expect_with_probability((r[k] > 0.0) & (u[k] * rb < ub * r[k]), 1, 0.5);
         ub = smaller ? u[k] : ub;
         rb = smaller ? r[k] : rb;
         drop = smaller ? k : drop;
