@@ -33,8 +33,13 @@ Timing percentiles(std::vector<double> t) {
 }
 
 // Times `solve` on every problem, `passes` times; returns the pass with the lowest median (and the lowest p99).
+// Untimed passes first, for at least 0.2 s: without them the first class ran on a cold CPU (measured: n=6
+// median 2.6 us instead of 2.0 us).
 template <class Solve>
 Timing bestOfPasses(const std::vector<Problem>& problems, int passes, Solve&& solve) {
+  const auto warm_start = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - warm_start).count() < 0.2)
+    for (const Problem& P : problems) solve(P);
   Timing best{1e300, 1e300};
   std::vector<double> t(problems.size());
   for (int pass = 0; pass < passes; ++pass) {
@@ -204,8 +209,8 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
       const nlohmann::json out = {
           {"bench", "qp"},
           {"version", std::string(rcbf::kVersion) + " (" + rcbf::kGitDescribe + ")"},
-          {"method", "cold start, one solver set up per class, fresh LCG data per solve, best of passes; "
-                     "ALGLIB minqp dense IPM eps 1e-12"},
+          {"method", "cold start, one solver set up per class, fresh LCG data per solve, 0.2 s of untimed passes, "
+                     "then the best of passes; ALGLIB minqp dense IPM eps 1e-12"},
           {"seed", opt->seed},
           {"kernel", rcbf::qp::toString(rcbf::qp::Solver(kernel).kernel())},
           {"classes", classes}};

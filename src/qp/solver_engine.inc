@@ -32,6 +32,36 @@ void matVec(const double* __restrict A, int rows, Eigen::Index lda, int cols, co
   }
 }
 
+// matVec for rows a multiple of 4 (and the columns' starts a multiple of 4 apart): whole blocks of four rows,
+// no remainder loops.
+void matVec4(const double* __restrict A, int rows, Eigen::Index lda, int cols, const double* __restrict x,
+             double* __restrict y) {
+  for (int i = 0; i < rows; ++i) y[i] = 0.0;
+  int k = 0;
+  for (; k + 3 < cols; k += 4) {
+    const double* __restrict c0 = A + k * lda;
+    const double* __restrict c1 = c0 + lda;
+    const double* __restrict c2 = c1 + lda;
+    const double* __restrict c3 = c2 + lda;
+    const double xa = x[k], xb = x[k + 1], xc = x[k + 2], xd = x[k + 3];
+    for (int i = 0; i < rows; i += 4)
+      for (int l = 0; l < 4; ++l) y[i + l] += (c0[i + l] * xa + c1[i + l] * xb) + (c2[i + l] * xc + c3[i + l] * xd);
+  }
+  for (; k + 1 < cols; k += 2) {
+    const double* __restrict c0 = A + k * lda;
+    const double* __restrict c1 = c0 + lda;
+    const double xa = x[k], xb = x[k + 1];
+    for (int i = 0; i < rows; i += 4)
+      for (int l = 0; l < 4; ++l) y[i + l] += c0[i + l] * xa + c1[i + l] * xb;
+  }
+  if (k < cols) {
+    const double* __restrict c0 = A + k * lda;
+    const double xa = x[k];
+    for (int i = 0; i < rows; i += 4)
+      for (int l = 0; l < 4; ++l) y[i + l] += c0[i + l] * xa;
+  }
+}
+
 // Dot products keep four independent partial sums (the compiler may not reassociate one running sum).
 // Padded kernels: the v-space vectors (Q's columns, m, mp, v) have nn = n rounded up to a multiple of 4 entries,
 // zero beyond n, so these loops need no remainder handling (four lanes per step, two SSE2 operations).
@@ -100,8 +130,10 @@ struct Engine final : detail::SolverEngine {
   int nmax = 0, pmax = 0, mmax = 0;
   bool bounds = false;
   int ld = 0;
-  // Sizes of the current problem; mt = m + (bounds ? n : 0) rows and bounds (the scan), ldm = p + mt.
-  int n = 0, p = 0, m = 0, mt = 0, ldm = 0;
+  // Sizes of the current problem; mt = m + (bounds ? n : 0) rows and bounds (the scan), mt4 = mt rounded up to
+  // a multiple of 4 (the scan's product runs over whole blocks of four; the padding rows of Mt are zero),
+  // ldm = p + mt4.
+  int n = 0, p = 0, m = 0, mt = 0, mt4 = 0, ldm = 0;
   int nn = 0;                   // n rounded up to a multiple of 4: length of the padded v-space vectors
   bool has_bounds = false;
   bool diagonal = false;        // H diagonal: L = diag(sqrt(H_ii)), no Cholesky
@@ -199,7 +231,7 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   ld = (nmax + 3) & ~3;
   L.setZero(ld, ld);
   dinv.resize(nmax);
-  Mt.resize(static_cast<Eigen::Index>(pmax + mmax + nmax) * nmax);
+  Mt.resize(static_cast<Eigen::Index>(pmax + mmax + nmax + 3) * nmax);
   Q.setZero(ld, ld);
   R.setZero(ld, ld);
   rinv.setZero(nmax + 1);
@@ -217,7 +249,7 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   tol_lo.resize(nc);
   tol_hi.resize(nc);
   inv_scale.resize(nc);
-  sv.resize(mmax + nmax);
+  sv.resize(mmax + nmax + 3);
   x0.resize(nmax);
   x.resize(nmax);
   v.setZero(ld);
@@ -338,7 +370,8 @@ void Engine::loadData(const Problem& P, double tol) {
   Cm = C;
   const int nb = has_bounds ? n : 0;
   mt = m + nb;
-  ldm = p + mt;
+  mt4 = (mt + 3) & ~3;
+  ldm = p + mt4;
   double* __restrict Mv = Mt.data();
   double* __restrict sc = scale.data() + p;
   for (int i = 0; i < m; ++i) sc[i] = 0.0;
@@ -351,7 +384,7 @@ void Engine::loadData(const Problem& P, double tol) {
       col[p + i] = ck[i];
       sc[i] += ck[i] * ck[i];
     }
-    for (int j = 0; j < nb; ++j) col[p + m + j] = 0.0;
+    for (int j = 0; j < mt4 - m; ++j) col[p + m + j] = 0.0;  // bounds and padding
     if (nb) col[p + m + k] = 1.0;
   }
   if (diagonal) {
@@ -470,7 +503,7 @@ void Engine::project(const double* a, const double* c) {
 }
 
 // Dual direction r = R^-1 d (rows up to q rounded up to 4, zero beyond q).
-void Engine::direction() { matVec(Ri.data(), (q + 3) & ~3, ld, q, d.data(), r.data()); }
+void Engine::direction() { matVec4(Ri.data(), (q + 3) & ~3, ld, q, d.data(), r.data()); }
 
 // The candidate joins the active set: column q of R is [d; ||mp||], column q of Q is mp / ||mp||, and
 // R^-1 gains the column [-R^-1 d / h; 1 / h]. r = R^-1 d is computed unless it is current.
@@ -649,7 +682,7 @@ void Engine::refine(const Problem& P) {
 // of row i is l_i - c_i'x or c_i'x - u_i and the threshold tol * (||c_i|| + |bound|); false if there is none.
 // The values n'x - n'x0 of all rows and bounds are Mt v. Branch-free: one pass of max operations.
 bool Engine::mostViolated(int& id_out, int& s_out, double& slack_out) {
-  matVec(Mt.data() + p, mt, ldm, n, v.data(), sv.data());
+  matVec4(Mt.data() + p, mt4, ldm, n, v.data(), sv.data());
   const double* __restrict lov = elo.data();
   const double* __restrict hiv = ehi.data();
   const double* __restrict isc = inv_scale.data() + p;
