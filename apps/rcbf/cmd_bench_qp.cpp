@@ -55,6 +55,17 @@ Timing bestOfPasses(const std::vector<Problem>& problems, int passes, Solve&& so
   return best;
 }
 
+// The cost of the timing itself: the median of steady_clock::now() pairs around nothing (included in every
+// reported time; not subtracted).
+double timerOverheadUs() {
+  std::vector<double> t(20000);
+  for (double& x : t) {
+    const auto t0 = std::chrono::steady_clock::now();
+    x = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return percentiles(t).median_us;
+}
+
 }  // namespace
 
 namespace rcbf::cli {
@@ -213,6 +224,7 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
                      "then the best of passes; ALGLIB minqp dense IPM eps 1e-12"},
           {"seed", opt->seed},
           {"kernel", rcbf::qp::toString(rcbf::qp::Solver(kernel).kernel())},
+          {"timer_overhead_us", timerOverheadUs()},
           {"classes", classes}};
       std::cout << out.dump(2) << "\n";
       return rcbf::cli::kExitOk;
