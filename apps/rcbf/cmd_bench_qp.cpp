@@ -189,13 +189,16 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
   sub->add_option("--terrain-seed", opt->terrain_seed, "Terrain seed of the walking runs");
   sub->add_option("--config", opt->config, "Experiment config YAML of the walking runs (default: config/experiment.yaml)");
   sub->add_option("--kernel", opt->kernel,
-                  "Instruction set of our solver: auto (AVX2 + FMA where the CPU has them), generic or avx2-fma")
-      ->check(CLI::IsMember({"auto", "generic", "avx2-fma"}));
+                  "Instruction set of our solver: auto (AVX2 + FMA where the CPU has them), generic or avx2-fma");
   sub->callback([opt, &run] {
     run = [opt] {
-      const rcbf::qp::Kernel kernel = opt->kernel == "generic"    ? rcbf::qp::Kernel::Generic
-                                      : opt->kernel == "avx2-fma" ? rcbf::qp::Kernel::Avx2Fma
-                                                                  : rcbf::qp::Kernel::Auto;
+      rcbf::qp::Kernel kernel = rcbf::qp::Kernel::Auto;
+      if (opt->kernel == "generic")
+        kernel = rcbf::qp::Kernel::Generic;
+      else if (opt->kernel == "avx2-fma")
+        kernel = rcbf::qp::Kernel::Avx2Fma;
+      else if (opt->kernel != "auto")
+        throw std::invalid_argument("--kernel: expected auto, generic or avx2-fma, got '" + opt->kernel + "'");
       if (!rcbf::qp::kernelAvailable(kernel))
         throw std::invalid_argument("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
       nlohmann::json classes = nlohmann::json::array();

@@ -110,12 +110,32 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
       {"bounds --max-delta2 1 --out " + (dir / "b.yaml").string(), "--max-delta2"},
       {"bounds --robust-passes 11 --out " + (dir / "b.yaml").string(), "--robust-passes"},
       {"gait optimize --clearance-floor -0.1 --out " + (dir / "g.yaml").string(), "--clearance-floor"},
+      {"bench qp --kernel sse9 --walking-problems 0", "--kernel"},
   };
   for (const auto& c : cases) {
     const Output o = runRcbf(c.args);
     EXPECT_EQ(o.code, 2) << c.args << "\n" << o.text;
     EXPECT_EQ(countLines(o.text), 1) << c.args << "\n" << o.text;
     EXPECT_NE(o.text.find(c.needle), std::string::npos) << c.args << "\n" << o.text;
+  }
+}
+
+// A small `rcbf bench qp`: one JSON object with the kernel it ran, the three random classes, and our solutions
+// against ALGLIB's (no timing is asserted: only that the fields exist and are positive).
+TEST(CliBenchQp, SmallRunRecordsKernelAndAgreesWithAlglib) {
+  const Output o = runRcbf("bench qp --problems 30 --alglib-problems 5 --passes 1 --walking-problems 0 --kernel generic");
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text.substr(o.text.find('{')));
+  EXPECT_EQ(j.at("kernel"), "generic");
+  EXPECT_GT(j.at("timer_overhead_us").get<double>(), 0.0);
+  ASSERT_EQ(j.at("classes").size(), 3u);
+  for (const auto& c : j.at("classes")) {
+    EXPECT_EQ(c.at("ours").at("kernel"), "generic");
+    EXPECT_EQ(c.at("ours").at("solved"), 30) << c.at("name");
+    EXPECT_EQ(c.at("alglib").at("not_both_solved"), 0) << c.at("name");
+    EXPECT_LT(c.at("max_solution_diff_rel").get<double>(), 1e-6) << c.at("name");
+    EXPECT_GT(c.at("ours").at("median_us").get<double>(), 0.0);
+    EXPECT_GT(c.at("ratio_median").get<double>(), 0.0);
   }
 }
 

@@ -63,14 +63,16 @@ TEST(QpWarm, SameSolutionFewerIterationsOnPerturbedSequence) {
   EXPECT_LT(total_warm, total_cold);
 }
 
-TEST(QpNoAlloc, SolveAfterSetupDoesNotAllocate) {
+// solve() after setup() allocates nothing, for problems of the same sizes, infeasible and invalid ones too.
+void expectNoAllocation(Kernel kernel) {
+  SCOPED_TRACE(toString(kernel));
   Lcg rng(5);
   for (int t = 0; t < 20; ++t) {
     const int n = rng.integer(1, 20), m = rng.integer(0, 40);
     const testing::Constructed c = testing::randomKkt(rng, n, m);
     testing::Constructed d = c;
     d.P.g *= 0.9;
-    Solver solver;
+    Solver solver(kernel);
     solver.setup(n, c.P.p(), m, c.P.lb.size() > 0);
     solver.solve(c.P);  // sizes the Result once
     const long before = g_allocations.load();
@@ -83,7 +85,7 @@ TEST(QpNoAlloc, SolveAfterSetupDoesNotAllocate) {
   }
   // Infeasible and invalid problems do not allocate either.
   Problem P = testing::randomInfeasible(rng, 6, 10, testing::Infeasible::OpposedRows);
-  Solver solver;
+  Solver solver(kernel);
   solver.setup(P.n(), P.p(), P.m(), P.lb.size() > 0);
   solver.solve(P);
   const long before = g_allocations.load();
@@ -91,6 +93,11 @@ TEST(QpNoAlloc, SolveAfterSetupDoesNotAllocate) {
   P.g[0] = std::nan("");
   EXPECT_EQ(solver.solve(P).status, Status::InvalidInput);
   EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(QpNoAlloc, SolveAfterSetupDoesNotAllocate) {
+  expectNoAllocation(Kernel::Generic);
+  if (kernelAvailable(Kernel::Avx2Fma)) expectNoAllocation(Kernel::Avx2Fma);
 }
 
 }  // namespace
