@@ -103,6 +103,7 @@ void bindQp(py::module_& m) {
       .value("GENERIC", qp::Kernel::Generic)
       .value("AVX2_FMA", qp::Kernel::Avx2Fma);
   m.def("kernel_available", &qp::kernelAvailable, py::arg("kernel"), "whether this build and CPU can run the kernel");
+  m.def("auto_kernel", &qp::autoKernel, "what Kernel.AUTO resolves to in this process");
 
   py::class_<qp::Solver>(m, "Solver", "Reusable dual active-set solver (Goldfarb-Idnani) with warm start")
       .def(py::init<qp::Kernel>(), py::arg("kernel") = qp::Kernel::Auto,

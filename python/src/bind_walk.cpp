@@ -197,7 +197,8 @@ void bindConfig(py::module_& m) {
       .def_readonly("load_position", &BoundsFile::load_position)
       .def_readonly("n_states", &BoundsFile::n_states)
       .def_readonly("method", &BoundsFile::method)
-      .def_readonly("version", &BoundsFile::version);
+      .def_readonly("version", &BoundsFile::version)
+      .def_readonly("qp_kernel", &BoundsFile::qp_kernel);
   m.def("load_bounds_file", &loadBoundsFile, py::arg("path"));
   m.def("bounds_for", &boundsFor, py::arg("file"), py::arg("dims"));
   m.def("bounds_to_yaml", &boundsToYaml, py::arg("file"));

@@ -124,6 +124,7 @@ class RandomKkt(unittest.TestCase):
         self.assertTrue(qp.kernel_available(qp.Kernel.GENERIC))
         self.assertEqual(qp.Solver(qp.Kernel.GENERIC).kernel, qp.Kernel.GENERIC)
         self.assertNotEqual(qp.Solver().kernel, qp.Kernel.AUTO)
+        self.assertEqual(qp.Solver().kernel, qp.auto_kernel())
         if not qp.kernel_available(qp.Kernel.AVX2_FMA):
             with self.assertRaises(ValueError):
                 qp.Solver(qp.Kernel.AVX2_FMA)

@@ -100,6 +100,8 @@ const char* toString(Kernel kernel) {
 
 bool kernelAvailable(Kernel kernel) { return kernel != Kernel::Avx2Fma || cpuHasAvx2Fma(); }
 
+Kernel autoKernel() { return resolve(Kernel::Auto); }
+
 Solver::Solver(Kernel kernel) : impl_(newEngine(kernel)) {}
 Solver::~Solver() { delete impl_; }
 Solver::Solver(Solver&& o) noexcept : impl_(std::exchange(o.impl_, nullptr)) {}

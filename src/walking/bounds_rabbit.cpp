@@ -2,6 +2,7 @@
 #include "rcbf/walking/bounds_rabbit.hpp"
 
 #include "rcbf/model/io.hpp"
+#include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/footstep_stance_barrier.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
@@ -118,6 +119,7 @@ BoundsFile loadBoundsFile(const std::string& path) {
   if (root["n_states"]) f.n_states = root["n_states"].as<int>();
   if (root["method"]) f.method = root["method"].as<std::string>();
   if (root["version"]) f.version = root["version"].as<std::string>();
+  if (root["qp_kernel"]) f.qp_kernel = root["qp_kernel"].as<std::string>();
   return f;
 }
 
@@ -127,6 +129,7 @@ std::string boundsToYaml(const BoundsFile& f) {
   e << YAML::BeginMap;
   e << YAML::Key << "format" << YAML::Value << "rcbf-bounds-1";
   e << YAML::Key << "version" << YAML::Value << f.version;
+  if (!f.qp_kernel.empty()) e << YAML::Key << "qp_kernel" << YAML::Value << f.qp_kernel;
   e << YAML::Key << "method" << YAML::Value << f.method;
   e << YAML::Key << "load_max" << YAML::Value << f.load_max;
   e << YAML::Key << "loads" << YAML::Value << YAML::Flow << f.loads;
@@ -303,6 +306,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   f.load_position = config.load_position ? std::to_string(*config.load_position) : "torso_com";
   f.n_states = n_states;
   f.version = std::string(kVersion) + " (" + kGitDescribe + ")";
+  f.qp_kernel = qp::toString(qp::autoKernel());
   std::ostringstream m;
   m << (settings.method == BoundsMethod::Samples
             ? std::string("control::SampleEstimator (eqs. 24, 49-51): CLF bounds at every sample, row bounds "

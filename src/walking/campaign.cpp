@@ -1,6 +1,7 @@
 // The stepping-stone campaign: draws, worker threads, runs.csv, resume and summary.json.
 #include "rcbf/walking/campaign.hpp"
 
+#include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/terrain.hpp"
 
@@ -318,6 +319,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   if (result.complete) {
     nlohmann::json j;
     j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+    j["qp_kernel"] = qp::toString(qp::autoKernel());
     j["seed"] = settings.seed;
     j["runs"] = settings.runs;
     j["config"] = nlohmann::json::parse(toJson(config));

@@ -2,6 +2,7 @@
 #include "rcbf/walking/walk_output.hpp"
 
 #include "rcbf/hybrid/csv_writer.hpp"
+#include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 
 #include <nlohmann/json.hpp>
@@ -50,6 +51,7 @@ double finiteOr(double v, double alt) { return std::isfinite(v) && std::abs(v) <
 std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   nlohmann::json j;
   j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+  j["qp_kernel"] = qp::toString(qp::autoKernel());  // the controllers' QPs agree across kernels to round-off only
   j["controller"] = toString(r.options.controller);
   j["seed"] = r.options.seed;
   j["load_kg"] = r.options.load;

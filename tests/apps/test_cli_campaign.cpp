@@ -61,6 +61,7 @@ TEST(CliCampaign, FourRunsProduceCompleteParseableOutputs) {
   }
   EXPECT_EQ(j["seed"].get<int>(), 21);
   EXPECT_TRUE(j.contains("version"));
+  EXPECT_TRUE(j.at("qp_kernel") == "generic" || j.at("qp_kernel") == "avx2-fma") << j.at("qp_kernel");
   EXPECT_TRUE(j["config"].contains("controller"));
 }
 

@@ -18,6 +18,7 @@ struct SolverEngine;  // the workspace and algorithm, one build per instruction 
 enum class Kernel { Auto, Generic, Avx2Fma };
 const char* toString(Kernel kernel);  // "auto", "generic", "avx2-fma"
 bool kernelAvailable(Kernel kernel);   // Generic and Auto always; Avx2Fma if this build and CPU have it
+Kernel autoKernel();                    // what Auto resolves to in this process (recorded in result files)
 
 // A reusable solver. setup() allocates the workspace for at most n variables, p equalities, m rows (and bounds
 // if `bounds`); solve() then does no heap allocation as long as the problem fits and its sizes equal the

@@ -23,6 +23,7 @@ struct BoundsFile {
   int n_states = 0;
   std::string method;                 // in words
   std::string version;                // rcbf version that wrote it
+  std::string qp_kernel;              // the QP kernel of the walks it was fitted to (qp::Kernel)
 };
 
 // The bounds for a controller of dimensions `dims`: all of them for n_b = 3, k = 3; the barrier entries dropped
