@@ -3,8 +3,9 @@
 // m'v >= b' with m = L^-1 n, b' = b - n'x0. The v-space normals of all rows and bounds, Mt = [C; I] L^-T, are
 // formed once per solve. The active normals M_A = Q1 R are kept as an orthonormal Q1 (n x q) and an
 // upper-triangular R (Powell's stable form of GI with J = Q): a constraint enters by Gram-Schmidt against Q1
-// (re-orthogonalised when the new part is small), one leaves by Givens rotations on R and Q1. The primal step
-// direction is the part of the entering normal outside span(Q1), the dual one r = R^-1 Q1'm.
+// (re-orthogonalised when the new part is small), one leaves by plane reflections on R and Q1. The primal step
+// direction is the part of the entering normal outside span(Q1), the dual one r = R^-1 Q1'm, with R^-1 kept
+// explicitly (updated with R) so that r is a product, not a back substitution. docs/qp.md has the details.
 // Constraints are one-sided, n'x >= b:  equality j: (a_j, b_j);  row i lower: (c_i, l_i), upper: (-c_i, -u_i);
 // bound k lower: (e_k, lb_k), upper: (-e_k, -ub_k). GI multipliers t >= 0 satisfy  H x + g = sum t_k n_k.
 #include "rcbf/qp/solver.hpp"

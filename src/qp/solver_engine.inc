@@ -255,8 +255,8 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   v.setZero(ld);
   mq.setZero(ld);
   mp.setZero(ld);
-  d.setZero(ld + 4);  // read up to q rounded up to 4 (Ri's zero rows meet it)
-  r.setZero(ld + 4);
+  d.setZero(nmax + 1);
+  r.setZero(ld);  // R^-1 d is written up to q rounded up to 4
   u.resize(nmax + 1);
   tmp.resize(std::max({nc, mmax + nmax, ld}));
   state.assign(nc, kInactive);
