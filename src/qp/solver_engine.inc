@@ -346,9 +346,11 @@ void Engine::ltsolve(double* __restrict w) const {
     for (int i = 0; i < n; ++i) w[i] *= di[i];
     return;
   }
-  for (int j = n - 1; j >= 0; --j) {  // w_j = (w_j - L(j+1:n, j)' w(j+1:n)) / L_jj, four partial sums
+  for (int j = n - 1; j >= 0; --j) {
     const double* __restrict Lj = L.data() + static_cast<Eigen::Index>(j) * ld;
-    w[j] = (w[j] - dot(Lj + j + 1, w + j + 1, n - j - 1)) * di[j];
+    double s = w[j];
+    for (int k = j + 1; k < n; ++k) s -= Lj[k] * w[k];
+    w[j] = s * di[j];
   }
 }
 
