@@ -25,9 +25,14 @@ test: build
 # The paper's experiment: nominal vs robust CBF-CLF-QP on RUNS random (load, stones) draws, and the 15 kg figures.
 demo: build
 	@$(BUILD)/rcbf campaign --runs $(RUNS) --seed $(SEED) --jobs $(JOBS) --out $(OUT)/campaign --resume
-	@# A walk that fails its constraints exits 1: that is a result (see its summary.json), not a build error.
-	-@$(BUILD)/rcbf walk --controller robust --load 15 --seed 3 --out $(OUT)/walk_robust_15kg
-	-@$(BUILD)/rcbf walk --controller nominal --load 15 --seed 3 --out $(OUT)/walk_nominal_15kg
+	@# A walk that fails its constraints exits 1: that is a result (see its summary.json), not an error of the
+	@# demo; any other non-zero exit (bad input 2, a crash) stops it.
+	@$(BUILD)/rcbf walk --controller robust --load 15 --seed 3 --out $(OUT)/walk_robust_15kg; rc=$$?; \
+	  if [ $$rc -eq 1 ]; then echo "demo: the robust walk failed its constraints (see $(OUT)/walk_robust_15kg/summary.json)"; \
+	  elif [ $$rc -ne 0 ]; then exit $$rc; fi
+	@$(BUILD)/rcbf walk --controller nominal --load 15 --seed 3 --out $(OUT)/walk_nominal_15kg; rc=$$?; \
+	  if [ $$rc -eq 1 ]; then echo "demo: the nominal walk failed its constraints, as the nominal controller does on this terrain"; \
+	  elif [ $$rc -ne 0 ]; then exit $$rc; fi
 	@echo "demo: results in $(OUT)/ (campaign/summary.json, walk_*_15kg/summary.json and fig*.png)"
 
 bench: build
