@@ -18,18 +18,27 @@ std::vector<qp::Problem> problems(int n, int m, int count) {
   return out;
 }
 
-// Cycles through 512 problems so that every solve sees fresh data.
+// Cycles through 512 problems so that every solve sees fresh data. range(2): 0 = the kernel qp::Solver() picks,
+// 1 = the generic build (qp::Kernel::Generic).
 void BM_QpCold(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0)), m = static_cast<int>(state.range(1));
   const auto set = problems(n, m, 512);
-  qp::Solver solver;
+  qp::Solver solver(state.range(2) ? qp::Kernel::Generic : qp::Kernel::Auto);
+  state.SetLabel(qp::toString(solver.kernel()));
   solver.setup(n, 0, m, false);
   qp::Settings s;
   s.warm_start = false;
   size_t k = 0;
   for (auto _ : state) benchmark::DoNotOptimize(solver.solve(set[k++ % set.size()], s).x.data());
 }
-BENCHMARK(BM_QpCold)->Args({6, 12})->Args({10, 20})->Args({15, 30})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_QpCold)
+    ->Args({6, 12, 0})
+    ->Args({6, 12, 1})
+    ->Args({10, 20, 0})
+    ->Args({10, 20, 1})
+    ->Args({15, 30, 0})
+    ->Args({15, 30, 1})
+    ->Unit(benchmark::kMicrosecond);
 
 // Warm start on a slowly drifting problem (the control-loop case).
 void BM_QpWarmDrift(benchmark::State& state) {
