@@ -103,6 +103,7 @@ bool kernelAvailable(Kernel kernel) { return kernel != Kernel::Avx2Fma || cpuHas
 
 Kernel autoKernel() { return resolve(Kernel::Auto); }
 
+Solver::Solver() : impl_(newEngine(Kernel::Auto)) {}
 Solver::Solver(Kernel kernel) : impl_(newEngine(kernel)) {}
 Solver::~Solver() { delete impl_; }
 Solver::Solver(Solver&& o) noexcept : impl_(std::exchange(o.impl_, nullptr)) {}

@@ -27,8 +27,9 @@ Kernel autoKernel();                    // what Auto resolves to in this process
 // solution's active set (skipping rows that became linearly dependent and dropping negative multipliers).
 class Solver {
  public:
+  Solver();  // Kernel::Auto
   // Throws std::invalid_argument for a kernel that is not available (kernelAvailable).
-  explicit Solver(Kernel kernel = Kernel::Auto);
+  explicit Solver(Kernel kernel);
   ~Solver();
   Solver(Solver&&) noexcept;
   Solver& operator=(Solver&&) noexcept;
