@@ -119,7 +119,11 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
           {"bounds", bounds},
           {"sizes", size_list},
           {"problems", problems.size()},
-          {"ours", {{"kernel", qp::toString(solver.kernel())}, {"median_us", ours.median_us}, {"p99_us", ours.p99_us}, {"solved", solved}, {"statuses", statuses},
+          {"ours", {{"kernel", qp::toString(solver.kernel())},
+                    {"median_us", ours.median_us},
+                    {"p99_us", ours.p99_us},
+                    {"solved", solved},
+                    {"statuses", statuses},
                     {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()}}},
           {"alglib", {{"problems", sub.size()}, {"median_us", ref.median_us}, {"p99_us", ref.p99_us},
                       {"not_both_solved", ref_failed}}},
@@ -226,7 +230,7 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
           {"method", "cold start, one solver set up per class, fresh LCG data per solve, 0.2 s of untimed passes, "
                      "then the best of passes; ALGLIB minqp dense IPM eps 1e-12"},
           {"seed", opt->seed},
-          {"kernel", rcbf::qp::toString(rcbf::qp::Solver(kernel).kernel())},
+          {"kernel", rcbf::qp::toString(kernel == rcbf::qp::Kernel::Auto ? rcbf::qp::autoKernel() : kernel)},
           {"timer_overhead_us", timerOverheadUs()},
           {"classes", classes}};
       std::cout << out.dump(2) << "\n";
