@@ -142,7 +142,10 @@ struct Engine final : detail::SolverEngine {
   Eigen::VectorXd Mt;           // ldm x n column-major, row = constraint id: v-space normals [A; C; I] L^-T
   Eigen::MatrixXd Q;            // ld x ld: columns 0..q-1 orthonormal basis of the active v-space normals
   Eigen::MatrixXd R;            // ld x ld: upper triangular, M_A = Q1 R
-  Eigen::VectorXd rinv;         // n + 1: 1 / R_kk (the triangular solves multiply: a division's latency is ~4x)
+  // n + 1: 1 / R_kk, exact reciprocals of R's diagonal for the back substitutions of the final recomputation and
+  // the refinement (multiplications: a division's latency is ~4x). Ri's diagonal holds the same values only up to
+  // the round-off its reflections accumulate, so it does not replace this.
+  Eigen::VectorXd rinv;
   // ld x ld: R^-1, upper triangular, zero outside the leading q x q block, updated with R. The dual direction
   // R^-1 d is then a matrix-vector product (independent, vectorised operations) instead of a back substitution
   // (a chain of dependent ones).
@@ -926,12 +929,12 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
         w.direction();
       }
       // Step lengths: t1 keeps the active inequality multipliers >= 0, t2 makes the new constraint active.
-      // t1 = min u_k / r_k over r_k > 0, compared as u_k rb < ub r_k (no division per row, branch-free).
+      // t1 = min u_k / r_k over r_k > 0, compared as u_k rb < ub r_k (no division per row; GCC still compiles the
+      // comparison to a branch, and the branch-free forms measured were slower at some size, docs/qp.md).
       double ub = kInf, rb = 1.0;
       int drop = -1;
       for (int k = q_eq; k < q; ++k) {
-        // Unpredictable: GCC then keeps the selects (cmov / blend) instead of a branch.
-        const bool smaller = __builtin_expect_with_probability((r[k] > 0.0) & (u[k] * rb < ub * r[k]), 1, 0.5);
+        const bool smaller = (r[k] > 0.0) & (u[k] * rb < ub * r[k]);
         ub = smaller ? u[k] : ub;
         rb = smaller ? r[k] : rb;
         drop = smaller ? k : drop;
