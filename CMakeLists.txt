@@ -38,6 +38,9 @@ include(cmake/rcbf_layer.cmake)
 
 # The library, one target a layer; each layer links only the layers below it.
 rcbf_layer(qp      DEPS Eigen3::Eigen)
+# sqrt without the errno path, so that GCC can vectorise it (the solver never takes the root of a negative number;
+# the results are the same, sqrt is correctly rounded either way).
+set_source_files_properties(src/qp/solver.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 rcbf_layer(model   DEPS rcbf_qp yaml-cpp)
 rcbf_layer(hybrid  DEPS rcbf_model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 rcbf_layer(control DEPS rcbf_hybrid)

@@ -16,6 +16,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -41,7 +43,55 @@ struct detail::SolverEngine {
   virtual const Result& result() const = 0;
   virtual Kernel kernel() const = 0;
 };
+
+namespace detail {
+// The engines' workspace: an array of doubles aligned to a cache line (64 bytes). An Eigen vector is only 16-byte
+// aligned in this build, and where the allocator happened to place the arrays moved the n = 6 solve time by 4-5 %
+// (measured: the same engine constructed first or second); with whole-line alignment the four-double loads of the
+// padded columns never straddle a line. resize() keeps the capacity (no allocation when shrinking); the contents
+// are uninitialised unless setZero() is used.
+class AlignedArray {
+ public:
+  AlignedArray() = default;
+  ~AlignedArray() { std::free(p_); }
+  AlignedArray(const AlignedArray&) = delete;
+  AlignedArray& operator=(const AlignedArray&) = delete;
+  void resize(Eigen::Index n) {
+    if (n > cap_) {
+      std::free(p_);
+      p_ = nullptr;
+      const Eigen::Index cap = (std::max<Eigen::Index>(n, 1) + 7) & ~Eigen::Index(7);  // whole lines
+      p_ = static_cast<double*>(std::aligned_alloc(64, static_cast<size_t>(cap) * sizeof(double)));
+      if (!p_) {
+        cap_ = n_ = 0;
+        throw std::bad_alloc();
+      }
+      cap_ = cap;
+    }
+    n_ = n;
+  }
+  void resize(Eigen::Index rows, Eigen::Index cols) { resize(rows * cols); }
+  void setZero(Eigen::Index n) {
+    resize(n);
+    std::memset(p_, 0, static_cast<size_t>(n) * sizeof(double));
+  }
+  void setZero(Eigen::Index rows, Eigen::Index cols) { setZero(rows * cols); }
+  double* data() { return p_; }
+  const double* data() const { return p_; }
+  double& operator[](Eigen::Index i) { return p_[i]; }
+  double operator[](Eigen::Index i) const { return p_[i]; }
+  Eigen::Index size() const { return n_; }
+
+ private:
+  double* p_ = nullptr;
+  Eigen::Index n_ = 0, cap_ = 0;
+};
+}  // namespace detail
 }  // namespace rcbf::qp
+
+// The engine's four-double vector type is passed by value only between always-inlined helpers, so GCC's note that
+// such a signature would change the ABI without AVX (-Wpsabi, in the generic build) does not apply.
+#pragma GCC diagnostic ignored "-Wpsabi"
 
 namespace rcbf::qp::generic {
 constexpr Kernel kEngineKernel = Kernel::Generic;

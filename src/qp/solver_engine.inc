@@ -5,6 +5,58 @@ namespace {
 constexpr int kInactive = 0;
 constexpr int kExcluded = 2;  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
 
+// Four doubles: one register in the AVX2 + FMA build, two SSE2 registers in the generic one (GCC vector
+// extensions). Loads and stores go through memcpy, so no alignment is assumed (the workspace is 64-byte aligned and
+// its padded columns start on multiples of four, so they do not straddle cache lines). Lane l of an accumulator is
+// the partial sum s_l of a four-way unrolled scalar loop.
+typedef double V4 __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline V4 ld4(const double* p) {
+  V4 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+[[gnu::always_inline]] inline void st4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
+[[gnu::always_inline]] inline double hsum(V4 s) { return (s[0] + s[2]) + (s[1] + s[3]); }
+
+// quickValid(P) is true only when validate(P) returns nullptr: the sizes agree, every entry of H, g, A, b, C is finite
+// and the sides of the rows and bounds are ordered, checked in vectorised passes without a branch per entry. The
+// solve calls validate(P), which names the offending field, only when it is false.
+// allFiniteV: a * 0 is 0 for finite a and NaN for +-inf and NaN, so the sum is 0 exactly when every entry is finite.
+bool allFiniteV(const double* __restrict a, Eigen::Index size) {
+  V4 acc = {};
+  Eigen::Index k = 0;
+  for (; k + 4 <= size; k += 4) acc += ld4(a + k) * 0.0;
+  double s = hsum(acc);
+  for (; k < size; ++k) s += a[k] * 0.0;
+  return s == 0.0;
+}
+// hi - lo >= 0 holds exactly when lo <= hi, lo < +inf and hi > -inf (inf - inf and NaN fail it); one-sided: lo < +inf,
+// hi > -inf (NaN fails both).
+bool sidesV(const double* __restrict lo, Eigen::Index nlo, const double* __restrict hi, Eigen::Index nhi) {
+  typedef long long I4 __attribute__((vector_size(32)));
+  I4 good = ~I4{};
+  bool ok = true;
+  if (nlo == nhi) {
+    Eigen::Index k = 0;
+    for (; k + 4 <= nlo; k += 4) good &= (ld4(hi + k) - ld4(lo + k)) >= 0.0;
+    for (; k < nlo; ++k) ok &= hi[k] - lo[k] >= 0.0;
+  } else {
+    for (Eigen::Index k = 0; k < nlo; ++k) ok &= lo[k] < kInf;
+    for (Eigen::Index k = 0; k < nhi; ++k) ok &= hi[k] > -kInf;
+  }
+  return ok & ((good[0] & good[1] & good[2] & good[3]) != 0);
+}
+bool quickValid(const Problem& P) {
+  const Eigen::Index n = P.g.size(), p = P.b.size(), m = P.l.size();
+  if (n < 1 || P.H.rows() != n || P.H.cols() != n || P.u.size() != m) return false;
+  if (!(P.A.rows() == p && P.A.cols() == n) && !(p == 0 && P.A.size() == 0)) return false;
+  if (!(P.C.rows() == m && P.C.cols() == n) && !(m == 0 && P.C.size() == 0)) return false;
+  if ((P.lb.size() != 0 && P.lb.size() != n) || (P.ub.size() != 0 && P.ub.size() != n)) return false;
+  return allFiniteV(P.H.data(), P.H.size()) & allFiniteV(P.g.data(), n) & allFiniteV(P.A.data(), P.A.size()) &
+         allFiniteV(P.b.data(), p) & allFiniteV(P.C.data(), P.C.size()) &
+         sidesV(P.l.data(), m, P.u.data(), m) & sidesV(P.lb.data(), P.lb.size(), P.ub.data(), P.ub.size());
+}
+
 // y = A x for a column-major rows x cols matrix A with leading dimension lda; up to four columns per sweep.
 void matVec(const double* __restrict A, int rows, Eigen::Index lda, int cols, const double* __restrict x,
             double* __restrict y) {
@@ -45,20 +97,18 @@ void matVec4(const double* __restrict A, int rows, Eigen::Index lda, int cols, c
     const double* __restrict c3 = c2 + lda;
     const double xa = x[k], xb = x[k + 1], xc = x[k + 2], xd = x[k + 3];
     for (int i = 0; i < rows; i += 4)
-      for (int l = 0; l < 4; ++l) y[i + l] += (c0[i + l] * xa + c1[i + l] * xb) + (c2[i + l] * xc + c3[i + l] * xd);
+      st4(y + i, ld4(y + i) + ((ld4(c0 + i) * xa + ld4(c1 + i) * xb) + (ld4(c2 + i) * xc + ld4(c3 + i) * xd)));
   }
   for (; k + 1 < cols; k += 2) {
     const double* __restrict c0 = A + k * lda;
     const double* __restrict c1 = c0 + lda;
     const double xa = x[k], xb = x[k + 1];
-    for (int i = 0; i < rows; i += 4)
-      for (int l = 0; l < 4; ++l) y[i + l] += c0[i + l] * xa + c1[i + l] * xb;
+    for (int i = 0; i < rows; i += 4) st4(y + i, ld4(y + i) + (ld4(c0 + i) * xa + ld4(c1 + i) * xb));
   }
   if (k < cols) {
     const double* __restrict c0 = A + k * lda;
     const double xa = x[k];
-    for (int i = 0; i < rows; i += 4)
-      for (int l = 0; l < 4; ++l) y[i + l] += c0[i + l] * xa;
+    for (int i = 0; i < rows; i += 4) st4(y + i, ld4(y + i) + ld4(c0 + i) * xa);
   }
 }
 
@@ -66,14 +116,9 @@ void matVec4(const double* __restrict A, int rows, Eigen::Index lda, int cols, c
 // Padded kernels: the v-space vectors (Q's columns, m, mp, v) have nn = n rounded up to a multiple of 4 entries,
 // zero beyond n, so these loops need no remainder handling (four lanes per step, two SSE2 operations).
 inline double dotP(const double* __restrict a, const double* __restrict b, int nn) {
-  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
-  for (int i = 0; i < nn; i += 4) {
-    s0 += a[i] * b[i];
-    s1 += a[i + 1] * b[i + 1];
-    s2 += a[i + 2] * b[i + 2];
-    s3 += a[i + 3] * b[i + 3];
-  }
-  return (s0 + s2) + (s1 + s3);
+  V4 s = {};
+  for (int i = 0; i < nn; i += 4) s += ld4(a + i) * ld4(b + i);
+  return hsum(s);
 }
 
 // a'b for unpadded vectors (four partial sums and a remainder).
@@ -92,12 +137,7 @@ inline double dot(const double* __restrict a, const double* __restrict b, int n)
 
 // y += a x (padded).
 inline void axpyP(double* __restrict y, double a, const double* __restrict x, int nn) {
-  for (int i = 0; i < nn; i += 4) {
-    y[i] += a * x[i];
-    y[i + 1] += a * x[i + 1];
-    y[i + 2] += a * x[i + 2];
-    y[i + 3] += a * x[i + 3];
-  }
+  for (int i = 0; i < nn; i += 4) st4(y + i, ld4(y + i) + a * ld4(x + i));
 }
 
 // c_k = Q_k'a for k < q (columns of Q with leading dimension ld), two columns per sweep over a.
@@ -107,19 +147,14 @@ void dotColumns(const double* __restrict Q, Eigen::Index ld, int nn, int q, cons
   for (; k + 1 < q; k += 2) {
     const double* __restrict q0 = Q + k * ld;
     const double* __restrict q1 = q0 + ld;
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, t0 = 0.0, t1 = 0.0, t2 = 0.0, t3 = 0.0;
+    V4 s = {}, t = {};
     for (int i = 0; i < nn; i += 4) {
-      s0 += q0[i] * a[i];
-      s1 += q0[i + 1] * a[i + 1];
-      s2 += q0[i + 2] * a[i + 2];
-      s3 += q0[i + 3] * a[i + 3];
-      t0 += q1[i] * a[i];
-      t1 += q1[i + 1] * a[i + 1];
-      t2 += q1[i + 2] * a[i + 2];
-      t3 += q1[i + 3] * a[i + 3];
+      const V4 ai = ld4(a + i);
+      s += ld4(q0 + i) * ai;
+      t += ld4(q1 + i) * ai;
     }
-    c[k] = (s0 + s2) + (s1 + s3);
-    c[k + 1] = (t0 + t2) + (t1 + t3);
+    c[k] = hsum(s);
+    c[k + 1] = hsum(t);
   }
   if (k < q) c[k] = dotP(Q + k * ld, a, nn);
 }
@@ -132,33 +167,38 @@ struct Engine final : detail::SolverEngine {
   int ld = 0;
   // Sizes of the current problem; mt = m + (bounds ? n : 0) rows and bounds (the scan), mt4 = mt rounded up to
   // a multiple of 4 (the scan's product runs over whole blocks of four; the padding rows of Mt are zero),
-  // ldm = p + mt4.
-  int n = 0, p = 0, m = 0, mt = 0, mt4 = 0, ldm = 0;
+  // p4 = p rounded up to a multiple of 4 (the equality rows of Mt, zero-padded), ldm = p4 + mt4: every column of
+  // Mt and its scan block start on a multiple of four entries.
+  int n = 0, p = 0, m = 0, mt = 0, mt4 = 0, p4 = 0, ldm = 0;
   int nn = 0;                   // n rounded up to a multiple of 4: length of the padded v-space vectors
   bool has_bounds = false;
   bool diagonal = false;        // H diagonal: L = diag(sqrt(H_ii)), no Cholesky
-  Eigen::MatrixXd L;            // ld x ld: Cholesky factor of H (lower triangle)
-  Eigen::VectorXd dinv;         // n: 1 / L_jj
-  Eigen::VectorXd Mt;           // ldm x n column-major, row = constraint id: v-space normals [A; C; I] L^-T
-  Eigen::MatrixXd Q;            // ld x ld: columns 0..q-1 orthonormal basis of the active v-space normals
-  Eigen::MatrixXd R;            // ld x ld: upper triangular, M_A = Q1 R
+  // The workspace arrays are 64-byte aligned (detail::AlignedArray, solver.cpp).
+  using Array = detail::AlignedArray;
+  Array L;                      // ld x ld: Cholesky factor of H (lower triangle)
+  Array dinv;                   // n: 1 / L_jj
+  // ldm x n column-major: the v-space normals [A; C; I] L^-T, equality j in row j, row or bound i (id p + i) in
+  // row p4 + i; the rows p..p4-1 and the scan block's rows p4 + mt..ldm-1 are zero.
+  Array Mt;
+  Array Q;                      // ld x ld: columns 0..q-1 orthonormal basis of the active v-space normals
+  Array R;                      // ld x ld: upper triangular, M_A = Q1 R
   // n + 1: 1 / R_kk, exact reciprocals of R's diagonal for the back substitutions of the final recomputation and
   // the refinement (multiplications: a division's latency is ~4x). Ri's diagonal holds the same values only up to
   // the round-off its reflections accumulate, so it does not replace this.
-  Eigen::VectorXd rinv;
+  Array rinv;
   // ld x ld: R^-1, upper triangular, zero outside the leading q x q block, updated with R. The dual direction
   // R^-1 d is then a matrix-vector product (independent, vectorised operations) instead of a back substitution
   // (a chain of dependent ones).
-  Eigen::MatrixXd Ri;
-  Eigen::MatrixXd At;           // n x p: equality normals as contiguous columns
+  Array Ri;
+  Array At;                     // n x p: equality normals as contiguous columns
   const double* Cm = nullptr;   // the problem's C (m x n, column-major), read in place
-  Eigen::VectorXd lo, hi;       // p + m + n: raw bounds per constraint id (equalities: lo = hi = b)
-  Eigen::VectorXd slo, shi;     // p + m + n: v-space bounds lo - n'x0, hi - n'x0
+  Array lo, hi;                 // p + m + n: raw bounds per constraint id (equalities: lo = hi = b)
+  Array slo, shi;               // p + m + n: v-space bounds lo - n'x0, hi - n'x0
   // m + n: the scan's thresholds slo - tol_lo, shi + tol_hi of the rows and bounds; -inf / +inf while active.
-  Eigen::VectorXd elo, ehi;
-  Eigen::VectorXd scale;        // p + m + n: ||normal|| (x space) per constraint id
-  Eigen::VectorXd tol_lo, tol_hi, inv_scale;  // p + m + n: violation thresholds per side, 1 / ||normal||
-  Eigen::VectorXd x0, x, v, mq, mp, d, r, u, tmp, sv;
+  Array elo, ehi;
+  Array scale;                  // p + m + n: ||normal|| (x space) per constraint id
+  Array tol_lo, tol_hi, inv_scale;  // p + m + n: violation thresholds per side, 1 / ||normal||
+  Array x0, x, v, mq, mp, d, r, u, tmp, sv;
   double dn2 = 0.0, zn = 0.0;   // candidate: ||m||^2 and ||m_perp||^2
   std::vector<int> state;       // p + m + n: kInactive, +1 lower / -1 upper side active, kExcluded
   std::vector<int> act, side;   // active constraint ids and sides, in factor order (size <= n)
@@ -234,7 +274,7 @@ void Engine::allocate(int n_, int p_, int m_, bool bounds_) {
   ld = (nmax + 3) & ~3;
   L.setZero(ld, ld);
   dinv.resize(nmax);
-  Mt.resize(static_cast<Eigen::Index>(pmax + mmax + nmax + 3) * nmax);
+  Mt.resize(static_cast<Eigen::Index>(pmax + 3 + mmax + nmax + 3) * nmax);
   Q.setZero(ld, ld);
   R.setZero(ld, ld);
   rinv.setZero(nmax + 1);
@@ -374,7 +414,8 @@ void Engine::loadData(const Problem& P, double tol) {
   const int nb = has_bounds ? n : 0;
   mt = m + nb;
   mt4 = (mt + 3) & ~3;
-  ldm = p + mt4;
+  p4 = (p + 3) & ~3;
+  ldm = p4 + mt4;
   double* __restrict Mv = Mt.data();
   double* __restrict sc = scale.data() + p;
   for (int i = 0; i < m; ++i) sc[i] = 0.0;
@@ -383,18 +424,19 @@ void Engine::loadData(const Problem& P, double tol) {
     const double* __restrict ak = A + static_cast<Eigen::Index>(k) * p;
     const double* __restrict ck = C + static_cast<Eigen::Index>(k) * m;
     for (int i = 0; i < p; ++i) col[i] = ak[i];
+    for (int i = p; i < p4; ++i) col[i] = 0.0;
     for (int i = 0; i < m; ++i) {
-      col[p + i] = ck[i];
+      col[p4 + i] = ck[i];
       sc[i] += ck[i] * ck[i];
     }
-    for (int j = 0; j < mt4 - m; ++j) col[p + m + j] = 0.0;  // bounds and padding
-    if (nb) col[p + m + k] = 1.0;
+    for (int j = 0; j < mt4 - m; ++j) col[p4 + m + j] = 0.0;  // bounds and padding
+    if (nb) col[p4 + m + k] = 1.0;
   }
   if (diagonal) {
     for (int k = 0; k < n; ++k) {
       double* __restrict col = Mv + static_cast<Eigen::Index>(k) * ldm;
       const double f = dinv[k];
-      for (int i = 0; i < ldm; ++i) col[i] *= f;
+      for (int i = 0; i < ldm; i += 4) st4(col + i, ld4(col + i) * f);
     }
   } else {
     const double* Lm = L.data();
@@ -408,49 +450,67 @@ void Engine::loadData(const Problem& P, double tol) {
         const double* __restrict c1 = c0 + ldm;
         const double* __restrict c2 = c1 + ldm;
         const double* __restrict c3 = c2 + ldm;
-        for (int i = 0; i < ldm; ++i) col[i] -= (f0 * c0[i] + f1 * c1[i]) + (f2 * c2[i] + f3 * c3[i]);
+        for (int i = 0; i < ldm; i += 4)
+          st4(col + i, ld4(col + i) - ((f0 * ld4(c0 + i) + f1 * ld4(c1 + i)) + (f2 * ld4(c2 + i) + f3 * ld4(c3 + i))));
       }
       for (; j + 1 < k; j += 2) {
         const double f0 = Lm[k + static_cast<Eigen::Index>(j) * ld], f1 = Lm[k + static_cast<Eigen::Index>(j + 1) * ld];
         const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
         const double* __restrict c1 = c0 + ldm;
-        for (int i = 0; i < ldm; ++i) col[i] -= f0 * c0[i] + f1 * c1[i];
+        for (int i = 0; i < ldm; i += 4) st4(col + i, ld4(col + i) - (f0 * ld4(c0 + i) + f1 * ld4(c1 + i)));
       }
       if (j < k) {
         const double f0 = Lm[k + static_cast<Eigen::Index>(j) * ld];
         const double* __restrict c0 = Mv + static_cast<Eigen::Index>(j) * ldm;
-        for (int i = 0; i < ldm; ++i) col[i] -= f0 * c0[i];
+        for (int i = 0; i < ldm; i += 4) st4(col + i, ld4(col + i) - f0 * ld4(c0 + i));
       }
       const double f = dinv[k];
-      for (int i = 0; i < ldm; ++i) col[i] *= f;
+      for (int i = 0; i < ldm; i += 4) st4(col + i, ld4(col + i) * f);
     }
   }
-  double* cx0 = tmp.data();
+  double* __restrict cx0 = tmp.data();
   if (m) matVec(C, m, m, n, x0.data(), cx0);
+  // Per-constraint tables in plain loops over restrict pointers (vectorised: sqrt and division four at a time).
+  double* __restrict lo_ = lo.data();
+  double* __restrict hi_ = hi.data();
+  double* __restrict slo_ = slo.data();
+  double* __restrict shi_ = shi.data();
+  const double* __restrict pl = P.l.data();
+  const double* __restrict pu = P.u.data();
   for (int i = 0; i < m; ++i) {
     sc[i] = std::sqrt(sc[i]);
-    lo[p + i] = P.l[i];
-    hi[p + i] = P.u[i];
-    slo[p + i] = P.l[i] - cx0[i];
-    shi[p + i] = P.u[i] - cx0[i];
+    lo_[p + i] = pl[i];
+    hi_[p + i] = pu[i];
+    slo_[p + i] = pl[i] - cx0[i];
+    shi_[p + i] = pu[i] - cx0[i];
   }
-  for (int k = 0; k < nb; ++k) {
-    const int id = p + m + k;
-    lo[id] = P.lb.size() ? P.lb[k] : -kInf;
-    hi[id] = P.ub.size() ? P.ub[k] : kInf;
-    slo[id] = lo[id] - x0[k];
-    shi[id] = hi[id] - x0[k];
-    scale[id] = 1.0;
+  if (nb) {
+    const double* __restrict x0_ = x0.data();
+    for (int k = 0; k < n; ++k) {
+      const int id = p + m + k;
+      lo_[id] = P.lb.size() ? P.lb[k] : -kInf;
+      hi_[id] = P.ub.size() ? P.ub[k] : kInf;
+      slo_[id] = lo_[id] - x0_[k];
+      shi_[id] = hi_[id] - x0_[k];
+      sc[m + k] = 1.0;
+    }
   }
-  for (int id = 0; id < p + mt; ++id) {
-    state[id] = kInactive;
-    tol_lo[id] = tol * (scale[id] + std::abs(lo[id]));
-    tol_hi[id] = tol * (scale[id] + std::abs(hi[id]));
-    inv_scale[id] = 1.0 / std::max(scale[id], 1e-300);
+  const int nc = p + mt;
+  std::fill(state.begin(), state.begin() + nc, kInactive);
+  const double* __restrict scl = scale.data();
+  double* __restrict tl = tol_lo.data();
+  double* __restrict th = tol_hi.data();
+  double* __restrict isc = inv_scale.data();
+  for (int id = 0; id < nc; ++id) {
+    tl[id] = tol * (scl[id] + std::abs(lo_[id]));
+    th[id] = tol * (scl[id] + std::abs(hi_[id]));
+    isc[id] = 1.0 / std::max(scl[id], 1e-300);
   }
+  double* __restrict el = elo.data();
+  double* __restrict eh = ehi.data();
   for (int i = 0; i < mt; ++i) {
-    elo[i] = slo[p + i] - tol_lo[p + i];
-    ehi[i] = shi[p + i] + tol_hi[p + i];
+    el[i] = slo_[p + i] - tl[p + i];
+    eh[i] = shi_[p + i] + th[p + i];
   }
 }
 
@@ -459,7 +519,7 @@ void Engine::loadData(const Problem& P, double tol) {
 // outside the span (cancellation: the first pass leaves mp off orthogonal by ~eps ||m|| / ||mp||).
 void Engine::prepare(int id, int s) {
   double* __restrict m_ = mq.data();
-  const double* row = Mt.data() + id;
+  const double* row = Mt.data() + (id < p ? id : p4 + (id - p));
   double s2 = 0.0;
   for (int k = 0; k < n; ++k) {
     m_[k] = s * row[static_cast<Eigen::Index>(k) * ldm];
@@ -494,12 +554,7 @@ void Engine::project(const double* a, const double* c) {
     const double* __restrict Q0 = Qc(k);
     const double* __restrict Q1 = Q0 + ld;
     const double c0 = c[k], c1 = c[k + 1];
-    for (int i = 0; i < nn; i += 4) {
-      w[i] -= Q0[i] * c0 + Q1[i] * c1;
-      w[i + 1] -= Q0[i + 1] * c0 + Q1[i + 1] * c1;
-      w[i + 2] -= Q0[i + 2] * c0 + Q1[i + 2] * c1;
-      w[i + 3] -= Q0[i + 3] * c0 + Q1[i + 3] * c1;
-    }
+    for (int i = 0; i < nn; i += 4) st4(w + i, ld4(w + i) - (ld4(Q0 + i) * c0 + ld4(Q1 + i) * c1));
   }
   if (k < q) axpyP(w, -c[k], Qc(k), nn);
   zn = dotP(w, w, nn);
@@ -521,7 +576,7 @@ void Engine::append(bool r_current) {
   for (int i = 0; i < q; ++i) Riq[i] = -r[i] * inv;
   Riq[q] = inv;
   double* Qq = Qc(q);
-  for (int i = 0; i < nn; ++i) Qq[i] = mp[i] * inv;
+  for (int i = 0; i < nn; i += 4) st4(Qq + i, ld4(mp.data() + i) * inv);
   ++q;
 }
 
@@ -572,10 +627,10 @@ void Engine::dropFromFactor(int k, bool candidate) {
     }
     double* __restrict Q0 = Qc(j);
     double* __restrict Q1 = Qc(j + 1);
-    for (int row = 0; row < nn; ++row) {
-      const double t1 = Q0[row], t2 = Q1[row];
-      Q0[row] = t1 * cc + t2 * ss;
-      Q1[row] = t1 * ss - t2 * cc;
+    for (int row = 0; row < nn; row += 4) {
+      const V4 t1 = ld4(Q0 + row), t2 = ld4(Q1 + row);
+      st4(Q0 + row, t1 * cc + t2 * ss);
+      st4(Q1 + row, t1 * ss - t2 * cc);
     }
     double* __restrict I0 = Ric(j);
     double* __restrict I1 = Ric(j + 1);
@@ -685,7 +740,7 @@ void Engine::refine(const Problem& P) {
 // of row i is l_i - c_i'x or c_i'x - u_i and the threshold tol * (||c_i|| + |bound|); false if there is none.
 // The values n'x - n'x0 of all rows and bounds are Mt v. Branch-free: one pass of max operations.
 bool Engine::mostViolated(int& id_out, int& s_out, double& slack_out) {
-  matVec4(Mt.data() + p, mt4, ldm, n, v.data(), sv.data());
+  matVec4(Mt.data() + p4, mt4, ldm, n, v.data(), sv.data());
   const double* __restrict lov = elo.data();
   const double* __restrict hiv = ehi.data();
   const double* __restrict isc = inv_scale.data() + p;
@@ -804,12 +859,13 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   Engine& w = *this;
   res.iterations = 0;
   res.active_set.clear();
-  if (const char* msg = validate(P)) {
-    res.status = Status::InvalidInput;
-    res.message = msg;
-    w.last_n = -1;
-    return res;
-  }
+  if (!quickValid(P))
+    if (const char* msg = validate(P)) {
+      res.status = Status::InvalidInput;
+      res.message = msg;
+      w.last_n = -1;
+      return res;
+    }
   const int n = P.n(), p = P.p(), m = P.m();
   const bool has_bounds = P.lb.size() > 0 || P.ub.size() > 0;
   if (n > w.nmax || p > w.pmax || m > w.mmax || (has_bounds && !w.bounds))

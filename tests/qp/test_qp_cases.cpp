@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 namespace rcbf::qp {
 namespace {
 
@@ -157,6 +160,69 @@ TEST(QpBadInput, ClearStatusNoNan) {
   P.H = Eigen::Vector2d(2, 0).asDiagonal();
   expectStatus(P, Status::NonConvex, "semidefinite diagonal H");
   EXPECT_THROW(requireValid(Problem{}), std::invalid_argument);
+}
+
+// The solve checks its input with a vectorised pass and calls validate() only when that pass fails: on random
+// problems with one entry made NaN / +inf / -inf, sides swapped or sizes wrong, and on valid ones with one-sided
+// (infinite) sides, both kernels must return InvalidInput exactly when validate() rejects the problem, with its
+// message, and must never reject a valid one.
+TEST(QpBadInput, SolveAgreesWithValidateOnCorruptedProblems) {
+  Lcg rng(77);
+  const double specials[] = {std::nan(""), kInf, -kInf};
+  int rejected = 0, accepted = 0;
+  std::vector<Solver> solvers;
+  solvers.emplace_back(Kernel::Generic);
+  if (kernelAvailable(Kernel::Avx2Fma)) solvers.emplace_back(Kernel::Avx2Fma);
+  for (int t = 0; t < 3000; ++t) {
+    const int n = rng.integer(1, 12), m = rng.integer(0, 14);
+    Problem P = testing::randomKkt(rng, n, m, 4.0).P;
+    if (P.lb.size() == 0 && rng.uniform() < 0.3) {
+      P.lb = Eigen::VectorXd::Constant(n, -1e3);
+      P.ub = Eigen::VectorXd::Constant(n, 1e3);
+    }
+    if (rng.uniform() < 0.2 && P.ub.size()) P.ub.resize(0);  // lower bounds only
+    const int kind = rng.integer(0, 11);
+    const double bad = specials[rng.integer(0, 2)];
+    auto pick = [&](double* a, Eigen::Index size) {
+      if (size > 0) a[rng.integer(0, static_cast<int>(size) - 1)] = bad;
+    };
+    switch (kind) {
+      case 0: pick(P.H.data(), P.H.size()); break;
+      case 1: pick(P.g.data(), P.g.size()); break;
+      case 2: pick(P.A.data(), P.A.size()); break;
+      case 3: pick(P.b.data(), P.b.size()); break;
+      case 4: pick(P.C.data(), P.C.size()); break;
+      case 5: pick(P.l.data(), P.l.size()); break;
+      case 6: pick(P.u.data(), P.u.size()); break;
+      case 7: pick(P.lb.data(), P.lb.size()); break;
+      case 8: pick(P.ub.data(), P.ub.size()); break;
+      case 9:  // sides swapped
+        if (m > 0) {
+          const int i = rng.integer(0, m - 1);
+          P.l[i] = 1.0;
+          P.u[i] = 0.5;
+        }
+        break;
+      case 10: P.u.resize(m + 1); break;  // wrong size
+      default: break;                     // unchanged (one-sided rows and bounds stay valid)
+    }
+    const char* expected = validate(P);
+    (expected ? rejected : accepted)++;
+    for (Solver& s : solvers) {
+      const Result& r = s.solve(P);
+      SCOPED_TRACE(std::string("problem ") + std::to_string(t) + ", kind " + std::to_string(kind) + ", kernel " +
+                   toString(s.kernel()));
+      if (expected) {
+        ASSERT_EQ(r.status, Status::InvalidInput);
+        EXPECT_EQ(r.message, std::string(expected));
+      } else {
+        ASSERT_NE(r.status, Status::InvalidInput) << r.message;
+      }
+    }
+  }
+  // Both branches were exercised (NaN / inf in an empty array or a value that stays valid do not reject).
+  EXPECT_GT(rejected, 1500);
+  EXPECT_GT(accepted, 400);
 }
 
 TEST(QpBadInput, MaxIterationsReported) {
