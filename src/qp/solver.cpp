@@ -95,7 +95,9 @@ class AlignedArray {
 
 namespace rcbf::qp::generic {
 constexpr Kernel kEngineKernel = Kernel::Generic;
+#define RCBF_QP_ENGINE_NATIVE_V4 0
 #include "solver_engine.inc"
+#undef RCBF_QP_ENGINE_NATIVE_V4
 }  // namespace rcbf::qp::generic
 
 #if RCBF_QP_AVX2
@@ -103,7 +105,9 @@ constexpr Kernel kEngineKernel = Kernel::Generic;
 #pragma GCC target("avx2,fma")
 namespace rcbf::qp::avx2 {
 constexpr Kernel kEngineKernel = Kernel::Avx2Fma;
+#define RCBF_QP_ENGINE_NATIVE_V4 1
 #include "solver_engine.inc"
+#undef RCBF_QP_ENGINE_NATIVE_V4
 }  // namespace rcbf::qp::avx2
 #pragma GCC pop_options
 #endif

@@ -5,17 +5,46 @@ namespace {
 constexpr int kInactive = 0;
 constexpr int kExcluded = 2;  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
 
-// Four doubles: one register in the AVX2 + FMA build, two SSE2 registers in the generic one (GCC vector
-// extensions). Loads and stores go through memcpy, so no alignment is assumed (the workspace is 64-byte aligned and
-// its padded columns start on multiples of four, so they do not straddle cache lines). Lane l of an accumulator is
-// the partial sum s_l of a four-way unrolled scalar loop.
+// Four doubles: one register in the AVX2 + FMA build (a GCC vector type), two SSE2 registers in the generic one (a
+// pair of two-double vector types: GCC lowers a 32-byte vector type without AVX through the stack, which made the
+// generic build 10-30 % slower, measured). Loads and stores go through memcpy, so no alignment is assumed (the
+// workspace is 64-byte aligned and its padded columns start on multiples of four, so they do not straddle cache
+// lines). Lane l of an accumulator is the partial sum s_l of a four-way unrolled scalar loop.
+#if RCBF_QP_ENGINE_NATIVE_V4
 typedef double V4 __attribute__((vector_size(32)));
+#else
+typedef double V2 __attribute__((vector_size(16)));
+struct V4 {
+  V2 lo, hi;
+  double operator[](int i) const { return i < 2 ? lo[i] : hi[i - 2]; }
+};
+[[gnu::always_inline]] inline V4 operator+(V4 x, V4 y) { return {x.lo + y.lo, x.hi + y.hi}; }
+[[gnu::always_inline]] inline V4 operator-(V4 x, V4 y) { return {x.lo - y.lo, x.hi - y.hi}; }
+[[gnu::always_inline]] inline V4 operator*(V4 x, V4 y) { return {x.lo * y.lo, x.hi * y.hi}; }
+[[gnu::always_inline]] inline V4 operator*(V4 x, double a) { return {x.lo * a, x.hi * a}; }
+[[gnu::always_inline]] inline V4 operator*(double a, V4 x) { return {a * x.lo, a * x.hi}; }
+[[gnu::always_inline]] inline V4& operator+=(V4& x, V4 y) { return x = x + y; }
+#endif
+#if RCBF_QP_ENGINE_NATIVE_V4
 [[gnu::always_inline]] inline V4 ld4(const double* p) {
   V4 r;
   std::memcpy(&r, p, sizeof r);
   return r;
 }
 [[gnu::always_inline]] inline void st4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
+#else
+// One copy per half: a copy of the whole struct went through the stack.
+[[gnu::always_inline]] inline V4 ld4(const double* p) {
+  V4 r;
+  std::memcpy(&r.lo, p, sizeof r.lo);
+  std::memcpy(&r.hi, p + 2, sizeof r.hi);
+  return r;
+}
+[[gnu::always_inline]] inline void st4(double* p, V4 x) {
+  std::memcpy(p, &x.lo, sizeof x.lo);
+  std::memcpy(p + 2, &x.hi, sizeof x.hi);
+}
+#endif
 [[gnu::always_inline]] inline double hsum(V4 s) { return (s[0] + s[2]) + (s[1] + s[3]); }
 
 // quickValid(P) is true only when validate(P) returns nullptr: the sizes agree, every entry of H, g, A, b, C is finite
@@ -33,18 +62,21 @@ bool allFiniteV(const double* __restrict a, Eigen::Index size) {
 // hi - lo >= 0 holds exactly when lo <= hi, lo < +inf and hi > -inf (inf - inf and NaN fail it); one-sided: lo < +inf,
 // hi > -inf (NaN fails both).
 bool sidesV(const double* __restrict lo, Eigen::Index nlo, const double* __restrict hi, Eigen::Index nhi) {
-  typedef long long I4 __attribute__((vector_size(32)));
-  I4 good = ~I4{};
   bool ok = true;
   if (nlo == nhi) {
     Eigen::Index k = 0;
+#if RCBF_QP_ENGINE_NATIVE_V4
+    typedef long long I4 __attribute__((vector_size(32)));
+    I4 good = ~I4{};
     for (; k + 4 <= nlo; k += 4) good &= (ld4(hi + k) - ld4(lo + k)) >= 0.0;
+    ok = (good[0] & good[1] & good[2] & good[3]) != 0;
+#endif
     for (; k < nlo; ++k) ok &= hi[k] - lo[k] >= 0.0;
   } else {
     for (Eigen::Index k = 0; k < nlo; ++k) ok &= lo[k] < kInf;
     for (Eigen::Index k = 0; k < nhi; ++k) ok &= hi[k] > -kInf;
   }
-  return ok & ((good[0] & good[1] & good[2] & good[3]) != 0);
+  return ok;
 }
 bool quickValid(const Problem& P) {
   const Eigen::Index n = P.g.size(), p = P.b.size(), m = P.l.size();
