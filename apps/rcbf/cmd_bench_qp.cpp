@@ -66,9 +66,44 @@ double timerOverheadUs() {
   return percentiles(t).median_us;
 }
 
+// The core clock while the bench runs, in GHz: the fastest of three chains of 4e6 dependent integer additions
+// (one cycle each on every x86-64 core, so this is a lower bound that the chain's latency makes tight). On the
+// 2-core VM the clock moved between about 2.0 and 3.4 GHz within minutes, and every time here moves with it: the
+// field says which state a run saw. null on other CPUs.
+nlohmann::json clockGhz() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  double best = 0.0;
+  for (int round = 0; round < 3; ++round) {
+    long x = 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < 1000000; ++i) asm volatile("add $1, %0\n\tadd $1, %0\n\tadd $1, %0\n\tadd $1, %0" : "+r"(x));
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, 4e6 / s * 1e-9);
+  }
+  return best;
+#else
+  return nullptr;
+#endif
+}
+
 }  // namespace
 
 namespace rcbf::cli {
+
+// Solves random n = 6 problems, untimed, for `seconds`: the VM's core clock ramps up over about a second of load
+// (measured: with only the per-class 0.2 s the first class ran at 2.9-3.1 GHz, the later ones at 3.5 GHz, and the
+// first class's p99 was 12 us against 3 us from a separate driver).
+void spinUp(double seconds) {
+  qp::Lcg rng(12345);
+  std::vector<Problem> problems;
+  for (int k = 0; k < 200; ++k) problems.push_back(qp::randomBenchProblem(rng, 6, 12));
+  qp::Solver solver;
+  qp::Settings cold;
+  cold.warm_start = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds)
+    for (const Problem& P : problems) solver.solve(P, cold);
+}
 
 // One size class: ours (cold start, solver set up once for the largest problem) on all problems, ALGLIB on the
 // first `alglib_count`. This is the hook for recorded problems too (e.g. the QPs of a walking run).
@@ -92,6 +127,7 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
   qp::Settings cold;
   cold.warm_start = false;
   const Timing ours = bestOfPasses(problems, passes, [&](const Problem& P) { solver.solve(P, cold); });
+  const nlohmann::json clock = clockGhz();
 
   const std::vector<Problem> sub(problems.begin(), problems.begin() + std::min<size_t>(alglib_count, problems.size()));
   const Timing ref = bestOfPasses(sub, std::max(1, passes / 2), [](const Problem& P) { reference::solveAlglib(P); });
@@ -124,7 +160,8 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
                     {"p99_us", ours.p99_us},
                     {"solved", solved},
                     {"statuses", statuses},
-                    {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()}}},
+                    {"mean_iterations", problems.empty() ? 0.0 : double(iterations) / problems.size()},
+                    {"clock_ghz", clock}}},
           {"alglib", {{"problems", sub.size()}, {"median_us", ref.median_us}, {"p99_us", ref.p99_us},
                       {"not_both_solved", ref_failed}}},
           {"ratio_median", ref.median_us / ours.median_us},
@@ -206,6 +243,8 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
       if (!rcbf::qp::kernelAvailable(kernel))
         throw std::invalid_argument("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
       nlohmann::json classes = nlohmann::json::array();
+      const nlohmann::json clock_start = clockGhz();
+      rcbf::cli::spinUp(1.0);
       rcbf::qp::Lcg rng(opt->seed);
       for (auto [n, m] : {std::pair{6, 12}, std::pair{10, 20}, std::pair{15, 30}}) {
         std::vector<rcbf::qp::Problem> problems;
@@ -232,6 +271,8 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
           {"seed", opt->seed},
           {"kernel", rcbf::qp::toString(kernel == rcbf::qp::Kernel::Auto ? rcbf::qp::autoKernel() : kernel)},
           {"timer_overhead_us", timerOverheadUs()},
+          {"clock_ghz_start", clock_start},
+          {"clock_ghz_end", clockGhz()},
           {"classes", classes}};
       std::cout << out.dump(2) << "\n";
       return rcbf::cli::kExitOk;

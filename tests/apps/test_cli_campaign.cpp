@@ -129,6 +129,11 @@ TEST(CliBenchQp, SmallRunRecordsKernelAndAgreesWithAlglib) {
   const auto j = nlohmann::json::parse(o.text.substr(o.text.find('{')));
   EXPECT_EQ(j.at("kernel"), "generic");
   EXPECT_GT(j.at("timer_overhead_us").get<double>(), 0.0);
+#if defined(__x86_64__)
+  // The clock estimate is a physical quantity: a core between 0.3 and 10 GHz.
+  EXPECT_GT(j.at("clock_ghz_end").get<double>(), 0.3);
+  EXPECT_LT(j.at("clock_ghz_end").get<double>(), 10.0);
+#endif
   ASSERT_EQ(j.at("classes").size(), 3u);
   for (const auto& c : j.at("classes")) {
     EXPECT_EQ(c.at("ours").at("kernel"), "generic");
@@ -136,6 +141,7 @@ TEST(CliBenchQp, SmallRunRecordsKernelAndAgreesWithAlglib) {
     EXPECT_EQ(c.at("alglib").at("not_both_solved"), 0) << c.at("name");
     EXPECT_LT(c.at("max_solution_diff_rel").get<double>(), 1e-6) << c.at("name");
     EXPECT_GT(c.at("ours").at("median_us").get<double>(), 0.0);
+    EXPECT_TRUE(c.at("ours").contains("clock_ghz")) << c.at("name");
     EXPECT_GT(c.at("ratio_median").get<double>(), 0.0);
   }
 }
