@@ -788,7 +788,10 @@ bool Engine::mostViolated(int& id_out, int& s_out, double& slack_out) {
   const bool lower = lov[best_id] - val[best_id] >= val[best_id] - hiv[best_id];
   id_out = p + best_id;
   s_out = lower ? 1 : -1;
-  slack_out = lower ? val[best_id] - slo[id_out] : shi[id_out] - val[best_id];
+  // The side is data-dependent (a branch here was mispredicted about every other scan): both slacks, one picked
+  // by index.
+  const double slacks[2] = {shi[id_out] - val[best_id], val[best_id] - slo[id_out]};
+  slack_out = slacks[lower];
   return true;
 }
 
