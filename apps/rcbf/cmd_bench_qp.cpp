@@ -68,8 +68,9 @@ double timerOverheadUs() {
 
 // The core clock while the bench runs, in GHz: the fastest of three chains of 4e6 dependent integer additions
 // (one cycle each on every x86-64 core, so this is a lower bound that the chain's latency makes tight). On the
-// 2-core VM the clock moved between about 2.0 and 3.4 GHz within minutes, and every time here moves with it: the
-// field says which state a run saw. null on other CPUs.
+// 2-core VM it was seen between about 2.0 and 3.6 GHz within minutes, and the solve times move with it. It does not
+// see a busy neighbour on the shared host (the times rise, the clock does not): ALGLIB's time on the same problems
+// shows that. null on other CPUs.
 nlohmann::json clockGhz() {
 #if defined(__x86_64__) && defined(__GNUC__)
   double best = 0.0;
@@ -93,7 +94,7 @@ namespace rcbf::cli {
 // Solves random n = 6 problems, untimed, for `seconds`: the VM's core clock ramps up over about a second of load
 // (measured: with only the per-class 0.2 s the first class ran at 2.9-3.1 GHz, the later ones at 3.5 GHz, and the
 // first class's p99 was 12 us against 3 us from a separate driver).
-void spinUp(double seconds) {
+static void spinUp(double seconds) {
   qp::Lcg rng(12345);
   std::vector<Problem> problems;
   for (int k = 0; k < 200; ++k) problems.push_back(qp::randomBenchProblem(rng, 6, 12));
