@@ -62,12 +62,11 @@ class AlignedArray {
       const Eigen::Index cap = (std::max<Eigen::Index>(n, 1) + 7) & ~Eigen::Index(7);  // whole lines
       p_ = static_cast<double*>(std::aligned_alloc(64, static_cast<size_t>(cap) * sizeof(double)));
       if (!p_) {
-        cap_ = n_ = 0;
+        cap_ = 0;
         throw std::bad_alloc();
       }
       cap_ = cap;
     }
-    n_ = n;
   }
   void resize(Eigen::Index rows, Eigen::Index cols) { resize(rows * cols); }
   void setZero(Eigen::Index n) {
@@ -79,11 +78,10 @@ class AlignedArray {
   const double* data() const { return p_; }
   double& operator[](Eigen::Index i) { return p_[i]; }
   double operator[](Eigen::Index i) const { return p_[i]; }
-  Eigen::Index size() const { return n_; }
 
  private:
   double* p_ = nullptr;
-  Eigen::Index n_ = 0, cap_ = 0;
+  Eigen::Index cap_ = 0;
 };
 }  // namespace detail
 }  // namespace rcbf::qp

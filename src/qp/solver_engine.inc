@@ -12,6 +12,12 @@ constexpr int kExcluded = 2;  // dependent, no blocking multiplier, but satisfie
 // lines). Lane l of an accumulator is the partial sum s_l of a four-way unrolled scalar loop.
 #if RCBF_QP_ENGINE_NATIVE_V4
 typedef double V4 __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline V4 ld4(const double* p) {
+  V4 r;
+  std::memcpy(&r, p, sizeof r);
+  return r;
+}
+[[gnu::always_inline]] inline void st4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
 #else
 typedef double V2 __attribute__((vector_size(16)));
 struct V4 {
@@ -24,15 +30,6 @@ struct V4 {
 [[gnu::always_inline]] inline V4 operator*(V4 x, double a) { return {x.lo * a, x.hi * a}; }
 [[gnu::always_inline]] inline V4 operator*(double a, V4 x) { return {a * x.lo, a * x.hi}; }
 [[gnu::always_inline]] inline V4& operator+=(V4& x, V4 y) { return x = x + y; }
-#endif
-#if RCBF_QP_ENGINE_NATIVE_V4
-[[gnu::always_inline]] inline V4 ld4(const double* p) {
-  V4 r;
-  std::memcpy(&r, p, sizeof r);
-  return r;
-}
-[[gnu::always_inline]] inline void st4(double* p, V4 x) { std::memcpy(p, &x, sizeof x); }
-#else
 // One copy per half: a copy of the whole struct went through the stack.
 [[gnu::always_inline]] inline V4 ld4(const double* p) {
   V4 r;
@@ -46,48 +43,6 @@ struct V4 {
 }
 #endif
 [[gnu::always_inline]] inline double hsum(V4 s) { return (s[0] + s[2]) + (s[1] + s[3]); }
-
-// quickValid(P) is true only when validate(P) returns nullptr: the sizes agree, every entry of H, g, A, b, C is finite
-// and the sides of the rows and bounds are ordered, checked in vectorised passes without a branch per entry. The
-// solve calls validate(P), which names the offending field, only when it is false.
-// allFiniteV: a * 0 is 0 for finite a and NaN for +-inf and NaN, so the sum is 0 exactly when every entry is finite.
-bool allFiniteV(const double* __restrict a, Eigen::Index size) {
-  V4 acc = {};
-  Eigen::Index k = 0;
-  for (; k + 4 <= size; k += 4) acc += ld4(a + k) * 0.0;
-  double s = hsum(acc);
-  for (; k < size; ++k) s += a[k] * 0.0;
-  return s == 0.0;
-}
-// hi - lo >= 0 holds exactly when lo <= hi, lo < +inf and hi > -inf (inf - inf and NaN fail it); one-sided: lo < +inf,
-// hi > -inf (NaN fails both).
-bool sidesV(const double* __restrict lo, Eigen::Index nlo, const double* __restrict hi, Eigen::Index nhi) {
-  bool ok = true;
-  if (nlo == nhi) {
-    Eigen::Index k = 0;
-#if RCBF_QP_ENGINE_NATIVE_V4
-    typedef long long I4 __attribute__((vector_size(32)));
-    I4 good = ~I4{};
-    for (; k + 4 <= nlo; k += 4) good &= (ld4(hi + k) - ld4(lo + k)) >= 0.0;
-    ok = (good[0] & good[1] & good[2] & good[3]) != 0;
-#endif
-    for (; k < nlo; ++k) ok &= hi[k] - lo[k] >= 0.0;
-  } else {
-    for (Eigen::Index k = 0; k < nlo; ++k) ok &= lo[k] < kInf;
-    for (Eigen::Index k = 0; k < nhi; ++k) ok &= hi[k] > -kInf;
-  }
-  return ok;
-}
-bool quickValid(const Problem& P) {
-  const Eigen::Index n = P.g.size(), p = P.b.size(), m = P.l.size();
-  if (n < 1 || P.H.rows() != n || P.H.cols() != n || P.u.size() != m) return false;
-  if (!(P.A.rows() == p && P.A.cols() == n) && !(p == 0 && P.A.size() == 0)) return false;
-  if (!(P.C.rows() == m && P.C.cols() == n) && !(m == 0 && P.C.size() == 0)) return false;
-  if ((P.lb.size() != 0 && P.lb.size() != n) || (P.ub.size() != 0 && P.ub.size() != n)) return false;
-  return allFiniteV(P.H.data(), P.H.size()) & allFiniteV(P.g.data(), n) & allFiniteV(P.A.data(), P.A.size()) &
-         allFiniteV(P.b.data(), p) & allFiniteV(P.C.data(), P.C.size()) &
-         sidesV(P.l.data(), m, P.u.data(), m) & sidesV(P.lb.data(), P.lb.size(), P.ub.data(), P.ub.size());
-}
 
 // y = A x for a column-major rows x cols matrix A with leading dimension lda; up to four columns per sweep.
 void matVec(const double* __restrict A, int rows, Eigen::Index lda, int cols, const double* __restrict x,
@@ -895,13 +850,12 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   Engine& w = *this;
   res.iterations = 0;
   res.active_set.clear();
-  if (!quickValid(P))
-    if (const char* msg = validate(P)) {
-      res.status = Status::InvalidInput;
-      res.message = msg;
-      w.last_n = -1;
-      return res;
-    }
+  if (const char* msg = validate(P)) {
+    res.status = Status::InvalidInput;
+    res.message = msg;
+    w.last_n = -1;
+    return res;
+  }
   const int n = P.n(), p = P.p(), m = P.m();
   const bool has_bounds = P.lb.size() > 0 || P.ub.size() > 0;
   if (n > w.nmax || p > w.pmax || m > w.mmax || (has_bounds && !w.bounds))

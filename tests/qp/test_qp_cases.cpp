@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -162,10 +163,35 @@ TEST(QpBadInput, ClearStatusNoNan) {
   EXPECT_THROW(requireValid(Problem{}), std::invalid_argument);
 }
 
-// The solve checks its input with a vectorised pass and calls validate() only when that pass fails: on random
+// validate() accepts the usual input in branch-free passes and names the bad field only when they fail: on random
 // problems with one entry made NaN / +inf / -inf, sides swapped or sizes wrong, and on valid ones with one-sided
-// (infinite) sides, both kernels must return InvalidInput exactly when validate() rejects the problem, with its
-// message, and must never reject a valid one.
+// (infinite) sides, it must reject exactly what the rules of validate.hpp reject (checked here entry by entry, an
+// independent reading), and both kernels must return InvalidInput exactly then, with validate()'s message.
+bool validByTheRules(const Problem& P) {
+  const Eigen::Index n = P.g.size(), p = P.b.size(), m = P.l.size();
+  if (n < 1 || P.H.rows() != n || P.H.cols() != n || P.u.size() != m) return false;
+  if (!(P.A.rows() == p && P.A.cols() == n) && !(p == 0 && P.A.size() == 0)) return false;
+  if (!(P.C.rows() == m && P.C.cols() == n) && !(m == 0 && P.C.size() == 0)) return false;
+  if ((P.lb.size() != 0 && P.lb.size() != n) || (P.ub.size() != 0 && P.ub.size() != n)) return false;
+  for (const Eigen::MatrixXd* M : {&P.H, &P.A, &P.C})
+    for (Eigen::Index k = 0; k < M->size(); ++k)
+      if (!std::isfinite(M->data()[k])) return false;
+  for (const Eigen::VectorXd* v : {&P.g, &P.b})
+    for (Eigen::Index k = 0; k < v->size(); ++k)
+      if (!std::isfinite((*v)[k])) return false;
+  auto sidesOk = [](const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    for (Eigen::Index k = 0; k < lo.size(); ++k)
+      if (std::isnan(lo[k]) || lo[k] == kInf) return false;
+    for (Eigen::Index k = 0; k < hi.size(); ++k)
+      if (std::isnan(hi[k]) || hi[k] == -kInf) return false;
+    if (lo.size() == hi.size())
+      for (Eigen::Index k = 0; k < lo.size(); ++k)
+        if (lo[k] > hi[k]) return false;
+    return true;
+  };
+  return sidesOk(P.l, P.u) && sidesOk(P.lb, P.ub);
+}
+
 TEST(QpBadInput, SolveAgreesWithValidateOnCorruptedProblems) {
   Lcg rng(77);
   const double specials[] = {std::nan(""), kInf, -kInf};
@@ -208,6 +234,8 @@ TEST(QpBadInput, SolveAgreesWithValidateOnCorruptedProblems) {
     }
     const char* expected = validate(P);
     (expected ? rejected : accepted)++;
+    EXPECT_EQ(expected == nullptr, validByTheRules(P)) << "problem " << t << ", kind " << kind << ": "
+                                                       << (expected ? expected : "accepted");
     for (Solver& s : solvers) {
       const Result& r = s.solve(P);
       SCOPED_TRACE(std::string("problem ") + std::to_string(t) + ", kind " + std::to_string(kind) + ", kernel " +
