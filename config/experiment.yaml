@@ -12,10 +12,10 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
   contact_normal_min: 0.15  # QP row N >= 0.15 m g, eq. (60) (failure at 0.1: a design margin)
   contact_friction: 0.7     # QP rows |F| <= 0.7 N, eq. (61) (failure at 0.8: a design margin)
   post_impact_correction: true  # each step starts its gait at the post-impact state (y = y' = 0 after impact)
-barriers:               # footstep barriers h1, h2 (rabbit.md section 6)
+barriers:               # footstep barriers h1, h2, h3 (docs/rabbit.md section 6)
   R1: 0.5               # m, centre of circle O1 at (-R1, 0)
   clearance: 0.005      # m, apex of circles O2 and O3 above the ground
-  angle2_deg: 75        # angle of O2's wall with the ground at l_min (rabbit.md's O2 is ~10 deg)
+  angle2_deg: 75        # angle of O2's wall with the ground at l_min (docs/rabbit.md section 6; through (0,0): ~3)
   inset: 0.005          # m, barrier window = stone edges shrunk by this on each side
 terrain:
   stones: 10

@@ -14,7 +14,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-FEMUR, TIBIA, TORSO, TORSO_COM = 0.40, 0.40, 0.63, 0.24  # m (rabbit.md section 1)
+FEMUR, TIBIA, TORSO, TORSO_COM = 0.40, 0.40, 0.63, 0.24  # m (docs/rabbit.md section 1)
 
 
 def read_csv(path):

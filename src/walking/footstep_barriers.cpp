@@ -1,4 +1,4 @@
-// Footstep placement barriers (rabbit.md section 6) and their eq. (20) rows.
+// Footstep placement barriers g1, g2, g3 (docs/rabbit.md section 6) and their eq. (20) rows.
 #include "rcbf/walking/footstep_barriers.hpp"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// RABBIT's guard, impact map with leg relabelling, and stance-foot ground reaction (rabbit.md section 3).
+// RABBIT's guard, impact map with leg relabelling, and stance-foot ground reaction (docs/rabbit.md section 3).
 #include "rabbit_internal.hpp"
 #include "rcbf/walking/rabbit.hpp"
 

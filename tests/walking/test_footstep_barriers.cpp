@@ -1,4 +1,4 @@
-// Footstep barriers: geometry (rabbit.md section 6), derivatives by finite differences, and the eq. (20) row
+// Footstep barriers: geometry (docs/rabbit.md section 6), derivatives by finite differences, and the eq. (20) row
 // against a numerical derivative of h along a simulated motion of a 3-link chain with configuration-dependent inertia.
 #include "rcbf/walking/footstep_barriers.hpp"
 
@@ -47,7 +47,8 @@ TEST(FootstepBarriers, CirclesMeetTheGroundAtTheWindowEdges) {
 }
 
 TEST(FootstepBarriers, RabbitMdCircleIsTheShallowSpecialCase) {
-  // rabbit.md's O2 passes through (0,0) and (l_min,0): angle2 = atan(a / R2), R2 = (a^2 - c^2) / (2c), a = l_min/2.
+  // The usual O2 (docs/rabbit.md section 6) passes through (0,0) and (l_min,0): angle2 = atan(a / R2),
+  // R2 = (a^2 - c^2) / (2c), a = l_min/2.
   const double a = 0.5 * kWin.l_min, c = 0.02, R2 = (a * a - c * c) / (2 * c);
   FootstepBarrierShape s = kShape;
   s.angle2 = std::atan(a / R2);
@@ -68,7 +69,7 @@ TEST(FootstepBarriers, AtTouchdownBothHoldExactlyInsideTheWindow) {
       EXPECT_EQ(inside || x < 0.0, safe) << "x = " << x;
     }
   }
-  // Behind the stance foot on the ground (lift-off) both barriers are positive.
+  // Behind the stance foot on the ground (lift-off) all three barriers are positive.
   EXPECT_GT(footstepG1(kWin, kShape, {-0.45, 0.0}).g, 0.0);
   EXPECT_GT(footstepG2(kWin, kShape, {-0.45, 0.0}).g, 0.0);
   EXPECT_GT(footstepG3(kWin, kShape, {-0.45, 0.0}).g, 0.0);

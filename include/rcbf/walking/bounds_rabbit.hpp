@@ -1,5 +1,5 @@
 #pragma once
-// Uncertainty bounds of the stepping-stone experiment (paper eqs. 39, 51; rabbit.md section 7): estimated with
+// Uncertainty bounds of the stepping-stone experiment (paper eqs. 39, 51; docs/rabbit.md section 7): estimated with
 // the control layer's generic estimator (control/uncertainty.hpp) between the nominal 32 kg model and the family
 // of loaded models (loads 0..load_max kg on the torso), over states of simulated walking, times a margin.
 // Stored as YAML (config/bounds_15kg.yaml), the file the robust controllers load.
@@ -11,7 +11,7 @@
 
 namespace rcbf::walking {
 
-// A bounds file: the bounds for the model with the footstep barriers (rows h1, h2) and the three contact rows,
+// A bounds file: the bounds for the model with the footstep barriers (rows h1, h2, h3) and the three contact rows,
 // and how they were made.
 struct BoundsFile {
   control::UncertaintyBounds bounds;  // n_b = 3 (h1, h2, h3), k = 3 (contact rows); margin applied

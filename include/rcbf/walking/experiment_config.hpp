@@ -29,7 +29,7 @@ struct ControllerTuning {
   bool post_impact_correction = true;
 };
 
-// Failure criteria of a run (rabbit.md section 7). They may be tightened, never loosened: validate() rejects
+// Failure criteria of a run (docs/rabbit.md section 7). They may be tightened, never loosened: validate() rejects
 // normal_min < 0.1, friction > 0.8.
 struct FailureCriteria {
   double normal_min = 0.1;      // N >= normal_min * m g at every control sample (true plant, m = 32 kg)
@@ -57,7 +57,7 @@ struct ExperimentConfig {
   double load_min = 5.0;            // kg, campaign load ~ U[load_min, load_max]
   double load_max = 15.0;           // kg
   std::optional<double> load_position;  // m from the hip along the torso; default: torso COM
-  bool rotor_inertia = false;       // model option (rabbit.md section 1)
+  bool rotor_inertia = false;       // model option (docs/rabbit.md section 1)
   std::string model = "models/rabbit.yaml";
   std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers
   GaitChoice gaits;

@@ -1,6 +1,6 @@
 #pragma once
-// Footstep placement barriers h1, h2 for walking on stepping stones (paper section V, its ref. [14];
-// geometry of ../shared/reference/rabbit.md section 6, documented in docs/experiment.md).
+// Footstep placement barriers h1, h2, h3 for walking on stepping stones (paper section V, its ref. [14];
+// geometry: docs/rabbit.md section 6; choices and measurements: docs/experiment.md).
 //
 // r = (l_f, h_f): swing foot position relative to the stance foot, in the world frame (x forward, z up), m.
 // The next stone spans l_min <= l_f <= l_max at touchdown (h_f = 0).
@@ -10,15 +10,16 @@
 //                                                  `clearance` above the ground and its wall meeting the ground at
 //                                                  `angle2` from the horizontal: c2 = (l_min - d tan(angle2), -d),
 //                                                  rho2 = d / cos(angle2), d = clearance cos(angle2) / (1 - cos(angle2)).
-// rabbit.md's O2 (through (0,0) and (l_min,0)) is the special case tan(angle2) = (l_min/2) / R2: its wall meets the
-// ground at a shallow angle (~10 deg), so that g2 ~ 1 mm at a touchdown inside the window and h2 = gamma_b g2 + g2'
-// >= 0 forbids any touchdown speed. A steep wall (default 60 deg) keeps g2 of the order of the distance from l_min
-// and lets the foot come down (docs/experiment.md, with drawings).
+// The usual O2 (through (0,0) and (l_min,0)) is the special case tan(angle2) = (l_min/2) / R2: its wall meets the
+// ground at a shallow angle (2 atan(2 clearance / l_min), ~3 deg for 5 mm), so that g2 ~ 1 mm at a touchdown
+// inside the window and h2 = gamma_b g2 + g2' >= 0 forbids any touchdown speed. A steep wall (60 deg by default
+// here, 75 deg in config/experiment.yaml) keeps g2 of the order of the distance from l_min and lets the foot come
+// down (docs/experiment.md; docs/rabbit.md section 6).
 // A steep O2 alone would leave the ground between the stance foot and O2's left crossing open, so a third circle
 // covers it:
 //   g3(r) = || r - (a3, -R3) || - sqrt(R3^2 + a3^2) >= 0   outside circle O3 through (0,0) and (x_c2, 0), the
 //                                                  abscissa of O2's centre, apex `clearance`:
-//                                                  a3 = x_c2 / 2, R3 = (a3^2 - c^2) / (2c)  (rabbit.md's O2 shape).
+//                                                  a3 = x_c2 / 2, R3 = (a3^2 - c^2) / (2c)  (the usual O2's shape).
 // Inside O2 or O3 covers the ground on (0, l_min); at touchdown (h_f = 0, l_f > 0) the three give
 // l_min <= l_f <= l_max.
 // Each g has relative degree two; the barrier used by the QP is h = gamma_b g + g_dot (eq. 20).
@@ -32,9 +33,9 @@ struct FootstepWindow {
   double l_max = 0.0;
 };
 
-// Shape of the two barrier circles.
+// Shape of the three barrier circles O1, O2, O3.
 //   R1: radius offset of O1 (its centre is at (-R1, 0)); larger R1 makes the wall at l_max more vertical.
-//   clearance: apex height of O2 above the ground, m.
+//   clearance: apex height of O2 and of O3 above the ground, m.
 //   angle2: angle between O2's wall and the ground at (l_min, 0), rad, in (0, pi/2).
 //   inset: the window used by the barriers is [l_min + inset, l_max - inset] (a controller design margin
 //          against sampling; the failure check always uses the true stone edges).

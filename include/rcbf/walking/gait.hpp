@@ -1,5 +1,5 @@
 #pragma once
-// A periodic walking gait of RABBIT: Bezier virtual constraints in the phase variable (rabbit.md section 4) and
+// A periodic walking gait of RABBIT: Bezier virtual constraints in the phase variable (docs/rabbit.md section 4) and
 // the record of how it was made, stored as a YAML gait file (format: docs/gait.md).
 #include "rcbf/walking/phase.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Gait design by optimisation over the hybrid zero dynamics (rabbit.md section 4; Westervelt et al. 2007 ch. 6):
+// Gait design by optimisation over the hybrid zero dynamics (docs/rabbit.md section 4; Westervelt et al. 2007 ch. 6):
 // decision variables p = [q1-, q41-, q42-, alpha_{M-1} (4), alpha_2..alpha_{M-2} (4 (M-3)), theta+'], i.e. the
 // pre-impact configuration (swing foot on the ground exactly step_length ahead, so the step length holds by
 // construction), the free Bezier coefficients and the post-impact phase velocity; alpha_0, alpha_1 and theta+

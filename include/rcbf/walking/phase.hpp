@@ -1,5 +1,5 @@
 #pragma once
-// The phase variable of RABBIT's gait (rabbit.md section 4): theta(q), the absolute angle of the line from the
+// The phase variable of RABBIT's gait (docs/rabbit.md section 4): theta(q), the absolute angle of the line from the
 // stance foot to the hip, measured from the vertical, positive with the hip ahead of the stance foot (so it
 // increases during a step), and its normalisation s = (theta - theta+) / (theta- - theta+) in [0, 1].
 //   theta(q) = q1 + q31 + beta(q41),  beta(k) = atan2(lt sin k, lf + lt cos k)

@@ -1,6 +1,6 @@
 #pragma once
 // RABBIT, the planar five-link biped of the paper (section V), in the reference coordinates of Westervelt et al.
-// (rabbit.md section 2): stance phase, extended model, guard, impact map with leg relabelling, ground reaction.
+// (docs/rabbit.md section 2): stance phase, extended model, guard, impact map with leg relabelling, ground reaction.
 //
 // Coordinates q = [q31, q32, q41, q42, q1]:
 //   q31, q32  stance / swing hip: femur angle relative to the torso (rad)
@@ -47,7 +47,7 @@ using Mat27 = Eigen::Matrix<double, 2, 7>;
 using Mat24 = Eigen::Matrix<double, 2, 4>;
 using Mat10x4 = Eigen::Matrix<double, 10, 4>;
 
-// The guard (rabbit.md section 3): an impact is the swing foot reaching the ground while descending and at
+// The guard (docs/rabbit.md section 3): an impact is the swing foot reaching the ground while descending and at
 // least `min_step` ahead of the stance foot (so scuffing just after lift-off is not an impact).
 struct GuardSettings {
   double min_step = 0.05;  // m, horizontal distance swing foot - stance foot
@@ -97,7 +97,7 @@ Mat54 inputMatrix();
 // Be = [I4; 0; 0; 0] (7 x 4) of the extended model.
 Mat74 extendedInputMatrix();
 
-// Pinned-stance dynamics D(q) ddq + H(q, dq) = B u (rabbit.md section 2), H = C(q, dq) dq + G(q): into ws.D, ws.H.
+// Pinned-stance dynamics D(q) ddq + H(q, dq) = B u (docs/rabbit.md section 2), H = C(q, dq) dq + G(q): into ws.D, ws.H.
 void pinnedDynamics(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, const Vec5& dq);
 // ddq = D^-1 (B u - H) of the pinned stance.
 Vec5 acceleration(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u);
@@ -146,7 +146,7 @@ bool guardArmed(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const
 Vec5 relabel(const Vec5& q);
 Mat5 relabelMatrix();
 
-// The rigid plastic impact (rabbit.md section 3): [De, -E'; E, 0] [dqe+; F_imp] = [De dqe-; 0] with E the swing
+// The rigid plastic impact (docs/rabbit.md section 3): [De, -E'; E, 0] [dqe+; F_imp] = [De dqe-; 0] with E the swing
 // foot's Jacobian in the extended model; then the legs are relabelled.
 struct ImpactResult {
   Vec10 x_plus;            // post-impact state after relabelling (the old swing leg is the new stance leg)
@@ -163,7 +163,7 @@ ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
                        const ImpactSettings& settings = {});
 
 // Stance-foot ground reaction lambda = [F; N] (N; F tangential along +x, N normal along +z) on the robot, affine in
-// the torque: lambda = A(x) u + b(x) (rabbit.md section 3). Computed by Newton for the whole robot on the pinned
+// the torque: lambda = A(x) u + b(x) (docs/rabbit.md section 3). Computed by Newton for the whole robot on the pinned
 // model, lambda = m (J_c ddq + J_c' dq - g) with ddq = D^-1 (B u - H); equal to the multiplier of the extended
 // model with the stance foot held (tested to 1e-9).
 struct GroundReaction {

@@ -2,7 +2,7 @@
 // RABBIT tracking a gait, as the controllers' nominal model (control/system.hpp AffineSystem):
 //   state x = [q; dq] (10) of the pinned stance (rabbit.hpp), outputs y = H0 q - h_d(s) (virtual_constraints.hpp,
 //   eq. 2), model-dependent constraints = the three contact rows of contact.hpp (eq. 12, optional), and any
-//   number of extra barriers (e.g. the footstep barriers h1, h2) plugged in through StanceBarrier.
+//   number of extra barriers (e.g. the footstep barriers h1, h2, h3) plugged in through StanceBarrier.
 // The torque limits |u_i| <= torque_limit are model-free (Remark 2): they are not rows of Acu but the
 // controller's input bounds; set them with applyTorqueBounds().
 //

@@ -1,7 +1,7 @@
 #pragma once
 // RABBIT's pinned-stance phase as a hybrid::HybridSystem (x = [q; dq], u = the four joint torques), and a
 // simulation logger that writes the CSV columns.
-//   flow:  x' = [dq; D^-1 (B u - H)]                      (rabbit.md section 2, pinned stance)
+//   flow:  x' = [dq; D^-1 (B u - H)]                      (docs/rabbit.md section 2, pinned stance)
 //   guard: swing-foot height above the stance foot, decreasing, armed only with the foot >= min_step ahead
 //   reset: rigid impact map + leg relabelling (impactMap); an invalid impact returns valid = false
 #include <memory>

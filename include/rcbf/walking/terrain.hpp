@@ -1,5 +1,5 @@
 #pragma once
-// Stepping-stone terrain of the paper's experiment (section V; rabbit.md section 7, our choice of geometry):
+// Stepping-stone terrain of the paper's experiment (section V; docs/rabbit.md section 7, our choice of geometry):
 // stone 0 is under the initial stance foot at x = 0; stone k >= 1 is centred at X_k = X_(k-1) + L_k,
 // L_k ~ U[step_min, step_max], all of width `width`. Drawn from a seed, identically on every machine.
 #include <cstdint>
@@ -47,7 +47,7 @@ struct Terrain {
 Terrain makeTerrain(const TerrainSettings& settings, std::uint64_t seed);
 
 // Landing window of the step onto stone `target` (>= 1) from a stance foot at world x `stance_x`:
-// the target stone's edges measured from the stance foot (l_min, l_max of rabbit.md section 7).
+// the target stone's edges measured from the stance foot (l_min, l_max of docs/rabbit.md section 7).
 FootstepWindow stepWindow(const Terrain& terrain, int target, double stance_x);
 
 }  // namespace rcbf::walking

@@ -1,8 +1,8 @@
 #pragma once
 // One run of the paper's experiment (section V): RABBIT with an unknown torso load (the true plant) walks over
 // the stepping stones of a seed under one of four controllers, all built on the nominal 32 kg model only:
-//   nominal     (A) CBF-CLF-QP with contact constraints (eq. 18), footstep barriers h1, h2
-//   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2
+//   nominal     (A) CBF-CLF-QP with contact constraints (eq. 18), footstep barriers h1, h2, h3
+//   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2, h3
 //   clf         CLF-QP with contact constraints (eq. 13), no footstep barriers (ablation)
 //   robust-clf  robust CLF-QP (eq. 42) with nominal contact constraints, no footstep barriers (ablation)
 // Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Each step tracks the library gait
@@ -62,7 +62,7 @@ struct WalkSample {
   Vec4 u = Vec4::Zero();
   Vec2 lambda = Vec2::Zero();  // true plant contact force [F, N]
   Vec2 swing = Vec2::Zero();   // swing foot relative to the stance foot (l_f, h_f)
-  FootstepValues footstep;     // g1, g2, h1, h2 on the current barrier window (true kinematics)
+  FootstepValues footstep;     // g1, g2, g3, h1, h2, h3 on the current barrier window (true kinematics)
   double V = 0.0;              // CLF value
   int fallback = 0;            // 0 main QP solved, 1 slack QP, 2 saturation
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Failure detection of one stepping-stone run (rabbit.md section 7), on the *true* plant, with the worst values
+// Failure detection of one stepping-stone run (docs/rabbit.md section 7), on the *true* plant, with the worst values
 // seen. The first failure is kept: which criterion, when, at which step, the value, the limit and by how much.
 #include "rcbf/walking/experiment_config.hpp"
 #include "rcbf/walking/footstep_barriers.hpp"
@@ -71,7 +71,7 @@ struct FootstepValues {
 // Not thread-safe (owns a workspace): one per run.
 class WalkMonitor {
  public:
-  // nominal_mass: m of the thresholds N >= normal_min m g (the 32 kg robot, rabbit.md section 7).
+  // nominal_mass: m of the thresholds N >= normal_min m g (the 32 kg robot, docs/rabbit.md section 7).
   WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass);
 
   // A control sample (state x of the stance phase, input u held from t). Returns false once a failure is recorded.
