@@ -15,7 +15,7 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
 barriers:               # footstep barriers h1, h2, h3 (docs/rabbit.md section 6)
   R1: 0.5               # m, centre of circle O1 at (-R1, 0)
   clearance: 0.005      # m, apex of circles O2 and O3 above the ground
-  angle2_deg: 75        # angle of O2's wall with the ground at l_min (docs/rabbit.md section 6; through (0,0): ~3)
+  angle2_deg: 75        # angle of O2's wall with the ground at l_min (~3 deg through (0,0): docs/rabbit.md section 6)
   inset: 0.005          # m, barrier window = stone edges shrunk by this on each side
 terrain:
   stones: 10

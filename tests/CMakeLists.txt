@@ -9,3 +9,7 @@ rcbf_test(apps    LIBS rcbf)
 if(TARGET test_apps)
   add_dependencies(test_apps rcbf_cli)
 endif()
+
+# The citations of docs/rabbit.md name sections it has, and no file points outside the repository.
+add_test(NAME docs_citations COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/check-doc-citations ${CMAKE_SOURCE_DIR})
+set_tests_properties(docs_citations PROPERTIES LABELS docs)
