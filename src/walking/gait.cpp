@@ -69,6 +69,7 @@ GaitFile parseGait(const std::string& text, const std::string& src) {
   const YAML::Node model = child(root, "model", "", src);
   f.model_file = child(model, "file", "model", src).as<std::string>();
   f.load_mass = number(model, "load_mass", "model", src);
+  if (model["load_position"]) f.load_position = number(model, "load_position", "model", src);
   try {
     f.rotor_inertia = child(model, "rotor_inertia", "model", src).as<bool>();
   } catch (const YAML::Exception&) {
@@ -148,6 +149,7 @@ std::string gaitToYaml(const GaitFile& f) {
   e << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "file" << YAML::Value << f.model_file;
   e << YAML::Key << "load_mass" << YAML::Value << f.load_mass;
+  if (f.load_position) e << YAML::Key << "load_position" << YAML::Value << *f.load_position;
   e << YAML::Key << "rotor_inertia" << YAML::Value << f.rotor_inertia;
   e << YAML::Key << "femur_length" << YAML::Value << f.gait.phase.femur_length;
   e << YAML::Key << "tibia_length" << YAML::Value << f.gait.phase.tibia_length;

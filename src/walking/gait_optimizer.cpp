@@ -377,6 +377,7 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
   f.properties = r.orbit.properties;
   f.model_file = model_file;
   f.load_mass = rabbit.options().load_mass;
+  if (f.load_mass > 0.0) f.load_position = rabbit.options().loadPosition(rabbit.description());
   f.rotor_inertia = rabbit.options().rotor_inertia;
   char date[32];
   const std::time_t now = std::time(nullptr);

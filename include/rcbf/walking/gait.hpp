@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -50,6 +51,7 @@ struct GaitFile {
   GaitProperties properties;
   std::string model_file;       // model file the gait was made for (as given on the command line)
   double load_mass = 0.0;       // model options the gait was made with (kg)
+  std::optional<double> load_position;  // m along the torso from the hip; empty: the torso COM
   bool rotor_inertia = false;
   std::vector<std::pair<std::string, std::string>> provenance;
 };
