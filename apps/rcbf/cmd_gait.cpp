@@ -5,6 +5,7 @@
 #include "rcbf/model/io.hpp"
 #include "rcbf/walking/gait_check.hpp"
 #include "rcbf/walking/gait_optimizer.hpp"
+#include "rcbf/walking/gait_library.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,8 @@ struct OptimizeArgs {
   std::string model;
   std::string out;
   std::string init;
+  double load = 0.0;           // kg, point load on the torso of the model the gait is designed for
+  double load_position = -1.0; // m along the torso from the hip; < 0: the torso COM
 };
 
 void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
@@ -51,6 +54,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--degree", a.degree, "Bezier degree of the virtual constraints")->check(CLI::Range(4, 12));
   sub->add_option("--model", a.model, "Model file (default: models/rabbit.yaml)");
+  sub->add_option("--load", a.load, "Torso load of the model the gait is designed for (kg)")->capture_default_str();
+  sub->add_option("--load-position", a.load_position,
+                  "Position of that load along the torso from the hip (m; default: the torso COM)");
   sub->add_option("--max-seconds", a.max_seconds, "Optimisation time budget per gait (s)")->check(CLI::PositiveNumber);
   sub->add_option("--clearance-floor", a.clearance_floor,
                   "Swing foot height h(s) >= c 4 s (1 - s) at the samples (m)")
@@ -80,6 +86,8 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
   c += " --degree " + std::to_string(a.degree);
   c += " --clearance-floor " + shortNumber(a.clearance_floor) + " --descent-rate " + shortNumber(a.descent_rate);
   if (!a.model.empty()) c += " --model " + a.model;
+  if (a.load > 0.0) c += " --load " + shortNumber(a.load);
+  if (a.load_position >= 0.0) c += " --load-position " + shortNumber(a.load_position);
   if (!a.init.empty()) c += " --init " + a.init;
   return c + " --out " + out;
 }
@@ -105,8 +113,50 @@ bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length
   return r.feasible;
 }
 
-Rabbit loadRabbit(const std::string& path) {
-  return Rabbit::load(path.empty() ? rcbf::model::defaultModelPath() : path);
+// The model a gait is designed for: the model file with the design load (validated by the model: --load >= 0,
+// --load-position on the torso).
+Rabbit loadRabbit(const OptimizeArgs& a) {
+  if (!(a.load >= 0.0 && a.load <= 100.0))
+    throw rcbf::cli::InputError("--load: expected a value in [0, 100] kg, got " + shortNumber(a.load));
+  rcbf::model::Options o;
+  o.load_mass = a.load;
+  if (a.load_position >= 0.0) o.load_position = a.load_position;
+  return Rabbit::load(a.model.empty() ? rcbf::model::defaultModelPath() : a.model, o);
+}
+
+std::string libraryFileName(double step_length) {
+  std::ostringstream name;
+  name << "rabbit_" << std::fixed << std::setprecision(2) << step_length << ".yaml";
+  return name.str();
+}
+
+// The step-length library 0.30..0.60 m (0.05 apart) of `rabbit` into `dir`. Each gait starts from initial[k] when
+// given (e.g. the same step length of a neighbouring design load), else from the middle outwards, each from its
+// neighbour's solution (the middle one from the built-in guess). Returns whether every gait is feasible.
+bool buildLibrary(const OptimizeArgs& a, const Rabbit& rabbit, const std::string& dir,
+                  const std::vector<std::optional<Eigen::VectorXd>>& initial, const std::string& how_prefix) {
+  bool all = true;
+  std::optional<Eigen::VectorXd> from_mid;
+  std::string mid_name;
+  for (int dir_sign : {-1, +1}) {
+    std::optional<Eigen::VectorXd> init = dir_sign < 0 ? std::nullopt : from_mid;
+    std::string from = dir_sign < 0 ? "" : mid_name;
+    for (int k = dir_sign < 0 ? 3 : 4; k >= 0 && k <= 6; k += dir_sign) {
+      const double L = 0.30 + 0.05 * k;
+      const std::string name = libraryFileName(L);
+      const std::string out = (fs::path(dir) / name).string();
+      const bool given = static_cast<std::size_t>(k) < initial.size() && initial[static_cast<std::size_t>(k)];
+      if (given) init = initial[static_cast<std::size_t>(k)], from = "the neighbouring load's " + name;
+      const std::string how = how_prefix + " (step " + shortNumber(L) + " m, degree " + std::to_string(a.degree) +
+                              (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
+      all = optimizeOne(a, rabbit, L, out, init, how) && all;
+      const GaitFile g = loadGait(out);
+      init = gaitParameters(g.gait, g.properties.dtheta_plus);
+      from = name;
+      if (k == 3) from_mid = init, mid_name = from;
+    }
+  }
+  return all;
 }
 
 void setupGait(CLI::App& app, std::function<int()>& run) {
@@ -120,7 +170,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   o->add_option("--out", opt.out, "Output gait file (YAML)")->required();
   o->callback([&run] {
     run = [] {
-      const Rabbit rabbit = loadRabbit(opt.model);
+      const Rabbit rabbit = loadRabbit(opt);
       std::optional<Eigen::VectorXd> init;
       if (!opt.init.empty()) {
         const GaitFile g = loadGait(opt.init);
@@ -137,28 +187,60 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   l->add_option("--out", lib.out, "Output folder")->required();
   l->callback([&run] {
     run = [] {
-      const Rabbit rabbit = loadRabbit(lib.model);
+      const std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
+                              " --descent-rate " + shortNumber(lib.descent_rate) + " --out " + lib.out;
+      return buildLibrary(lib, loadRabbit(lib), lib.out, {}, how) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+    };
+  });
+
+  static OptimizeArgs grid;
+  static std::vector<double> grid_masses{0, 5, 10, 15, 20}, grid_positions{0, 0.21, 0.42, 0.63};
+  auto* gr = gait.add_subcommand("grid", "Gait libraries for a grid of torso loads (mass x position), for the "
+                                         "adaptive controller (docs/gait.md)");
+  addDesignOptions(gr, grid);
+  gr->add_option("--masses", grid_masses, "Load masses (kg), increasing")->delimiter(',')->capture_default_str();
+  gr->add_option("--positions", grid_positions, "Load positions along the torso from the hip (m), increasing")
+      ->delimiter(',')
+      ->capture_default_str();
+  gr->add_option("--out", grid.out, "Output folder (one subfolder a cell)")->required();
+  gr->callback([&run] {
+    run = [] {
+      for (std::size_t i = 0; i < grid_masses.size(); ++i)
+        if (!(grid_masses[i] >= 0.0 && grid_masses[i] <= 100.0 && (i == 0 || grid_masses[i] > grid_masses[i - 1])))
+          throw rcbf::cli::InputError("--masses: expected increasing values in [0, 100] kg, got " +
+                                      shortNumber(grid_masses[i]));
+      for (std::size_t i = 0; i < grid_positions.size(); ++i)
+        if (!(grid_positions[i] >= 0.0 && (i == 0 || grid_positions[i] > grid_positions[i - 1])))
+          throw rcbf::cli::InputError("--positions: expected increasing values >= 0 m, got " +
+                                      shortNumber(grid_positions[i]));
       bool all = true;
-      // From the middle outwards, each gait starting from its neighbour's solution.
-      std::optional<Eigen::VectorXd> from_mid;
-      std::string mid_name;
-      for (int dir : {-1, +1}) {
-        std::optional<Eigen::VectorXd> init = dir < 0 ? std::nullopt : from_mid;
-        std::string from = dir < 0 ? "" : mid_name;
-        for (int k = dir < 0 ? 3 : 4; k >= 0 && k <= 6; k += dir) {
-          const double L = 0.30 + 0.05 * k;
-          std::ostringstream name;
-          name << "rabbit_" << std::fixed << std::setprecision(2) << L << ".yaml";
-          const std::string out = (fs::path(lib.out) / name.str()).string();
-          std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
-                            " --descent-rate " + shortNumber(lib.descent_rate) + " --out " + lib.out + " (step " +
-                            shortNumber(L) + " m, degree " + std::to_string(lib.degree) +
-                            (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
-          all = optimizeOne(lib, rabbit, L, out, init, how) && all;
-          const GaitFile g = loadGait(out);
-          init = gaitParameters(g.gait, g.properties.dtheta_plus);
-          from = name.str();
-          if (k == 3) from_mid = init, mid_name = from;
+      bool unloaded_done = false;
+      // Each position's cells in increasing mass, each gait started from the same step length one mass below.
+      for (double d : grid_positions) {
+        std::vector<std::optional<Eigen::VectorXd>> previous(7);
+        for (double m : grid_masses) {
+          if (m == 0.0 && unloaded_done) {
+            const std::string dir = (fs::path(grid.out) / GaitGrid::cellName(0.0, d)).string();
+            for (int k = 0; k < 7; ++k) {
+              const GaitFile g = loadGait((fs::path(dir) / libraryFileName(0.30 + 0.05 * k)).string());
+              previous[static_cast<std::size_t>(k)] = gaitParameters(g.gait, g.properties.dtheta_plus);
+            }
+            continue;
+          }
+          OptimizeArgs a = grid;
+          a.load = m;
+          a.load_position = d;
+          const std::string dir = (fs::path(grid.out) / GaitGrid::cellName(m, d)).string();
+          std::cerr << "rcbf gait grid: cell " << GaitGrid::cellName(m, d) << "\n";
+          const std::string how = "rcbf gait grid --clearance-floor " + shortNumber(grid.clearance_floor) +
+                                  " --descent-rate " + shortNumber(grid.descent_rate) + " --out " + grid.out +
+                                  " (load " + shortNumber(m) + " kg at " + shortNumber(d) + " m)";
+          all = buildLibrary(a, loadRabbit(a), dir, previous, how) && all;
+          for (int k = 0; k < 7; ++k) {
+            const GaitFile g = loadGait((fs::path(dir) / libraryFileName(0.30 + 0.05 * k)).string());
+            previous[static_cast<std::size_t>(k)] = gaitParameters(g.gait, g.properties.dtheta_plus);
+          }
+          if (m == 0.0) unloaded_done = true;
         }
       }
       return all ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
@@ -189,6 +271,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       }
       rcbf::model::Options options;
       options.load_mass = g.load_mass;
+      options.load_position = g.load_position;
       options.rotor_inertia = g.rotor_inertia;
       const Rabbit rabbit = Rabbit::load(model, options);
       const GaitCheck chk = checkGait(rabbit, g, check_settings);

@@ -16,15 +16,18 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
     std::string config;
     std::string out;
     bool no_plots = false;
+    double model_load = -1.0;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("walk", "Walk RABBIT over 10 random stepping stones with an unknown torso load");
-  sub->add_option("--controller", args->controller, "nominal | robust | clf | robust-clf")->capture_default_str();
+  sub->add_option("--controller", args->controller, "nominal | robust | clf | robust-clf | adaptive")->capture_default_str();
   sub->add_option("--load", args->load, "torso load of the true plant (kg)")->capture_default_str();
   sub->add_option("--seed", args->seed, "terrain seed")->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_option("--out", args->out, "output directory")->required();
   sub->add_flag("--no-plots", args->no_plots, "skip the figures");
+  sub->add_option("--model-load", args->model_load,
+                  "oracle ablation: the controller's model carries this load (kg, at the config's load position)");
   sub->callback([&run, args] {
     run = [args] {
       using namespace rcbf::walking;
@@ -37,6 +40,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
       o.load = args->load;
       o.seed = args->seed;
       o.record = true;
+      if (args->model_load >= 0.0) o.model_load = args->model_load;
       Walker walker(cfg);
       const WalkResult r = walker.walk(o);
       namespace fs = std::filesystem;

@@ -141,8 +141,9 @@ void CampaignSettings::validate() const {
   if (controllers.empty()) throw std::invalid_argument("--controllers: expected at least one controller");
   std::set<std::string> seen;
   for (const auto& c : controllers) {
-    if (c != "nominal" && c != "robust" && c != "clf" && c != "robust-clf")
-      throw std::invalid_argument("--controllers: expected nominal, robust, clf or robust-clf, got '" + c + "'");
+    if (c != "nominal" && c != "robust" && c != "clf" && c != "robust-clf" && c != "adaptive")
+      throw std::invalid_argument("--controllers: expected nominal, robust, clf, robust-clf or adaptive, got '" + c +
+                                  "'");
     if (!seen.insert(c).second) throw std::invalid_argument("--controllers: '" + c + "' given twice");
   }
   if (out_dir.empty()) throw std::invalid_argument("--out: expected an output directory");

@@ -122,6 +122,17 @@ void ExperimentConfig::validate() const {
   check(control_period > 0 && control_period <= 0.01, s, "simulation.control_period", "a value in (0, 0.01] s",
         control_period);
   if (gaits.files.empty()) throw std::invalid_argument(s + ": gaits: expected at least one gait file");
+  check(adaptive.estimate_after > 0 && adaptive.estimate_after <= 1.0, s, "adaptive.estimate_after",
+        "a value in (0, 1] s", adaptive.estimate_after);
+  for (std::size_t i = 0; i < adaptive.masses.size(); ++i)
+    check(adaptive.masses[i] >= 0 && adaptive.masses[i] <= 100 && (i == 0 || adaptive.masses[i] > adaptive.masses[i - 1]),
+          s, "adaptive.masses", "increasing values in [0, 100] kg", adaptive.masses[i]);
+  for (std::size_t i = 0; i < adaptive.positions.size(); ++i)
+    check(adaptive.positions[i] >= 0 && adaptive.positions[i] <= 0.63 &&
+              (i == 0 || adaptive.positions[i] > adaptive.positions[i - 1]),
+          s, "adaptive.positions", "increasing values in [0, 0.63] m", adaptive.positions[i]);
+  if (adaptive.masses.empty() || adaptive.positions.empty())
+    throw std::invalid_argument(s + ": adaptive.masses, adaptive.positions: expected at least one value each");
   if (model.empty()) throw std::invalid_argument(s + ": model: expected a model file path");
   if (bounds.empty()) throw std::invalid_argument(s + ": bounds: expected a bounds file path");
 }
@@ -141,7 +152,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     return cfg;
   }
   const Reader r{source};
-  r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "failure", "simulation"});
+  r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "adaptive", "failure", "simulation"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction"});
@@ -200,6 +211,29 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
       r.fail("gaits", "expected a gait file path or a list of them");
     }
   }
+  if (const auto n = root["adaptive"]) {
+    r.keys(n, "adaptive", {"grid", "masses", "positions", "estimate_after", "mid_step_switch", "estimated_model",
+                           "oracle"});
+    auto& a = cfg.adaptive;
+    r.text(n, "adaptive", "grid", a.grid);
+    for (const char* key : {"masses", "positions"}) {
+      if (!n[key]) continue;
+      if (!n[key].IsSequence()) r.fail(join("adaptive", key), "expected a list of numbers");
+      std::vector<double>& v = std::string(key) == "masses" ? a.masses : a.positions;
+      v.clear();
+      for (const auto& x : n[key]) {
+        try {
+          v.push_back(x.as<double>());
+        } catch (const YAML::Exception&) {
+          r.fail(join("adaptive", key), "expected a list of numbers");
+        }
+      }
+    }
+    r.number(n, "adaptive", "estimate_after", a.estimate_after);
+    r.boolean(n, "adaptive", "mid_step_switch", a.mid_step_switch);
+    r.boolean(n, "adaptive", "estimated_model", a.estimated_model);
+    r.boolean(n, "adaptive", "oracle", a.oracle);
+  }
   if (const auto n = root["failure"]) {
     r.keys(n, "failure", {"normal_min", "friction", "hip_height_min", "torso_angle_max", "time_limit"});
     r.number(n, "failure", "normal_min", cfg.failure.normal_min);
@@ -252,6 +286,12 @@ std::string toYaml(const ExperimentConfig& c) {
   e << YAML::Key << "gaits" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : c.gaits.files) e << g;
   e << YAML::EndSeq;
+  e << YAML::Key << "adaptive" << YAML::Value << YAML::BeginMap << YAML::Key << "grid" << YAML::Value
+    << c.adaptive.grid << YAML::Key << "masses" << YAML::Value << YAML::Flow << c.adaptive.masses << YAML::Key
+    << "positions" << YAML::Value << YAML::Flow << c.adaptive.positions << YAML::Key << "estimate_after"
+    << YAML::Value << c.adaptive.estimate_after << YAML::Key << "mid_step_switch" << YAML::Value
+    << c.adaptive.mid_step_switch << YAML::Key << "estimated_model" << YAML::Value << c.adaptive.estimated_model
+    << YAML::Key << "oracle" << YAML::Value << c.adaptive.oracle << YAML::EndMap;
   e << YAML::Key << "failure" << YAML::Value << YAML::BeginMap << YAML::Key << "normal_min" << YAML::Value
     << c.failure.normal_min << YAML::Key << "friction" << YAML::Value << c.failure.friction << YAML::Key
     << "hip_height_min" << YAML::Value << c.failure.hip_height_min << YAML::Key << "torso_angle_max" << YAML::Value
@@ -291,6 +331,13 @@ std::string toJson(const ExperimentConfig& c) {
   j["model"] = c.model;
   j["bounds"] = c.bounds;
   j["gaits"] = c.gaits.files;
+  j["adaptive"] = {{"grid", c.adaptive.grid},
+                   {"masses", c.adaptive.masses},
+                   {"positions", c.adaptive.positions},
+                   {"estimate_after", c.adaptive.estimate_after},
+                   {"mid_step_switch", c.adaptive.mid_step_switch},
+                   {"estimated_model", c.adaptive.estimated_model},
+                   {"oracle", c.adaptive.oracle}};
   j["failure"] = {{"normal_min", c.failure.normal_min},
                   {"friction", c.failure.friction},
                   {"hip_height_min", c.failure.hip_height_min},
@@ -298,6 +345,10 @@ std::string toJson(const ExperimentConfig& c) {
                   {"time_limit", c.failure.time_limit}};
   j["simulation"] = {{"control_period", c.control_period}};
   return j.dump();
+}
+
+std::pair<double, double> designLoad(const ExperimentConfig& c, double torso_com) {
+  return {c.load_min, c.load_position.value_or(torso_com)};
 }
 
 std::string resolvePath(const std::string& path) {

@@ -6,6 +6,7 @@
 #include "rcbf/model/io.hpp"
 #include "rcbf/walking/bounds_rabbit.hpp"
 #include "rcbf/walking/footstep_stance_barrier.hpp"
+#include "rcbf/walking/load_estimator.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
 #include "rcbf/walking/rabbit_system.hpp"
 
@@ -23,6 +24,7 @@ const char* toString(ControllerKind k) {
     case ControllerKind::Robust: return "robust";
     case ControllerKind::Clf: return "clf";
     case ControllerKind::RobustClf: return "robust-clf";
+    case ControllerKind::Adaptive: return "adaptive";
   }
   return "unknown";
 }
@@ -32,15 +34,20 @@ ControllerKind controllerKindFromString(const std::string& name) {
   if (name == "robust") return ControllerKind::Robust;
   if (name == "clf") return ControllerKind::Clf;
   if (name == "robust-clf") return ControllerKind::RobustClf;
-  throw std::invalid_argument("controller: expected nominal, robust, clf or robust-clf, got '" + name + "'");
+  if (name == "adaptive") return ControllerKind::Adaptive;
+  throw std::invalid_argument("controller: expected nominal, robust, clf, robust-clf or adaptive, got '" + name + "'");
 }
 
-bool usesFootstepBarriers(ControllerKind k) { return k == ControllerKind::Nominal || k == ControllerKind::Robust; }
-bool isRobust(ControllerKind k) { return k == ControllerKind::Robust || k == ControllerKind::RobustClf; }
+bool usesFootstepBarriers(ControllerKind k) {
+  return k == ControllerKind::Nominal || k == ControllerKind::Robust || k == ControllerKind::Adaptive;
+}
+bool isRobust(ControllerKind k) {
+  return k == ControllerKind::Robust || k == ControllerKind::RobustClf || k == ControllerKind::Adaptive;
+}
 
 control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
   control::ControllerSettings s;
-  s.mode = kind == ControllerKind::Robust      ? control::Mode::Robust
+  s.mode = kind == ControllerKind::Robust || kind == ControllerKind::Adaptive ? control::Mode::Robust
            : kind == ControllerKind::RobustClf ? control::Mode::RobustClf
                                                : control::Mode::Nominal;
   s.eps = cfg.controller.eps;
@@ -67,7 +74,8 @@ struct Walker::Impl {
   ExperimentConfig config;
   model::Description description;
   Rabbit nominal;
-  std::vector<GaitFile> gaits;
+  GaitLibrary library;
+  std::optional<GaitGrid> grid;  // loaded when the adaptive controller first runs
   std::shared_ptr<FootstepStanceBarrier> barrier;
   // The controllers' dimensions and torque bounds, with the footstep barriers and without (each step builds its
   // own model on its gait).
@@ -82,13 +90,12 @@ struct Walker::Impl {
     config.validate();
     barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
     const RabbitControlSettings rs = rabbitControlSettings(config);
+    std::vector<GaitFile> gaits;
     for (const auto& f : config.gaits.files) gaits.push_back(loadGait(resolvePath(f)));
-    std::stable_sort(gaits.begin(), gaits.end(), [](const GaitFile& a, const GaitFile& b) {
-      return a.properties.step_length < b.properties.step_length;
-    });
-    with_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
+    library = GaitLibrary(std::move(gaits));
+    with_barriers = std::make_unique<RabbitControlModel>(nominal, library.gaits()[0].gait, rs);
     with_barriers->addBarrier(barrier);
-    without_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
+    without_barriers = std::make_unique<RabbitControlModel>(nominal, library.gaits()[0].gait, rs);
   }
 
   control::Controller& controller(ControllerKind kind) {
@@ -107,38 +114,10 @@ struct Walker::Impl {
     return *controllers.emplace(kind, std::move(c)).first->second;
   }
 
-  int selectGait(double distance) const {
-    int best = 0;
-    for (int i = 1; i < static_cast<int>(gaits.size()); ++i)
-      if (std::abs(gaits[i].properties.step_length - distance) <
-          std::abs(gaits[best].properties.step_length - distance))
-        best = i;
-    return best;
+  const GaitGrid& gaitGrid() {
+    if (!grid) grid = GaitGrid::load(resolvePath(config.adaptive.grid), config.adaptive.masses, config.adaptive.positions);
+    return *grid;
   }
-
-  // The gait for a step of `distance`: the library gait closest to it, or (library of >= 2 gaits of one degree,
-  // sorted by step length) the linear blend of the two neighbours' Bezier coefficients and phase range.
-  Gait gaitFor(double distance, double& dtheta_plus) const {
-    const int n = static_cast<int>(gaits.size());
-    int lo = -1;
-    for (int i = 0; i + 1 < n; ++i)
-      if (gaits[i].properties.step_length <= distance && distance <= gaits[i + 1].properties.step_length) lo = i;
-    if (lo < 0 || gaits[lo].gait.degree() != gaits[lo + 1].gait.degree()) {
-      const GaitFile& g = gaits[static_cast<std::size_t>(selectGait(distance))];
-      dtheta_plus = g.properties.dtheta_plus;
-      return g.gait;
-    }
-    const GaitFile& a = gaits[static_cast<std::size_t>(lo)];
-    const GaitFile& b = gaits[static_cast<std::size_t>(lo + 1)];
-    const double l = (distance - a.properties.step_length) / (b.properties.step_length - a.properties.step_length);
-    Gait g = a.gait;
-    g.alpha = (1.0 - l) * a.gait.alpha + l * b.gait.alpha;
-    g.phase.theta_plus = (1.0 - l) * a.gait.phase.theta_plus + l * b.gait.phase.theta_plus;
-    g.phase.theta_minus = (1.0 - l) * a.gait.phase.theta_minus + l * b.gait.phase.theta_minus;
-    dtheta_plus = (1.0 - l) * a.properties.dtheta_plus + l * b.properties.dtheta_plus;
-    return g;
-  }
-
 };
 
 Walker::Walker(const ExperimentConfig& config) : impl_(std::make_unique<Impl>(config)) {}
@@ -146,9 +125,10 @@ Walker::~Walker() = default;
 Walker::Walker(Walker&&) noexcept = default;
 Walker& Walker::operator=(Walker&&) noexcept = default;
 const ExperimentConfig& Walker::config() const { return impl_->config; }
-const std::vector<GaitFile>& Walker::gaits() const { return impl_->gaits; }
+const std::vector<GaitFile>& Walker::gaits() const { return impl_->library.gaits(); }
+const GaitLibrary& Walker::library() const { return impl_->library; }
 const Rabbit& Walker::nominal() const { return impl_->nominal; }
-int Walker::selectGait(double distance) const { return impl_->selectGait(distance); }
+int Walker::selectGait(double distance) const { return impl_->library.closest(distance); }
 void Walker::setBounds(const BoundsFile& bounds) {
   impl_->bounds = bounds;
   impl_->controllers.clear();
@@ -161,7 +141,8 @@ class Feedback final : public hybrid::Controller {
  public:
   Feedback(control::Controller& c, const control::Dimensions& dims) : ctrl_(c), terms_(dims) {}
   void setModel(const RabbitControlModel* m) { model_ = m; }
-  Eigen::VectorXd compute(double, const Eigen::VectorXd& x) override {
+  Eigen::VectorXd compute(double t, const Eigen::VectorXd& x) override {
+    if (before) before(t, x);
     model_->evaluate(x, terms_);
     last_ = &ctrl_.compute(terms_);
     if (last_->fallback != control::Fallback::None) ++fallbacks;
@@ -171,6 +152,9 @@ class Feedback final : public hybrid::Controller {
   const control::ControlResult* last() const { return last_; }
   long fallbacks = 0;
   std::function<void(const control::Controller&)> on_step;
+  // Called at every sample before the model is evaluated (the adaptive controller's estimator and gait switch;
+  // it may call setModel).
+  std::function<void(double t, const Eigen::VectorXd& x)> before;
 
  private:
   control::Controller& ctrl_;
@@ -190,6 +174,10 @@ WalkResult Walker::walk(const WalkOptions& options) {
   res.options = options;
   res.terrain = makeTerrain(I.config.terrain, options.seed);
   const Rabbit truth(I.description, model::Options{options.load, I.config.load_position, I.config.rotor_inertia});
+  std::optional<Rabbit> oracle;
+  if (options.model_load)
+    oracle.emplace(I.description, model::Options{*options.model_load, I.config.load_position, I.config.rotor_inertia});
+  const Rabbit& ctrl_rabbit = oracle ? *oracle : I.nominal;
   WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
   const bool barriers = usesFootstepBarriers(options.controller);
   // A fresh controller per walk: its QP warm start must not carry over from the previous run, so that a run's
@@ -202,22 +190,87 @@ WalkResult Walker::walk(const WalkOptions& options) {
   int gait = 0;
   double dtheta_plus = 0.0;
   std::unique_ptr<RabbitControlModel> step_model;
+
+  // The adaptive controller: a load estimate from the measured motion picks the gaits from the grid (and, with
+  // estimated_model, the controller's model); before the first estimate, the design load of the declared set.
+  const bool adaptive = options.controller == ControllerKind::Adaptive;
+  const AdaptiveSettings& A = I.config.adaptive;
+  const GaitGrid* grid = adaptive ? &I.gaitGrid() : nullptr;
+  std::optional<LoadEstimator> estimator;
+  if (adaptive) estimator.emplace(I.description, I.config.rotor_inertia);
+  auto [est_mass, est_position] = designLoad(I.config, I.description.torso.com);
+  if (adaptive && A.oracle) est_mass = options.load, est_position = I.config.load_position.value_or(I.description.torso.com);
+  std::unique_ptr<Rabbit> step_rabbit;  // the estimated model (estimated_model)
+  double step_distance = 0.0, now = 0.0;
+  bool have_previous = false, switched = false;
+  double t_previous = 0.0;
+  Vec10 x_previous = Vec10::Zero();
+
+  auto gaitForStep = [&](double distance, double& dp) {
+    return grid ? grid->gaitFor(distance, est_mass, est_position, dp) : I.library.gaitFor(distance, dp);
+  };
+  auto useGait = [&](const Gait& g) {
+    std::unique_ptr<Rabbit> r;
+    if (adaptive && A.estimated_model)
+      r = std::make_unique<Rabbit>(I.description, model::Options{est_mass, est_position, I.config.rotor_inertia});
+    auto m = std::make_unique<RabbitControlModel>(r ? *r : ctrl_rabbit, g, rabbitControlSettings(I.config));
+    if (barriers) m->addBarrier(I.barrier);
+    feedback.setModel(m.get());
+    step_model = std::move(m);  // the old model (which refers to the old step_rabbit) goes first
+    if (r) step_rabbit = std::move(r);
+  };
+  auto updateEstimate = [&](double t) {
+    if (!adaptive) return;
+    if (!A.oracle && estimator->samples() > 0) {
+      const LoadEstimate e = estimator->estimate(A.masses.front(), A.masses.back());
+      est_mass = e.mass;
+      est_position = e.position;
+    }
+    res.load_choices.push_back({t, est_mass, est_position, estimator->samples()});
+  };
+
   // A step's gait: the library gait (or blend) for the distance to the next stone; after an impact, started at
   // the post-impact state x+ when config.controller.post_impact_correction.
   auto beginStep = [&](const Vec10* x_plus) {
     const int target = monitor.stepsDone() + 1;
     if (target > res.terrain.steps()) return;
     const double distance = res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX();
-    gait = I.selectGait(distance);
+    step_distance = distance;
+    have_previous = false;  // no estimator interval across an impact
+    updateEstimate(now);
+    gait = I.library.closest(distance);
     res.gait_per_step.push_back(gait);
     I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
-    Gait step_gait = I.gaitFor(distance, dtheta_plus);
+    Gait step_gait = gaitForStep(distance, dtheta_plus);
     if (x_plus && I.config.controller.post_impact_correction) startGaitAt(step_gait, *x_plus);
     res.step_gaits.push_back(step_gait);
-    step_model = std::make_unique<RabbitControlModel>(I.nominal, step_gait, rabbitControlSettings(I.config));
-    if (barriers) step_model->addBarrier(I.barrier);
-    feedback.setModel(step_model.get());
+    useGait(step_gait);
   };
+  if (adaptive)
+    feedback.before = [&](double t, const Eigen::VectorXd& xv) {
+      const Vec10 x = xv;
+      if (have_previous && t > t_previous && feedback.last())
+        estimator->addInterval(x_previous, x, Vec4(feedback.last()->u), t - t_previous);
+      have_previous = true;
+      t_previous = t;
+      x_previous = x;
+      // Mid-step switch in the first step: the estimate's gait from the current phase on, started at the current
+      // state (y = y' = 0), replaces the design load's.
+      if (A.mid_step_switch && !A.oracle && !switched && monitor.stepsDone() == 0 && t >= A.estimate_after) {
+        switched = true;
+        updateEstimate(t);
+        double dp = 0.0;
+        Gait g = gaitForStep(step_distance, dp);
+        const double theta = phaseAngle(g.phase, x.head<5>());
+        if (theta > g.phase.theta_plus && theta < g.phase.theta_minus) {
+          g = restrictGait(g, theta);
+          if (startGaitAt(g, x)) {
+            res.step_gaits.back() = g;
+            useGait(g);
+          }
+        }
+      }
+    };
   beginStep(nullptr);
 
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
@@ -227,12 +280,15 @@ WalkResult Walker::walk(const WalkOptions& options) {
     WalkMonitor& monitor;
     std::function<void(const Vec10*)> begin;
     Obs(WalkMonitor& m, std::function<void(const Vec10*)> b) : monitor(m), begin(std::move(b)) {}
+    double* now = nullptr;
     void onEvent(const hybrid::Event& e) override {
+      *now = e.t;
       if (!monitor.impact(e.t, Vec10(e.x_minus))) return;
       const Vec10 x_plus = e.reset.x_plus;
       begin(&x_plus);
     }
   } observer(monitor, beginStep);
+  observer.now = &now;
 
   RabbitSystemSettings plant_settings;
   plant_settings.impact.friction = I.config.failure.friction;

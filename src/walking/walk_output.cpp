@@ -83,6 +83,12 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["stones"] = nlohmann::json::array();
   for (const auto& s : r.terrain.stones) j["stones"].push_back({{"center", s.center}, {"width", s.width}});
   j["gait_per_step"] = r.gait_per_step;
+  if (!r.load_choices.empty()) {
+    nlohmann::json lc = nlohmann::json::array();
+    for (const auto& c : r.load_choices)
+      lc.push_back({{"t", c.t}, {"mass", c.mass}, {"position", c.position}, {"samples", c.samples}});
+    j["load_choices"] = lc;  // the adaptive controller's load estimate at each gait choice
+  }
   const RunExtremes& e = r.extremes;
   j["min_h1"] = finiteOr(e.min_h1, 0.0);
   j["min_h2"] = finiteOr(e.min_h2, 0.0);

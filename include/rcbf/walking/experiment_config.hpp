@@ -8,6 +8,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rcbf::walking {
@@ -49,6 +50,20 @@ struct GaitChoice {
                                  "gaits/library/rabbit_0.60.yaml"};  // relative paths: to the source tree
 };
 
+// The adaptive controller (issue 15; docs/experiment.md): the robust CBF-CLF-QP of the paper, plus an online
+// least-squares estimate of the torso load (load_estimator.hpp) that picks each step's gait from a grid of gait
+// libraries designed for loads (gait_library.hpp GaitGrid). Before the first estimate it tracks the gaits of the
+// design load (the centre of the declared load set).
+struct AdaptiveSettings {
+  std::string grid = "gaits/grid";            // folder of the gait grid (relative paths: to the data root)
+  std::vector<double> masses{0.0, 5.0, 10.0, 15.0, 20.0};  // kg, the grid's design load masses
+  std::vector<double> positions{0.0, 0.21, 0.42, 0.63};    // m from the hip, the grid's design load positions
+  double estimate_after = 0.15;  // s into the first step: the first estimate is used from then on (mid-step)
+  bool mid_step_switch = true;   // switch the first step's gait at estimate_after (else only at impacts)
+  bool estimated_model = false;  // the controller's model carries the estimated load (else the nominal model)
+  bool oracle = false;           // ablation: the gaits of the true load instead of the estimate's
+};
+
 struct ExperimentConfig {
   std::string source = "<defaults>";  // file the config was read from
   ControllerTuning controller;
@@ -61,6 +76,7 @@ struct ExperimentConfig {
   std::string model = "models/rabbit.yaml";
   std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers
   GaitChoice gaits;
+  AdaptiveSettings adaptive;
   FailureCriteria failure;
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)
 
@@ -75,6 +91,10 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
 // The config as YAML text (all keys, round-trips through parseExperimentConfig) and as a JSON string.
 std::string toYaml(const ExperimentConfig& config);
 std::string toJson(const ExperimentConfig& config);
+
+// The design load of the declared set (kg, m from the hip): the centre of the load mass range and the load
+// position (the torso COM when none is given).
+std::pair<double, double> designLoad(const ExperimentConfig& config, double torso_com);
 
 // A path of the config resolved against the source tree when it is relative.
 std::string resolvePath(const std::string& path);

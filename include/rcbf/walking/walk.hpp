@@ -13,6 +13,7 @@
 #include "rcbf/control/uncertainty.hpp"
 #include "rcbf/walking/experiment_config.hpp"
 #include "rcbf/walking/gait.hpp"
+#include "rcbf/walking/gait_library.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
 #include "rcbf/walking/walk_monitor.hpp"
 
@@ -27,10 +28,12 @@ namespace rcbf::walking {
 
 struct BoundsFile;
 
-enum class ControllerKind { Nominal, Robust, Clf, RobustClf };
-// "nominal", "robust", "clf", "robust-clf".
+// adaptive: (B) plus an online estimate of the load that picks each step's gait from the gait grid
+// (config.adaptive, load_estimator.hpp, gait_library.hpp); the QP rows are those of (B).
+enum class ControllerKind { Nominal, Robust, Clf, RobustClf, Adaptive };
+// "nominal", "robust", "clf", "robust-clf", "adaptive".
 const char* toString(ControllerKind kind);
-// Throws std::invalid_argument("controller: expected nominal, robust, clf or robust-clf, got ...").
+// Throws std::invalid_argument("controller: expected nominal, robust, clf, robust-clf or adaptive, got ...").
 ControllerKind controllerKindFromString(const std::string& name);
 bool usesFootstepBarriers(ControllerKind kind);
 bool isRobust(ControllerKind kind);
@@ -47,6 +50,9 @@ struct WalkOptions {
   double load = 15.0;          // kg, point load on the torso of the true plant
   std::uint64_t seed = 3;      // terrain seed (makeTerrain)
   bool record = false;         // keep the trajectory (one sample per control step)
+  // Oracle ablation: the controller's model carries this load (kg, at the config's load position) instead of
+  // none. Empty = the paper's setting (the controller knows the nominal model only).
+  std::optional<double> model_load;
   // Called after every control step with the controller that just ran (e.g. to record its QP:
   // controller.lastProblem()). Empty = none.
   std::function<void(const control::Controller&)> on_control_step;
@@ -81,6 +87,14 @@ struct WalkResult {
   std::vector<WalkSample> trajectory;  // when options.record
   std::vector<int> gait_per_step;      // index of the closest library gait for each step
   std::vector<Gait> step_gaits;        // the gait tracked in each step (blend, post-impact correction)
+  // adaptive: the load estimate each gait choice used (the first: the design load, before any sample), with the
+  // time it was taken.
+  struct LoadChoice {
+    double t = 0.0;
+    double mass = 0.0, position = 0.0;  // kg, m from the hip
+    int samples = 0;
+  };
+  std::vector<LoadChoice> load_choices;
 };
 
 // Runs walks; the robust controllers read their uncertainty bounds from config.bounds (bounds_rabbit.hpp).
@@ -100,6 +114,7 @@ class Walker {
 
   const ExperimentConfig& config() const;
   const std::vector<GaitFile>& gaits() const;
+  const GaitLibrary& library() const;
   const Rabbit& nominal() const;  // the controller's model (no load)
   // Index (into gaits(), sorted by step length) of the gait whose step length is closest to `distance` (m).
   // Each step tracks the blend of the two library gaits around the distance from the stance foot to the next
