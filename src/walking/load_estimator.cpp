@@ -73,8 +73,8 @@ LoadEstimate LoadEstimator::estimate(double mass_min, double mass_max) const {
   e.position = base_.description().torso.com;
   e.mass = std::clamp(0.0, mass_min, mass_max);
   if (samples_ == 0) return e;
-  // A ridge of 1e-9 of the trace keeps the solve finite before the data excite all three directions.
-  const double ridge = 1e-9 * std::max(YtY_.trace(), 1e-300);
+  // A ridge of 1e-13 of the trace keeps the solve finite before the data excite all three directions.
+  const double ridge = 1e-13 * std::max(YtY_.trace(), 1e-300);
   e.phi = (YtY_ + ridge * Eigen::Matrix3d::Identity()).ldlt().solve(Ytr_);
   const double sse = std::max(0.0, rtr_ - 2.0 * e.phi.dot(Ytr_) + e.phi.dot(YtY_ * e.phi));
   e.residual_rms = std::sqrt(sse / (5.0 * samples_));
