@@ -34,31 +34,29 @@ add_library(rcbf_version STATIC ${RCBF_GIT_CPP})
 add_dependencies(rcbf_version rcbf_git_describe)
 target_include_directories(rcbf_version PUBLIC ${CMAKE_BINARY_DIR}/generated)
 
-include(cmake/rcbf_layer.cmake)
+# ALGLIB's CMake file defines variables only: one imported target for the table.
+add_library(ALGLIB::alglib INTERFACE IMPORTED)
+set_target_properties(ALGLIB::alglib PROPERTIES INTERFACE_LINK_LIBRARIES "${ALGLIB_LIB}"
+  INTERFACE_INCLUDE_DIRECTORIES "${ALGLIB_INCLUDE_DIRS}")
 
-# The library, one target a layer; each layer links only the layers below it.
-rcbf_layer(qp      DEPS Eigen3::Eigen)
+# The library, one target a layer (walking: four sub-layers), the examples and the references used only by tests,
+# benchmarks and cross-checks (ALGLIB's QP for the solver, MuJoCo for the dynamics): every `lib` row of the layer
+# table cmake/layers.txt, linking exactly the rows and external libraries its row lists.
+include(cmake/rcbf_layer.cmake)
+rcbf_read_layers(${CMAKE_SOURCE_DIR}/cmake/layers.txt)
+rcbf_add_layer_libraries()
 # sqrt without the errno path, so that GCC can vectorise it (the solver never takes the root of a negative number;
 # the results are the same, sqrt is correctly rounded either way).
 set_source_files_properties(src/qp/solver.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
-rcbf_layer(model   DEPS rcbf_qp yaml-cpp)
-rcbf_layer(hybrid  DEPS rcbf_model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
-rcbf_layer(control DEPS rcbf_hybrid)
-rcbf_layer(walking DEPS rcbf_control rcbf_version NLopt::nlopt nlohmann_json::nlohmann_json)
+# The whole library, for a program of your own.
 add_library(rcbf INTERFACE)
-target_link_libraries(rcbf INTERFACE rcbf_walking)
-
-# References used only by tests, benchmarks and cross-checks (never by the controllers).
-# src/reference: the ALGLIB QP adapter and the MuJoCo model of RABBIT.
-rcbf_layer(reference DEPS rcbf ${ALGLIB_LIB} mujoco::mujoco)
-target_include_directories(rcbf_reference ${RCBF_reference_SCOPE} ${ALGLIB_INCLUDE_DIRS})
+target_link_libraries(rcbf INTERFACE rcbf_walking_experiment rcbf_examples)
 
 # The command-line tool: every apps/rcbf/cmd_*.cpp registers its own subcommand.
 file(GLOB RCBF_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/rcbf/*.cpp)
 add_executable(rcbf_cli ${RCBF_CMD_SOURCES})
 set_target_properties(rcbf_cli PROPERTIES OUTPUT_NAME rcbf RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-target_link_libraries(rcbf_cli PRIVATE rcbf rcbf_reference CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(rcbf_cli PRIVATE RCBF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+rcbf_link_row(rcbf_cli rcbf_cli)
 
 if(RCBF_BUILD_TESTS)
   enable_testing()
@@ -70,3 +68,6 @@ endif()
 if(RCBF_BUILD_PYTHON AND EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# What CMake declared for every target of the table, for scripts/check-layers (the CTest test check_layers).
+rcbf_write_declared(${CMAKE_BINARY_DIR}/layers-declared.txt)

@@ -3,5 +3,5 @@ file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
 foreach(src ${bench_srcs})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rcbf rcbf_reference benchmark::benchmark_main)
+  rcbf_link_row(${name} ${name})  # its row of cmake/layers.txt
 endforeach()

@@ -1,7 +1,7 @@
 // Google Benchmark: planar mass matrix and bias forces of RABBIT against MuJoCo's mj_forward on the same robot.
-#include "rcbf/model/io.hpp"
-#include "rcbf/reference/mujoco_rabbit.hpp"
-#include "rcbf/walking/rabbit.hpp"
+#include "rcbf/reference/mujoco/rabbit.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/robot/rabbit.hpp"
 
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -31,7 +31,7 @@ struct States {
 };
 
 void BM_OursMassMatrixAndBias(benchmark::State& state) {
-  const model::Planar p = model::makeBiped(model::loadModel(model::defaultModelPath()));
+  const model::Planar p = walking::makeBiped(walking::loadModel(walking::defaultModelPath()));
   model::Workspace ws(p);
   const States s;
   std::size_t k = 0;
@@ -44,7 +44,7 @@ void BM_OursMassMatrixAndBias(benchmark::State& state) {
 BENCHMARK(BM_OursMassMatrixAndBias);
 
 void BM_MujocoForward(benchmark::State& state) {
-  reference::MujocoBiped mj(model::loadModel(model::defaultModelPath()));
+  reference::MujocoBiped mj(walking::loadModel(walking::defaultModelPath()));
   const States s;
   std::size_t k = 0;
   for (auto _ : state) {
@@ -60,7 +60,7 @@ void BM_MujocoForward(benchmark::State& state) {
 BENCHMARK(BM_MujocoForward);
 
 void BM_RabbitPinnedDynamics(benchmark::State& state) {
-  const walking::Rabbit r = walking::Rabbit::load(model::defaultModelPath());
+  const walking::Rabbit r = walking::Rabbit::load(walking::defaultModelPath());
   walking::RabbitWorkspace ws(r);
   const walking::Vec5 q = walking::Vec5::LinSpaced(-0.3, 0.4), dq = walking::Vec5::LinSpaced(1.0, -1.0);
   for (auto _ : state) {

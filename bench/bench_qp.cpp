@@ -1,7 +1,7 @@
 // Google Benchmark: rcbf::qp (cold and warm start) and ALGLIB minqp on DAQP-style random problems.
 #include "rcbf/qp/random.hpp"
 #include "rcbf/qp/solver.hpp"
-#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/reference/alglib/qp.hpp"
 
 #include <benchmark/benchmark.h>
 

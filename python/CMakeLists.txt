@@ -13,8 +13,7 @@ file(GLOB RCBF_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cp
 pybind11_add_module(rcbf_py NO_EXTRAS ${RCBF_PY_SOURCES})
 set_target_properties(rcbf_py PROPERTIES OUTPUT_NAME rcbf
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-target_link_libraries(rcbf_py PRIVATE rcbf)
-target_compile_definitions(rcbf_py PRIVATE RCBF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+rcbf_link_row(rcbf_py rcbf_py)  # its row of cmake/layers.txt
 # GCC 12 false positive inside pybind11's caster of fixed-size Eigen vectors (eigen/matrix.h: value = Type(...)).
 set_source_files_properties(src/bind_walking.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
@@ -27,6 +26,6 @@ if(RCBF_BUILD_TESTS)
       COMMAND ${PYTHON_EXECUTABLE} -m unittest -v ${test_name}
       WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/tests)
     set_tests_properties(python_${test_name} PROPERTIES LABELS python
-      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;RCBF_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
   endforeach()
 endif()

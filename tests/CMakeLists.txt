@@ -1,11 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-rcbf_test(qp      LIBS rcbf_qp rcbf_reference)
-rcbf_test(model   LIBS rcbf_model rcbf_reference)
-rcbf_test(hybrid  LIBS rcbf_hybrid rcbf_reference)
-rcbf_test(control LIBS rcbf_control rcbf_reference)
-rcbf_test(walking LIBS rcbf_walking rcbf_reference)
-rcbf_test(apps    LIBS rcbf)
+# One GoogleTest program a `test` row of cmake/layers.txt (tests/<layer>/*.cpp), linking its layer, the layers it
+# includes and the reference it checks against, nothing else.
+rcbf_add_layer_tests()
 if(TARGET test_apps)
   add_dependencies(test_apps rcbf_cli)
 endif()
+

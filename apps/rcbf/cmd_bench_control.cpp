@@ -5,10 +5,11 @@
 //   campaign: wall time of an N-run campaign (both controllers) at J = 1 and J = 2.
 #include "command.hpp"
 
-#include "rcbf/walking/footstep_stance_barrier.hpp"
-#include "rcbf/walking/rabbit_control_model.hpp"
-#include "rcbf/walking/walk_output.hpp"
-#include "rcbf/walking/bounds_rabbit.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/experiment/walk_output.hpp"
+#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -35,7 +36,7 @@ double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, cons
   rcbf::control::ControllerSettings s = controllerSettings(cfg, kind, dims.n_barriers);
   models[0]->applyTorqueBounds(s);
   const rcbf::control::UncertaintyBounds b =
-      isRobust(kind) ? boundsFor(loadBoundsFile(resolvePath(cfg.bounds)), dims) : rcbf::control::UncertaintyBounds::zero(dims);
+      isRobust(kind) ? boundsFor(loadBoundsFile(rcbf::resolveDataPath(cfg.bounds)), dims) : rcbf::control::UncertaintyBounds::zero(dims);
   rcbf::control::Controller ctrl(dims, s, b);
   rcbf::control::AffineTerms terms(dims);
   std::vector<double> times;
@@ -72,7 +73,7 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
     run = [args] {
       if (args->runs < 1) throw rcbf::cli::InputError("--runs: expected >= 1, got " + std::to_string(args->runs));
       const ExperimentConfig cfg = loadExperimentConfig(
-          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+          args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       Walker walker(cfg);
       WalkOptions o;
       o.controller = ControllerKind::Robust;

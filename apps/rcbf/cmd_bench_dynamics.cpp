@@ -4,10 +4,10 @@
 // of `calls` calls; the median over `samples` samples is reported.
 #include "command.hpp"
 
-#include "rcbf/model/io.hpp"
-#include "rcbf/reference/mujoco_rabbit.hpp"
+#include "rcbf/reference/mujoco/rabbit.hpp"
 #include "rcbf/version.hpp"
-#include "rcbf/walking/rabbit.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/robot/rabbit.hpp"
 
 #include <mujoco/mujoco.h>
 #include <nlohmann/json.hpp>
@@ -59,8 +59,8 @@ RCBF_COMMAND(910, [](CLI::App& app, std::function<int()>& run) {
       if (args->samples < 1) throw rcbf::cli::InputError("--samples: expected >= 1");
       if (args->calls < 1) throw rcbf::cli::InputError("--calls: expected >= 1");
       using namespace rcbf;
-      const model::Description d = model::loadModel(args->file.empty() ? model::defaultModelPath() : args->file);
-      model::Options o;
+      const walking::Description d = walking::loadModel(args->file.empty() ? walking::defaultModelPath() : args->file);
+      walking::Options o;
       o.load_mass = args->load;
       o.rotor_inertia = args->rotor;
       const walking::Rabbit rabbit(d, o);

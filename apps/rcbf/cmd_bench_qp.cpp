@@ -1,11 +1,12 @@
 // `rcbf bench qp`: solve times of rcbf::qp and of ALGLIB minqp (dense IPM) on the same problems, as one JSON
 // object. DAQP's method: a fixed LCG, fresh data for every solve, best of several passes.
 #include "command.hpp"
+#include "rcbf/core/data_root.hpp"
 #include "rcbf/qp/random.hpp"
 #include "rcbf/qp/solver.hpp"
-#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/reference/alglib/qp.hpp"
 #include "rcbf/version.hpp"
-#include "rcbf/walking/walk.hpp"
+#include "rcbf/walking/experiment/walk.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -176,7 +177,7 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
 std::vector<Problem> recordWalkingQps(const std::string& config_path, std::uint64_t seed, int max_problems,
                                       nlohmann::json& runs) {
   using namespace rcbf::walking;
-  const ExperimentConfig cfg = loadExperimentConfig(config_path.empty() ? resolvePath("config/experiment.yaml")
+  const ExperimentConfig cfg = loadExperimentConfig(config_path.empty() ? rcbf::resolveDataPath("config/experiment.yaml")
                                                                         : config_path);
   Walker walker(cfg);
   std::vector<Problem> problems;

@@ -1,7 +1,8 @@
 // `rcbf bounds`: estimate the uncertainty bounds of the robust controllers (paper eqs. 39, 51).
 #include "command.hpp"
 
-#include "rcbf/walking/bounds_rabbit.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/experiment/bounds_rabbit.hpp"
 
 #include <iostream>
 #include <stdexcept>
@@ -50,7 +51,7 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
         throw std::invalid_argument("--method: expected samples or projection, got '" + args->method + "'");
       args->s.validate();
       const ExperimentConfig cfg = loadExperimentConfig(
-          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+          args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       const BoundsFile f = estimateRabbitBounds(cfg, args->s, args->quiet ? nullptr : &std::cerr);
       saveBoundsFile(f, args->out);
       std::cout << boundsToYaml(f);

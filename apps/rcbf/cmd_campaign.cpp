@@ -2,7 +2,8 @@
 #include "command.hpp"
 #include "plots.hpp"
 
-#include "rcbf/walking/walk_output.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/experiment/walk_output.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -37,7 +38,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
       while (std::getline(ss, c, ',')) args->s.controllers.push_back(c);
       args->s.validate();
       const ExperimentConfig cfg = loadExperimentConfig(
-          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+          args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       const CampaignResult r = runCampaign(args->s, cfg, walkWorkers(cfg));
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate

@@ -1,7 +1,7 @@
 // `rcbf example NAME --controller nominal|robust --out DIR`: the small closed-loop examples of the control layer
 // (point mass behind a wall, adaptive cruise control). Writes trajectory.csv and summary.json.
 #include "command.hpp"
-#include "rcbf/control/examples.hpp"
+#include "rcbf/examples/control.hpp"
 #include "rcbf/version.hpp"
 
 #include <nlohmann/json.hpp>

@@ -2,9 +2,10 @@
 // build the step-length library (docs/gait.md).
 #include "command.hpp"
 
-#include "rcbf/model/io.hpp"
-#include "rcbf/walking/gait_check.hpp"
-#include "rcbf/walking/gait_optimizer.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/gait/gait_optimizer.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/stance/gait_check.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -20,9 +21,9 @@ namespace {
 using namespace rcbf::walking;
 namespace fs = std::filesystem;
 
-// The model path as recorded in gait files: relative to the source tree when inside it.
+// The model path as recorded in gait files: relative to the data folder when inside it.
 std::string recordedModelPath(const std::string& path) {
-  const fs::path src = fs::weakly_canonical(RCBF_SOURCE_DIR);
+  const fs::path src = fs::weakly_canonical(rcbf::dataRoot());
   const fs::path p = fs::weakly_canonical(path);
   const fs::path rel = p.lexically_relative(src);
   return (!rel.empty() && *rel.begin() != "..") ? rel.string() : p.string();
@@ -90,7 +91,7 @@ bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length
   GaitOptimizerSettings s = settingsFor(a, step_length);
   s.initial = initial;
   const GaitOptimizerResult r = optimizeGait(rabbit, s, &std::cerr);
-  const std::string model_path = a.model.empty() ? rcbf::model::defaultModelPath() : a.model;
+  const std::string model_path = a.model.empty() ? rcbf::walking::defaultModelPath() : a.model;
   const GaitFile f =
       gaitFile(r, s, rabbit, recordedModelPath(model_path), how.empty() ? command(a, step_length, out) : how);
   if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
@@ -106,7 +107,7 @@ bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length
 }
 
 Rabbit loadRabbit(const std::string& path) {
-  return Rabbit::load(path.empty() ? rcbf::model::defaultModelPath() : path);
+  return Rabbit::load(path.empty() ? rcbf::walking::defaultModelPath() : path);
 }
 
 void setupGait(CLI::App& app, std::function<int()>& run) {
@@ -185,9 +186,9 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       std::string model = check_model;
       if (model.empty()) {
         model = g.model_file;
-        if (fs::path(model).is_relative()) model = (fs::path(RCBF_SOURCE_DIR) / model).string();
+        if (fs::path(model).is_relative()) model = rcbf::dataPath(model);
       }
-      rcbf::model::Options options;
+      rcbf::walking::Options options;
       options.load_mass = g.load_mass;
       options.rotor_inertia = g.rotor_inertia;
       const Rabbit rabbit = Rabbit::load(model, options);

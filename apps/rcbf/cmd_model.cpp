@@ -1,8 +1,8 @@
 // `rcbf model`: summary of a biped model file (total mass, link table, actuators, options), text or JSON.
 #include "command.hpp"
 
-#include "rcbf/model/io.hpp"
-#include "rcbf/walking/rabbit.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/robot/rabbit.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +13,7 @@
 namespace {
 
 using namespace rcbf::model;
+using namespace rcbf::walking;
 
 nlohmann::json linkJson(const char* name, int count, const LinkParams& l) {
   return {{"name", name}, {"count", count},  {"mass_kg", l.mass},

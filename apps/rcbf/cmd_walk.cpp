@@ -2,7 +2,8 @@
 #include "command.hpp"
 #include "plots.hpp"
 
-#include "rcbf/walking/walk_output.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/experiment/walk_output.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
     run = [args] {
       using namespace rcbf::walking;
       const ExperimentConfig cfg = loadExperimentConfig(
-          args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+          args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       WalkOptions o;
       o.controller = controllerKindFromString(args->controller);
       if (!(args->load >= 0.0 && args->load <= 100.0))

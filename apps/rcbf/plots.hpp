@@ -1,6 +1,8 @@
 #pragma once
 // Running the figure scripts python/plots/*.py with /usr/bin/python3 (matplotlib, Agg). A missing python or
 // matplotlib is reported on stderr and the command goes on (the data files are already written).
+#include "rcbf/core/data_root.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -12,7 +14,13 @@ namespace rcbf::cli {
 // Returns true if the script ran and succeeded.
 inline bool runPlot(const std::string& script, const std::vector<std::string>& args) {
   const std::string python = "/usr/bin/python3";
-  const std::filesystem::path path = std::filesystem::path(RCBF_SOURCE_DIR) / "python" / "plots" / script;
+  std::filesystem::path path;
+  try {
+    path = rcbf::dataPath("python/plots/" + script);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "rcbf: " << e.what() << ": figures skipped (data files are written)\n";
+    return false;
+  }
   if (!std::filesystem::exists(python)) {
     std::cerr << "rcbf: " << python << " not found: figures skipped (data files are written)\n";
     return false;

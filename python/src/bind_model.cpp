@@ -1,9 +1,9 @@
 // rcbf.model: model file, options, planar tree and its algorithms (include/rcbf/model).
 // The algorithms mirror the C++ free functions f(model, workspace, ...) and return numpy copies.
 #include "bindings.hpp"
-#include "rcbf/model/biped.hpp"
-#include "rcbf/model/io.hpp"
 #include "rcbf/model/planar.hpp"
+#include "rcbf/walking/robot/biped.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -18,6 +18,7 @@ namespace rcbf::python {
 namespace {
 
 using namespace rcbf::model;
+using namespace rcbf::walking;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 using Vec = Eigen::Ref<const VectorXd>;

@@ -3,13 +3,14 @@
 // walk(), run_campaign() and estimate_rabbit_bounds() release the GIL: they run C++ only (the campaign on its own
 // worker threads), except a WalkOptions.on_control_step callable, which takes the GIL back for each call.
 #include "bindings.hpp"
-#include "rcbf/walking/bounds_rabbit.hpp"
-#include "rcbf/walking/campaign.hpp"
-#include "rcbf/walking/experiment_config.hpp"
-#include "rcbf/walking/terrain.hpp"
-#include "rcbf/walking/walk.hpp"
-#include "rcbf/walking/walk_monitor.hpp"
-#include "rcbf/walking/walk_output.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/experiment/campaign.hpp"
+#include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/experiment/terrain.hpp"
+#include "rcbf/walking/experiment/walk.hpp"
+#include "rcbf/walking/experiment/walk_monitor.hpp"
+#include "rcbf/walking/experiment/walk_output.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
@@ -186,7 +187,8 @@ void bindConfig(py::module_& m) {
   m.def("parse_experiment_config", &parseExperimentConfig, py::arg("yaml_text"), py::arg("source") = "<string>");
   m.def("config_to_yaml", py::overload_cast<const ExperimentConfig&>(&toYaml), py::arg("config"));
   m.def("config_to_json", py::overload_cast<const ExperimentConfig&>(&toJson), py::arg("config"));
-  m.def("resolve_path", &resolvePath, py::arg("path"), "a relative path resolved against the source tree");
+  m.def("resolve_path", &rcbf::resolveDataPath, py::arg("path"), "a data file's path: as given if absolute or present in the current folder, else in the data folder "
+        "(rcbf.data_root()); ValueError when in neither");
 
   py::class_<BoundsFile>(m, "BoundsFile", "config/bounds_15kg.yaml: uncertainty bounds of the robust controllers")
       .def_readwrite("bounds", &BoundsFile::bounds)

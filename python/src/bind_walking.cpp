@@ -1,14 +1,14 @@
-// rcbf.walking: RABBIT (include/rcbf/walking/rabbit.hpp): stance and extended dynamics, impact map, ground
+// rcbf.walking: RABBIT (include/rcbf/walking/robot/rabbit.hpp): stance and extended dynamics, impact map, ground
 // reaction, energies; the phase variable, gait files, the virtual constraints (output kinematics, the zero dynamics
 // surface, post-impact correction) and the controllers' nominal model RabbitControlModel.
 #include "bindings.hpp"
 #include "rcbf/control/controller.hpp"
-#include "rcbf/walking/contact.hpp"
-#include "rcbf/walking/gait.hpp"
-#include "rcbf/walking/phase.hpp"
-#include "rcbf/walking/rabbit.hpp"
-#include "rcbf/walking/rabbit_control_model.hpp"
-#include "rcbf/walking/virtual_constraints.hpp"
+#include "rcbf/walking/gait/gait.hpp"
+#include "rcbf/walking/gait/phase.hpp"
+#include "rcbf/walking/gait/virtual_constraints.hpp"
+#include "rcbf/walking/robot/contact.hpp"
+#include "rcbf/walking/robot/rabbit.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -57,9 +57,9 @@ void bindRabbit(py::module_& m) {
       .def_readwrite("friction", &ImpactSettings::friction);
 
   py::class_<Rabbit>(m, "Rabbit", "RABBIT, q = [q31, q32, q41, q42, q1], x = [q; dq], u = [u31, u32, u41, u42]")
-      .def(py::init<const model::Description&, const model::Options&>(), py::arg("description"),
-           py::arg("options") = model::Options())
-      .def_static("load", &Rabbit::load, py::arg("path"), py::arg("options") = model::Options(),
+      .def(py::init<const walking::Description&, const walking::Options&>(), py::arg("description"),
+           py::arg("options") = walking::Options())
+      .def_static("load", &Rabbit::load, py::arg("path"), py::arg("options") = walking::Options(),
                   "reads a model file (e.g. rcbf.model.default_model_path())")
       .def_property_readonly("description", &Rabbit::description)
       .def_property_readonly("options", &Rabbit::options)

@@ -1,6 +1,12 @@
 // The extension module `rcbf`; `import rcbf.qp` etc. work because each submodule is also put in sys.modules.
 #include "bindings.hpp"
+#include "rcbf/core/data_root.hpp"
 #include "rcbf/version.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <filesystem>
 
 namespace py = pybind11;
 
@@ -12,13 +18,28 @@ py::module_ submodule(py::module_& parent, const char* name, const char* doc) {
   return sub;
 }
 
+// The data folder: RCBF_DATA_DIR if set, else the source checkout the module was built in, found above the
+// module's own file (build/python/rcbf*.so -> the checkout); set_data_root() changes it.
+void setDataRootFromModule() {
+  const char* env = std::getenv("RCBF_DATA_DIR");
+  if (env != nullptr && *env != '\0') return;  // rcbf::dataRoot() reads it
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&setDataRootFromModule), &info) == 0 || info.dli_fname == nullptr) return;
+  if (const auto root = rcbf::findDataRoot(std::filesystem::path(info.dli_fname).parent_path()))
+    rcbf::setDataRoot(*root);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(rcbf, m) {
   m.doc() = "rcbf: robust CBF-CLF-QP control of hybrid systems (Nguyen & Sreenath, ACC 2016) and RABBIT walking";
   m.attr("__version__") = rcbf::kVersion;
   m.attr("git_describe") = rcbf::kGitDescribe;
-  m.attr("source_dir") = RCBF_SOURCE_DIR;
+  setDataRootFromModule();
+  m.def("data_root", [] { return rcbf::dataRoot().string(); },
+        "the data folder (models/, gaits/, config/): RCBF_DATA_DIR, or the checkout the module was built in");
+  m.def("set_data_root", [](const std::string& p) { rcbf::setDataRoot(p); }, py::arg("path"),
+        "sets the data folder relative data paths are resolved against");
   py::module_ qp = submodule(m, "qp", "Dense convex QP: Problem / Settings / Result / Status and solve()");
   py::module_ model = submodule(m, "model", "Planar rigid-body dynamics and the biped model file");
   py::module_ control = submodule(m, "control", "CLF-QP / CBF-CLF-QP controllers for any control-affine system");

@@ -8,7 +8,9 @@ import numpy as np
 import rcbf.model as model
 import rcbf.walking as walking
 
-SOURCE = os.environ.get("RCBF_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+import rcbf
+
+SOURCE = os.path.join(os.path.dirname(__file__), "..", "..")
 RABBIT_YAML = os.path.join(SOURCE, "models", "rabbit.yaml")
 
 # A fixed stance state (rad, rad/s): stance leg behind the hip, swing leg in front, knees bent the human way.
@@ -24,6 +26,23 @@ def fd_jacobian(fun, x, step=1e-6):
         e[i] = step
         cols.append((np.asarray(fun(x + e)) - np.asarray(fun(x - e))) / (2 * step))
     return np.stack(cols, axis=-1)
+
+
+class DataRoot(unittest.TestCase):
+    def test_the_module_finds_the_checkout_it_was_built_in(self):
+        # CTest sets no RCBF_DATA_DIR: the module found the checkout above its own file (build/python).
+        if os.environ.get("RCBF_DATA_DIR"):
+            self.skipTest("RCBF_DATA_DIR is set")
+        self.assertEqual(os.path.realpath(rcbf.data_root()), os.path.realpath(SOURCE))
+        self.assertEqual(os.path.realpath(walking.resolve_path("config/experiment.yaml")),
+                         os.path.realpath(os.path.join(SOURCE, "config", "experiment.yaml")))
+
+    def test_a_missing_data_file_names_the_path_and_the_data_folder(self):
+        with self.assertRaises(ValueError) as ctx:
+            walking.resolve_path("gaits/does_not_exist.yaml")
+        msg = str(ctx.exception)
+        self.assertTrue(msg.startswith("gaits/does_not_exist.yaml: no such file"), msg)
+        self.assertIn(rcbf.data_root(), msg)
 
 
 class ModelFile(unittest.TestCase):

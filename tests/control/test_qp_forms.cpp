@@ -2,7 +2,7 @@
 // and the point-wise guarantee of the robust rows (57-58) on a true model inside the bounds.
 #include "random_terms.hpp"
 #include "rcbf/control/controller.hpp"
-#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/reference/alglib/qp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "rcbf/hybrid/simulator.hpp"
-#include "test_systems.hpp"
+#include "../common/hybrid_systems.hpp"
 
 namespace rcbf::hybrid {
 namespace {

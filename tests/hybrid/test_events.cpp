@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "rcbf/hybrid/simulator.hpp"
-#include "test_systems.hpp"
+#include "../common/hybrid_systems.hpp"
 
 namespace rcbf::hybrid {
 namespace {

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "rcbf/hybrid/simulator.hpp"
-#include "test_systems.hpp"
+#include "../common/hybrid_systems.hpp"
 
 namespace rcbf::hybrid {
 namespace {

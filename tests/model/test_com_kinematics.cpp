@@ -1,6 +1,6 @@
 // Centre-of-mass Jacobian and J_c' v: central differences of centerOfMass, and the momentum identity
 // d/dt (m v_com) = m (J_c a + J_c' v) checked against linearMomentum along a step of the motion.
-#include "rcbf/model/io.hpp"
+#include "five_link_tree.hpp"
 #include "rcbf/model/planar.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 namespace {
 
 using namespace rcbf::model;
+using namespace rcbf::model::testing;
 
 Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
   std::uniform_real_distribution<double> u(-scale, scale);
@@ -21,10 +22,10 @@ Eigen::VectorXd randomVector(std::mt19937& rng, int n, double scale) {
 }
 
 TEST(ComKinematics, JacobianMatchesCentralDifferences) {
-  Options loaded;
+  TreeOptions loaded;
   loaded.load_mass = 15.0;
-  for (const Options& o : {Options{}, loaded}) {
-    const Planar p = makeBiped(loadModel(defaultModelPath()), o);
+  for (const TreeOptions& o : {TreeOptions{}, loaded}) {
+    const Planar p = fiveLinkTree(o);
     Workspace ws(p);
     std::mt19937 rng(5);
     const double e = std::sqrt(std::numeric_limits<double>::epsilon());
@@ -41,7 +42,7 @@ TEST(ComKinematics, JacobianMatchesCentralDifferences) {
 }
 
 TEST(ComKinematics, JdotQdotMatchesCentralDifferencesAndMomentumRate) {
-  const Planar p = makeBiped(loadModel(defaultModelPath()));
+  const Planar p = fiveLinkTree();
   Workspace ws(p);
   std::mt19937 rng(6);
   const double e = 1e-6;

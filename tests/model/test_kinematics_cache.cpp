@@ -1,7 +1,6 @@
 // forwardKinematics skips a repeated position pass (same model revision, same q): the cached results must be
 // exactly those of a fresh workspace, also when one workspace alternates between models of equal size.
-#include "rcbf/model/biped.hpp"
-#include "rcbf/model/io.hpp"
+#include "five_link_tree.hpp"
 #include "rcbf/model/planar.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 namespace {
 
 using namespace rcbf::model;
+using namespace rcbf::model::testing;
 
 VectorX someState(int n, double phase) {
   VectorX q(n);
@@ -19,10 +19,9 @@ VectorX someState(int n, double phase) {
 }
 
 TEST(KinematicsCache, AlternatingModelsOnOneWorkspaceMatchFreshWorkspaces) {
-  const Description d = loadModel(defaultModelPath());
-  Options loaded;
+  TreeOptions loaded;
   loaded.load_mass = 15.0;
-  const Planar a = makeBiped(d), b = makeBiped(d, loaded);
+  const Planar a = fiveLinkTree(), b = fiveLinkTree(loaded);
   ASSERT_EQ(a.nq(), b.nq());
   ASSERT_NE(a.revision(), b.revision());
   Workspace shared(a);
@@ -43,7 +42,7 @@ TEST(KinematicsCache, AlternatingModelsOnOneWorkspaceMatchFreshWorkspaces) {
 }
 
 TEST(KinematicsCache, CopiesShareTheRevisionAndAddLinkChangesIt) {
-  const Planar a = makeBiped(loadModel(defaultModelPath()));
+  const Planar a = fiveLinkTree();
   const Planar copy = a;
   EXPECT_EQ(copy.revision(), a.revision());
   Planar grown(Base::Fixed, Vec2(0.0, -9.81));

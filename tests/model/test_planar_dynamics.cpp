@@ -1,6 +1,6 @@
 // Planar dynamics: closed-form pendulums, forward/inverse consistency, symmetry and definiteness, finite-difference
 // Jacobians and J'v, and the energy balance dE/dt = v' tau.
-#include "rcbf/model/io.hpp"
+#include "five_link_tree.hpp"
 #include "rcbf/model/planar.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 namespace {
 
 using namespace rcbf::model;
+using namespace rcbf::model::testing;
 
 const double kSqrtEps = std::sqrt(std::numeric_limits<double>::epsilon());
 
@@ -24,7 +25,7 @@ struct Random {
   }
 };
 
-Planar biped(const Options& o = {}) { return makeBiped(loadModel(defaultModelPath()), o); }
+Planar biped(const TreeOptions& o = {}) { return fiveLinkTree(o); }
 
 // A double pendulum hanging from the origin (links point down): closed-form M and h (Spong's textbook form).
 TEST(PlanarDynamics, DoublePendulumClosedForm) {
@@ -54,7 +55,7 @@ TEST(PlanarDynamics, DoublePendulumClosedForm) {
 
 TEST(PlanarDynamics, ForwardThenInverseReturnsTheTorque) {
   for (bool rotor : {false, true}) {
-    Options o;
+    TreeOptions o;
     o.rotor_inertia = rotor;
     o.load_mass = 10.0;
     const Planar p = biped(o);
@@ -71,7 +72,7 @@ TEST(PlanarDynamics, ForwardThenInverseReturnsTheTorque) {
 }
 
 TEST(PlanarDynamics, MassMatrixSymmetricPositiveDefiniteAndMatchesRnea) {
-  Options o;
+  TreeOptions o;
   o.rotor_inertia = true;
   const Planar p = biped(o);
   Workspace ws(p);
@@ -92,7 +93,7 @@ TEST(PlanarDynamics, MassMatrixSymmetricPositiveDefiniteAndMatchesRnea) {
 }
 
 TEST(PlanarDynamics, KineticEnergyIsHalfVtMv) {
-  Options o;
+  TreeOptions o;
   o.rotor_inertia = true;
   o.load_mass = 15.0;
   const Planar p = biped(o);
@@ -144,7 +145,7 @@ TEST(PlanarDynamics, JdotQdotMatchesCentralDifferences) {
 // dE/dt = v' tau along a = M^-1 (tau - h): the Coriolis matrix does no work (M' - 2C skew-symmetric).
 TEST(PlanarDynamics, EnergyRateEqualsPowerOfTheTorques) {
   for (bool rotor : {false, true}) {
-    Options o;
+    TreeOptions o;
     o.rotor_inertia = rotor;
     o.load_mass = 5.0;
     const Planar p = biped(o);

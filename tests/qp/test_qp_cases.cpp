@@ -2,7 +2,7 @@
 #include "qp_testing.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/qp/validate.hpp"
-#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/reference/alglib/qp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // constructed x*, and x against ALGLIB on a subset.
 #include "qp_testing.hpp"
 #include "rcbf/qp/solver.hpp"
-#include "rcbf/reference/alglib_qp.hpp"
+#include "rcbf/reference/alglib/qp.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,32 @@
+#pragma once
+// The data folder: where the data files of the repository live (models/, gaits/, config/, python/plots/), and
+// against which a relative data path (the default model and gait, a config's model, gait and bounds files) is
+// resolved. The one resolver of the library: the CLI sets it from its own location, the test programs to the
+// source folder, the Python module from its own location; the environment variable RCBF_DATA_DIR overrides the
+// CLI's and the Python module's choice.
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace rcbf {
+
+// Sets the data folder. Throws std::invalid_argument if it is not a folder. Call it before any thread reads it.
+void setDataRoot(const std::filesystem::path& root);
+
+// The data folder: the one setDataRoot set, else $RCBF_DATA_DIR. Throws std::invalid_argument ("no data
+// folder: ...") when neither is set, or when RCBF_DATA_DIR is not a folder.
+std::filesystem::path dataRoot();
+
+// The nearest folder at or above `start` that holds models/rabbit.yaml and config/experiment.yaml (the data
+// folder of a source checkout, found from a program or module built inside it), or nothing.
+std::optional<std::filesystem::path> findDataRoot(const std::filesystem::path& start);
+
+// The data folder's file `relative` (e.g. "models/rabbit.yaml"), whether or not it exists.
+std::string dataPath(const std::string& relative);
+
+// A data file given by the user or a config: `path` itself when absolute or when it exists relative to the current
+// folder, else dataPath(path). Throws std::invalid_argument naming `path`, the current folder and the data folder
+// when the file is in neither (or, for a relative path, when there is no data folder).
+std::string resolveDataPath(const std::string& path);
+
+}  // namespace rcbf

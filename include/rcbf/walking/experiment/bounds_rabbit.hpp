@@ -1,0 +1,66 @@
+#pragma once
+// Uncertainty bounds of the stepping-stone experiment (paper eqs. 39, 51; rabbit.md section 7): estimated with
+// the control layer's generic estimator (control/uncertainty.hpp) between the nominal 32 kg model and the family
+// of loaded models (loads 0..load_max kg on the torso), over states of simulated walking, times a margin.
+// Stored as YAML (config/bounds_15kg.yaml), the file the robust controllers load.
+#include "rcbf/control/uncertainty.hpp"
+#include "rcbf/walking/experiment/experiment_config.hpp"
+
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+// A bounds file: the bounds for the model with the footstep barriers (rows h1, h2) and the three contact rows,
+// and how they were made.
+struct BoundsFile {
+  control::UncertaintyBounds bounds;  // n_b = 3 (h1, h2, h3), k = 3 (contact rows); margin applied
+  control::UncertaintyBounds raw;     // before the margin
+  double margin = 1.0;
+  double load_max = 0.0;              // kg
+  std::vector<double> loads;          // kg, the true-model family
+  std::string load_position;          // "torso_com" or metres from the hip
+  int n_states = 0;
+  std::string method;                 // in words
+  std::string version;                // rcbf version that wrote it
+  std::string qp_kernel;              // the QP kernel of the walks it was fitted to (qp::Kernel)
+};
+
+// The bounds for a controller of dimensions `dims`: all of them for n_b = 3, k = 3; the barrier entries dropped
+// for n_b = 0 (clf, robust-clf). Throws std::invalid_argument for other sizes.
+control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims);
+
+// YAML I/O; loadBoundsFile throws std::invalid_argument "FILE: KEY: expected ..." on a bad file.
+BoundsFile loadBoundsFile(const std::string& path);
+std::string boundsToYaml(const BoundsFile& file);
+void saveBoundsFile(const BoundsFile& file, const std::string& path);
+
+enum class BoundsMethod {
+  Samples,     // control::SampleEstimator: row bounds fitted to the walks' (state, torque) samples (default)
+  Projection,  // control::estimateUncertainty: projection split, off-axis part over a torque box
+};
+
+struct BoundsSettings {
+  BoundsMethod method = BoundsMethod::Samples;
+  double max_delta2 = 0.9;  // Samples: cap on the fitted Delta_2 of a row, in [0, 1)
+  bool two_sided = false;   // Samples: fit |error| (the paper's norm bound) instead of the worsening side only
+  int robust_passes = 2;    // walks of the robust controller with the bounds so far, each followed by a re-fit
+  double load_max = 15.0;   // kg; family: loads 0, load_max/n, ..., load_max (n = load_steps)
+  int load_steps = 6;
+  double margin = 1.2;      // >= 1, multiplies every raw maximum
+  int walks_per_load = 2;   // walks (terrain seeds 1..walks_per_load) per load that generate the states
+  int state_stride = 5;     // keep every state_stride-th control sample
+  std::uint64_t seed = 1000;  // first terrain seed
+  bool observed_torque_box = false;  // Projection: bound r mu over the torques the walks used, not +-150 N m
+  double cutoff = 0.2;      // s: states of the last `cutoff` seconds before a failure are left out (a fall)
+  void validate() const;    // std::invalid_argument naming the field
+};
+
+// Walks the loaded true plants (loads 0..load_max) with the CLF-QP and the CBF-CLF-QP, fits the bounds to their
+// samples, then `robust_passes` times walks them with the robust controller (B) using the bounds so far and
+// re-fits over all samples (the last `cutoff` s before a failure left out). Each step is evaluated on the gait it
+// tracked and on its barrier window. Margin applied. Progress lines go to `log` if not null.
+BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
+                                std::ostream* log = nullptr);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,102 @@
+#pragma once
+// The paper's 100-run experiment (section V): per run a random (load, terrain) draw from the campaign seed, every
+// chosen controller on the same draw, J worker threads, each finished run appended to DIR/runs.csv at once,
+// --resume, and DIR/summary.json. Results depend only on the seed and the config, never on J.
+#include "rcbf/walking/experiment/experiment_config.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+// The random draw of run `index`: seed = deriveSeed(campaign_seed, index) (also the terrain seed, so that
+// `rcbf walk --seed <seed> --load <load>` repeats the run), load = load_min + (load_max - load_min) * U,
+// U = uniform01 of mt19937_64(deriveSeed(seed, 1)).
+struct RunDraw {
+  int index = 0;
+  std::uint64_t seed = 0;
+  double load = 0.0;  // kg
+};
+RunDraw drawRun(std::uint64_t campaign_seed, int index, const ExperimentConfig& config);
+
+// One line of runs.csv: a run of one controller on one draw.
+struct RunRecord {
+  int run = 0;
+  std::uint64_t seed = 0;
+  double load = 0.0;           // kg
+  double mean_step = 0.0;      // m, mean distance between stone centres
+  std::string controller;
+  bool success = false;
+  std::string reason = "none"; // toString(FailureReason)
+  double fail_time = 0.0;      // s (0 on success)
+  int fail_step = 0;
+  double fail_value = 0.0;
+  double fail_margin = 0.0;    // signed, < 0 on failure
+  int steps = 0;               // landings
+  double min_landing_margin = 0.0;  // m, min over landings of the distance inside the stone edge
+  double min_h1 = 0.0, min_h2 = 0.0;  // min_h2: the lesser of h2 and h3 (the two rows of the l_min side)
+  double min_normal_ratio = 0.0;    // min N / (m g), true plant
+  double max_friction_ratio = 0.0;  // max |F/N|, true plant
+  double max_abs_u = 0.0;           // N m
+  long qp_fallbacks = 0;
+  double sim_time = 0.0;            // s simulated
+};
+
+// Column names of runs.csv, in order.
+const std::vector<std::string>& runColumns();
+// One CSV line (no newline), numbers with 17 significant digits; parseRunLine inverts it exactly.
+std::string formatRunLine(const RunRecord& r);
+RunRecord parseRunLine(const std::string& line, const std::string& source);
+// Reads runs.csv (header checked). Throws std::invalid_argument on a malformed file.
+std::vector<RunRecord> readRuns(const std::string& path);
+
+// Runs one controller on one draw. One worker per thread: it owns all per-run state (models, controller
+// workspaces, QP solvers, simulator).
+class RunWorker {
+ public:
+  virtual ~RunWorker() = default;
+  virtual RunRecord run(const RunDraw& draw, const std::string& controller) = 0;
+};
+using WorkerFactory = std::function<std::unique_ptr<RunWorker>()>;
+
+struct CampaignSettings {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  std::vector<std::string> controllers{"nominal", "robust"};
+  std::string out_dir;
+  bool resume = false;     // skip (run, controller) pairs already in runs.csv
+  int stop_after = -1;     // test hook: stop after this many new records (>= 0), leaving the campaign unfinished
+  bool progress = true;    // progress bar on stderr
+  void validate() const;   // std::invalid_argument naming the field
+};
+
+struct ControllerSummary {
+  int runs = 0;
+  int successes = 0;
+  double success_rate = 0.0;  // successes / runs
+  std::map<std::string, int> failures;  // reason -> count
+};
+
+struct CampaignResult {
+  std::vector<RunRecord> records;  // all records of runs.csv, sorted by (run, controller)
+  std::map<std::string, ControllerSummary> controllers;
+  int new_records = 0;             // records computed by this invocation
+  bool complete = false;           // every (run, controller) pair is in runs.csv
+  double wall_time = 0.0;          // s
+};
+
+// Summaries per controller of a set of records.
+std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records);
+
+// Runs the campaign: writes DIR/runs.csv (appended record by record, flushed, one writer under a mutex) and,
+// when complete, DIR/summary.json (controllers.<name>.success_rate, successes, failures by reason, seed, runs,
+// config, version). Without resume an existing runs.csv is replaced.
+CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
+                           const WorkerFactory& factory);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,79 @@
+#pragma once
+// The configuration of the stepping-stone experiment (paper section V): controller tuning, barrier shape,
+// terrain, load range, failure criteria and run limits. Read from YAML (config/experiment.yaml; every key is
+// documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
+// config/experiment.yaml.
+#include "rcbf/walking/experiment/terrain.hpp"
+#include "rcbf/walking/stance/footstep_barriers.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+// Tuning shared by all four controllers (nominal, robust, clf, robust-clf): they differ only in robustness
+// and in whether the footstep barriers are used.
+struct ControllerTuning {
+  double eps = 0.1;          // RES-CLF eps in (0, 1), eq. (9)
+  double p = 1e2;            // CLF slack weight, eqs. (13, 18)
+  double p1 = 1e2, p2 = 1e2; // robust CLF slack weights, eqs. (42, 59)
+  double gamma = 800.0;      // CBF gain, 1/s: exponential CBF  h' >= -gamma h
+  double gamma_b = 800.0;    // relative-degree-two construction h = gamma_b g + g', 1/s, eq. (20)
+  bool reciprocal = false;   // true: reciprocal CBF of eq. (17) instead of the exponential form
+  double torque_limit = 150.0;  // N m, |u_i| <= torque_limit, a hard model-free row (Remark 2)
+  double contact_normal_min = 0.15; // N >= contact_normal_min * m g in the QP (m = nominal 32 kg), eq. (60)
+  double contact_friction = 0.7;    // |F| <= contact_friction * N in the QP, eq. (61)
+  // Each step tracks a transition gait that starts at the actual post-impact state (startGaitAt in
+  // virtual_constraints.hpp): the outputs and their rates are zero after every impact.
+  bool post_impact_correction = true;
+};
+
+// Failure criteria of a run (rabbit.md section 7). They may be tightened, never loosened: validate() rejects
+// normal_min < 0.1, friction > 0.8.
+struct FailureCriteria {
+  double normal_min = 0.1;      // N >= normal_min * m g at every control sample (true plant, m = 32 kg)
+  double friction = 0.8;        // |F / N| <= friction at every control sample (true plant)
+  double hip_height_min = 0.5;  // m, hip height above the stance foot
+  double torso_angle_max = 0.8; // rad, |q1|
+  double time_limit = 15.0;     // s, to finish all steps (a stall detector)
+};
+
+// The gait(s) tracked. With more than one file (a gait library, sorted by step length) each step tracks the blend
+// of the two library gaits around the distance from the stance foot to the next stone's centre
+// (docs/experiment.md).
+struct GaitChoice {
+  std::vector<std::string> files{"gaits/library/rabbit_0.30.yaml", "gaits/library/rabbit_0.35.yaml",
+                                 "gaits/library/rabbit_0.40.yaml", "gaits/library/rabbit_0.45.yaml",
+                                 "gaits/library/rabbit_0.50.yaml", "gaits/library/rabbit_0.55.yaml",
+                                 "gaits/library/rabbit_0.60.yaml"};  // relative paths: to the source tree
+};
+
+struct ExperimentConfig {
+  std::string source = "<defaults>";  // file the config was read from
+  ControllerTuning controller;
+  FootstepBarrierShape barriers{0.5, 0.005, 75.0 * 3.14159265358979323846 / 180.0, 0.005};
+  TerrainSettings terrain;
+  double load_min = 5.0;            // kg, campaign load ~ U[load_min, load_max]
+  double load_max = 15.0;           // kg
+  std::optional<double> load_position;  // m from the hip along the torso; default: torso COM
+  bool rotor_inertia = false;       // model option (rabbit.md section 1)
+  std::string model = "models/rabbit.yaml";
+  std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers
+  GaitChoice gaits;
+  FailureCriteria failure;
+  double control_period = 1e-3;     // s, zero-order hold (1 kHz)
+
+  // Throws std::invalid_argument naming `source`, the key and the expected range.
+  void validate() const;
+};
+
+// Reads a config file (missing keys keep their defaults; an unknown key is an error).
+ExperimentConfig loadExperimentConfig(const std::string& path);
+// The same from YAML text; `source` names it in messages.
+ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source);
+// The config as YAML text (all keys, round-trips through parseExperimentConfig) and as a JSON string.
+std::string toYaml(const ExperimentConfig& config);
+std::string toJson(const ExperimentConfig& config);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,115 @@
+#pragma once
+// One run of the paper's experiment (section V): RABBIT with an unknown torso load (the true plant) walks over
+// the stepping stones of a seed under one of four controllers, all built on the nominal 32 kg model only:
+//   nominal     (A) CBF-CLF-QP with contact constraints (eq. 18), footstep barriers h1, h2
+//   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2
+//   clf         CLF-QP with contact constraints (eq. 13), no footstep barriers (ablation)
+//   robust-clf  robust CLF-QP (eq. 42) with nominal contact constraints, no footstep barriers (ablation)
+// Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Each step tracks the library gait
+// (or blend) for the distance to the next stone's centre, started at the post-impact state
+// (config.controller.post_impact_correction, virtual_constraints.hpp startGaitAt). Failure criteria:
+// walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
+#include "rcbf/control/controller.hpp"
+#include "rcbf/control/uncertainty.hpp"
+#include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/experiment/walk_monitor.hpp"
+#include "rcbf/walking/gait/gait.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+struct BoundsFile;
+
+enum class ControllerKind { Nominal, Robust, Clf, RobustClf };
+// "nominal", "robust", "clf", "robust-clf".
+const char* toString(ControllerKind kind);
+// Throws std::invalid_argument("controller: expected nominal, robust, clf or robust-clf, got ...").
+ControllerKind controllerKindFromString(const std::string& name);
+bool usesFootstepBarriers(ControllerKind kind);
+bool isRobust(ControllerKind kind);
+
+// The controller settings of a kind from the config's tuning (same for all kinds except the mode): RES-CLF eps,
+// slack weights, one barrier setting (exponential or reciprocal CBF, gamma) per barrier row, VIOL form.
+// The torque bounds are added by RabbitControlModel::applyTorqueBounds.
+control::ControllerSettings controllerSettings(const ExperimentConfig& config, ControllerKind kind, int n_barriers);
+// The nominal control model's contact rows (eq. 60-61 with the config's design margins) and torque limit.
+RabbitControlSettings rabbitControlSettings(const ExperimentConfig& config);
+
+struct WalkOptions {
+  ControllerKind controller = ControllerKind::Robust;
+  double load = 15.0;          // kg, point load on the torso of the true plant
+  std::uint64_t seed = 3;      // terrain seed (makeTerrain)
+  bool record = false;         // keep the trajectory (one sample per control step)
+  // Called after every control step with the controller that just ran (e.g. to record its QP:
+  // controller.lastProblem()). Empty = none.
+  std::function<void(const control::Controller&)> on_control_step;
+};
+
+// One control sample of the run, world frame where said (m, rad, N m, N).
+struct WalkSample {
+  double t = 0.0;
+  int step = 0;           // landings so far
+  int gait = 0;           // index of the closest library gait (gaits() order)
+  double stance_x = 0.0;  // world x of the stance foot
+  Vec10 x = Vec10::Zero();
+  Vec4 u = Vec4::Zero();
+  Vec2 lambda = Vec2::Zero();  // true plant contact force [F, N]
+  Vec2 swing = Vec2::Zero();   // swing foot relative to the stance foot (l_f, h_f)
+  FootstepValues footstep;     // g1, g2, h1, h2 on the current barrier window (true kinematics)
+  double V = 0.0;              // CLF value
+  int fallback = 0;            // 0 main QP solved, 1 slack QP, 2 saturation
+};
+
+struct WalkResult {
+  WalkOptions options;
+  Terrain terrain;
+  bool success = false;
+  std::optional<Failure> failure;
+  std::vector<Landing> landings;
+  RunExtremes extremes;
+  long control_steps = 0;
+  long qp_fallbacks = 0;
+  double sim_time = 0.0;   // s simulated
+  double wall_time = 0.0;  // s
+  std::vector<WalkSample> trajectory;  // when options.record
+  std::vector<int> gait_per_step;      // index of the closest library gait for each step
+  std::vector<Gait> step_gaits;        // the gait tracked in each step (blend, post-impact correction)
+};
+
+// Runs walks; the robust controllers read their uncertainty bounds from config.bounds (bounds_rabbit.hpp).
+class Walker {
+ public:
+  // Loads the model, the gait(s) and (for the robust kinds, lazily) the bounds named in `config`. Throws
+  // std::invalid_argument on bad files.
+  explicit Walker(const ExperimentConfig& config);
+  ~Walker();
+  Walker(Walker&&) noexcept;
+  Walker& operator=(Walker&&) noexcept;
+
+  WalkResult walk(const WalkOptions& options);
+
+  // Replaces the uncertainty bounds of the robust controllers (instead of the config's bounds file).
+  void setBounds(const BoundsFile& bounds);
+
+  const ExperimentConfig& config() const;
+  const std::vector<GaitFile>& gaits() const;
+  const Rabbit& nominal() const;  // the controller's model (no load)
+  // Index (into gaits(), sorted by step length) of the gait whose step length is closest to `distance` (m).
+  // Each step tracks the blend of the two library gaits around the distance from the stance foot to the next
+  // stone's centre (linear in the Bezier coefficients and the phase range; outside the library's range, or
+  // with one gait, the closest gait itself).
+  int selectGait(double distance) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rcbf::walking

@@ -1,0 +1,25 @@
+#pragma once
+// Files of one run (`rcbf walk`): trajectory.csv, impacts.csv, summary.json; and the campaign's per-run record.
+#include "rcbf/walking/experiment/campaign.hpp"
+#include "rcbf/walking/experiment/walk.hpp"
+
+#include <string>
+
+namespace rcbf::walking {
+
+// trajectory.csv: one row per control sample (t, step, gait, stance_x, q, dq, u, F, N, N/(m g), F/N, swing foot
+// l_f h_f, g1 g2 h1 h2, V, fallback). Requires a recorded run (WalkOptions::record).
+void writeTrajectoryCsv(const WalkResult& result, double nominal_mass, double gravity, const std::string& path);
+// impacts.csv: one row per landing (step, t, foot_x, stone_lo, stone_hi, step_length, margin, inside, valid, gait).
+void writeImpactsCsv(const WalkResult& result, const std::string& path);
+// summary.json: success; failure reason, time, step, value, limit, margin; every landing against its stone;
+// min h1, min h2, min N/(m g), max |F/N|, max |u|; QP fallbacks; config, seed, load, model options, version.
+std::string summaryJson(const WalkResult& result, const ExperimentConfig& config);
+
+// The campaign's line for a run.
+RunRecord toRunRecord(const WalkResult& result, const RunDraw& draw);
+
+// A WorkerFactory for runCampaign: each worker owns one Walker (models, controllers, QP solvers, simulator).
+WorkerFactory walkWorkers(const ExperimentConfig& config);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,103 @@
+#pragma once
+// Gait design by optimisation over the hybrid zero dynamics (rabbit.md section 4; Westervelt et al. 2007 ch. 6):
+// decision variables p = [q1-, q41-, q42-, alpha_{M-1} (4), alpha_2..alpha_{M-2} (4 (M-3)), theta+'], i.e. the
+// pre-impact configuration (swing foot on the ground exactly step_length ahead, so the step length holds by
+// construction), the free Bezier coefficients and the post-impact phase velocity; alpha_0, alpha_1 and theta+
+// follow from hybrid invariance (virtual_constraints.hpp).
+//   minimise   integral |u|^2 dt / L  over one step on the zero dynamics (zero_dynamics.hpp)
+//   subject to periodicity  delta^2 w(theta-) = w+  (equality), restricted-map eigenvalue <= max_eigenvalue,
+//              theta' >= min_phase_velocity, |u_i| <= torque_limit, N >= min_normal_fraction m g,
+//              |F| <= friction N, swing foot h(s) >= clearance_floor 4 s (1 - s) and h(1/2) >= clearance_mid,
+//              swing foot descending at impact, impulse in the friction cone, old stance foot lifting off,
+//              optionally speed = target (equality);
+// all constraint rows on `samples` points of s. NLopt SLSQP with forward-difference gradients.
+#include "rcbf/walking/gait/zero_dynamics.hpp"
+
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace rcbf::walking {
+
+struct GaitOptimizerSettings {
+  double step_length = 0.45;            // m
+  std::optional<double> speed;          // m/s, equality constraint when set
+  int degree = 5;                       // Bezier degree M (>= 4)
+  double torque_limit = 150.0;          // N m
+  double min_normal_fraction = 0.2;     // N >= fraction m g (paper 0.1, with margin)
+  double friction = 0.6;                // |F/N| <= friction (paper 0.8, with margin), also for the impulse
+  double clearance_mid = 0.05;          // m, swing foot height at s = 1/2
+  double clearance_floor = 0.02;        // m, h(s) >= clearance_floor 4 s (1 - s) at the samples
+  double descent_rate = 0.05;           // m/rad, swing foot dh/dtheta <= -descent_rate at impact
+  double min_liftoff = 0.0;             // m/s per rad/s of theta-', old stance foot vertical velocity after impact
+  double max_eigenvalue = 0.9;          // restricted Poincare map eigenvalue (stability margin)
+  double min_phase_velocity = 0.2;      // rad/s
+  int samples = 26;                     // constraint samples in s
+  int steps = 100;                      // RK4 steps of the zero dynamics during optimisation
+  int final_steps = 400;                // RK4 steps of the final evaluation written to the file
+  int final_samples = 201;              // samples of the final evaluation (extrema recorded in the file)
+  int max_evaluations = 30000;
+  double max_seconds = 240.0;
+  double tolerance = 1e-6;              // constraint tolerance (scaled rows) and relative objective tolerance
+  std::optional<Eigen::VectorXd> initial;  // decision vector to start from (else a built-in guess)
+  // Throws std::invalid_argument naming the field.
+  void validate() const;
+};
+
+// A named constraint value: <= 0 holds (equalities: == 0), scaled as in the optimiser.
+struct ConstraintValue {
+  std::string name;
+  double value = 0.0;
+  bool equality = false;
+};
+
+struct GaitOptimizerResult {
+  Gait gait;
+  Orbit orbit;                               // final evaluation (final_steps)
+  Eigen::VectorXd parameters;                // decision vector
+  std::vector<ConstraintValue> constraints;  // worst row of each group at the solution
+  double objective = 0.0;                    // N^2 m s
+  double max_violation = 0.0;                // max over rows of max(value, 0) (|value| for equalities)
+  bool feasible = false;                     // max_violation <= 10 tolerance and the orbit exists
+  int evaluations = 0;
+  double seconds = 0.0;
+  std::string status;                        // NLopt's result code
+};
+
+// The pre-impact configuration q- with the stance foot at the origin and the swing foot on the ground
+// step_length ahead, for torso angle q1 and knee angles q41 (stance) and q42 (swing). Throws
+// std::invalid_argument if the legs cannot reach.
+Vec5 preImpactConfiguration(const Rabbit& rabbit, double step_length, double q1, double q41, double q42);
+
+// Number of decision variables for a degree.
+int gaitParameterCount(int degree);
+// The gait of decision vector p (hybrid invariance imposed); throws std::invalid_argument if p is not
+// a valid step (legs cannot reach, no forward step).
+Gait gaitFromParameters(const Rabbit& rabbit, RabbitWorkspace& ws, const GaitOptimizerSettings& settings,
+                        const Eigen::VectorXd& p);
+// The built-in initial guess for settings (step length, degree).
+Eigen::VectorXd initialGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws, const GaitOptimizerSettings& s);
+// The decision vector that reproduces `gait` (degree must match) with post-impact phase velocity dtheta_plus.
+Eigen::VectorXd gaitParameters(const Gait& gait, double dtheta_plus);
+
+// All constraint rows at p (scaled; <= 0 holds), their names, and the objective.
+struct GaitEvaluation {
+  double objective = 0.0;
+  std::vector<ConstraintValue> rows;
+};
+GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
+                                      const GaitOptimizerSettings& settings, const Eigen::VectorXd& p, int steps);
+
+// The gait file of a result: gait, properties of the final orbit, and provenance (command, rcbf version and git
+// revision, UTC date, objective, max violation, evaluations, time, NLopt status, settings, the worst row of
+// each constraint group, model options).
+GaitFile gaitFile(const GaitOptimizerResult& result, const GaitOptimizerSettings& settings, const Rabbit& rabbit,
+                  const std::string& model_file, const std::string& command);
+
+// Runs the optimisation; one progress line per 200 evaluations to `progress` (may be null).
+GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettings& settings,
+                                 std::ostream* progress = nullptr);
+
+}  // namespace rcbf::walking

@@ -1,0 +1,75 @@
+// The data folder: set once (CLI, tests, Python module) or given by RCBF_DATA_DIR; relative data paths resolved
+// against it.
+#include "rcbf/core/data_root.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <system_error>
+
+namespace rcbf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path& storedRoot() {
+  static fs::path root;
+  return root;
+}
+
+bool isFolder(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_directory(p, ec);
+}
+
+bool isFile(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+
+}  // namespace
+
+void setDataRoot(const fs::path& root) {
+  if (!isFolder(root))
+    throw std::invalid_argument("data folder " + root.string() + ": expected an existing folder");
+  storedRoot() = root;
+}
+
+fs::path dataRoot() {
+  if (!storedRoot().empty()) return storedRoot();
+  const char* env = std::getenv("RCBF_DATA_DIR");
+  if (env != nullptr && *env != '\0') {
+    if (!isFolder(env))
+      throw std::invalid_argument(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
+    return fs::path(env);
+  }
+  throw std::invalid_argument(
+      "no data folder: set RCBF_DATA_DIR to the folder holding models/, gaits/ and config/ (the source checkout)");
+}
+
+std::optional<fs::path> findDataRoot(const fs::path& start) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(start, ec);
+  if (ec) p = start;
+  while (true) {
+    if (isFile(p / "models" / "rabbit.yaml") && isFile(p / "config" / "experiment.yaml")) return p;
+    if (!p.has_parent_path() || p.parent_path() == p) return std::nullopt;
+    p = p.parent_path();
+  }
+}
+
+std::string dataPath(const std::string& relative) { return (dataRoot() / relative).string(); }
+
+std::string resolveDataPath(const std::string& path) {
+  const fs::path p(path);
+  std::error_code ec;
+  if (p.is_absolute() || fs::exists(p, ec)) return p.string();
+  const fs::path root = dataRoot();
+  const fs::path in_root = root / p;
+  if (fs::exists(in_root, ec)) return in_root.string();
+  throw std::invalid_argument(path + ": no such file, neither in the current folder (" +
+                              fs::current_path(ec).string() + ") nor in the data folder (" + root.string() +
+                              "; RCBF_DATA_DIR sets another)");
+}
+
+}  // namespace rcbf

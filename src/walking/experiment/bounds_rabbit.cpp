@@ -1,0 +1,332 @@
+// Uncertainty bounds of the stepping-stone experiment: estimation over walking states and the YAML file.
+#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/version.hpp"
+#include "rcbf/walking/experiment/walk.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+namespace rcbf::walking {
+
+control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims) {
+  control::UncertaintyBounds b = file.bounds;
+  if (dims.n_constraints != b.constraint_delta1.size())
+    throw std::invalid_argument("bounds: the file has " + std::to_string(b.constraint_delta1.size()) +
+                                " constraint rows, the controller " + std::to_string(dims.n_constraints));
+  if (dims.n_barriers == 0) {
+    b.barrier_delta1.resize(0);
+    b.barrier_delta2.resize(0);
+  } else if (dims.n_barriers != b.barrier_delta1.size()) {
+    throw std::invalid_argument("bounds: the file has " + std::to_string(b.barrier_delta1.size()) +
+                                " barrier rows, the controller " + std::to_string(dims.n_barriers));
+  }
+  b.validate(dims);
+  return b;
+}
+
+namespace {
+
+[[noreturn]] void fail(const std::string& src, const std::string& key, const std::string& what) {
+  throw std::invalid_argument(src + ": " + key + ": " + what);
+}
+
+double number(const YAML::Node& n, const std::string& key, const std::string& src) {
+  if (!n[key]) fail(src, key, "missing");
+  try {
+    const double v = n[key].as<double>();
+    if (!std::isfinite(v) || v < 0) fail(src, key, "expected a finite number >= 0");
+    return v;
+  } catch (const YAML::Exception&) {
+    fail(src, key, "expected a number");
+  }
+}
+
+Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, int size, const std::string& src) {
+  if (!n[key] || !n[key].IsSequence()) fail(src, key, "expected a list of " + std::to_string(size) + " numbers");
+  if (static_cast<int>(n[key].size()) != size)
+    fail(src, key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n[key].size()));
+  Eigen::VectorXd v(size);
+  for (int i = 0; i < size; ++i) {
+    try {
+      v[i] = n[key][i].as<double>();
+    } catch (const YAML::Exception&) {
+      fail(src, key, "expected numbers");
+    }
+    if (!std::isfinite(v[i]) || v[i] < 0) fail(src, key, "expected finite numbers >= 0");
+  }
+  return v;
+}
+
+control::UncertaintyBounds readBounds(const YAML::Node& n, const std::string& src) {
+  control::UncertaintyBounds b;
+  b.delta_H_max = number(n, "delta_H_max", src);
+  b.delta_G_max = number(n, "delta_G_max", src);
+  b.barrier_delta1 = vector(n, "barrier_delta1", 3, src);
+  b.barrier_delta2 = vector(n, "barrier_delta2", 3, src);
+  b.constraint_delta1 = vector(n, "constraint_delta1", 3, src);
+  b.constraint_delta2 = vector(n, "constraint_delta2", 3, src);
+  return b;
+}
+
+void writeBounds(YAML::Emitter& e, const control::UncertaintyBounds& b) {
+  auto vec = [&](const char* k, const Eigen::VectorXd& v) {
+    e << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int i = 0; i < v.size(); ++i) e << v[i];
+    e << YAML::EndSeq;
+  };
+  e << YAML::BeginMap << YAML::Key << "delta_H_max" << YAML::Value << b.delta_H_max << YAML::Key << "delta_G_max"
+    << YAML::Value << b.delta_G_max;
+  vec("barrier_delta1", b.barrier_delta1);
+  vec("barrier_delta2", b.barrier_delta2);
+  vec("constraint_delta1", b.constraint_delta1);
+  vec("constraint_delta2", b.constraint_delta2);
+  e << YAML::EndMap;
+}
+
+}  // namespace
+
+BoundsFile loadBoundsFile(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw std::invalid_argument(path + ": cannot open the bounds file (make one with `rcbf bounds --out FILE`)");
+  } catch (const YAML::Exception& e) {
+    throw std::invalid_argument(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1));
+  }
+  if (!root["format"] || root["format"].as<std::string>() != "rcbf-bounds-1") fail(path, "format", "expected rcbf-bounds-1");
+  BoundsFile f;
+  if (!root["bounds"]) fail(path, "bounds", "missing");
+  if (!root["raw"]) fail(path, "raw", "missing");
+  f.bounds = readBounds(root["bounds"], path + ": bounds");
+  f.raw = readBounds(root["raw"], path + ": raw");
+  f.margin = number(root, "margin", path);
+  f.bounds.margin = f.margin;
+  f.load_max = number(root, "load_max", path);
+  if (root["loads"])
+    for (const auto& l : root["loads"]) f.loads.push_back(l.as<double>());
+  if (root["load_position"]) f.load_position = root["load_position"].as<std::string>();
+  if (root["n_states"]) f.n_states = root["n_states"].as<int>();
+  if (root["method"]) f.method = root["method"].as<std::string>();
+  if (root["version"]) f.version = root["version"].as<std::string>();
+  if (root["qp_kernel"]) f.qp_kernel = root["qp_kernel"].as<std::string>();
+  return f;
+}
+
+std::string boundsToYaml(const BoundsFile& f) {
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  e << YAML::Key << "format" << YAML::Value << "rcbf-bounds-1";
+  e << YAML::Key << "version" << YAML::Value << f.version;
+  if (!f.qp_kernel.empty()) e << YAML::Key << "qp_kernel" << YAML::Value << f.qp_kernel;
+  e << YAML::Key << "method" << YAML::Value << f.method;
+  e << YAML::Key << "load_max" << YAML::Value << f.load_max;
+  e << YAML::Key << "loads" << YAML::Value << YAML::Flow << f.loads;
+  e << YAML::Key << "load_position" << YAML::Value << f.load_position;
+  e << YAML::Key << "n_states" << YAML::Value << f.n_states;
+  e << YAML::Key << "margin" << YAML::Value << f.margin;
+  e << YAML::Key << "rows" << YAML::Value << YAML::BeginMap << YAML::Key << "barriers" << YAML::Value << YAML::Flow
+    << std::vector<std::string>{"h1", "h2", "h3"} << YAML::Key << "constraints" << YAML::Value << YAML::Flow
+    << std::vector<std::string>{"normal N >= 0.1 m g", "F <= k_f N", "-F <= k_f N"} << YAML::EndMap;
+  e << YAML::Key << "bounds" << YAML::Value;
+  writeBounds(e, f.bounds);
+  e << YAML::Key << "raw" << YAML::Value;
+  writeBounds(e, f.raw);
+  e << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+void saveBoundsFile(const BoundsFile& f, const std::string& path) {
+  std::ofstream out(path, std::ios::trunc);
+  if (!out) throw std::invalid_argument(path + ": cannot write the bounds file");
+  out << "# Uncertainty bounds of the robust CBF-CLF-QP (paper eqs. 39, 51), written by `rcbf bounds`.\n"
+      << boundsToYaml(f);
+}
+
+void BoundsSettings::validate() const {
+  if (!(load_max > 0 && load_max <= 100))
+    throw std::invalid_argument("--load-max: expected a value in (0, 100] kg, got " + std::to_string(load_max));
+  if (load_steps < 1 || load_steps > 100)
+    throw std::invalid_argument("--load-steps: expected 1..100, got " + std::to_string(load_steps));
+  if (!(margin >= 1.0 && margin <= 10.0))
+    throw std::invalid_argument("--margin: expected a value in [1, 10], got " + std::to_string(margin));
+  if (walks_per_load < 1 || walks_per_load > 100)
+    throw std::invalid_argument("--walks: expected 1..100, got " + std::to_string(walks_per_load));
+  if (!(cutoff >= 0.0 && cutoff < 5.0))
+    throw std::invalid_argument("bounds cutoff: expected a value in [0, 5) s, got " + std::to_string(cutoff));
+  if (state_stride < 1) throw std::invalid_argument("--stride: expected >= 1, got " + std::to_string(state_stride));
+  if (!(max_delta2 >= 0.0 && max_delta2 < 1.0))
+    throw std::invalid_argument("--max-delta2: expected a value in [0, 1), got " + std::to_string(max_delta2));
+  if (robust_passes < 0 || robust_passes > 10)
+    throw std::invalid_argument("--robust-passes: expected 0..10, got " + std::to_string(robust_passes));
+}
+
+namespace {
+
+void maxInto(control::UncertaintyBounds& acc, const control::UncertaintyBounds& b) {
+  acc.delta_H_max = std::max(acc.delta_H_max, b.delta_H_max);
+  acc.delta_G_max = std::max(acc.delta_G_max, b.delta_G_max);
+  acc.barrier_delta1 = acc.barrier_delta1.cwiseMax(b.barrier_delta1);
+  acc.barrier_delta2 = acc.barrier_delta2.cwiseMax(b.barrier_delta2);
+  acc.constraint_delta1 = acc.constraint_delta1.cwiseMax(b.constraint_delta1);
+  acc.constraint_delta2 = acc.constraint_delta2.cwiseMax(b.constraint_delta2);
+}
+
+}  // namespace
+
+BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings, std::ostream* log) {
+  settings.validate();
+  const walking::Description desc = walking::loadModel(rcbf::resolveDataPath(config.model));
+  const Rabbit nominal(desc, walking::Options{0.0, config.load_position, config.rotor_inertia});
+  std::vector<double> loads;
+  for (int i = 0; i <= settings.load_steps; ++i) loads.push_back(settings.load_max * i / settings.load_steps);
+  std::vector<Rabbit> truths;
+  for (double l : loads) truths.emplace_back(desc, walking::Options{l, config.load_position, config.rotor_inertia});
+
+  // Each step of a walk is evaluated on the gait it tracked and its barrier window (one shared barrier object).
+  auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
+  const RabbitControlSettings rs = rabbitControlSettings(config);
+  Walker walker(config);
+  struct Family {
+    std::unique_ptr<RabbitControlModel> nominal;
+    std::vector<std::unique_ptr<RabbitControlModel>> truths;
+    std::vector<const control::AffineSystem*> pointers;
+  };
+  auto family = [&](const Gait& gait) {
+    Family f;
+    f.nominal = std::make_unique<RabbitControlModel>(nominal, gait, rs);
+    f.nominal->addBarrier(barrier);
+    for (const auto& t : truths) {
+      f.truths.push_back(std::make_unique<RabbitControlModel>(t, gait, rs));
+      f.truths.back()->addBarrier(barrier);
+      f.pointers.push_back(f.truths.back().get());
+    }
+    return f;
+  };
+  const control::Dimensions dims = family(walker.gaits()[0].gait).nominal->dimensions();
+
+  // Projection method (control::estimateUncertainty): the off-axis part bounded over a torque box.
+  control::EstimatorSettings es;
+  es.margin = 1.0;
+  es.u_min = Eigen::VectorXd::Constant(kNu, -config.controller.torque_limit);
+  es.u_max = Eigen::VectorXd::Constant(kNu, config.controller.torque_limit);
+  if (settings.observed_torque_box) {
+    es.u_min.setZero();
+    es.u_max.setZero();
+  }
+  control::UncertaintyBounds raw = control::UncertaintyBounds::zero(dims);
+  // Sample method (control::SampleEstimator): fitted to the (state, torque) pairs of the walks.
+  control::SampleEstimator samples(dims);
+  int n_states = 0;
+
+  auto collect = [&](ControllerKind kind) {
+    for (double load : loads) {
+      for (int w = 0; w < settings.walks_per_load; ++w) {
+        WalkOptions o;
+        o.controller = kind;
+        o.load = load;
+        o.seed = settings.seed + static_cast<std::uint64_t>(w);
+        o.record = true;
+        const WalkResult r = walker.walk(o);
+        // States of walking, not of falling: drop the last settings.cutoff seconds before a failure.
+        const double t_end = r.failure ? r.failure->t - settings.cutoff : 1e300;
+        if (settings.observed_torque_box) {
+          // The box of torques the walks actually used (before the cutoff), instead of the full +-torque_limit.
+          for (const auto& smp : r.trajectory)
+            if (smp.t <= t_end) es.u_max = es.u_max.cwiseMax(smp.u.cwiseAbs());
+          es.u_min = -es.u_max;
+        }
+        // Group the kept samples by step (one gait and barrier window per step).
+        std::size_t i = 0;
+        while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
+          const int step = r.trajectory[i].step;
+          const double stance_x = r.trajectory[i].stance_x;
+          std::vector<control::InputSample> kept;
+          for (; i < r.trajectory.size() && r.trajectory[i].step == step && r.trajectory[i].t <= t_end; ++i)
+            if (i % static_cast<std::size_t>(settings.state_stride) == 0)
+              kept.push_back({r.trajectory[i].x, r.trajectory[i].u});
+          if (kept.empty() || step + 1 > r.terrain.steps() || step >= static_cast<int>(r.step_gaits.size())) continue;
+          barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
+          const Family f = family(r.step_gaits[static_cast<std::size_t>(step)]);
+          if (settings.method == BoundsMethod::Samples) {
+            samples.add(*f.nominal, f.pointers, kept);
+          } else {
+            std::vector<Eigen::VectorXd> states;
+            for (const auto& k : kept) states.push_back(k.x);
+            maxInto(raw, control::estimateUncertainty(*f.nominal, f.pointers, states, es).raw);
+          }
+          n_states += static_cast<int>(kept.size());
+        }
+        if (log)
+          *log << "bounds: " << toString(kind) << " walk, load " << load << " kg, seed " << o.seed << ": "
+               << r.landings.size() << " steps, " << (r.success ? "success" : toString(r.failure->reason))
+               << ", samples so far " << n_states << "\n";
+      }
+    }
+  };
+  BoundsFile f;
+  auto update = [&] {
+    if (settings.method == BoundsMethod::Samples) {
+      control::SampleEstimatorSettings ss;
+      ss.margin = settings.margin;
+      ss.max_delta2 = settings.max_delta2;
+      ss.one_sided = !settings.two_sided;
+      const control::UncertaintyEstimate e = samples.estimate(ss);
+      f.raw = e.raw;
+      f.bounds = e.bounds;
+    } else {
+      f.raw = raw;
+      f.bounds = control::scaled(raw, settings.margin);
+    }
+    f.raw.margin = 1.0;
+    f.margin = settings.margin;
+    walker.setBounds(f);
+  };
+  // Pass 1: the controllers that need no bounds file; then the robust controller with the bounds so far.
+  const std::vector<ControllerKind> first = {ControllerKind::Clf, ControllerKind::Nominal};
+  for (ControllerKind k : first) collect(k);
+  update();
+  for (int pass = 0; pass < settings.robust_passes; ++pass) {
+    collect(ControllerKind::Robust);
+    update();
+  }
+  f.load_max = settings.load_max;
+  f.loads = loads;
+  f.load_position = config.load_position ? std::to_string(*config.load_position) : "torso_com";
+  f.n_states = n_states;
+  f.version = std::string(kVersion) + " (" + kGitDescribe + ")";
+  f.qp_kernel = qp::toString(qp::autoKernel());
+  std::ostringstream m;
+  m << (settings.method == BoundsMethod::Samples
+            ? std::string("control::SampleEstimator (eqs. 24, 49-51): CLF bounds at every sample, row bounds "
+                          "(Delta_1, Delta_2) fitted so that ") +
+                  (settings.two_sided ? "|true - nominal row|" : "the worsening part of (true - nominal row)") +
+                  " <= Delta_1 + Delta_2 |nominal row| at every (state, torque) sample with the least tightening "
+                  "Delta_1 / (1 - Delta_2), Delta_2 <= " + std::to_string(settings.max_delta2)
+            : std::string("control::estimateUncertainty (eqs. 24, 49-51), projection split, the off-axis part "
+                          "bounded over ") +
+                  (settings.observed_torque_box ? "the box of torques used by the walks" : "the full torque box"))
+    << "; between the nominal 32 kg model and loaded models (" << loads.size() << " loads 0.." << settings.load_max
+    << " kg at the torso, position " << f.load_position << ") over " << n_states << " samples (every "
+    << settings.state_stride << "th control sample) of walks with the CLF-QP and the CBF-CLF-QP, then "
+    << settings.robust_passes << " pass(es) of the robust CBF-CLF-QP with the bounds so far; the last "
+    << settings.cutoff << " s before a failure left out (" << settings.walks_per_load
+    << " terrains per load, seeds from " << settings.seed << "); each step on its own gait and barrier window; margin "
+    << settings.margin;
+  f.method = m.str();
+  return f;
+}
+
+}  // namespace rcbf::walking

@@ -1,0 +1,340 @@
+// The stepping-stone campaign: draws, worker threads, runs.csv, resume and summary.json.
+#include "rcbf/walking/experiment/campaign.hpp"
+
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/version.hpp"
+#include "rcbf/walking/experiment/terrain.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+
+#include <unistd.h>
+#include <stdexcept>
+#include <thread>
+
+namespace rcbf::walking {
+namespace fs = std::filesystem;
+
+RunDraw drawRun(std::uint64_t campaign_seed, int index, const ExperimentConfig& config) {
+  RunDraw d;
+  d.index = index;
+  d.seed = deriveSeed(campaign_seed, static_cast<std::uint64_t>(index));
+  std::mt19937_64 rng(deriveSeed(d.seed, 1));
+  d.load = config.load_min + (config.load_max - config.load_min) * uniform01(rng);
+  return d;
+}
+
+const std::vector<std::string>& runColumns() {
+  static const std::vector<std::string> c{
+      "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
+      "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
+      "max_abs_u", "qp_fallbacks", "sim_time"};
+  return c;
+}
+
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+std::string header() {
+  std::string h;
+  for (const auto& c : runColumns()) h += (h.empty() ? "" : ",") + c;
+  return h;
+}
+
+double toDouble(const std::string& s, const std::string& source, const char* col) {
+  try {
+    std::size_t pos = 0;
+    const double v = std::stod(s, &pos);
+    if (pos != s.size()) throw std::invalid_argument("trailing");
+    return v;
+  } catch (const std::exception&) {
+    throw std::invalid_argument(source + ": column " + col + ": expected a number, got '" + s + "'");
+  }
+}
+
+bool sameKey(const RunRecord& a, const RunRecord& b) { return a.run == b.run && a.controller == b.controller; }
+
+}  // namespace
+
+std::string formatRunLine(const RunRecord& r) {
+  std::ostringstream s;
+  s << r.run << ',' << r.seed << ',' << num(r.load) << ',' << num(r.mean_step) << ',' << r.controller << ','
+    << (r.success ? 1 : 0) << ',' << r.reason << ',' << num(r.fail_time) << ',' << r.fail_step << ','
+    << num(r.fail_value) << ',' << num(r.fail_margin) << ',' << r.steps << ',' << num(r.min_landing_margin) << ','
+    << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
+    << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time);
+  return s.str();
+}
+
+RunRecord parseRunLine(const std::string& line, const std::string& source) {
+  std::vector<std::string> f;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) f.push_back(cell);
+  if (f.size() != runColumns().size())
+    throw std::invalid_argument(source + ": expected " + std::to_string(runColumns().size()) + " columns, got " +
+                                std::to_string(f.size()));
+  RunRecord r;
+  int i = 0;
+  r.run = static_cast<int>(toDouble(f[i++], source, "run"));
+  try {
+    r.seed = std::stoull(f[i++]);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(source + ": column seed: expected an unsigned integer, got '" + f[1] + "'");
+  }
+  r.load = toDouble(f[i++], source, "load");
+  r.mean_step = toDouble(f[i++], source, "mean_step");
+  r.controller = f[i++];
+  r.success = toDouble(f[i++], source, "success") != 0.0;
+  r.reason = f[i++];
+  r.fail_time = toDouble(f[i++], source, "fail_time");
+  r.fail_step = static_cast<int>(toDouble(f[i++], source, "fail_step"));
+  r.fail_value = toDouble(f[i++], source, "fail_value");
+  r.fail_margin = toDouble(f[i++], source, "fail_margin");
+  r.steps = static_cast<int>(toDouble(f[i++], source, "steps"));
+  r.min_landing_margin = toDouble(f[i++], source, "min_landing_margin");
+  r.min_h1 = toDouble(f[i++], source, "min_h1");
+  r.min_h2 = toDouble(f[i++], source, "min_h2");
+  r.min_normal_ratio = toDouble(f[i++], source, "min_normal_ratio");
+  r.max_friction_ratio = toDouble(f[i++], source, "max_friction_ratio");
+  r.max_abs_u = toDouble(f[i++], source, "max_abs_u");
+  r.qp_fallbacks = static_cast<long>(toDouble(f[i++], source, "qp_fallbacks"));
+  r.sim_time = toDouble(f[i++], source, "sim_time");
+  return r;
+}
+
+std::vector<RunRecord> readRuns(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open runs file");
+  std::string line;
+  if (!std::getline(in, line) || line != header())
+    throw std::invalid_argument(path + ": first line must be the runs.csv header '" + header() + "'");
+  std::vector<RunRecord> out;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    out.push_back(parseRunLine(line, path + ":" + std::to_string(n)));
+  }
+  return out;
+}
+
+void CampaignSettings::validate() const {
+  if (runs < 1 || runs > 100000) throw std::invalid_argument("--runs: expected 1..100000, got " + std::to_string(runs));
+  if (jobs < 1 || jobs > 256) throw std::invalid_argument("--jobs: expected 1..256, got " + std::to_string(jobs));
+  if (controllers.empty()) throw std::invalid_argument("--controllers: expected at least one controller");
+  std::set<std::string> seen;
+  for (const auto& c : controllers) {
+    if (c != "nominal" && c != "robust" && c != "clf" && c != "robust-clf")
+      throw std::invalid_argument("--controllers: expected nominal, robust, clf or robust-clf, got '" + c + "'");
+    if (!seen.insert(c).second) throw std::invalid_argument("--controllers: '" + c + "' given twice");
+  }
+  if (out_dir.empty()) throw std::invalid_argument("--out: expected an output directory");
+}
+
+std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records) {
+  std::map<std::string, ControllerSummary> s;
+  for (const auto& r : records) {
+    auto& c = s[r.controller];
+    ++c.runs;
+    if (r.success)
+      ++c.successes;
+    else
+      ++c.failures[r.reason];
+  }
+  for (auto& [name, c] : s) c.success_rate = c.runs ? static_cast<double>(c.successes) / c.runs : 0.0;
+  return s;
+}
+
+namespace {
+
+// Keeps only the complete, parseable records of an interrupted runs.csv and rewrites it (a kill can leave a
+// partial last line). Returns the kept records.
+std::vector<RunRecord> recoverRuns(const fs::path& path) {
+  std::vector<RunRecord> kept;
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  std::stringstream ss(text);
+  std::string line;
+  if (!std::getline(ss, line) || line != header())
+    throw std::invalid_argument(path.string() + ": not a runs.csv file (header mismatch); remove it or drop --resume");
+  std::size_t consumed = line.size() + 1;
+  while (std::getline(ss, line)) {
+    const bool complete = consumed + line.size() < text.size() && text[consumed + line.size()] == '\n';
+    consumed += line.size() + 1;
+    if (!complete || line.empty()) continue;
+    kept.push_back(parseRunLine(line, path.string()));
+  }
+  const fs::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << header() << '\n';
+    for (const auto& r : kept) out << formatRunLine(r) << '\n';
+  }
+  fs::rename(tmp, path);
+  return kept;
+}
+
+std::string campaignIdentity(const CampaignSettings& s, const ExperimentConfig& config) {
+  nlohmann::json j;
+  j["seed"] = s.seed;
+  j["runs"] = s.runs;
+  j["controllers"] = s.controllers;
+  nlohmann::json cfg = nlohmann::json::parse(toJson(config));
+  cfg.erase("source");
+  j["config"] = cfg;
+  return j.dump(2);
+}
+
+// On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
+void progressBar(int done, int total, const std::map<std::string, ControllerSummary>& live, double elapsed) {
+  static const bool tty = ::isatty(::fileno(stderr)) != 0;
+  if (!tty && done != total && (total < 10 || done % (total / 10) != 0)) return;
+  const int width = 30;
+  const int fill = total ? done * width / total : width;
+  std::string bar(fill, '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, tty ? "\r[%s] %d/%d" : "[%s] %d/%d", bar.c_str(), done, total);
+  for (const auto& [name, c] : live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
+  const double eta = done ? elapsed / done * (total - done) : 0.0;
+  std::fprintf(stderr, "  %.0f s, ETA %.0f s   ", elapsed, eta);
+  if (done == total || !tty) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace
+
+CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
+                           const WorkerFactory& factory) {
+  settings.validate();
+  config.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const fs::path dir(settings.out_dir);
+  fs::create_directories(dir);
+  const fs::path runs_path = dir / "runs.csv", id_path = dir / "campaign.json";
+  const std::string identity = campaignIdentity(settings, config);
+
+  std::vector<RunRecord> done;
+  if (settings.resume && fs::exists(runs_path)) {
+    if (fs::exists(id_path)) {
+      std::ifstream in(id_path);
+      std::string prev((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (prev != identity)
+        throw std::invalid_argument(id_path.string() +
+                                    ": --resume with a different seed, run count, controller list or config");
+    }
+    done = recoverRuns(runs_path);
+  } else {
+    std::ofstream out(runs_path, std::ios::trunc);
+    out << header() << '\n';
+  }
+  {
+    std::ofstream out(id_path, std::ios::trunc);
+    out << identity;
+  }
+
+  // Work items: every (run, controller) pair not yet in runs.csv, in run-major order.
+  std::set<std::pair<int, std::string>> have;
+  for (const auto& r : done) have.insert({r.run, r.controller});
+  std::vector<std::pair<RunDraw, std::string>> todo;
+  for (int i = 0; i < settings.runs; ++i) {
+    const RunDraw d = drawRun(settings.seed, i, config);
+    for (const auto& c : settings.controllers)
+      if (!have.count({i, c})) todo.push_back({d, c});
+  }
+
+  CampaignResult result;
+  std::mutex mutex;
+  std::FILE* file = std::fopen(runs_path.c_str(), "a");
+  if (!file) throw std::invalid_argument(runs_path.string() + ": cannot open for appending");
+  std::vector<RunRecord> records = done;
+  auto live = summarise(done);
+  const int total = settings.runs * static_cast<int>(settings.controllers.size());
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  int new_records = 0;
+
+  auto worker = [&] {
+    try {
+      std::unique_ptr<RunWorker> w = factory();
+      while (!stop) {
+        const int k = next.fetch_add(1);
+        if (k >= static_cast<int>(todo.size())) break;
+        RunRecord r = w->run(todo[k].first, todo[k].second);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (stop) break;
+        std::fprintf(file, "%s\n", formatRunLine(r).c_str());
+        std::fflush(file);
+        records.push_back(r);
+        auto& c = live[r.controller];
+        ++c.runs;
+        c.successes += r.success ? 1 : 0;
+        ++new_records;
+        if (settings.progress)
+          progressBar(static_cast<int>(records.size()), total, live,
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        if (settings.stop_after >= 0 && new_records >= settings.stop_after) stop = true;
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = std::min<int>(settings.jobs, std::max<int>(1, static_cast<int>(todo.size())));
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  std::fclose(file);
+  if (error) std::rethrow_exception(error);
+
+  std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) {
+    return a.run != b.run ? a.run < b.run : a.controller < b.controller;
+  });
+  records.erase(std::unique(records.begin(), records.end(), sameKey), records.end());
+  result.records = records;
+  result.controllers = summarise(records);
+  result.new_records = new_records;
+  result.complete = static_cast<int>(records.size()) == total;
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  if (result.complete) {
+    nlohmann::json j;
+    j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+    j["qp_kernel"] = qp::toString(qp::autoKernel());
+    j["seed"] = settings.seed;
+    j["runs"] = settings.runs;
+    j["config"] = nlohmann::json::parse(toJson(config));
+    for (const auto& [name, c] : result.controllers) {
+      auto& o = j["controllers"][name];
+      o["runs"] = c.runs;
+      o["successes"] = c.successes;
+      o["success_rate"] = c.success_rate;
+      o["failures"] = nlohmann::json::object();
+      for (const auto& [reason, n] : c.failures) o["failures"][reason] = n;
+    }
+    std::ofstream out(dir / "summary.json", std::ios::trunc);
+    out << j.dump(2) << '\n';
+  }
+  return result;
+}
+
+}  // namespace rcbf::walking

@@ -1,0 +1,299 @@
+// One stepping-stone run: true plant (loaded RABBIT) under a controller built on the nominal model.
+#include "rcbf/walking/experiment/walk.hpp"
+
+#include "rcbf/control/controller.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/hybrid/simulator.hpp"
+#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/robot/rabbit_system.hpp"
+#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace rcbf::walking {
+
+const char* toString(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::Nominal: return "nominal";
+    case ControllerKind::Robust: return "robust";
+    case ControllerKind::Clf: return "clf";
+    case ControllerKind::RobustClf: return "robust-clf";
+  }
+  return "unknown";
+}
+
+ControllerKind controllerKindFromString(const std::string& name) {
+  if (name == "nominal") return ControllerKind::Nominal;
+  if (name == "robust") return ControllerKind::Robust;
+  if (name == "clf") return ControllerKind::Clf;
+  if (name == "robust-clf") return ControllerKind::RobustClf;
+  throw std::invalid_argument("controller: expected nominal, robust, clf or robust-clf, got '" + name + "'");
+}
+
+bool usesFootstepBarriers(ControllerKind k) { return k == ControllerKind::Nominal || k == ControllerKind::Robust; }
+bool isRobust(ControllerKind k) { return k == ControllerKind::Robust || k == ControllerKind::RobustClf; }
+
+control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
+  control::ControllerSettings s;
+  s.mode = kind == ControllerKind::Robust      ? control::Mode::Robust
+           : kind == ControllerKind::RobustClf ? control::Mode::RobustClf
+                                               : control::Mode::Nominal;
+  s.eps = cfg.controller.eps;
+  s.p = cfg.controller.p;
+  s.p1 = cfg.controller.p1;
+  s.p2 = cfg.controller.p2;
+  control::BarrierSettings b;
+  b.kind = cfg.controller.reciprocal ? control::BarrierKind::Reciprocal : control::BarrierKind::Exponential;
+  b.gamma = cfg.controller.gamma;
+  s.barriers.assign(static_cast<std::size_t>(n_barriers), b);
+  s.viol = true;
+  return s;
+}
+
+RabbitControlSettings rabbitControlSettings(const ExperimentConfig& cfg) {
+  RabbitControlSettings rs;
+  rs.min_normal_fraction = cfg.controller.contact_normal_min;
+  rs.friction = cfg.controller.contact_friction;
+  rs.torque_limit = cfg.controller.torque_limit;
+  return rs;
+}
+
+struct Walker::Impl {
+  ExperimentConfig config;
+  walking::Description description;
+  Rabbit nominal;
+  std::vector<GaitFile> gaits;
+  std::shared_ptr<FootstepStanceBarrier> barrier;
+  // The controllers' dimensions and torque bounds, with the footstep barriers and without (each step builds its
+  // own model on its gait).
+  std::unique_ptr<RabbitControlModel> with_barriers, without_barriers;
+  std::map<ControllerKind, std::unique_ptr<control::Controller>> controllers;
+  std::optional<BoundsFile> bounds;
+
+  explicit Impl(const ExperimentConfig& cfg)
+      : config(cfg),
+        description(walking::loadModel(rcbf::resolveDataPath(cfg.model))),
+        nominal(description, walking::Options{0.0, cfg.load_position, cfg.rotor_inertia}) {
+    config.validate();
+    barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
+    const RabbitControlSettings rs = rabbitControlSettings(config);
+    for (const auto& f : config.gaits.files) gaits.push_back(loadGait(rcbf::resolveDataPath(f)));
+    std::stable_sort(gaits.begin(), gaits.end(), [](const GaitFile& a, const GaitFile& b) {
+      return a.properties.step_length < b.properties.step_length;
+    });
+    with_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
+    with_barriers->addBarrier(barrier);
+    without_barriers = std::make_unique<RabbitControlModel>(nominal, gaits[0].gait, rs);
+  }
+
+  control::Controller& controller(ControllerKind kind) {
+    auto it = controllers.find(kind);
+    if (it != controllers.end()) return *it->second;
+    const RabbitControlModel& m = usesFootstepBarriers(kind) ? *with_barriers : *without_barriers;
+    const control::Dimensions dims = m.dimensions();
+    control::ControllerSettings s = controllerSettings(config, kind, dims.n_barriers);
+    m.applyTorqueBounds(s);
+    control::UncertaintyBounds b = control::UncertaintyBounds::zero(dims);
+    if (isRobust(kind)) {
+      if (!bounds) bounds = loadBoundsFile(rcbf::resolveDataPath(config.bounds));
+      b = boundsFor(*bounds, dims);
+    }
+    auto c = std::make_unique<control::Controller>(dims, s, b);
+    return *controllers.emplace(kind, std::move(c)).first->second;
+  }
+
+  int selectGait(double distance) const {
+    int best = 0;
+    for (int i = 1; i < static_cast<int>(gaits.size()); ++i)
+      if (std::abs(gaits[i].properties.step_length - distance) <
+          std::abs(gaits[best].properties.step_length - distance))
+        best = i;
+    return best;
+  }
+
+  // The gait for a step of `distance`: the library gait closest to it, or (library of >= 2 gaits of one degree,
+  // sorted by step length) the linear blend of the two neighbours' Bezier coefficients and phase range.
+  Gait gaitFor(double distance, double& dtheta_plus) const {
+    const int n = static_cast<int>(gaits.size());
+    int lo = -1;
+    for (int i = 0; i + 1 < n; ++i)
+      if (gaits[i].properties.step_length <= distance && distance <= gaits[i + 1].properties.step_length) lo = i;
+    if (lo < 0 || gaits[lo].gait.degree() != gaits[lo + 1].gait.degree()) {
+      const GaitFile& g = gaits[static_cast<std::size_t>(selectGait(distance))];
+      dtheta_plus = g.properties.dtheta_plus;
+      return g.gait;
+    }
+    const GaitFile& a = gaits[static_cast<std::size_t>(lo)];
+    const GaitFile& b = gaits[static_cast<std::size_t>(lo + 1)];
+    const double l = (distance - a.properties.step_length) / (b.properties.step_length - a.properties.step_length);
+    Gait g = a.gait;
+    g.alpha = (1.0 - l) * a.gait.alpha + l * b.gait.alpha;
+    g.phase.theta_plus = (1.0 - l) * a.gait.phase.theta_plus + l * b.gait.phase.theta_plus;
+    g.phase.theta_minus = (1.0 - l) * a.gait.phase.theta_minus + l * b.gait.phase.theta_minus;
+    dtheta_plus = (1.0 - l) * a.properties.dtheta_plus + l * b.properties.dtheta_plus;
+    return g;
+  }
+
+};
+
+Walker::Walker(const ExperimentConfig& config) : impl_(std::make_unique<Impl>(config)) {}
+Walker::~Walker() = default;
+Walker::Walker(Walker&&) noexcept = default;
+Walker& Walker::operator=(Walker&&) noexcept = default;
+const ExperimentConfig& Walker::config() const { return impl_->config; }
+const std::vector<GaitFile>& Walker::gaits() const { return impl_->gaits; }
+const Rabbit& Walker::nominal() const { return impl_->nominal; }
+int Walker::selectGait(double distance) const { return impl_->selectGait(distance); }
+void Walker::setBounds(const BoundsFile& bounds) {
+  impl_->bounds = bounds;
+  impl_->controllers.clear();
+}
+
+namespace {
+
+// The sampled feedback: evaluates the active nominal model, runs the QP controller.
+class Feedback final : public hybrid::Controller {
+ public:
+  Feedback(control::Controller& c, const control::Dimensions& dims) : ctrl_(c), terms_(dims) {}
+  void setModel(const RabbitControlModel* m) { model_ = m; }
+  Eigen::VectorXd compute(double, const Eigen::VectorXd& x) override {
+    model_->evaluate(x, terms_);
+    last_ = &ctrl_.compute(terms_);
+    if (last_->fallback != control::Fallback::None) ++fallbacks;
+    if (on_step) on_step(ctrl_);
+    return last_->u;
+  }
+  const control::ControlResult* last() const { return last_; }
+  long fallbacks = 0;
+  std::function<void(const control::Controller&)> on_step;
+
+ private:
+  control::Controller& ctrl_;
+  control::AffineTerms terms_;
+  const RabbitControlModel* model_ = nullptr;
+  const control::ControlResult* last_ = nullptr;
+};
+
+}  // namespace
+
+WalkResult Walker::walk(const WalkOptions& options) {
+  Impl& I = *impl_;
+  const auto wall0 = std::chrono::steady_clock::now();
+  if (!(options.load >= 0.0 && options.load <= 100.0))
+    throw std::invalid_argument("load: expected a value in [0, 100] kg, got " + std::to_string(options.load));
+  WalkResult res;
+  res.options = options;
+  res.terrain = makeTerrain(I.config.terrain, options.seed);
+  const Rabbit truth(I.description, walking::Options{options.load, I.config.load_position, I.config.rotor_inertia});
+  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
+  const bool barriers = usesFootstepBarriers(options.controller);
+  // A fresh controller per walk: its QP warm start must not carry over from the previous run, so that a run's
+  // result does not depend on which runs the same worker did before (campaign results identical for any J).
+  I.controllers.erase(options.controller);
+  control::Controller& ctrl = I.controller(options.controller);
+  Feedback feedback(ctrl, (barriers ? I.with_barriers : I.without_barriers)->dimensions());
+  feedback.on_step = options.on_control_step;
+
+  int gait = 0;
+  double dtheta_plus = 0.0;
+  std::unique_ptr<RabbitControlModel> step_model;
+  // A step's gait: the library gait (or blend) for the distance to the next stone; after an impact, started at
+  // the post-impact state x+ when config.controller.post_impact_correction.
+  auto beginStep = [&](const Vec10* x_plus) {
+    const int target = monitor.stepsDone() + 1;
+    if (target > res.terrain.steps()) return;
+    const double distance = res.terrain.stones[static_cast<std::size_t>(target)].center - monitor.stanceX();
+    gait = I.selectGait(distance);
+    res.gait_per_step.push_back(gait);
+    I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
+    Gait step_gait = I.gaitFor(distance, dtheta_plus);
+    if (x_plus && I.config.controller.post_impact_correction) startGaitAt(step_gait, *x_plus);
+    res.step_gaits.push_back(step_gait);
+    step_model = std::make_unique<RabbitControlModel>(I.nominal, step_gait, rabbitControlSettings(I.config));
+    if (barriers) step_model->addBarrier(I.barrier);
+    feedback.setModel(step_model.get());
+  };
+  beginStep(nullptr);
+
+  // Start on the first step's gait surface, just after an impact, at its phase velocity.
+  const Vec10 x0 = surfaceState(step_model->gait(), step_model->gait().phase.theta_plus, dtheta_plus);
+
+  struct Obs final : hybrid::Observer {
+    WalkMonitor& monitor;
+    std::function<void(const Vec10*)> begin;
+    Obs(WalkMonitor& m, std::function<void(const Vec10*)> b) : monitor(m), begin(std::move(b)) {}
+    void onEvent(const hybrid::Event& e) override {
+      if (!monitor.impact(e.t, Vec10(e.x_minus))) return;
+      const Vec10 x_plus = e.reset.x_plus;
+      begin(&x_plus);
+    }
+  } observer(monitor, beginStep);
+
+  RabbitSystemSettings plant_settings;
+  plant_settings.impact.friction = I.config.failure.friction;
+  RabbitSystem plant(truth, plant_settings);
+  hybrid::SimulationSettings ss;
+  ss.t_final = I.config.failure.time_limit;
+  ss.control_period = I.config.control_period;
+  ss.rtol = 1e-8;
+  ss.atol = 1e-9;
+  ss.max_events = res.terrain.steps() + 1;
+  hybrid::Simulator sim(plant, ss);
+
+  RabbitWorkspace record_ws(truth);
+  auto terminal = [&](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u) -> std::optional<std::string> {
+    if (monitor.failure()) return monitor.failure()->detail;
+    if (monitor.finished()) return std::string("finished");
+    const Vec10 xs = x;
+    const Vec4 us = u;
+    const bool ok = monitor.sample(t, xs, us);
+    if (options.record) {
+      WalkSample s;
+      s.t = t;
+      s.step = monitor.stepsDone();
+      s.gait = gait;
+      s.stance_x = monitor.stanceX();
+      s.x = xs;
+      s.u = us;
+      s.lambda = monitor.lastContact();
+      s.footstep = monitor.footstep(xs);
+      s.swing = swingFoot(truth, record_ws, xs).p;
+      const control::ControlResult* r = feedback.last();
+      s.V = r ? r->V : 0.0;
+      s.fallback = r ? static_cast<int>(r->fallback) : 0;
+      res.trajectory.push_back(s);
+    }
+    if (!ok) return monitor.failure()->detail;
+    return std::nullopt;
+  };
+
+  const hybrid::SimulationResult sr = sim.run(0.0, x0, feedback, &observer, terminal);
+  res.sim_time = sr.t_end;
+  res.control_steps = sr.samples;
+  res.qp_fallbacks = feedback.fallbacks;
+  if (!monitor.failure() && !monitor.finished()) {
+    if (sr.reason == hybrid::StopReason::IntegratorFailure)
+      monitor.fail({FailureReason::Simulation, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
+    else if (sr.reason == hybrid::StopReason::InvalidReset)
+      monitor.fail({FailureReason::InvalidImpact, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
+    else
+      monitor.fail({FailureReason::TimeLimit, sr.t_end, monitor.stepsDone(), sr.t_end, I.config.failure.time_limit,
+                    -static_cast<double>(res.terrain.steps() - monitor.stepsDone()),
+                    std::to_string(monitor.stepsDone()) + " of " + std::to_string(res.terrain.steps()) +
+                        " steps in " + std::to_string(I.config.failure.time_limit) + " s"});
+  }
+  res.failure = monitor.failure();
+  res.success = !res.failure.has_value();
+  res.landings = monitor.landings();
+  res.extremes = monitor.extremes();
+  res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace rcbf::walking

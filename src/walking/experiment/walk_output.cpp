@@ -1,0 +1,154 @@
+// Files of one stepping-stone run and the campaign's walk workers.
+#include "rcbf/walking/experiment/walk_output.hpp"
+
+#include "rcbf/hybrid/csv_writer.hpp"
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/version.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rcbf::walking {
+
+void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity, const std::string& path) {
+  std::vector<std::string> cols{"t", "step", "gait", "stance_x"};
+  for (const char* n : kCoordinateNames) cols.push_back(n);
+  for (const char* n : kCoordinateNames) cols.push_back(std::string("d") + n);
+  for (const char* n : {"u31", "u32", "u41", "u42"}) cols.push_back(n);
+  for (const char* n : {"F", "N", "N_over_mg", "F_over_N", "swing_x", "swing_z", "g1", "g2", "g3", "h1", "h2", "h3", "V",
+                        "fallback"})
+    cols.push_back(n);
+  hybrid::CsvWriter csv(path, cols);
+  const double mg = nominal_mass * gravity;
+  for (const auto& s : r.trajectory) {
+    csv.add(s.t).add(s.step).add(s.gait).add(s.stance_x);
+    csv.add(Eigen::VectorXd(s.x)).add(Eigen::VectorXd(s.u));
+    csv.add(s.lambda[0]).add(s.lambda[1]).add(s.lambda[1] / mg).add(s.lambda[0] / s.lambda[1]);
+    csv.add(s.swing[0]).add(s.swing[1]);
+    csv.add(s.footstep.g1).add(s.footstep.g2).add(s.footstep.g3);
+    csv.add(s.footstep.h1).add(s.footstep.h2).add(s.footstep.h3).add(s.V).add(s.fallback);
+    csv.endRow();
+  }
+}
+
+void writeImpactsCsv(const WalkResult& r, const std::string& path) {
+  hybrid::CsvWriter csv(path, {"step", "t", "foot_x", "stone_lo", "stone_hi", "step_length", "margin", "inside",
+                               "impact_valid", "gait"});
+  for (const auto& l : r.landings) {
+    const int g = l.step - 1 < static_cast<int>(r.gait_per_step.size()) ? r.gait_per_step[l.step - 1] : -1;
+    csv.add(l.step).add(l.t).add(l.foot_x).add(l.stone_lo).add(l.stone_hi).add(l.step_length).add(l.margin);
+    csv.add(l.inside ? 1.0 : 0.0).add(l.impact_valid ? 1.0 : 0.0).add(g);
+    csv.endRow();
+  }
+}
+
+namespace {
+double finiteOr(double v, double alt) { return std::isfinite(v) && std::abs(v) < 1e299 ? v : alt; }
+}  // namespace
+
+std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
+  nlohmann::json j;
+  j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+  j["qp_kernel"] = qp::toString(qp::autoKernel());  // the controllers' QPs agree across kernels to round-off only
+  j["controller"] = toString(r.options.controller);
+  j["seed"] = r.options.seed;
+  j["load_kg"] = r.options.load;
+  j["model_options"] = {{"load_mass", r.options.load},
+                        {"load_position", config.load_position ? nlohmann::json(*config.load_position)
+                                                               : nlohmann::json("torso_com")},
+                        {"rotor_inertia", config.rotor_inertia},
+                        {"nominal_model", "32 kg, no load"}};
+  j["success"] = r.success;
+  if (r.failure) {
+    const Failure& f = *r.failure;
+    j["failure"] = {{"reason", toString(f.reason)}, {"time", f.t},        {"step", f.step},
+                    {"value", f.value},             {"limit", f.limit},   {"margin", f.margin},
+                    {"detail", f.detail}};
+  } else {
+    j["failure"] = nullptr;
+  }
+  j["steps"] = r.landings.size();
+  j["landings"] = nlohmann::json::array();
+  for (const auto& l : r.landings)
+    j["landings"].push_back({{"step", l.step},
+                             {"t", l.t},
+                             {"foot_x", l.foot_x},
+                             {"stone", {l.stone_lo, l.stone_hi}},
+                             {"step_length", l.step_length},
+                             {"margin", l.margin},
+                             {"inside", l.inside},
+                             {"impact_valid", l.impact_valid}});
+  j["stones"] = nlohmann::json::array();
+  for (const auto& s : r.terrain.stones) j["stones"].push_back({{"center", s.center}, {"width", s.width}});
+  j["gait_per_step"] = r.gait_per_step;
+  const RunExtremes& e = r.extremes;
+  j["min_h1"] = finiteOr(e.min_h1, 0.0);
+  j["min_h2"] = finiteOr(e.min_h2, 0.0);
+  j["min_h3"] = finiteOr(e.min_h3, 0.0);
+  j["min_g3"] = finiteOr(e.min_g3, 0.0);
+  j["min_g1"] = finiteOr(e.min_g1, 0.0);
+  j["min_g2"] = finiteOr(e.min_g2, 0.0);
+  j["min_normal_ratio"] = finiteOr(e.min_normal_ratio, 0.0);
+  j["max_friction_ratio"] = e.max_friction_ratio;
+  j["max_abs_u"] = e.max_abs_u;
+  j["qp_fallbacks"] = r.qp_fallbacks;
+  j["control_steps"] = r.control_steps;
+  j["sim_time"] = r.sim_time;
+  j["wall_time"] = r.wall_time;
+  j["config"] = nlohmann::json::parse(toJson(config));
+  return j.dump(2);
+}
+
+RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
+  RunRecord rec;
+  rec.run = d.index;
+  rec.seed = d.seed;
+  rec.load = d.load;
+  rec.mean_step = r.terrain.meanStepLength();
+  rec.controller = toString(r.options.controller);
+  rec.success = r.success;
+  if (r.failure) {
+    rec.reason = toString(r.failure->reason);
+    rec.fail_time = r.failure->t;
+    rec.fail_step = r.failure->step;
+    rec.fail_value = r.failure->value;
+    rec.fail_margin = r.failure->margin;
+  }
+  rec.steps = static_cast<int>(r.landings.size());
+  double m = r.landings.empty() ? 0.0 : 1e300;
+  for (const auto& l : r.landings) m = std::min(m, l.margin);
+  rec.min_landing_margin = m;
+  rec.min_h1 = finiteOr(r.extremes.min_h1, 0.0);
+  rec.min_h2 = std::min(finiteOr(r.extremes.min_h2, 0.0), finiteOr(r.extremes.min_h3, 0.0));
+  rec.min_normal_ratio = finiteOr(r.extremes.min_normal_ratio, 0.0);
+  rec.max_friction_ratio = r.extremes.max_friction_ratio;
+  rec.max_abs_u = r.extremes.max_abs_u;
+  rec.qp_fallbacks = r.qp_fallbacks;
+  rec.sim_time = r.sim_time;
+  return rec;
+}
+
+namespace {
+class WalkWorker final : public RunWorker {
+ public:
+  explicit WalkWorker(const ExperimentConfig& c) : walker_(c) {}
+  RunRecord run(const RunDraw& d, const std::string& controller) override {
+    WalkOptions o;
+    o.controller = controllerKindFromString(controller);
+    o.load = d.load;
+    o.seed = d.seed;
+    return toRunRecord(walker_.walk(o), d);
+  }
+
+ private:
+  Walker walker_;
+};
+}  // namespace
+
+WorkerFactory walkWorkers(const ExperimentConfig& config) {
+  return [config] { return std::make_unique<WalkWorker>(config); };
+}
+
+}  // namespace rcbf::walking

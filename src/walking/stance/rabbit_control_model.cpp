@@ -1,0 +1,98 @@
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
+
+#include "rcbf/control/controller.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace rcbf::walking {
+
+RabbitControlModel::RabbitControlModel(const Rabbit& nominal, const Gait& gait, const RabbitControlSettings& settings)
+    : rabbit_(nominal),
+      gait_(gait),
+      settings_(settings),
+      limits_(walking::contactLimits(nominal, settings.min_normal_fraction, settings.friction)),
+      ws_(nominal) {
+  validateGait(gait_);
+  if (!(settings.torque_limit > 0.0))
+    throw std::invalid_argument("rabbit control model: torque_limit must be > 0 N m, got " +
+                                std::to_string(settings.torque_limit));
+  ctx_.outputs = &outputs_;
+  ctx_.swing.J.setZero(2, kNq);
+  ctx_.swing.Dinv_B.setZero(kNq, kNu);
+  ctx_.swing.Dinv_H.setZero(kNq);
+}
+
+void RabbitControlModel::addBarrier(std::shared_ptr<const StanceBarrier> barrier) {
+  if (!barrier) throw std::invalid_argument("rabbit control model: addBarrier: null barrier");
+  if (barrier->count() < 0) throw std::invalid_argument("rabbit control model: addBarrier: count() < 0");
+  barrier_rows_ += barrier->count();
+  barriers_.push_back(std::move(barrier));
+}
+
+std::vector<std::string> RabbitControlModel::barrierNames() const {
+  std::vector<std::string> names;
+  for (const auto& b : barriers_)
+    for (int i = 0; i < b->count(); ++i) names.push_back(b->name(i));
+  return names;
+}
+
+control::Dimensions RabbitControlModel::dimensions() const {
+  control::Dimensions d;
+  d.n_state = kNx;
+  d.n_outputs = kNu;
+  d.n_inputs = kNu;
+  d.n_barriers = barrier_rows_;
+  d.n_constraints = settings_.contact_constraints ? 3 : 0;
+  return d;
+}
+
+void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms& out) const {
+  evaluate(x, out, ctx_);
+}
+
+void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms& out, StanceContext& ctx) const {
+  if (x.size() != kNx)
+    throw std::invalid_argument("rabbit control model: state must have length 10, got " + std::to_string(x.size()));
+  const Vec10 xs = x;
+  const Vec5 q = xs.head<5>(), dq = xs.tail<5>();
+  // One pinned-dynamics evaluation and one factorisation of D for the outputs and the barriers.
+  pinnedDynamics(rabbit_, ws_, q, dq);
+  const Eigen::LDLT<Mat5> ldlt(ws_.D);
+  ctx.swing.Dinv_B = ldlt.solve(inputMatrix());
+  ctx.swing.Dinv_H = ldlt.solve(ws_.H);
+  outputDynamicsFromSolved(gait_, q, dq, ctx.swing.Dinv_B, ctx.swing.Dinv_H, outputs_);
+  out.y = outputs_.y;
+  out.dy = outputs_.dy;
+  out.Lf2y = outputs_.Lf2y;
+  out.LgLfy = outputs_.LgLfy;
+  if (!barriers_.empty()) {
+    ctx.q = q;
+    ctx.dq = dq;
+    ctx.outputs = &outputs_;
+    const SwingFoot sf = swingFoot(rabbit_, ws_, xs);
+    ctx.swing.r = sf.p;
+    ctx.swing.r_dot = sf.v;
+    ctx.swing.J = sf.J;
+    ctx.swing.Jdot_dq = sf.Jdot_dq;
+  }
+  if (settings_.contact_constraints) {
+    const ContactRows rows = contactRows(groundReaction(rabbit_, ws_, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_);
+    out.Acu = rows.A;
+    out.bcu = rows.b;
+  }
+  if (barriers_.empty()) return;
+  int row = 0;
+  for (const auto& b : barriers_) {
+    const int n = b->count();
+    b->evaluate(ctx, out.h.segment(row, n), out.Lfh.segment(row, n), out.Lgh.middleRows(row, n));
+    row += n;
+  }
+}
+
+void RabbitControlModel::applyTorqueBounds(control::ControllerSettings& settings) const {
+  settings.u_min = Eigen::VectorXd::Constant(kNu, -settings_.torque_limit);
+  settings.u_max = Eigen::VectorXd::Constant(kNu, settings_.torque_limit);
+}
+
+}  // namespace rcbf::walking

@@ -1,0 +1,163 @@
+// Campaign machinery with a cheap deterministic worker: draws, J-independence, resume, partial-line recovery,
+// summary counts. (The real walking pipeline is exercised by tests/apps/test_cli_campaign.cpp.)
+#include "../../common/data_root.hpp"
+#include "../../common/files.hpp"
+#include "rcbf/walking/experiment/campaign.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+using namespace rcbf::walking;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A stand-in for a walk: the outcome is a fixed function of the draw, the thread it runs on does not matter.
+class FakeWorker : public RunWorker {
+ public:
+  RunRecord run(const RunDraw& d, const std::string& controller) override {
+    RunRecord r;
+    r.run = d.index;
+    r.seed = d.seed;
+    r.load = d.load;
+    r.mean_step = makeTerrain({}, d.seed).meanStepLength();
+    r.controller = controller;
+    r.success = controller == "robust" ? d.load < 14.0 : d.load < 6.0;
+    r.reason = r.success ? "none" : (controller == "robust" ? "friction" : "outside_stone");
+    r.min_h1 = d.load * 0.1;
+    r.sim_time = 1.0 / 3.0;
+    return r;
+  }
+};
+
+WorkerFactory fake() {
+  return [] { return std::make_unique<FakeWorker>(); };
+}
+
+fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_campaign_", name); }
+using rcbf::testing::sortedLines;
+
+}  // namespace
+
+TEST(Campaign, DrawsAreDeterministicAndInTheLoadRange) {
+  const ExperimentConfig cfg;
+  double lo = 100, hi = 0;
+  std::set<std::uint64_t> seeds;
+  for (int i = 0; i < 1000; ++i) {
+    const RunDraw d = drawRun(7, i, cfg);
+    EXPECT_EQ(d.seed, drawRun(7, i, cfg).seed);
+    EXPECT_EQ(d.load, drawRun(7, i, cfg).load);
+    lo = std::min(lo, d.load);
+    hi = std::max(hi, d.load);
+    seeds.insert(d.seed);
+  }
+  EXPECT_GE(lo, 5.0);
+  EXPECT_LT(hi, 15.0);
+  EXPECT_LT(lo, 5.1);
+  EXPECT_GT(hi, 14.9);
+  EXPECT_EQ(seeds.size(), 1000u);
+  EXPECT_NE(drawRun(7, 0, cfg).seed, drawRun(8, 0, cfg).seed);
+}
+
+TEST(Campaign, RunLineRoundTripsExactly) {
+  RunRecord r = FakeWorker().run(drawRun(3, 5, ExperimentConfig()), "robust");
+  r.fail_margin = -0.0123456789012345;
+  r.qp_fallbacks = 17;
+  const RunRecord s = parseRunLine(formatRunLine(r), "line");
+  EXPECT_EQ(formatRunLine(s), formatRunLine(r));
+  EXPECT_EQ(s.seed, r.seed);
+  EXPECT_EQ(s.load, r.load);
+  EXPECT_EQ(s.fail_margin, r.fail_margin);
+  EXPECT_THROW(parseRunLine("1,2,3", "bad"), std::invalid_argument);
+}
+
+TEST(Campaign, ResultsDoNotDependOnTheNumberOfJobs) {
+  const ExperimentConfig cfg;
+  CampaignSettings s;
+  s.runs = 40;
+  s.seed = 11;
+  s.progress = false;
+  s.out_dir = tempDir("j1").string();
+  s.jobs = 1;
+  const CampaignResult a = runCampaign(s, cfg, fake());
+  s.out_dir = tempDir("j2").string();
+  s.jobs = 2;
+  const CampaignResult b = runCampaign(s, cfg, fake());
+  ASSERT_TRUE(a.complete && b.complete);
+  EXPECT_EQ(a.records.size(), 80u);
+  EXPECT_EQ(sortedLines(fs::temp_directory_path() / "rcbf_test_campaign_j1" / "runs.csv"),
+            sortedLines(fs::path(s.out_dir) / "runs.csv"));
+  std::ifstream ja(fs::temp_directory_path() / "rcbf_test_campaign_j1" / "summary.json");
+  std::ifstream jb(fs::path(s.out_dir) / "summary.json");
+  const auto sa = nlohmann::json::parse(ja), sb = nlohmann::json::parse(jb);
+  EXPECT_EQ(sa["controllers"], sb["controllers"]);
+  // Summary counts agree with the records.
+  int robust_ok = 0;
+  for (const auto& r : a.records) robust_ok += r.controller == "robust" && r.success;
+  EXPECT_EQ(sa["controllers"]["robust"]["successes"].get<int>(), robust_ok);
+  EXPECT_EQ(sa["controllers"]["robust"]["success_rate"].get<double>(), robust_ok / 40.0);
+  const int nominal_fail = 40 - sa["controllers"]["nominal"]["successes"].get<int>();
+  EXPECT_EQ(sa["controllers"]["nominal"]["failures"]["outside_stone"].get<int>(), nominal_fail);
+}
+
+TEST(Campaign, ResumeAfterAnInterruptionGivesTheSameResults) {
+  const ExperimentConfig cfg;
+  CampaignSettings s;
+  s.runs = 30;
+  s.seed = 5;
+  s.jobs = 2;
+  s.progress = false;
+  s.out_dir = tempDir("full").string();
+  const CampaignResult full = runCampaign(s, cfg, fake());
+
+  s.out_dir = tempDir("resumed").string();
+  s.stop_after = 13;
+  const CampaignResult part = runCampaign(s, cfg, fake());
+  EXPECT_FALSE(part.complete);
+  EXPECT_EQ(part.new_records, 13);
+  EXPECT_FALSE(fs::exists(fs::path(s.out_dir) / "summary.json"));
+  // Simulate a kill in the middle of a write: a partial last line.
+  { std::ofstream(fs::path(s.out_dir) / "runs.csv", std::ios::app) << "14,123,7.5,0.4"; }
+  s.stop_after = -1;
+  s.resume = true;
+  const CampaignResult rest = runCampaign(s, cfg, fake());
+  EXPECT_TRUE(rest.complete);
+  EXPECT_EQ(rest.new_records, 60 - 13);
+  EXPECT_EQ(sortedLines(fs::path(s.out_dir) / "runs.csv"), sortedLines(fs::temp_directory_path() / "rcbf_test_campaign_full" / "runs.csv"));
+  ASSERT_EQ(rest.records.size(), full.records.size());
+  for (std::size_t i = 0; i < full.records.size(); ++i)
+    EXPECT_EQ(formatRunLine(rest.records[i]), formatRunLine(full.records[i]));
+}
+
+TEST(Campaign, ResumeRefusesADifferentCampaign) {
+  const ExperimentConfig cfg;
+  CampaignSettings s;
+  s.runs = 4;
+  s.seed = 1;
+  s.progress = false;
+  s.out_dir = tempDir("other").string();
+  runCampaign(s, cfg, fake());
+  s.seed = 2;
+  s.resume = true;
+  EXPECT_THROW(runCampaign(s, cfg, fake()), std::invalid_argument);
+}
+
+TEST(Campaign, BadSettingsAreRejected) {
+  CampaignSettings s;
+  s.out_dir = tempDir("bad").string();
+  s.jobs = 0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s.jobs = 1;
+  s.controllers = {"robust", "magic"};
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s.controllers = {"robust", "robust"};
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+  s.controllers = {"robust"};
+  s.runs = 0;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+}
