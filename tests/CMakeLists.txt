@@ -7,3 +7,16 @@ if(TARGET test_apps)
   add_dependencies(test_apps rcbf_cli)
 endif()
 
+# The include graph against the layer table, and the CMake targets' declared dependencies against it.
+# (a Python 3 script, standard library only: Debian's /usr/bin/python3 when there is one)
+find_program(RCBF_SCRIPT_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(RCBF_SCRIPT_PYTHON NAMES python3 REQUIRED)
+add_test(NAME check_layers
+  COMMAND ${RCBF_SCRIPT_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/check-layers --root ${CMAKE_SOURCE_DIR}
+    --declared ${CMAKE_BINARY_DIR}/layers-declared.txt --docs ${CMAKE_SOURCE_DIR}/DEVELOPERS.md)
+set_tests_properties(check_layers PROPERTIES LABELS layers)
+# The script fails where it must (forbidden includes, unneeded or undeclared dependencies, ...) on temp copies.
+add_test(NAME check_layers_fails
+  COMMAND ${RCBF_SCRIPT_PYTHON} -m unittest -v test_check_layers
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
+set_tests_properties(check_layers_fails PROPERTIES LABELS layers)
