@@ -46,7 +46,7 @@ struct GaitChoice {
   std::vector<std::string> files{"gaits/library/rabbit_0.30.yaml", "gaits/library/rabbit_0.35.yaml",
                                  "gaits/library/rabbit_0.40.yaml", "gaits/library/rabbit_0.45.yaml",
                                  "gaits/library/rabbit_0.50.yaml", "gaits/library/rabbit_0.55.yaml",
-                                 "gaits/library/rabbit_0.60.yaml"};  // relative paths: to the source tree
+                                 "gaits/library/rabbit_0.60.yaml"};  // resolved by rcbf::resolveDataPath
 };
 
 struct ExperimentConfig {

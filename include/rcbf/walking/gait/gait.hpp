@@ -69,7 +69,7 @@ GaitFile parseGait(const std::string& yaml_text, const std::string& source);
 std::string gaitToYaml(const GaitFile& file);
 void saveGait(const GaitFile& file, const std::string& path);
 
-// The default gait of the source tree: gaits/rabbit_0.45.yaml.
+// The default gait: gaits/rabbit_0.45.yaml of the data folder (rcbf::dataPath).
 std::string defaultGaitPath();
 
 }  // namespace rcbf::walking
