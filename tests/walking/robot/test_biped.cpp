@@ -1,5 +1,7 @@
-// The biped tree: geometry of the zero configuration, the torso load and the reflected rotor inertia.
+// The biped tree: geometry of the zero configuration, the torso load and the reflected rotor inertia; and
+// makeBiped of models/rabbit.yaml is the five-link tree the model layer's tests build by hand.
 #include "../../common/data_root.hpp"
+#include "../../model/five_link_tree.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 
 #include <gtest/gtest.h>
@@ -61,6 +63,30 @@ TEST(Biped, RotorInertiaOnTheFourLegJointDiagonals) {
   Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(7, 7);
   for (int j = 3; j < 7; ++j) expected(j, j) = 50.0 * 50.0 * 3.32e-4;
   EXPECT_LE((dM - expected).cwiseAbs().maxCoeff(), 1e-14);
+}
+
+TEST(Biped, IsTheTreeOfTheModelTests) {
+  namespace mt = rcbf::model::testing;
+  for (const double load : {0.0, 15.0}) {
+    for (const bool rotor : {false, true}) {
+      Options o;
+      o.load_mass = load;
+      o.rotor_inertia = rotor;
+      const Planar a = makeBiped(rabbit(), o), b = mt::fiveLinkTree({load, rotor});
+      ASSERT_EQ(a.nq(), b.nq());
+      Workspace wa(a), wb(b);
+      for (int k = 0; k < 5; ++k) {
+        const Eigen::VectorXd q = Eigen::VectorXd::LinSpaced(7, -0.5 + 0.1 * k, 0.7 - 0.2 * k);
+        const Eigen::VectorXd v = Eigen::VectorXd::LinSpaced(7, 1.0 - 0.3 * k, -0.8 + 0.1 * k);
+        EXPECT_LE((massMatrix(a, wa, q) - massMatrix(b, wb, q)).cwiseAbs().maxCoeff(), 1e-12) << load << rotor;
+        EXPECT_LE((biasForces(a, wa, q, v) - biasForces(b, wb, q, v)).cwiseAbs().maxCoeff(), 1e-12) << load << rotor;
+        for (const char* point : {biped::kFoot1, biped::kFoot2, biped::kTorsoTop, biped::kKnee2})
+          EXPECT_LE(
+              (pointPosition(a, wa, q, a.pointIndex(point)) - pointPosition(b, wb, q, b.pointIndex(point))).norm(),
+              1e-15);
+      }
+    }
+  }
 }
 
 TEST(Biped, BadOptionsAreRejected) {
