@@ -2,7 +2,7 @@
 // Dense dual active-set QP solver (Goldfarb-Idnani, 1983) for the small QPs of the control loop.
 // H = L L' once per solve; GI runs in the whitened variables v = L'(x - x0), where all rows and bounds have the
 // normals [A; C; I] L^-T (formed once per solve). The active normals are kept as Q1 R (orthonormal Q1, n x q):
-// a constraint enters by Gram-Schmidt against Q1, one leaves by Givens rotations. Equalities enter first and
+// a constraint enters by Gram-Schmidt against Q1, one leaves by plane reflections. Equalities enter first and
 // never leave; two-sided rows and bounds are one-sided constraints on whichever side is violated.
 #include "rcbf/qp/problem.hpp"
 
