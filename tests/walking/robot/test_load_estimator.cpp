@@ -1,9 +1,8 @@
-// The online load estimate of the adaptive controller (load_estimator.hpp): exact on exact accelerations, within
-// round-off of the midpoint rule on a simulated stance, and the regressor against an independent evaluation
-// (the loaded model's inverse dynamics).
+// The online load estimate of the adaptive controller (load_estimator.hpp): the regressor against an independent
+// evaluation (the loaded model's inverse dynamics), exact recovery from exact accelerations, the clamp. Its
+// convergence on a simulated walk: tests/walking/experiment/test_adaptive.cpp.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/walk.hpp"
 #include "rcbf/walking/robot/load_estimator.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 
@@ -96,28 +95,6 @@ TEST(LoadEstimator, ClampsToTheDeclaredRange) {
   e = est.estimate(0.0, 20.0);
   EXPECT_EQ(e.mass, 20.0);
   EXPECT_NEAR(e.phi(0), 25.0, 1e-6);
-}
-
-// On the simulated walk (the true plant, sampled at 1 kHz, ddq by the midpoint rule) the adaptive controller's
-// estimate of a 12 kg load at 0.5 m is within 1 % after the first 150 ms and at every later gait choice.
-TEST(LoadEstimator, ConvergesWithinTheFirstStepOfAWalk) {
-  ExperimentConfig c = loadExperimentConfig(rcbf::resolveDataPath("config/experiment.yaml"));
-  c.load_position = 0.5;
-  Walker w(c);
-  WalkOptions o;
-  o.controller = ControllerKind::Adaptive;
-  o.load = 12.0;
-  o.seed = 3;
-  const WalkResult r = w.walk(o);
-  ASSERT_GE(r.load_choices.size(), 3u);
-  EXPECT_EQ(r.load_choices[0].samples, 0);
-  EXPECT_EQ(r.load_choices[0].mass, c.load_min);  // the design load: the lightest of the set
-  for (std::size_t k = 1; k < r.load_choices.size(); ++k) {
-    EXPECT_NEAR(r.load_choices[k].mass, 12.0, 0.12) << "choice " << k;
-    EXPECT_NEAR(r.load_choices[k].position, 0.5, 0.005) << "choice " << k;
-  }
-  EXPECT_NEAR(r.load_choices[1].t, c.adaptive.estimate_after, 1e-9);
-  EXPECT_TRUE(r.success) << (r.failure ? r.failure->detail : "");
 }
 
 }  // namespace
