@@ -15,8 +15,11 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
     bool quiet = false;
   };
   auto args = std::make_shared<Args>();
-  auto* sub = app.add_subcommand("bounds", "Estimate the uncertainty bounds (loads 0..load-max kg) over walking states");
-  sub->add_option("--load-max", args->s.load_max, "largest torso load of the model family (kg)")->capture_default_str();
+  auto* sub = app.add_subcommand("bounds", "Estimate the uncertainty bounds over walking states of the config's uncertainty set (paper's set: loads "
+                                         "0..load-max kg at the torso COM), with a coverage check on held-out draws");
+  auto* load_max = sub->add_option("--load-max", args->s.load_max,
+                                   "largest torso load of the model family (kg; default: the config's load max)")
+                       ->capture_default_str();
   sub->add_option("--load-steps", args->s.load_steps, "loads 0, load-max/n, ..., load-max")->capture_default_str();
   sub->add_option("--margin", args->s.margin, "factor on every raw maximum (>= 1)")->capture_default_str();
   sub->add_option("--walks", args->s.walks_per_load, "walks (terrains) per load")->capture_default_str();
@@ -38,9 +41,18 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   sub->add_flag("--observed-torque-box", args->s.observed_torque_box,
                 "projection: bound the off-axis part over the torques the walks used instead of the full box");
+  sub->add_option("--position-steps", args->s.position_steps,
+                  "declared load position range: grid points min..max of the fitted truths")
+      ->capture_default_str();
+  sub->add_option("--set-draws", args->s.set_draws,
+                  "declared set beyond the paper's: random draws of the whole set added to the fitted truths")
+      ->capture_default_str();
+  sub->add_option("--coverage-draws", args->s.coverage_draws,
+                  "held-out draws of the set for the coverage check (0: none)")
+      ->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "no progress lines");
-  sub->callback([&run, args] {
-    run = [args] {
+  sub->callback([&run, args, load_max] {
+    run = [args, load_max] {
       using namespace rcbf::walking;
       if (args->method == "samples")
         args->s.method = BoundsMethod::Samples;
@@ -48,12 +60,21 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
         args->s.method = BoundsMethod::Projection;
       else
         throw std::invalid_argument("--method: expected samples or projection, got '" + args->method + "'");
-      args->s.validate();
       const ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? resolvePath("config/experiment.yaml") : args->config);
+      // The family spans the declared load range 0..max unless --load-max says otherwise.
+      if (load_max->count() == 0) args->s.load_max = cfg.load_max;
+      args->s.validate();
       const BoundsFile f = estimateRabbitBounds(cfg, args->s, args->quiet ? nullptr : &std::cerr);
       saveBoundsFile(f, args->out);
       std::cout << boundsToYaml(f);
+      if (!f.coverage.empty()) {
+        std::cout << "coverage on " << f.coverage_draws << " held-out draws (" << f.coverage_samples
+                  << " samples): fraction of samples whose uncertainty exceeds the bound\n";
+        for (const auto& c : f.coverage)
+          std::cout << "  " << c.row << ": " << c.exceeded << " / " << c.pairs << " = " << 100.0 * c.fraction()
+                    << " %\n";
+      }
       return rcbf::cli::kExitOk;
     };
   });

@@ -2,9 +2,12 @@
 #include "command.hpp"
 #include "plots.hpp"
 
+#include "rcbf/walking/uncertainty_set.hpp"
 #include "rcbf/walking/walk_output.hpp"
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <iostream>
 
@@ -13,6 +16,10 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
     std::string controller = "robust";
     double load = 15.0;
     std::uint64_t seed = 3;
+    double load_position = std::numeric_limits<double>::quiet_NaN();
+    bool draw = false;
+    std::int64_t campaign_seed = -1;
+    int run_index = -1;
     std::string config;
     std::string out;
     bool no_plots = false;
@@ -22,6 +29,15 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--controller", args->controller, "nominal | robust | clf | robust-clf")->capture_default_str();
   sub->add_option("--load", args->load, "torso load of the true plant (kg)")->capture_default_str();
   sub->add_option("--seed", args->seed, "terrain seed")->capture_default_str();
+  sub->add_option("--load-position", args->load_position,
+                  "load position of the true plant, m from the hip along the torso (default: the config's, else the "
+                  "torso COM)");
+  sub->add_flag("--draw", args->draw,
+                "draw the true plant (load, load position, link errors) from the config's uncertainty set with the "
+                "run seed --seed, as the campaign does (runs.csv's seed column repeats a run); --load is ignored");
+  sub->add_option("--campaign-seed", args->campaign_seed,
+                  "with --run: the run of a campaign (seed and draw of `rcbf campaign --seed S`, run index I)");
+  sub->add_option("--run", args->run_index, "with --campaign-seed: the run index (0-based, runs.csv's run)");
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_option("--out", args->out, "output directory")->required();
   sub->add_flag("--no-plots", args->no_plots, "skip the figures");
@@ -36,6 +52,24 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
         throw rcbf::cli::InputError("--load: expected a value in [0, 100] kg, got " + std::to_string(args->load));
       o.load = args->load;
       o.seed = args->seed;
+      if ((args->campaign_seed >= 0) != (args->run_index >= 0))
+        throw rcbf::cli::InputError("--campaign-seed, --run: expected both or neither");
+      if (args->campaign_seed >= 0) {
+        o.seed = drawRun(static_cast<std::uint64_t>(args->campaign_seed), args->run_index, cfg).seed;
+        args->draw = true;
+      }
+      if (args->draw) {
+        const TruthDraw t = drawTruth(o.seed, cfg);
+        o.load = t.load;
+        o.load_position = t.load_position;
+        o.link_errors = t.link_errors;
+      }
+      if (!std::isnan(args->load_position)) {
+        if (!(args->load_position >= 0.0 && args->load_position <= 0.63))
+          throw rcbf::cli::InputError("--load-position: expected a value in [0, 0.63] m (the torso), got " +
+                                      std::to_string(args->load_position));
+        o.load_position = args->load_position;
+      }
       o.record = true;
       Walker walker(cfg);
       const WalkResult r = walker.walk(o);
@@ -46,7 +80,9 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
                          (dir / "trajectory.csv").string());
       writeImpactsCsv(r, (dir / "impacts.csv").string());
       std::ofstream(dir / "summary.json") << summaryJson(r, cfg) << "\n";
-      std::cout << "walk: " << toString(o.controller) << ", load " << o.load << " kg, seed " << o.seed << ": "
+      std::cout << "walk: " << toString(o.controller) << ", load " << o.load << " kg at " << r.load_position
+                << " m, link errors max " << o.link_errors.maxAbs() << " (hash "
+                << hexHash(linkErrorsHash(o.link_errors)) << "), seed " << o.seed << ": "
                 << (r.success ? "success" : std::string("failure (") + toString(r.failure->reason) + ": " +
                                                 r.failure->detail + ", t = " + std::to_string(r.failure->t) + " s)")
                 << ", " << r.landings.size() << " steps, " << r.sim_time << " s simulated in " << r.wall_time

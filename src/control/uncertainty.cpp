@@ -276,8 +276,11 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
       tru.validate(dims);
       checkSameState(nom, tru, dims);
       outputUncertainty(tru, io, m, delta1, delta2);  // eq. (24), state only
-      delta_H_ = std::max(delta_H_, delta1.norm());
-      delta_G_ = std::max(delta_G_, Eigen::JacobiSVD<Eigen::MatrixXd>(delta2).singularValues()(0));
+      const double hn = delta1.norm(), gn = Eigen::JacobiSVD<Eigen::MatrixXd>(delta2).singularValues()(0);
+      delta_H_ = std::max(delta_H_, hn);
+      delta_G_ = std::max(delta_G_, gn);
+      h_norm_.push_back(hn);
+      g_norm_.push_back(gn);
       for (int j = 0; j < nb; ++j) {  // h' = Lfh + Lgh u
         const double nu = nom.Lfh(j) + nom.Lgh.row(j).dot(smp.u);
         const double nu_t = tru.Lfh(j) + tru.Lgh.row(j).dot(smp.u);
@@ -324,6 +327,39 @@ UncertaintyEstimate SampleEstimator::estimate(const SampleEstimatorSettings& s) 
   est.bounds.barrier_delta2 = est.bounds.barrier_delta2.cwiseMin(s.max_delta2);
   est.bounds.constraint_delta2 = est.bounds.constraint_delta2.cwiseMin(s.max_delta2);
   return est;
+}
+
+RowCoverage rowCoverage(const std::string& row, const std::vector<double>& error, const std::vector<double>& abs_rate,
+                        double delta1, double delta2) {
+  if (error.size() != abs_rate.size())
+    throw std::invalid_argument("rowCoverage(" + row + "): error and rate sizes differ");
+  RowCoverage c;
+  c.row = row;
+  c.pairs = static_cast<long>(error.size());
+  for (std::size_t i = 0; i < error.size(); ++i)
+    if (error[i] > delta1 + delta2 * abs_rate[i]) ++c.exceeded;
+  return c;
+}
+
+std::vector<RowCoverage> SampleEstimator::coverage(const UncertaintyBounds& b, bool two_sided) const {
+  b.validate(dims_);
+  std::vector<RowCoverage> out;
+  const std::vector<double> zero(h_norm_.size(), 0.0);
+  out.push_back(rowCoverage("delta_H", h_norm_, zero, b.delta_H_max, 0.0));
+  out.push_back(rowCoverage("delta_G", g_norm_, zero, b.delta_G_max, 0.0));
+  const int nb = dims_.n_barriers, k = dims_.n_constraints;
+  for (int r = 0; r < nb + k; ++r) {
+    std::vector<double> e = err_[static_cast<std::size_t>(r)];
+    if (two_sided)
+      for (double& v : e) v = std::abs(v);
+    const bool bar = r < nb;
+    const int j = bar ? r : r - nb;
+    out.push_back(rowCoverage((bar ? "barrier_" : "constraint_") + std::to_string(j), e,
+                              rate_[static_cast<std::size_t>(r)],
+                              bar ? b.barrier_delta1(j) : b.constraint_delta1(j),
+                              bar ? b.barrier_delta2(j) : b.constraint_delta2(j)));
+  }
+  return out;
 }
 
 UncertaintyEstimate estimateUncertaintyFromSamples(const AffineSystem& nominal,

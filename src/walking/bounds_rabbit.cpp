@@ -6,11 +6,14 @@
 #include "rcbf/version.hpp"
 #include "rcbf/walking/footstep_stance_barrier.hpp"
 #include "rcbf/walking/rabbit_control_model.hpp"
+#include "rcbf/walking/uncertainty_set.hpp"
 #include "rcbf/walking/walk.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -117,6 +120,19 @@ BoundsFile loadBoundsFile(const std::string& path) {
     for (const auto& l : root["loads"]) f.loads.push_back(l.as<double>());
   if (root["load_position"]) f.load_position = root["load_position"].as<std::string>();
   if (root["n_states"]) f.n_states = root["n_states"].as<int>();
+  if (root["n_truths"]) f.n_truths = root["n_truths"].as<int>();
+  if (const auto c = root["coverage"]) {
+    if (!c.IsMap() || !c["rows"] || !c["rows"].IsMap()) fail(path, "coverage", "expected a mapping with rows");
+    f.coverage_draws = c["draws"] ? c["draws"].as<int>() : 0;
+    f.coverage_samples = c["samples"] ? c["samples"].as<long>() : 0;
+    for (const auto& kv : c["rows"]) {
+      control::RowCoverage rc;
+      rc.row = kv.first.as<std::string>();
+      rc.exceeded = kv.second["exceeded"].as<long>();
+      rc.pairs = kv.second["pairs"].as<long>();
+      f.coverage.push_back(rc);
+    }
+  }
   if (root["method"]) f.method = root["method"].as<std::string>();
   if (root["version"]) f.version = root["version"].as<std::string>();
   if (root["qp_kernel"]) f.qp_kernel = root["qp_kernel"].as<std::string>();
@@ -134,6 +150,11 @@ std::string boundsToYaml(const BoundsFile& f) {
   e << YAML::Key << "load_max" << YAML::Value << f.load_max;
   e << YAML::Key << "loads" << YAML::Value << YAML::Flow << f.loads;
   e << YAML::Key << "load_position" << YAML::Value << f.load_position;
+  if (f.link_errors.any())
+    e << YAML::Key << "link_errors" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mass"
+      << YAML::Value << f.link_errors.mass << YAML::Key << "inertia" << YAML::Value << f.link_errors.inertia
+      << YAML::Key << "com" << YAML::Value << f.link_errors.com << YAML::EndMap;
+  if (f.n_truths > 0) e << YAML::Key << "n_truths" << YAML::Value << f.n_truths;
   e << YAML::Key << "n_states" << YAML::Value << f.n_states;
   e << YAML::Key << "margin" << YAML::Value << f.margin;
   e << YAML::Key << "rows" << YAML::Value << YAML::BeginMap << YAML::Key << "barriers" << YAML::Value << YAML::Flow
@@ -143,6 +164,21 @@ std::string boundsToYaml(const BoundsFile& f) {
   writeBounds(e, f.bounds);
   e << YAML::Key << "raw" << YAML::Value;
   writeBounds(e, f.raw);
+  if (!f.coverage.empty()) {
+    e << YAML::Key << "coverage" << YAML::Value << YAML::BeginMap;
+    e << YAML::Key << "method" << YAML::Value
+      << "held-out draws of the declared set (never used by the fit), each walked by the robust controller with "
+         "these bounds on its own terrain; per row the fraction of (sample, truth) pairs whose uncertainty exceeds "
+         "the bound";
+    e << YAML::Key << "draws" << YAML::Value << f.coverage_draws << YAML::Key << "samples" << YAML::Value
+      << f.coverage_samples;
+    e << YAML::Key << "rows" << YAML::Value << YAML::BeginMap;
+    for (const auto& c : f.coverage)
+      e << YAML::Key << c.row << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "exceeded"
+        << YAML::Value << c.exceeded << YAML::Key << "pairs" << YAML::Value << c.pairs << YAML::Key << "fraction"
+        << YAML::Value << c.fraction() << YAML::EndMap;
+    e << YAML::EndMap << YAML::EndMap;
+  }
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
@@ -168,6 +204,12 @@ void BoundsSettings::validate() const {
   if (state_stride < 1) throw std::invalid_argument("--stride: expected >= 1, got " + std::to_string(state_stride));
   if (!(max_delta2 >= 0.0 && max_delta2 < 1.0))
     throw std::invalid_argument("--max-delta2: expected a value in [0, 1), got " + std::to_string(max_delta2));
+  if (position_steps < 2 || position_steps > 50)
+    throw std::invalid_argument("--position-steps: expected 2..50, got " + std::to_string(position_steps));
+  if (set_draws < 0 || set_draws > 1000)
+    throw std::invalid_argument("--set-draws: expected 0..1000, got " + std::to_string(set_draws));
+  if (coverage_draws < 0 || coverage_draws > 10000)
+    throw std::invalid_argument("--coverage-draws: expected 0..10000, got " + std::to_string(coverage_draws));
   if (robust_passes < 0 || robust_passes > 10)
     throw std::invalid_argument("--robust-passes: expected 0..10, got " + std::to_string(robust_passes));
 }
@@ -191,8 +233,42 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   const Rabbit nominal(desc, model::Options{0.0, config.load_position, config.rotor_inertia});
   std::vector<double> loads;
   for (int i = 0; i <= settings.load_steps; ++i) loads.push_back(settings.load_max * i / settings.load_steps);
+  // The walked truths: the paper's family (the load grid at the config's position) or, for a set that declares
+  // more, the load grid x a position grid with a link draw each, plus random draws of the whole set.
+  const bool beyond = config.load_position_max.has_value() || config.link_errors.any();
+  std::vector<TruthDraw> fit;
+  if (!beyond) {
+    for (double l : loads) fit.push_back({l, config.load_position, {}});
+  } else {
+    std::vector<std::optional<double>> positions{config.load_position};
+    if (config.load_position_max) {
+      positions.clear();
+      const double lo = *config.load_position, hi = *config.load_position_max;
+      const int n = std::max(1, settings.position_steps - 1);
+      for (int i = 0; i <= n; ++i) positions.emplace_back(lo + (hi - lo) * i / n);
+    }
+    std::uint64_t k = 0;
+    for (double l : loads)
+      for (const auto& p : positions) {
+        TruthDraw t{l, p, {}};
+        if (config.link_errors.any()) t.link_errors = drawTruth(deriveSeed(settings.seed, 5000 + k), config).link_errors;
+        ++k;
+        fit.push_back(t);
+      }
+    for (int i = 0; i < settings.set_draws; ++i)
+      fit.push_back(drawTruth(deriveSeed(settings.seed, 6000 + static_cast<std::uint64_t>(i)), config));
+  }
+  // The family every sample is evaluated on: each walked truth, and the mirror of an asymmetric one (its legs
+  // take turns as the stance leg).
   std::vector<Rabbit> truths;
-  for (double l : loads) truths.emplace_back(desc, model::Options{l, config.load_position, config.rotor_inertia});
+  for (const auto& t : fit) {
+    truths.emplace_back(desc, truthOptions(t, config));
+    if (t.link_errors.any()) {
+      TruthDraw m = t;
+      m.link_errors = t.link_errors.mirrored();
+      truths.emplace_back(desc, truthOptions(m, config));
+    }
+  }
 
   // Each step of a walk is evaluated on the gait it tracked and its barrier window (one shared barrier object).
   auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
@@ -231,11 +307,14 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   int n_states = 0;
 
   auto collect = [&](ControllerKind kind) {
-    for (double load : loads) {
+    for (const TruthDraw& truth : fit) {
+      const double load = truth.load;
       for (int w = 0; w < settings.walks_per_load; ++w) {
         WalkOptions o;
         o.controller = kind;
         o.load = load;
+        o.load_position = truth.load_position;
+        o.link_errors = truth.link_errors;
         o.seed = settings.seed + static_cast<std::uint64_t>(w);
         o.record = true;
         const WalkResult r = walker.walk(o);
@@ -269,7 +348,8 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
           n_states += static_cast<int>(kept.size());
         }
         if (log)
-          *log << "bounds: " << toString(kind) << " walk, load " << load << " kg, seed " << o.seed << ": "
+          *log << "bounds: " << toString(kind) << " walk, load " << load << " kg at " << r.load_position
+               << " m, link errors max " << truth.link_errors.maxAbs() << ", seed " << o.seed << ": "
                << r.landings.size() << " steps, " << (r.success ? "success" : toString(r.failure->reason))
                << ", samples so far " << n_states << "\n";
       }
@@ -304,6 +384,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   f.load_max = settings.load_max;
   f.loads = loads;
   f.load_position = config.load_position ? std::to_string(*config.load_position) : "torso_com";
+  if (config.load_position_max)
+    f.load_position = "U[" + std::to_string(*config.load_position) + ", " + std::to_string(*config.load_position_max) + "]";
+  f.link_errors = config.link_errors;
+  f.n_truths = static_cast<int>(truths.size());
   f.n_states = n_states;
   f.version = std::string(kVersion) + " (" + kGitDescribe + ")";
   f.qp_kernel = qp::toString(qp::autoKernel());
@@ -318,13 +402,25 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
                           "bounded over ") +
                   (settings.observed_torque_box ? "the box of torques used by the walks" : "the full torque box"))
     << "; between the nominal 32 kg model and loaded models (" << loads.size() << " loads 0.." << settings.load_max
-    << " kg at the torso, position " << f.load_position << ") over " << n_states << " samples (every "
+    << " kg at the torso, position " << f.load_position;
+  if (beyond)
+    m << " on a grid of " << (config.load_position_max ? std::max(2, settings.position_steps) : 1)
+      << " positions, link errors U[-e, e] with e = (mass " << config.link_errors.mass << ", inertia "
+      << config.link_errors.inertia << ", com " << config.link_errors.com << ") drawn per truth, plus "
+      << settings.set_draws << " random draws of the set; " << truths.size()
+      << " truths with the mirrors of the asymmetric ones";
+  m << ") over " << n_states << " samples (every "
     << settings.state_stride << "th control sample) of walks with the CLF-QP and the CBF-CLF-QP, then "
     << settings.robust_passes << " pass(es) of the robust CBF-CLF-QP with the bounds so far; the last "
     << settings.cutoff << " s before a failure left out (" << settings.walks_per_load
     << " terrains per load, seeds from " << settings.seed << "); each step on its own gait and barrier window; margin "
     << settings.margin;
   f.method = m.str();
+  if (settings.coverage_draws > 0) {
+    f.coverage_draws = settings.coverage_draws;
+    f.coverage = boundsCoverage(config, f, settings.coverage_draws, settings.seed, settings.state_stride,
+                                settings.cutoff, &f.coverage_samples, log);
+  }
   return f;
 }
 

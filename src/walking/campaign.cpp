@@ -4,6 +4,8 @@
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/terrain.hpp"
+#include "rcbf/walking/uncertainty_set.hpp"
+#include "rcbf/walking/wilson.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -30,8 +32,10 @@ RunDraw drawRun(std::uint64_t campaign_seed, int index, const ExperimentConfig& 
   RunDraw d;
   d.index = index;
   d.seed = deriveSeed(campaign_seed, static_cast<std::uint64_t>(index));
-  std::mt19937_64 rng(deriveSeed(d.seed, 1));
-  d.load = config.load_min + (config.load_max - config.load_min) * uniform01(rng);
+  const TruthDraw t = drawTruth(d.seed, config);
+  d.load = t.load;
+  d.load_position = t.load_position;
+  d.link_errors = t.link_errors;
   return d;
 }
 
@@ -39,7 +43,7 @@ const std::vector<std::string>& runColumns() {
   static const std::vector<std::string> c{
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
-      "max_abs_u", "qp_fallbacks", "sim_time"};
+      "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash"};
   return c;
 }
 
@@ -78,7 +82,8 @@ std::string formatRunLine(const RunRecord& r) {
     << (r.success ? 1 : 0) << ',' << r.reason << ',' << num(r.fail_time) << ',' << r.fail_step << ','
     << num(r.fail_value) << ',' << num(r.fail_margin) << ',' << r.steps << ',' << num(r.min_landing_margin) << ','
     << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
-    << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time);
+    << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
+    << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash);
   return s.str();
 }
 
@@ -116,6 +121,19 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   r.max_abs_u = toDouble(f[i++], source, "max_abs_u");
   r.qp_fallbacks = static_cast<long>(toDouble(f[i++], source, "qp_fallbacks"));
   r.sim_time = toDouble(f[i++], source, "sim_time");
+  r.load_position = toDouble(f[i++], source, "load_position");
+  r.link_error_max = toDouble(f[i++], source, "link_error_max");
+  {
+    const std::string& h = f[i++];
+    std::size_t pos = 0;
+    try {
+      r.link_hash = std::stoull(h, &pos, 16);
+    } catch (const std::exception&) {
+      pos = 0;
+    }
+    if (h.size() != 16 || pos != h.size())
+      throw std::invalid_argument(source + ": column link_hash: expected 16 hex digits, got '" + h + "'");
+  }
   return r;
 }
 
@@ -328,6 +346,8 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
       o["runs"] = c.runs;
       o["successes"] = c.successes;
       o["success_rate"] = c.success_rate;
+      const Interval w = wilsonInterval(c.successes, c.runs);
+      o["wilson95"] = {w.lo, w.hi};
       o["failures"] = nlohmann::json::object();
       for (const auto& [reason, n] : c.failures) o["failures"][reason] = n;
     }

@@ -109,6 +109,18 @@ void ExperimentConfig::validate() const {
   check(load_max >= load_min && load_max <= 100, s, "load.max", "a value in [load.min, 100] kg", load_max);
   if (load_position) check(*load_position >= 0 && *load_position <= 0.63, s, "load.position",
                            "a value in [0, 0.63] m (along the torso from the hip)", *load_position);
+  if (load_position_max) {
+    if (!load_position)
+      throw std::invalid_argument(s + ": uncertainty.load_position.min: expected a value with max");
+    check(*load_position_max >= *load_position && *load_position_max <= 0.63, s, "uncertainty.load_position.max",
+          "a value in [min, 0.63] m", *load_position_max);
+  }
+  check(link_errors.mass >= 0 && link_errors.mass <= 0.5, s, "uncertainty.links.mass",
+        "a relative error in [0, 0.5]", link_errors.mass);
+  check(link_errors.inertia >= 0 && link_errors.inertia <= 0.5, s, "uncertainty.links.inertia",
+        "a relative error in [0, 0.5]", link_errors.inertia);
+  check(link_errors.com >= 0 && link_errors.com <= 0.5, s, "uncertainty.links.com", "a relative error in [0, 0.5]",
+        link_errors.com);
   check(failure.normal_min >= 0.1, s, "failure.normal_min",
         ">= 0.1 (paper: N >= 0.1 m g; criteria may be tightened, never loosened)", failure.normal_min);
   check(failure.friction > 0 && failure.friction <= 0.8, s, "failure.friction",
@@ -126,22 +138,157 @@ void ExperimentConfig::validate() const {
   if (bounds.empty()) throw std::invalid_argument(s + ": bounds: expected a bounds file path");
 }
 
-ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
-  ExperimentConfig cfg;
-  cfg.source = source;
-  YAML::Node root;
+namespace {
+
+YAML::Node parseYaml(const std::string& text, const std::string& source) {
   try {
-    root = YAML::Load(yaml_text);
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " +
                                 e.msg);
   }
+}
+
+// `over` merged into a copy of `base`: mappings key by key (recursively), anything else replaced.
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!base.IsMap() || !over.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    out[k] = out[k] ? merged(out[k], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+// The document with its `base:` chain resolved (depth-limited against cycles).
+YAML::Node withBase(YAML::Node root, const std::string& source, int depth = 0) {
+  if (!root.IsMap() || !root["base"]) return root;
+  const Reader r{source};
+  if (!root["base"].IsScalar()) r.fail("base", "expected the path of a base experiment config");
+  if (depth > 8) r.fail("base", "expected a chain of at most 8 base configs (a cycle?)");
+  const std::string name = root["base"].as<std::string>();
+  namespace fs = std::filesystem;
+  fs::path path = fs::path(source).parent_path() / name;
+  if (fs::path(name).is_absolute() || !fs::exists(path)) path = resolvePath(name);
+  std::ifstream in(path);
+  if (!in) r.fail("base", "cannot open the base config '" + name + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  YAML::Node base = withBase(parseYaml(ss.str(), path.string()), path.string(), depth + 1);
+  if (base.IsNull()) base = YAML::Node(YAML::NodeType::Map);
+  if (!base.IsMap()) r.fail("base", "the base config '" + name + "' is not a mapping");
+  root.remove("base");
+  // The uncertainty section's load and terrain replace the base's top-level ones (and the reverse).
+  const YAML::Node u = root["uncertainty"];
+  if (u && u.IsMap() && u["load"]) base.remove("load");
+  if (u && u.IsMap() && u["terrain"]) base.remove("terrain");
+  if (u && u.IsMap() && u["load_position"] && base["load"] && base["load"].IsMap()) base["load"].remove("position");
+  YAML::Node bu = base["uncertainty"];
+  if (bu && bu.IsMap()) {
+    if (root["load"]) bu.remove("load");
+    if (root["load"] && root["load"].IsMap() && root["load"]["position"]) bu.remove("load_position");
+    if (root["terrain"]) bu.remove("terrain");
+  }
+  return merged(base, root);
+}
+
+// A range {min, max} or a single number (min = max) at node[key]; checks min >= lo, max >= min and max <= hi.
+void range(const Reader& r, const YAML::Node& node, const std::string& path, const char* key, double lo, double hi,
+           const char* unit, double& min, double& max) {
+  const YAML::Node v = node[key];
+  const std::string p = join(path, key);
+  auto show = [](double x) {
+    std::ostringstream o;
+    o << x;
+    return o.str();
+  };
+  if (v.IsScalar()) {
+    r.number(node, path, key, min);
+    max = min;
+    if (!(min >= lo && min <= hi))
+      r.fail(p, "expected a value in [" + show(lo) + ", " + show(hi) + "] " + unit + ", got " + show(min));
+    return;
+  }
+  r.keys(v, p, {"min", "max"});
+  if (!v["min"] || !v["max"]) r.fail(p, "expected a number or a mapping with min and max");
+  r.number(v, p, "min", min);
+  r.number(v, p, "max", max);
+  if (!(min >= lo && min <= hi))
+    r.fail(p + ".min", "expected a value in [" + show(lo) + ", " + show(hi) + "] " + unit + ", got " + show(min));
+  if (!(max >= min)) r.fail(p + ".max", "expected a value >= min (" + show(min) + "), got " + show(max));
+  if (!(max <= hi)) r.fail(p + ".max", "expected a value <= " + show(hi) + " " + unit + ", got " + show(max));
+}
+
+void terrainKeys(const Reader& r, const YAML::Node& n, const std::string& path, TerrainSettings& t) {
+  r.keys(n, path, {"stones", "step_min", "step_max", "width"});
+  r.integer(n, path, "stones", t.stones);
+  r.number(n, path, "step_min", t.step_min);
+  r.number(n, path, "step_max", t.step_max);
+  r.number(n, path, "width", t.width);
+}
+
+void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& cfg) {
+  const YAML::Node n = root["uncertainty"];
+  const std::string u = "uncertainty";
+  r.keys(n, u, {"load", "load_position", "links", "terrain"});
+  if (n["load"]) {
+    if (root["load"]) r.fail("uncertainty.load", "expected the load in one place (this file also has load:)");
+    range(r, n, u, "load", 0.0, 100.0, "kg", cfg.load_min, cfg.load_max);
+  }
+  if (n["load_position"]) {
+    if (root["load"] && root["load"].IsMap() && root["load"]["position"])
+      r.fail("uncertainty.load_position", "expected the load position in one place (this file also has load.position)");
+    const YAML::Node p = n["load_position"];
+    if (p.IsScalar() && p.Scalar() == "torso_com") {
+      cfg.load_position.reset();
+      cfg.load_position_max.reset();
+    } else {
+      double lo = 0, hi = 0;
+      range(r, n, u, "load_position", 0.0, 0.63, "m (along the torso from the hip)", lo, hi);
+      cfg.load_position = lo;
+      if (hi > lo)
+        cfg.load_position_max = hi;
+      else
+        cfg.load_position_max.reset();
+    }
+  }
+  if (const auto l = n["links"]) {
+    r.keys(l, "uncertainty.links", {"mass", "inertia", "com"});
+    const std::string lp = "uncertainty.links";
+    for (auto [key, out] : {std::pair{"mass", &cfg.link_errors.mass}, {"inertia", &cfg.link_errors.inertia},
+                            {"com", &cfg.link_errors.com}}) {
+      r.number(l, lp, key, *out);
+      if (!(*out >= 0.0 && *out <= 0.5)) {
+        std::ostringstream o;
+        o << "expected a relative error in [0, 0.5] (e.g. 0.1 for +-10 %), got " << *out;
+        r.fail(join(lp, key), o.str());
+      }
+    }
+  }
+  if (const auto t = n["terrain"]) {
+    if (root["terrain"]) r.fail("uncertainty.terrain", "expected the terrain in one place (this file also has terrain:)");
+    terrainKeys(r, t, "uncertainty.terrain", cfg.terrain);
+    if (!(cfg.terrain.step_max >= cfg.terrain.step_min)) {
+      std::ostringstream o;
+      o << "expected a value >= step_min (" << cfg.terrain.step_min << "), got " << cfg.terrain.step_max;
+      r.fail("uncertainty.terrain.step_max", o.str());
+    }
+  }
+}
+
+}  // namespace
+
+ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
+  ExperimentConfig cfg;
+  cfg.source = source;
+  YAML::Node root = withBase(parseYaml(yaml_text, source), source);
   if (root.IsNull()) {
     cfg.validate();
     return cfg;
   }
   const Reader r{source};
-  r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "failure", "simulation"});
+  r.keys(root, "", {"controller", "barriers", "terrain", "load", "uncertainty", "model", "rotor_inertia", "bounds",
+                    "gaits", "failure", "simulation"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction"});
@@ -167,13 +314,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.number(n, "barriers", "clearance", cfg.barriers.clearance);
     r.number(n, "barriers", "inset", cfg.barriers.inset);
   }
-  if (const auto n = root["terrain"]) {
-    r.keys(n, "terrain", {"stones", "step_min", "step_max", "width"});
-    r.integer(n, "terrain", "stones", cfg.terrain.stones);
-    r.number(n, "terrain", "step_min", cfg.terrain.step_min);
-    r.number(n, "terrain", "step_max", cfg.terrain.step_max);
-    r.number(n, "terrain", "width", cfg.terrain.width);
-  }
+  if (const auto n = root["terrain"]) terrainKeys(r, n, "terrain", cfg.terrain);
   if (const auto n = root["load"]) {
     r.keys(n, "load", {"min", "max", "position"});
     r.number(n, "load", "min", cfg.load_min);
@@ -184,6 +325,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
       cfg.load_position = p;
     }
   }
+  if (root["uncertainty"]) uncertaintyKeys(r, root, cfg);
   r.text(root, "", "model", cfg.model);
   r.boolean(root, "", "rotor_inertia", cfg.rotor_inertia);
   r.text(root, "", "bounds", cfg.bounds);
@@ -246,8 +388,19 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::Value << c.terrain.step_max << YAML::Key << "width" << YAML::Value << c.terrain.width << YAML::EndMap;
   e << YAML::Key << "load" << YAML::Value << YAML::BeginMap << YAML::Key << "min" << YAML::Value << c.load_min
     << YAML::Key << "max" << YAML::Value << c.load_max;
-  if (c.load_position) e << YAML::Key << "position" << YAML::Value << *c.load_position;
+  if (c.load_position && !c.load_position_max) e << YAML::Key << "position" << YAML::Value << *c.load_position;
   e << YAML::EndMap;
+  if (c.load_position_max || c.link_errors.any()) {
+    e << YAML::Key << "uncertainty" << YAML::Value << YAML::BeginMap;
+    if (c.load_position_max)
+      e << YAML::Key << "load_position" << YAML::Value << YAML::BeginMap << YAML::Key << "min" << YAML::Value
+        << c.load_position.value_or(0.0) << YAML::Key << "max" << YAML::Value << *c.load_position_max << YAML::EndMap;
+    if (c.link_errors.any())
+      e << YAML::Key << "links" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value
+        << c.link_errors.mass << YAML::Key << "inertia" << YAML::Value << c.link_errors.inertia << YAML::Key << "com"
+        << YAML::Value << c.link_errors.com << YAML::EndMap;
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "model" << YAML::Value << c.model << YAML::Key << "rotor_inertia" << YAML::Value << c.rotor_inertia << YAML::Key << "bounds" << YAML::Value << c.bounds;
   e << YAML::Key << "gaits" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : c.gaits.files) e << g;
@@ -288,6 +441,11 @@ std::string toJson(const ExperimentConfig& c) {
   j["load"] = {{"min", c.load_min}, {"max", c.load_max}};
   j["rotor_inertia"] = c.rotor_inertia;
   j["load"]["position"] = c.load_position ? nlohmann::json(*c.load_position) : nlohmann::json("torso_com");
+  // The declared set beyond the paper's (absent for the paper's set, so that its records stay as they were).
+  if (c.load_position_max) j["load"]["position_max"] = *c.load_position_max;
+  if (c.link_errors.any())
+    j["uncertainty"]["links"] = {
+        {"mass", c.link_errors.mass}, {"inertia", c.link_errors.inertia}, {"com", c.link_errors.com}};
   j["model"] = c.model;
   j["bounds"] = c.bounds;
   j["gaits"] = c.gaits.files;

@@ -19,11 +19,15 @@ model::Planar makePinned(const model::Description& d, const model::Options& o) {
   const double lf = d.femur.length, lt = d.tibia.length;
   model::Planar p(model::Base::Fixed, Vec2(0.0, -d.gravity));
   // The stance leg runs foot -> knee -> hip, so its links point up from their proximal (lower) joint.
-  p.addLink({"stance_tibia", -1, Vec2::Zero(), d.tibia.mass, Vec2(0.0, lt - d.tibia.com), d.tibia.inertia, 0.0});
-  p.addLink({"stance_femur", 0, Vec2(0.0, lt), d.femur.mass, Vec2(0.0, lf - d.femur.com), d.femur.inertia, a});
+  // Per-link errors (model::LinkErrors order torso, femur_1, femur_2, tibia_1, tibia_2; leg 1 = stance).
+  const auto& e = o.link_errors.links;
+  const model::LinkParams st = model::perturbed(d.tibia, e[3]), sf = model::perturbed(d.femur, e[1]);
+  const model::LinkParams wf = model::perturbed(d.femur, e[2]), wt = model::perturbed(d.tibia, e[4]);
+  p.addLink({"stance_tibia", -1, Vec2::Zero(), st.mass, Vec2(0.0, lt - st.com), st.inertia, 0.0});
+  p.addLink({"stance_femur", 0, Vec2(0.0, lt), sf.mass, Vec2(0.0, lf - sf.com), sf.inertia, a});
   p.addLink({"torso", 1, Vec2(0.0, lf), torso.mass, Vec2(0.0, torso.com), torso.inertia, a});
-  p.addLink({"swing_femur", 2, Vec2::Zero(), d.femur.mass, Vec2(0.0, -d.femur.com), d.femur.inertia, a});
-  p.addLink({"swing_tibia", 3, Vec2(0.0, -lf), d.tibia.mass, Vec2(0.0, -d.tibia.com), d.tibia.inertia, a});
+  p.addLink({"swing_femur", 2, Vec2::Zero(), wf.mass, Vec2(0.0, -wf.com), wf.inertia, a});
+  p.addLink({"swing_tibia", 3, Vec2(0.0, -lf), wt.mass, Vec2(0.0, -wt.com), wt.inertia, a});
   p.addPoint("stance_foot", 0, Vec2::Zero());
   p.addPoint("stance_knee", 0, Vec2(0.0, lt));
   p.addPoint("hip", 2, Vec2::Zero());

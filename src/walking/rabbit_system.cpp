@@ -2,26 +2,29 @@
 
 namespace rcbf::walking {
 
-RabbitSystem::RabbitSystem(const Rabbit& rabbit, const RabbitSystemSettings& settings)
-    : rabbit_(rabbit), settings_(settings), ws_(rabbit) {}
+RabbitSystem::RabbitSystem(const Rabbit& rabbit, const RabbitSystemSettings& settings, const Rabbit* mirror)
+    : rabbit_(rabbit), settings_(settings), ws_(rabbit), mirror_(mirror) {
+  if (mirror_) mirror_ws_ = std::make_unique<RabbitWorkspace>(*mirror_);
+}
 
 void RabbitSystem::flow(double, const hybrid::ConstVecRef& x, const hybrid::ConstVecRef& u, hybrid::VecRef xdot) {
   const Vec10 xs = x;
   const Vec4 us = u;
   xdot.head<kNq>() = xs.tail<kNq>();
-  xdot.tail<kNq>() = acceleration(rabbit_, ws_, xs, us);
+  xdot.tail<kNq>() = acceleration(rabbit(), ws(), xs, us);
 }
 
 void RabbitSystem::guards(double, const hybrid::ConstVecRef& x, hybrid::VecRef g) {
-  g[0] = swingFootHeight(rabbit_, ws_, x.head<kNq>());
+  g[0] = swingFootHeight(rabbit(), ws(), x.head<kNq>());
 }
 
 bool RabbitSystem::guardEnabled(int, double, const hybrid::ConstVecRef& x) {
-  return guardArmed(rabbit_, ws_, Vec10(x), settings_.guard);
+  return guardArmed(rabbit(), ws(), Vec10(x), settings_.guard);
 }
 
 hybrid::ResetResult RabbitSystem::reset(int, double, const hybrid::ConstVecRef& x_minus) {
-  const ImpactResult imp = impactMap(rabbit_, ws_, Vec10(x_minus), settings_.impact);
+  const ImpactResult imp = impactMap(rabbit(), ws(), Vec10(x_minus), settings_.impact);
+  if (imp.valid && mirror_) swapped_ = !swapped_;
   hybrid::ResetResult r;
   r.x_plus = imp.x_plus;
   r.valid = imp.valid;

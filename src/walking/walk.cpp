@@ -189,8 +189,19 @@ WalkResult Walker::walk(const WalkOptions& options) {
   WalkResult res;
   res.options = options;
   res.terrain = makeTerrain(I.config.terrain, options.seed);
-  const Rabbit truth(I.description, model::Options{options.load, I.config.load_position, I.config.rotor_inertia});
-  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
+  model::Options truth_options{options.load, options.load_position ? options.load_position : I.config.load_position,
+                               I.config.rotor_inertia, options.link_errors};
+  const Rabbit truth(I.description, truth_options);
+  res.load_position = truth_options.loadPosition(I.description);
+  // Different errors on the two legs make the plant asymmetric: after each impact the other leg is the stance leg,
+  // i.e. the plant is the mirrored model (the controllers never know: they keep the nominal model).
+  std::optional<Rabbit> mirror;
+  if (options.link_errors.any()) {
+    truth_options.link_errors = options.link_errors.mirrored();
+    mirror.emplace(I.description, truth_options);
+  }
+  const Rabbit* truth_mirror = mirror ? &*mirror : nullptr;
+  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass(), truth_mirror);
   const bool barriers = usesFootstepBarriers(options.controller);
   // A fresh controller per walk: its QP warm start must not carry over from the previous run, so that a run's
   // result does not depend on which runs the same worker did before (campaign results identical for any J).
@@ -236,7 +247,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
 
   RabbitSystemSettings plant_settings;
   plant_settings.impact.friction = I.config.failure.friction;
-  RabbitSystem plant(truth, plant_settings);
+  RabbitSystem plant(truth, plant_settings, truth_mirror);
   hybrid::SimulationSettings ss;
   ss.t_final = I.config.failure.time_limit;
   ss.control_period = I.config.control_period;

@@ -32,9 +32,10 @@ std::string fmt(const char* f, double a, double b) {
 }  // namespace
 
 WalkMonitor::WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config,
-                         double nominal_mass)
-    : truth_(truth), ws_(truth), terrain_(terrain), config_(config),
+                         double nominal_mass, const Rabbit* mirror)
+    : truth0_(truth), ws0_(truth), mirror_(mirror), terrain_(terrain), config_(config),
       mg_(nominal_mass * truth.description().gravity) {
+  if (mirror_) mirror_ws_ = std::make_unique<RabbitWorkspace>(*mirror_);
   stance_x_ = terrain.stones.front().center;
 }
 
@@ -49,7 +50,7 @@ FootstepWindow WalkMonitor::currentWindow() const {
 
 FootstepValues WalkMonitor::footstep(const Vec10& x) {
   const FootstepWindow w = currentWindow();
-  const SwingFoot sf = swingFoot(truth_, ws_, x);
+  const SwingFoot sf = swingFoot(truth(), ws(), x);
   const PositionBarrier b1 = footstepG1(w, config_.barriers, sf.p), b2 = footstepG2(w, config_.barriers, sf.p),
                         b3 = footstepG3(w, config_.barriers, sf.p);
   const double gb = config_.controller.gamma_b;
@@ -69,7 +70,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
   ++e.samples;
   const int step = stepsDone();
   const FailureCriteria& c = config_.failure;
-  last_lambda_ = groundReactionForce(truth_, ws_, x, u);
+  last_lambda_ = groundReactionForce(truth(), ws(), x, u);
   const double F = last_lambda_[0], N = last_lambda_[1];
   const double n_ratio = N / mg_;
   e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
@@ -86,7 +87,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
           fmt("|F/N| = %.4g > %.4g", f_ratio, c.friction)});
     return false;
   }
-  const Points p = points(truth_, ws_, x.head<kNq>());
+  const Points p = points(truth(), ws(), x.head<kNq>());
   e.min_hip_height = std::min(e.min_hip_height, p.hip.y());
   e.max_abs_torso = std::max(e.max_abs_torso, std::abs(x[kQ1]));
   if (p.hip.y() < c.hip_height_min) {
@@ -118,7 +119,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
 bool WalkMonitor::impact(double t, const Vec10& x_minus) {
   if (failure_) return false;
   const int target = stepsDone() + 1;
-  const ImpactResult imp = impactMap(truth_, ws_, x_minus, ImpactSettings{config_.failure.friction});
+  const ImpactResult imp = impactMap(truth(), ws(), x_minus, ImpactSettings{config_.failure.friction});
   Landing l;
   l.step = target;
   l.t = t;
@@ -146,6 +147,7 @@ bool WalkMonitor::impact(double t, const Vec10& x_minus) {
           imp.liftoff_ok ? config_.failure.friction : 0.0, margin, imp.reason});
     return false;
   }
+  if (mirror_) swapped_ = !swapped_;  // the old swing leg is the new stance leg
   return true;
 }
 

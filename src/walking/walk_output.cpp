@@ -4,6 +4,7 @@
 #include "rcbf/hybrid/csv_writer.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
+#include "rcbf/walking/uncertainty_set.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -56,10 +57,20 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["seed"] = r.options.seed;
   j["load_kg"] = r.options.load;
   j["model_options"] = {{"load_mass", r.options.load},
-                        {"load_position", config.load_position ? nlohmann::json(*config.load_position)
-                                                               : nlohmann::json("torso_com")},
+                        {"load_position", r.options.load_position || config.load_position
+                                              ? nlohmann::json(r.load_position)
+                                              : nlohmann::json("torso_com")},
                         {"rotor_inertia", config.rotor_inertia},
                         {"nominal_model", "32 kg, no load"}};
+  if (r.options.link_errors.any()) {
+    nlohmann::json le = nlohmann::json::object();
+    for (int i = 0; i < model::LinkErrors::kLinks; ++i) {
+      const auto& e = r.options.link_errors.links[static_cast<std::size_t>(i)];
+      le[model::LinkErrors::kNames[i]] = {{"mass", e.mass}, {"inertia", e.inertia}, {"com", e.com}};
+    }
+    j["model_options"]["link_errors"] = le;
+  }
+  j["model_options"]["link_hash"] = hexHash(linkErrorsHash(r.options.link_errors));
   j["success"] = r.success;
   if (r.failure) {
     const Failure& f = *r.failure;
@@ -127,6 +138,9 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   rec.max_abs_u = r.extremes.max_abs_u;
   rec.qp_fallbacks = r.qp_fallbacks;
   rec.sim_time = r.sim_time;
+  rec.load_position = r.load_position;
+  rec.link_error_max = d.link_errors.maxAbs();
+  rec.link_hash = linkErrorsHash(d.link_errors);
   return rec;
 }
 
@@ -138,6 +152,8 @@ class WalkWorker final : public RunWorker {
     WalkOptions o;
     o.controller = controllerKindFromString(controller);
     o.load = d.load;
+    o.load_position = d.load_position;
+    o.link_errors = d.link_errors;
     o.seed = d.seed;
     return toRunRecord(walker_.walk(o), d);
   }

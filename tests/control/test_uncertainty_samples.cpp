@@ -339,3 +339,55 @@ TEST(UncertaintySamples, EstimatorRejectsBadInput) {
 
 }  // namespace
 }  // namespace rcbf::control
+
+// The coverage check (RowCoverage): counts by hand on the integrator's five samples. Barrier errors
+// 0.2 h' + 0.3 = {0.9, 0.3, -0.5, 0.5, 0.1} at |h'| = {3, 0, 4, 1, 1}; constraint errors 0.25 nu + 0.5 =
+// {-0.5, 0.25, 0.5, 0.75, 1.25} at |nu| = {4, 1, 0, 1, 3}; |D1| = |0.2 + 0.1 p| = {0.25, 0.1, 0.2, 0.4, 0.17};
+// |D2| = 0.1 (no ties with the thresholds below, so round-off cannot move a count).
+TEST(UncertaintySamples, CoverageCountsTheSamplesBeyondEachBound) {
+  const Integrator nominal({});
+  const Integrator truth({0.1, 0.2, 0.2, 0.3, 0.25, 0.5});
+  SampleEstimator est(nominal.dimensions());
+  est.add(nominal, {&truth}, integratorSamples());
+  UncertaintyBounds b = UncertaintyBounds::zero(nominal.dimensions());
+  b.delta_H_max = 0.22;              // exceeded by 0.25 and 0.4
+  b.delta_G_max = 0.05;              // exceeded by all five
+  b.barrier_delta1(0) = 0.35;        // thresholds {0.65, 0.35, 0.75, 0.45, 0.45}: 0.9 and 0.5 exceed
+  b.barrier_delta2(0) = 0.1;
+  b.constraint_delta1(0) = 0.45;     // thresholds {1.25, 0.65, 0.45, 0.65, 1.05}: 0.5, 0.75, 1.25 exceed
+  b.constraint_delta2(0) = 0.2;
+  const std::vector<RowCoverage> c = est.coverage(b);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0].row, "delta_H");
+  EXPECT_EQ(c[1].row, "delta_G");
+  EXPECT_EQ(c[2].row, "barrier_0");
+  EXPECT_EQ(c[3].row, "constraint_0");
+  const long expected[] = {2, 5, 2, 3};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(c[static_cast<std::size_t>(i)].pairs, 5) << c[static_cast<std::size_t>(i)].row;
+    EXPECT_EQ(c[static_cast<std::size_t>(i)].exceeded, expected[i]) << c[static_cast<std::size_t>(i)].row;
+  }
+  EXPECT_DOUBLE_EQ(c[3].fraction(), 0.6);
+  // Two-sided: |-0.5| = 0.5 > 0.75 at |h'| = 4? no; the constraint's |-0.5| = 0.5 > 1.25? no: the same counts.
+  // Looser G bound: none. Two truths double the pairs.
+  b.delta_G_max = 0.15;
+  EXPECT_EQ(est.coverage(b)[1].exceeded, 0);
+  EXPECT_EQ(est.coverage(b, true)[2].exceeded, 2);
+  SampleEstimator two(nominal.dimensions());
+  two.add(nominal, {&truth, &truth}, integratorSamples());
+  EXPECT_EQ(two.coverage(b)[3].pairs, 10);
+  EXPECT_EQ(two.coverage(b)[3].exceeded, 6);
+  // A bound of the wrong size is an error, not a count.
+  UncertaintyBounds wrong = b;
+  wrong.barrier_delta1.resize(2);
+  EXPECT_THROW(est.coverage(wrong), std::invalid_argument);
+}
+
+TEST(UncertaintySamples, RowCoverageIsStrict) {
+  const RowCoverage c = rowCoverage("r", {0.5, 1.0, 1.5, 3.0, -2.0}, {1.0, 1.0, 1.0, 1.0, 0.0}, 0.5, 0.5);
+  EXPECT_EQ(c.pairs, 5);
+  EXPECT_EQ(c.exceeded, 2);  // 1.5 and 3.0 exceed 0.5 + 0.5; 1.0 equals it
+  EXPECT_DOUBLE_EQ(c.fraction(), 0.4);
+  EXPECT_EQ(rowCoverage("e", {}, {}, 0, 0).fraction(), 0.0);
+  EXPECT_THROW(rowCoverage("bad", {1.0}, {}, 0, 0), std::invalid_argument);
+}

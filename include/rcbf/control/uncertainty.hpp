@@ -13,6 +13,7 @@
 //  - constraint row i: the same construction on  c = Acu u - bcu  (row value, <= 0 is satisfied).
 #include "rcbf/control/system.hpp"
 
+#include <string>
 #include <vector>
 
 namespace rcbf::control {
@@ -108,9 +109,24 @@ struct SampleEstimatorSettings {
   bool one_sided = true;     // bound the error on the side that makes each row worse (false: |error|, eq. 51)
 };
 
+// The coverage of bounds on a set of samples: for each row, how many of the (true model, sample) pairs have an
+// uncertainty beyond the row's bound. Rows, in order: delta_H (|Delta_1| > delta_H_max, eq. 39), delta_G
+// (|Delta_2| > delta_G_max), barrier j (error > Delta_1^b + Delta_2^b |nu|, eq. 51), constraint c (the same).
+struct RowCoverage {
+  std::string row;     // "delta_H", "delta_G", "barrier_<j>", "constraint_<c>"
+  long pairs = 0;      // (true model, sample) pairs
+  long exceeded = 0;   // pairs whose uncertainty exceeds the bound (strictly)
+  double fraction() const { return pairs ? static_cast<double>(exceeded) / static_cast<double>(pairs) : 0.0; }
+};
+
+// The same count on given per-pair values: exceeded = #{i : error[i] > delta1 + delta2 * abs_rate[i]}.
+RowCoverage rowCoverage(const std::string& row, const std::vector<double>& error, const std::vector<double>& abs_rate,
+                        double delta1, double delta2);
+
 // Collects (error, rate) pairs of every row over (true model, sample) pairs from any number of families (e.g. one
 // per walking step: its gait and barrier window), then fits the bounds: delta_H_max, delta_G_max as in
-// estimateUncertainty (state-only, eq. 24), barrier and constraint bounds by fitRowBound.
+// estimateUncertainty (state-only, eq. 24), barrier and constraint bounds by fitRowBound. coverage() counts, on
+// the collected pairs, those that exceed given bounds (a held-out check: collect samples the fit never saw).
 class SampleEstimator {
  public:
   explicit SampleEstimator(const Dimensions& dims);
@@ -121,12 +137,16 @@ class SampleEstimator {
   int samples() const { return n_samples_; }
   // Throws std::invalid_argument without samples or on bad settings.
   UncertaintyEstimate estimate(const SampleEstimatorSettings& settings = {}) const;
+  // Per row (RowCoverage order) the pairs collected so far whose uncertainty exceeds `bounds` (one-sided errors
+  // as collected; two_sided: |error|). Throws std::invalid_argument if `bounds` does not fit the dimensions.
+  std::vector<RowCoverage> coverage(const UncertaintyBounds& bounds, bool two_sided = false) const;
 
  private:
   Dimensions dims_;
   int n_samples_ = 0;
   int n_models_ = 0;
   double delta_H_ = 0.0, delta_G_ = 0.0;
+  std::vector<double> h_norm_, g_norm_;          // per pair: |Delta_1|, |Delta_2| (eq. 24)
   std::vector<std::vector<double>> err_, rate_;  // per row: barriers, then constraints
 };
 

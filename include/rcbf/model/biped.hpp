@@ -3,6 +3,7 @@
 // file (models/rabbit.yaml, see docs/model.md), the model options, and the planar tree built from them.
 #include "rcbf/model/planar.hpp"
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -35,21 +36,46 @@ struct Description {
   double totalMass() const { return torso.mass + 2.0 * (femur.mass + tibia.mass); }
 };
 
-// Model options (not in the file): the paper's unknown torso load and the reflected rotor inertia.
+// Relative errors of one link's parameters (true = nominal * (1 + error)): mass, inertia about its own COM, and
+// the COM's distance from the proximal joint. Each in (-1, 1); the link's length is not perturbed.
+struct LinkError {
+  double mass = 0.0;
+  double inertia = 0.0;
+  double com = 0.0;
+};
+
+// Per-link errors of the five links, in the order of makeBiped: torso, femur_1, femur_2, tibia_1, tibia_2
+// (leg 1 is the stance leg of walking::Rabbit). All zero = the description as it is.
+struct LinkErrors {
+  static constexpr int kLinks = 5;
+  static constexpr const char* kNames[kLinks] = {"torso", "femur_1", "femur_2", "tibia_1", "tibia_2"};
+  std::array<LinkError, kLinks> links{};
+  bool any() const;
+  double maxAbs() const;       // the largest |relative error| of the 15
+  LinkErrors mirrored() const; // legs 1 and 2 swapped (the same robot after a leg relabelling)
+};
+
+// A link's parameters with relative errors applied: mass (1 + e.mass), inertia (1 + e.inertia), com (1 + e.com).
+LinkParams perturbed(const LinkParams& p, const LinkError& e);
+
+// Model options (not in the file): the paper's unknown torso load, the reflected rotor inertia and per-link
+// parameter errors (the uncertainty set's link draw, applied to a true plant only).
 struct Options {
   double load_mass = 0.0;                // kg, point mass on the torso, >= 0
   std::optional<double> load_position;   // m along the torso from the hip; default: the torso's COM
   bool rotor_inertia = false;            // add gear^2 * J_rotor to each actuated joint's diagonal of M
+  LinkErrors link_errors{};              // relative errors of each link's mass, inertia, COM (default none)
   // The load position actually used (load_position or the torso COM distance of `d`).
   double loadPosition(const Description& d) const { return load_position.value_or(d.torso.com); }
 };
 
 // Checks the options against the description; throws std::invalid_argument naming the option
-// (load mass < 0, load position outside [0, torso length]).
+// (load mass < 0, load position outside [0, torso length], a link error outside (-1, 1) or a perturbed COM
+// outside its link).
 void validate(const Description& d, const Options& o);
 
 // The torso's combined mass, COM distance and inertia about the combined COM once the point load is attached
-// (parallel-axis theorem).
+// (parallel-axis theorem); the torso's own parameters with its link error applied first.
 LinkParams loadedTorso(const Description& d, const Options& o);
 
 // Link and point names of the biped tree.

@@ -19,8 +19,15 @@ struct BoundsFile {
   double margin = 1.0;
   double load_max = 0.0;              // kg
   std::vector<double> loads;          // kg, the true-model family
-  std::string load_position;          // "torso_com" or metres from the hip
+  std::string load_position;          // "torso_com", metres from the hip, or "U[a, b]" (a declared range)
+  LinkErrorSet link_errors;           // the declared per-link errors of the fitted set
+  int n_truths = 0;                   // true models of the fit (mirrors of asymmetric ones included)
   int n_states = 0;
+  // The coverage check on held-out draws of the declared set (draws the fit never saw): per row, the fraction
+  // of (sample, truth) pairs whose uncertainty exceeds its bound (bounds_coverage.hpp). Empty: not checked.
+  int coverage_draws = 0;
+  long coverage_samples = 0;
+  std::vector<control::RowCoverage> coverage;
   std::string method;                 // in words
   std::string version;                // rcbf version that wrote it
   std::string qp_kernel;              // the QP kernel of the walks it was fitted to (qp::Kernel)
@@ -53,14 +60,32 @@ struct BoundsSettings {
   std::uint64_t seed = 1000;  // first terrain seed
   bool observed_torque_box = false;  // Projection: bound r mu over the torques the walks used, not +-150 N m
   double cutoff = 0.2;      // s: states of the last `cutoff` seconds before a failure are left out (a fall)
+  // The declared set beyond the load mass (config: uncertainty.load_position range, uncertainty.links): the truths
+  // are the load grid x `position_steps` positions (min..max) each with a link draw, plus `set_draws` random
+  // draws of the whole set; every truth with link errors also as its mirror (the legs alternate as stance leg).
+  int position_steps = 3;
+  int set_draws = 8;
+  // Coverage check: held-out draws of the set, each walked by the robust controller with the fitted bounds on
+  // its own terrain; 0 = no check.
+  int coverage_draws = 20;
   void validate() const;    // std::invalid_argument naming the field
 };
 
-// Walks the loaded true plants (loads 0..load_max) with the CLF-QP and the CBF-CLF-QP, fits the bounds to their
+// Walks the true plants (loads 0..load_max; for a config whose uncertainty set declares a load position range or
+// link errors, the truths of BoundsSettings above) with the CLF-QP and the CBF-CLF-QP, fits the bounds to their
 // samples, then `robust_passes` times walks them with the robust controller (B) using the bounds so far and
 // re-fits over all samples (the last `cutoff` s before a failure left out). Each step is evaluated on the gait it
 // tracked and on its barrier window. Margin applied. Progress lines go to `log` if not null.
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
                                 std::ostream* log = nullptr);
+
+// The coverage check alone: `draws` held-out draws of the config's set (drawTruth of deriveSeed(seed, 7000 + k),
+// a stream the fit never uses), each walked with the robust controller using `bounds` on the draw's own terrain;
+// every kept sample (as in the fit: the last `cutoff` s before a failure left out, every `stride`-th) evaluated
+// against the draw's truth of that step (the mirror on odd steps for asymmetric link errors). Rows named h1, h2,
+// h3, normal, friction_fwd, friction_back after delta_H, delta_G. `samples` receives the number of samples.
+std::vector<control::RowCoverage> boundsCoverage(const ExperimentConfig& config, const BoundsFile& bounds, int draws,
+                                                 std::uint64_t seed, int stride, double cutoff, long* samples = nullptr,
+                                                 std::ostream* log = nullptr);
 
 }  // namespace rcbf::walking

@@ -2,24 +2,29 @@
 // The paper's 100-run experiment (section V): per run a random (load, terrain) draw from the campaign seed, every
 // chosen controller on the same draw, J worker threads, each finished run appended to DIR/runs.csv at once,
 // --resume, and DIR/summary.json. Results depend only on the seed and the config, never on J.
+#include "rcbf/model/biped.hpp"
 #include "rcbf/walking/experiment_config.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace rcbf::walking {
 
-// The random draw of run `index`: seed = deriveSeed(campaign_seed, index) (also the terrain seed, so that
-// `rcbf walk --seed <seed> --load <load>` repeats the run), load = load_min + (load_max - load_min) * U,
-// U = uniform01 of mt19937_64(deriveSeed(seed, 1)).
+// The random draw of run `index`: seed = deriveSeed(campaign_seed, index) (also the terrain seed), the truth
+// drawTruth(seed, config) (uncertainty_set.hpp; for the paper's set load = load_min + (load_max - load_min) * U,
+// U = uniform01 of mt19937_64(deriveSeed(seed, 1))). `rcbf walk --config FILE --draw --seed <seed>` repeats the
+// run (for the paper's set also `rcbf walk --seed <seed> --load <load>`).
 struct RunDraw {
   int index = 0;
   std::uint64_t seed = 0;
   double load = 0.0;  // kg
+  std::optional<double> load_position;  // m from the hip; none = the torso COM
+  model::LinkErrors link_errors;        // relative per-link errors of the true plant
 };
 RunDraw drawRun(std::uint64_t campaign_seed, int index, const ExperimentConfig& config);
 
@@ -44,6 +49,11 @@ struct RunRecord {
   double max_abs_u = 0.0;           // N m
   long qp_fallbacks = 0;
   double sim_time = 0.0;            // s simulated
+  // The rest of the truth's draw (the last three columns): the load position actually used (m from the hip),
+  // the largest |relative link error| and linkErrorsHash of the 15 link errors (uncertainty_set.hpp).
+  double load_position = 0.0;
+  double link_error_max = 0.0;
+  std::uint64_t link_hash = 0;
 };
 
 // Column names of runs.csv, in order.

@@ -49,6 +49,17 @@ struct GaitChoice {
                                  "gaits/library/rabbit_0.60.yaml"};  // relative paths: to the source tree
 };
 
+// The declared uncertainty set beyond the load mass interval (load_min, load_max) and the terrain ranges
+// (TerrainSettings): the load position along the torso and per-link relative parameter errors. Each run draws
+// from it (campaign.hpp drawRun); the draw is applied to the true plant only, the controllers keep the nominal
+// model. Config keys: docs/experiment.md, section `uncertainty`.
+struct LinkErrorSet {
+  double mass = 0.0;     // each link's mass error ~ U[-mass, mass] (relative), links drawn independently
+  double inertia = 0.0;  // each link's inertia error ~ U[-inertia, inertia]
+  double com = 0.0;      // each link's COM-distance error ~ U[-com, com]
+  bool any() const { return mass != 0.0 || inertia != 0.0 || com != 0.0; }
+};
+
 struct ExperimentConfig {
   std::string source = "<defaults>";  // file the config was read from
   ControllerTuning controller;
@@ -57,6 +68,9 @@ struct ExperimentConfig {
   double load_min = 5.0;            // kg, campaign load ~ U[load_min, load_max]
   double load_max = 15.0;           // kg
   std::optional<double> load_position;  // m from the hip along the torso; default: torso COM
+  // With a value: the load position ~ U[load_position (default: torso COM), load_position_max] per run.
+  std::optional<double> load_position_max;
+  LinkErrorSet link_errors;         // per-link parameter errors of the true plant (default none)
   bool rotor_inertia = false;       // model option (rabbit.md section 1)
   std::string model = "models/rabbit.yaml";
   std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers
@@ -68,7 +82,10 @@ struct ExperimentConfig {
   void validate() const;
 };
 
-// Reads a config file (missing keys keep their defaults; an unknown key is an error).
+// Reads a config file (missing keys keep their defaults; an unknown key is an error). A config may name a base
+// config (`base: FILE`, relative to its own folder, else to the source tree): its keys are read first and this
+// file's keys override them key by key (mappings merged recursively, lists and scalars replaced;
+// `uncertainty.load` replaces a base's `load`, `uncertainty.terrain` a base's `terrain`).
 ExperimentConfig loadExperimentConfig(const std::string& path);
 // The same from YAML text; `source` names it in messages.
 ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source);

@@ -25,10 +25,13 @@ struct RabbitSystemSettings {
 inline constexpr const char* kImpactDiagnostics[] = {"step_length",      "impulse_F",   "impulse_N",
                                                      "liftoff_velocity", "friction_ok", "liftoff_ok"};
 
-// One per thread: it owns a RabbitWorkspace. `rabbit` must outlive it.
+// One per thread: it owns a RabbitWorkspace. `rabbit` must outlive it. With a `mirror` (the same robot with legs
+// 1 and 2 swapped, model::LinkErrors::mirrored: a plant whose two legs differ) every valid impact switches the
+// model between the two, since the old swing leg becomes the stance leg (leg 1 of the model).
 class RabbitSystem final : public hybrid::HybridSystem {
  public:
-  explicit RabbitSystem(const Rabbit& rabbit, const RabbitSystemSettings& settings = {});
+  explicit RabbitSystem(const Rabbit& rabbit, const RabbitSystemSettings& settings = {},
+                        const Rabbit* mirror = nullptr);
 
   int stateSize() const override { return kNx; }
   int inputSize() const override { return kNu; }
@@ -43,13 +46,17 @@ class RabbitSystem final : public hybrid::HybridSystem {
   // impactMap + relabelling; diagnostics kImpactDiagnostics (m, N s, N s, m/s, 0/1, 0/1).
   hybrid::ResetResult reset(int i, double t, const hybrid::ConstVecRef& x_minus) override;
 
-  const Rabbit& rabbit() const { return rabbit_; }
+  const Rabbit& rabbit() const { return swapped_ ? *mirror_ : rabbit_; }  // the model of the current stance
   const RabbitSystemSettings& settings() const { return settings_; }
 
  private:
+  RabbitWorkspace& ws() { return swapped_ ? *mirror_ws_ : ws_; }
   const Rabbit& rabbit_;
   RabbitSystemSettings settings_;
   RabbitWorkspace ws_;
+  const Rabbit* mirror_ = nullptr;
+  std::unique_ptr<RabbitWorkspace> mirror_ws_;
+  bool swapped_ = false;
 };
 
 // Sample-log columns: t, step, q31 q32 q41 q42 q1, dq31 dq32 dq41 dq42 dq1, u1..u4, N, F (stance-foot ground

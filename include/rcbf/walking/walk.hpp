@@ -45,6 +45,10 @@ RabbitControlSettings rabbitControlSettings(const ExperimentConfig& config);
 struct WalkOptions {
   ControllerKind controller = ControllerKind::Robust;
   double load = 15.0;          // kg, point load on the torso of the true plant
+  // The rest of the true plant's draw (uncertainty_set.hpp): the load position (none: the config's
+  // load.position, else the torso COM) and per-link parameter errors (default none).
+  std::optional<double> load_position;
+  model::LinkErrors link_errors;
   std::uint64_t seed = 3;      // terrain seed (makeTerrain)
   bool record = false;         // keep the trajectory (one sample per control step)
   // Called after every control step with the controller that just ran (e.g. to record its QP:
@@ -69,6 +73,7 @@ struct WalkSample {
 
 struct WalkResult {
   WalkOptions options;
+  double load_position = 0.0;  // m from the hip, the load position of the true plant
   Terrain terrain;
   bool success = false;
   std::optional<Failure> failure;

@@ -6,6 +6,7 @@
 #include "rcbf/walking/rabbit.hpp"
 #include "rcbf/walking/terrain.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,7 +73,9 @@ struct FootstepValues {
 class WalkMonitor {
  public:
   // nominal_mass: m of the thresholds N >= normal_min m g (the 32 kg robot, rabbit.md section 7).
-  WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass);
+  // mirror: the plant with legs swapped (RabbitSystem), switched to after every valid landing; none = symmetric.
+  WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass,
+              const Rabbit* mirror = nullptr);
 
   // A control sample (state x of the stance phase, input u held from t). Returns false once a failure is recorded.
   bool sample(double t, const Vec10& x, const Vec4& u);
@@ -97,8 +100,13 @@ class WalkMonitor {
   const Vec2& lastContact() const { return last_lambda_; }
 
  private:
-  const Rabbit& truth_;
-  RabbitWorkspace ws_;
+  const Rabbit& truth() const { return swapped_ ? *mirror_ : truth0_; }
+  RabbitWorkspace& ws() { return swapped_ ? *mirror_ws_ : ws0_; }
+  const Rabbit& truth0_;
+  RabbitWorkspace ws0_;
+  const Rabbit* mirror_ = nullptr;
+  std::unique_ptr<RabbitWorkspace> mirror_ws_;
+  bool swapped_ = false;
   const Terrain& terrain_;
   ExperimentConfig config_;
   double mg_;

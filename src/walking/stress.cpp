@@ -1,0 +1,181 @@
+// The stress suite: scenarios as campaigns, stress.json and stress.md.
+#include "rcbf/walking/stress.hpp"
+
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/version.hpp"
+#include "rcbf/walking/walk_output.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace rcbf::walking {
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scenarioDir(const std::string& dir) { return fs::path(resolvePath(dir)); }
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+void StressSettings::validate() const {
+  if (runs < 1 || runs > 100000) throw std::invalid_argument("--runs: expected 1..100000, got " + std::to_string(runs));
+  if (jobs < 1 || jobs > 256) throw std::invalid_argument("--jobs: expected 1..256, got " + std::to_string(jobs));
+  if (out_dir.empty()) throw std::invalid_argument("--out: expected an output directory");
+  std::set<std::string> seen;
+  for (const auto& s : scenarios) {
+    if (s.empty() || s.find('/') != std::string::npos || s.find('.') != std::string::npos)
+      throw std::invalid_argument("--scenarios: expected scenario names (files " + scenario_dir +
+                                  "/<name>.yaml), got '" + s + "'");
+    if (!seen.insert(s).second) throw std::invalid_argument("--scenarios: '" + s + "' given twice");
+  }
+  CampaignSettings c;
+  c.controllers = controllers;
+  c.out_dir = out_dir;
+  c.validate();
+}
+
+std::vector<std::string> scenarioNames(const std::string& dir) {
+  const fs::path d = scenarioDir(dir);
+  if (!fs::is_directory(d)) throw std::invalid_argument("--scenario-dir: expected a folder, got '" + dir + "'");
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator(d))
+    if (e.is_regular_file() && e.path().extension() == ".yaml") found.push_back(e.path().stem().string());
+  std::sort(found.begin(), found.end());
+  std::vector<std::string> out;
+  for (const char* n : {"paper", "heavy", "anywhere", "parameters", "wide", "all"})
+    if (std::find(found.begin(), found.end(), n) != found.end()) out.push_back(n);
+  for (const auto& n : found)
+    if (std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  return out;
+}
+
+std::string describeSet(const ExperimentConfig& c) {
+  std::ostringstream s;
+  s << "load " << c.load_min << "-" << c.load_max << " kg at ";
+  if (c.load_position_max)
+    s << "U[" << *c.load_position << ", " << *c.load_position_max << "] m";
+  else if (c.load_position)
+    s << *c.load_position << " m";
+  else
+    s << "the torso COM";
+  if (c.link_errors.any())
+    s << "; links: mass +-" << 100 * c.link_errors.mass << " %, inertia +-" << 100 * c.link_errors.inertia
+      << " %, COM +-" << 100 * c.link_errors.com << " %";
+  s << "; steps " << c.terrain.step_min << "-" << c.terrain.step_max << " m";
+  return s.str();
+}
+
+std::vector<ScenarioResult> runStress(const StressSettings& settings) {
+  settings.validate();
+  const std::vector<std::string> names =
+      settings.scenarios.empty() ? scenarioNames(settings.scenario_dir) : settings.scenarios;
+  if (names.empty()) throw std::invalid_argument("--scenario-dir: no *.yaml scenario in '" + settings.scenario_dir + "'");
+  std::vector<ScenarioResult> results;
+  const fs::path dir = scenarioDir(settings.scenario_dir);
+  for (const auto& n : names) {  // every file first: a bad one stops the suite before any run
+    const fs::path file = dir / (n + ".yaml");
+    if (!fs::exists(file))
+      throw std::invalid_argument("--scenarios: no scenario '" + n + "' (" + (fs::path(settings.scenario_dir) / (n + ".yaml")).string() + " not found)");
+    ScenarioResult r;
+    r.name = n;
+    r.file = (fs::path(settings.scenario_dir) / (n + ".yaml")).string();
+    r.config = loadExperimentConfig(file.string());
+    r.config.source = r.file;
+    results.push_back(std::move(r));
+  }
+  fs::create_directories(settings.out_dir);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    ScenarioResult& r = results[i];
+    if (settings.progress)
+      std::cerr << "stress: scenario " << i + 1 << "/" << results.size() << " " << r.name << " ("
+                << describeSet(r.config) << ", bounds " << r.config.bounds << ")\n";
+    CampaignSettings c;
+    c.runs = settings.runs;
+    c.seed = settings.seed;
+    c.jobs = settings.jobs;
+    c.controllers = settings.controllers;
+    c.out_dir = (fs::path(settings.out_dir) / r.name).string();
+    c.resume = settings.resume;
+    c.progress = settings.progress;
+    r.campaign = runCampaign(c, r.config, walkWorkers(r.config));
+  }
+  const bool complete =
+      std::all_of(results.begin(), results.end(), [](const ScenarioResult& r) { return r.campaign.complete; });
+  if (complete) {
+    std::ofstream(fs::path(settings.out_dir) / "stress.json", std::ios::trunc) << stressJson(settings, results) << "\n";
+    std::ofstream(fs::path(settings.out_dir) / "stress.md", std::ios::trunc) << stressMarkdown(settings, results);
+  }
+  return results;
+}
+
+std::string stressJson(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+  nlohmann::json j;
+  j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
+  j["qp_kernel"] = qp::toString(qp::autoKernel());
+  j["seed"] = settings.seed;
+  j["runs"] = settings.runs;
+  j["controllers"] = settings.controllers;
+  j["scenario_dir"] = settings.scenario_dir;
+  j["order"] = nlohmann::json::array();
+  for (const auto& r : results) {
+    j["order"].push_back(r.name);
+    auto& s = j["scenarios"][r.name];
+    s["file"] = r.file;
+    s["set"] = describeSet(r.config);
+    s["bounds"] = r.config.bounds;
+    s["config"] = nlohmann::json::parse(toJson(r.config));
+    s["seed"] = settings.seed;
+    s["runs"] = settings.runs;
+    for (const auto& [name, c] : r.campaign.controllers) {
+      auto& o = s["controllers"][name];
+      const Interval w = wilsonInterval(c.successes, c.runs);
+      o["runs"] = c.runs;
+      o["successes"] = c.successes;
+      o["success_rate"] = c.success_rate;
+      o["wilson95"] = {w.lo, w.hi};
+      o["failures"] = nlohmann::json::object();
+      for (const auto& [reason, n] : c.failures) o["failures"][reason] = n;
+    }
+  }
+  return j.dump(2);
+}
+
+std::string stressMarkdown(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+  std::ostringstream m;
+  m << "# Stress suite\n\n"
+    << settings.runs << " runs per scenario, seed " << settings.seed << ", rcbf " << kVersion << " (" << kGitDescribe
+    << "). Success rate with its 95 % Wilson interval; failure reasons by count.\n\n"
+    << "| scenario | uncertainty set | bounds | controller | success | 95 % interval | failures |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  for (const auto& r : results)
+    for (const auto& name : settings.controllers) {
+      auto it = r.campaign.controllers.find(name);
+      if (it == r.campaign.controllers.end()) continue;
+      const ControllerSummary& c = it->second;
+      const Interval w = wilsonInterval(c.successes, c.runs);
+      std::string f;
+      for (const auto& [reason, n] : c.failures) f += (f.empty() ? "" : ", ") + reason + " " + std::to_string(n);
+      m << "| " << r.name << " | " << describeSet(r.config) << " | " << r.config.bounds << " | " << name << " | "
+        << c.successes << "/" << c.runs << " (" << fmt("%.0f", 100.0 * c.success_rate) << " %) | "
+        << fmt("%.1f", 100.0 * w.lo) << "-" << fmt("%.1f", 100.0 * w.hi) << " % | " << (f.empty() ? "-" : f)
+        << " |\n";
+    }
+  return m.str();
+}
+
+}  // namespace rcbf::walking
