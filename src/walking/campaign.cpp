@@ -131,8 +131,8 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
     } catch (const std::exception&) {
       pos = 0;
     }
-    if (h.size() != 16 || pos != h.size())
-      throw std::invalid_argument(source + ": column link_hash: expected 16 hex digits, got '" + h + "'");
+    if (h.empty() || h.size() > 16 || pos != h.size())
+      throw std::invalid_argument(source + ": column link_hash: expected up to 16 hex digits, got '" + h + "'");
   }
   return r;
 }
