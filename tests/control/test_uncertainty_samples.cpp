@@ -337,9 +337,6 @@ TEST(UncertaintySamples, EstimatorRejectsBadInput) {
   EXPECT_NO_THROW(est.estimate(s));
 }
 
-}  // namespace
-}  // namespace rcbf::control
-
 // The coverage check (RowCoverage): counts by hand on the integrator's five samples. Barrier errors
 // 0.2 h' + 0.3 = {0.9, 0.3, -0.5, 0.5, 0.1} at |h'| = {3, 0, 4, 1, 1}; constraint errors 0.25 nu + 0.5 =
 // {-0.5, 0.25, 0.5, 0.75, 1.25} at |nu| = {4, 1, 0, 1, 3}; |D1| = |0.2 + 0.1 p| = {0.25, 0.1, 0.2, 0.4, 0.17};
@@ -391,3 +388,6 @@ TEST(UncertaintySamples, RowCoverageIsStrict) {
   EXPECT_EQ(rowCoverage("e", {}, {}, 0, 0).fraction(), 0.0);
   EXPECT_THROW(rowCoverage("bad", {1.0}, {}, 0, 0), std::invalid_argument);
 }
+
+}  // namespace
+}  // namespace rcbf::control
