@@ -5,7 +5,10 @@
 #include "../common/files.hpp"
 #include "rcbf/model/io.hpp"
 #include "rcbf/walking/campaign.hpp"
+#include "rcbf/walking/gait.hpp"
 #include "rcbf/walking/rabbit.hpp"
+#include "rcbf/walking/rabbit_system.hpp"
+#include "rcbf/walking/virtual_constraints.hpp"
 #include "rcbf/walking/terrain.hpp"
 #include "rcbf/walking/uncertainty_set.hpp"
 #include "rcbf/walking/walk.hpp"
@@ -226,4 +229,36 @@ TEST(UncertaintySet, RunsCsvRepeatsTheRunExactly) {
     o.link_errors = t.link_errors.mirrored();
     EXPECT_NE(walker.walk(o).sim_time, rec.sim_time);
   }
+}
+
+// The asymmetric plant: each valid impact hands the stance role to the other leg, so RabbitSystem switches to the
+// mirrored model and back; its flow then uses that model's dynamics.
+TEST(UncertaintySet, AsymmetricPlantSwitchesModelsAtEveryValidImpact) {
+  const rcbf::model::Description d = rcbf::model::loadModel(resolvePath("models/rabbit.yaml"));
+  const TruthDraw t = drawTruth(deriveSeed(5, 1), parseExperimentConfig(kAll, "x.yaml"));
+  rcbf::model::Options o;
+  o.link_errors = t.link_errors;
+  const Rabbit a(d, o);
+  o.link_errors = t.link_errors.mirrored();
+  const Rabbit b(d, o);
+  RabbitSystem sys(a, {}, &b);
+  const GaitFile g = loadGait(resolvePath("gaits/library/rabbit_0.45.yaml"));
+  const Vec10 x_minus = surfaceState(g.gait, g.gait.phase.theta_minus, g.properties.dtheta_plus);
+  EXPECT_EQ(&sys.rabbit(), &a);
+  Eigen::VectorXd xa(10), xb(10);
+  const Vec4 u(10.0, -5.0, 3.0, 1.0);
+  sys.flow(0.0, x_minus, u, xa);
+  const auto r1 = sys.reset(0, 0.0, x_minus);
+  ASSERT_TRUE(r1.valid) << r1.reason;
+  EXPECT_EQ(&sys.rabbit(), &b);
+  sys.flow(0.0, x_minus, u, xb);
+  RabbitWorkspace wb(b);
+  EXPECT_LT((xb.tail<5>() - acceleration(b, wb, x_minus, u)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT((xb - xa).cwiseAbs().maxCoeff(), 1e-6);
+  ASSERT_TRUE(sys.reset(0, 0.0, x_minus).valid);
+  EXPECT_EQ(&sys.rabbit(), &a);
+  // Without a mirror nothing switches.
+  RabbitSystem plain(a);
+  ASSERT_TRUE(plain.reset(0, 0.0, x_minus).valid);
+  EXPECT_EQ(&plain.rabbit(), &a);
 }
