@@ -174,12 +174,23 @@ WalkResult Walker::walk(const WalkOptions& options) {
   WalkResult res;
   res.options = options;
   res.terrain = makeTerrain(I.config.terrain, options.seed);
-  const Rabbit truth(I.description, walking::Options{options.load, I.config.load_position, I.config.rotor_inertia});
+  walking::Options truth_options{options.load, options.load_position ? options.load_position : I.config.load_position,
+                               I.config.rotor_inertia, options.link_errors};
+  const Rabbit truth(I.description, truth_options);
+  res.load_position = truth_options.loadPosition(I.description);
+  // Different errors on the two legs make the plant asymmetric: after each impact the other leg is the stance leg,
+  // i.e. the plant is the mirrored model (the controllers never know: they keep the nominal model).
+  std::optional<Rabbit> mirror;
+  if (options.link_errors.any()) {
+    truth_options.link_errors = options.link_errors.mirrored();
+    mirror.emplace(I.description, truth_options);
+  }
+  const Rabbit* truth_mirror = mirror ? &*mirror : nullptr;
+  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass(), truth_mirror);
   std::optional<Rabbit> oracle;
   if (options.model_load)
-    oracle.emplace(I.description, walking::Options{*options.model_load, I.config.load_position, I.config.rotor_inertia});
+    oracle.emplace(I.description, walking::Options{*options.model_load, res.load_position, I.config.rotor_inertia});
   const Rabbit& ctrl_rabbit = oracle ? *oracle : I.nominal;
-  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass());
   const bool barriers = usesFootstepBarriers(options.controller);
   // A fresh controller per walk: its QP warm start must not carry over from the previous run, so that a run's
   // result does not depend on which runs the same worker did before (campaign results identical for any J).
@@ -200,7 +211,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
   std::optional<LoadEstimator> estimator;
   if (adaptive) estimator.emplace(I.description, I.config.rotor_inertia);
   auto [est_mass, est_position] = designLoad(I.config, I.description.torso.com);
-  if (adaptive && A.oracle) est_mass = options.load, est_position = I.config.load_position.value_or(I.description.torso.com);
+  if (adaptive && A.oracle) est_mass = options.load, est_position = res.load_position;
   std::unique_ptr<Rabbit> step_rabbit;  // the estimated model (estimated_model)
   double step_distance = 0.0, now = 0.0;
   bool have_previous = false, switched = false;
@@ -293,7 +304,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
 
   RabbitSystemSettings plant_settings;
   plant_settings.impact.friction = I.config.failure.friction;
-  RabbitSystem plant(truth, plant_settings);
+  RabbitSystem plant(truth, plant_settings, truth_mirror);
   hybrid::SimulationSettings ss;
   ss.t_final = I.config.failure.time_limit;
   ss.control_period = I.config.control_period;
