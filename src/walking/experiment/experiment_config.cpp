@@ -513,8 +513,7 @@ std::string toJson(const ExperimentConfig& c) {
 }
 
 std::pair<double, double> designLoad(const ExperimentConfig& c, double torso_com) {
-  const double lo = c.load_position.value_or(torso_com);
-  return {c.load_min, c.load_position_max ? 0.5 * (lo + *c.load_position_max) : lo};
+  return {c.load_min, c.load_position.value_or(torso_com)};
 }
 
 }  // namespace rcbf::walking

@@ -109,8 +109,9 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
 std::string toYaml(const ExperimentConfig& config);
 std::string toJson(const ExperimentConfig& config);
 
-// The design load of the declared set (kg, m from the hip): the lightest load mass of the set, at the middle of
-// its load position range (the torso COM when none is given). The adaptive controller tracks its gaits until the first estimate.
+// The design load of the declared set (kg, m from the hip): the lightest load mass of the set at the lowest load
+// position of the set (the torso COM when none is given): the robot that falls forward slowest, so that a heavier
+// or higher true load speeds the first step up instead of stalling it. The adaptive controller tracks its gaits until the first estimate.
 std::pair<double, double> designLoad(const ExperimentConfig& config, double torso_com);
 
 }  // namespace rcbf::walking
