@@ -44,7 +44,7 @@ set_source_files_properties(src/qp/solver.cpp PROPERTIES COMPILE_OPTIONS -fno-ma
 rcbf_layer(model   DEPS rcbf_qp yaml-cpp)
 rcbf_layer(hybrid  DEPS rcbf_model SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)
 rcbf_layer(control DEPS rcbf_hybrid)
-rcbf_layer(walking DEPS rcbf_control rcbf_version NLopt::nlopt nlohmann_json::nlohmann_json)
+rcbf_layer(walking DEPS rcbf_control rcbf_version NLopt::nlopt nlohmann_json::nlohmann_json mujoco::mujoco)
 add_library(rcbf INTERFACE)
 target_link_libraries(rcbf INTERFACE rcbf_walking)
 

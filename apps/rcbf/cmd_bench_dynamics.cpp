@@ -1,5 +1,6 @@
 // `rcbf bench dynamics`: medians (us) of our planar mass matrix + bias forces and of MuJoCo's mj_forward on the
-// same robot (the 7-DOF floating RABBIT), measured in the same run, plus RABBIT's stance-phase quantities.
+// same robot (the 7-DOF floating RABBIT), measured in the same run, plus RABBIT's stance-phase quantities, plus one
+// MuJoCo plant advance (1 ms with contact, mujoco_plant.hpp).
 // One JSON object on stdout. Method: 64 random states cycled through so nothing is cached; each sample is the mean
 // of `calls` calls; the median over `samples` samples is reported.
 #include "command.hpp"
@@ -7,6 +8,7 @@
 #include "rcbf/model/io.hpp"
 #include "rcbf/reference/mujoco_rabbit.hpp"
 #include "rcbf/version.hpp"
+#include "rcbf/walking/mujoco_plant.hpp"
 #include "rcbf/walking/rabbit.hpp"
 
 #include <mujoco/mujoco.h>
@@ -122,6 +124,30 @@ RCBF_COMMAND(910, [](CLI::App& app, std::function<int()>& run) {
       j["speedup_vs_mujoco"] = mujoco / ours;
       j["rabbit_us"] = {{"pinned_dynamics_D_H", pinned}, {"acceleration", accel}, {"swing_foot", swing},
                         {"ground_reaction_affine", grf}, {"impact_map", impact}};
+      // The MuJoCo plant (default settings): one advance() = 1 ms of MuJoCo with the torques held, with both feet
+      // down (bent knees, tibias vertical, 2 contacts) and on one foot (swing foot lifted, 1 contact); the pinned
+      // model's gravity torques, re-reset every 200 calls so the robot never falls far.
+      walking::MujocoPlant plant(rabbit);
+      auto plantUs = [&](const walking::Vec10& x0) {
+        walking::pinnedDynamics(rabbit, ws, x0.head<5>(), walking::Vec5::Zero());
+        const walking::Vec4 ug = ws.H.head<4>();
+        plant.reset(x0, 1, plant.groundedFoot(x0, 0.0));
+        return medianUs(S, std::max(1, C / 10), 200, [&](int k) {
+          if (k == 0) plant.reset(x0, 1, plant.groundedFoot(x0, 0.0));
+          sink += plant.advance(ug, 1e-3).x[0];
+        });
+      };
+      walking::Vec10 two = walking::Vec10::Zero();
+      two << 0.3, -0.3, -0.3, 0.3, 0.0, 0, 0, 0, 0, 0;
+      walking::Vec10 one = two;
+      one[walking::kQ42] = 0.9;
+      const double plant_two = plantUs(two), plant_one = plantUs(one);
+      j["mujoco_plant"] = {{"settings", "defaults (docs/mujoco.md)"},
+                           {"substeps_per_ms", plant.substeps(1e-3)},
+                           {"advance_1ms_two_feet_us", plant_two},
+                           {"advance_1ms_one_foot_us", plant_one},
+                           {"realtime_factor_two_feet", 1000.0 / plant_two},
+                           {"realtime_factor_one_foot", 1000.0 / plant_one}};
       j["checksum"] = sink;
       std::cout << j.dump(2) << "\n";
       return cli::kExitOk;

@@ -2,11 +2,14 @@
 #include "command.hpp"
 
 #include "rcbf/model/io.hpp"
+#include "rcbf/walking/experiment_config.hpp"
+#include "rcbf/walking/mujoco_model.hpp"
 #include "rcbf/walking/rabbit.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -65,6 +68,8 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
     double load_position = -1.0;
     bool rotor = false;
     bool json = false;
+    std::string mjcf;
+    std::string config;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("model", "Summary of a model file: total mass, link table, options");
@@ -74,6 +79,10 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
                                                           "(default: the torso COM)");
   sub->add_flag("--rotor-inertia", args->rotor, "add the reflected rotor inertia gear^2 J_rotor at each joint");
   sub->add_flag("--json", args->json, "print JSON instead of text");
+  sub->add_option("--mjcf", args->mjcf, "also write the MuJoCo plant's MJCF (docs/mujoco.md) to this file, for "
+                                        "MuJoCo's viewer (`simulate FILE`)");
+  sub->add_option("--config", args->config, "experiment config whose `plant:` section sets the MJCF's options "
+                                            "(default: the plant defaults)");
   sub->callback([&run, args] {
     run = [args] {
       const Description d = loadModel(args->file.empty() ? defaultModelPath() : args->file);
@@ -82,6 +91,15 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
       if (args->load_position >= 0.0) o.load_position = args->load_position;
       o.rotor_inertia = args->rotor;
       const rcbf::walking::Rabbit rabbit(d, o);  // validates the options and builds both trees
+      if (!args->config.empty() && args->mjcf.empty()) throw rcbf::cli::InputError("--config: needs --mjcf FILE");
+      if (!args->mjcf.empty()) {
+        const rcbf::walking::MujocoSettings settings =
+            args->config.empty() ? rcbf::walking::MujocoSettings{}
+                                 : rcbf::walking::loadExperimentConfig(args->config).plant.mujoco;
+        const std::string xml = rcbf::walking::mujocoMjcf(d, o, settings);
+        std::ofstream out(args->mjcf);
+        if (!(out << xml)) throw rcbf::cli::InputError("--mjcf: cannot write " + args->mjcf);
+      }
       if (args->json)
         std::cout << summary(d, o, rabbit.totalMass()).dump(2) << "\n";
       else

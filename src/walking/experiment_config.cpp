@@ -124,6 +124,13 @@ void ExperimentConfig::validate() const {
   if (gaits.files.empty()) throw std::invalid_argument(s + ": gaits: expected at least one gait file");
   if (model.empty()) throw std::invalid_argument(s + ": model: expected a model file path");
   if (bounds.empty()) throw std::invalid_argument(s + ": bounds: expected a bounds file path");
+  // plant: (mujoco_settings.cpp); the MuJoCo timestep must divide the control period.
+  walking::validate(plant.mujoco, s);
+  if (plant.kind == PlantKind::kMujoco) {
+    const double n = std::round(control_period / plant.mujoco.timestep);
+    check(n >= 1 && std::abs(n * plant.mujoco.timestep - control_period) <= 1e-9 * control_period, s,
+          "plant.timestep", "a divisor of simulation.control_period", plant.mujoco.timestep);
+  }
 }
 
 ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
@@ -141,7 +148,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     return cfg;
   }
   const Reader r{source};
-  r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "failure", "simulation"});
+  r.keys(root, "", {"controller", "barriers", "terrain", "load", "model", "rotor_inertia", "bounds", "gaits", "failure", "simulation", "plant"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction"});
@@ -212,6 +219,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.keys(n, "simulation", {"control_period"});
     r.number(n, "simulation", "control_period", cfg.control_period);
   }
+  if (const auto n = root["plant"]) cfg.plant = parsePlantConfig(n, source);
   cfg.validate();
   return cfg;
 }
@@ -259,6 +267,8 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::EndMap;
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap << YAML::Key << "control_period" << YAML::Value
     << c.control_period << YAML::EndMap;
+  e << YAML::Key << "plant" << YAML::Value;
+  emitYaml(e, c.plant);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
@@ -297,6 +307,7 @@ std::string toJson(const ExperimentConfig& c) {
                   {"torso_angle_max", c.failure.torso_angle_max},
                   {"time_limit", c.failure.time_limit}};
   j["simulation"] = {{"control_period", c.control_period}};
+  j["plant"] = nlohmann::json::parse(toJson(c.plant));
   return j.dump();
 }
 

@@ -4,6 +4,7 @@
 // documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
 // config/experiment.yaml.
 #include "rcbf/walking/footstep_barriers.hpp"
+#include "rcbf/walking/mujoco_settings.hpp"
 #include "rcbf/walking/terrain.hpp"
 
 #include <optional>
@@ -63,6 +64,7 @@ struct ExperimentConfig {
   GaitChoice gaits;
   FailureCriteria failure;
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)
+  PlantConfig plant;                // `plant:` (mujoco_settings.hpp): kind rigid (default) or mujoco, its options
 
   // Throws std::invalid_argument naming `source`, the key and the expected range.
   void validate() const;
