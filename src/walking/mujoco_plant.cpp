@@ -145,7 +145,7 @@ void MujocoPlant::setState(const Vec7& qf, const Vec7& vf, int stance_leg, doubl
     fm.in_contact = contact_[leg] = f[leg][1] > 0;
     slip_ref_[leg] = rollCoordinate(leg, d_->qpos);
   }
-  finish(true);
+  finish();
 }
 
 double MujocoPlant::tibiaAngle(int leg, const double* qpos) const {
@@ -251,11 +251,11 @@ const PlantMeasurement& MujocoPlant::advance(const Vec4& u, double control_perio
     stance_ = 3 - stance_;
     armed_ = false;
   }
-  finish(false);
+  finish();
   return meas_;
 }
 
-void MujocoPlant::finish(bool /*after_reset*/) {
+void MujocoPlant::finish() {
   // End-of-period kinematics of the current qpos (positions, and what the site Jacobians need).
   mj_kinematics(m_, d_);
   mj_comPos(m_, d_);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <mujoco/mujoco.h>
 #include <sys/wait.h>
 
 #include <algorithm>
@@ -97,6 +98,8 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
   fs::create_directories(dir);
   { std::ofstream(dir / "bad.yaml") << "controller: {eps: 2}\n"; }
   { std::ofstream(dir / "loose.yaml") << "failure: {friction: 0.95}\n"; }
+  { std::ofstream(dir / "plant.yaml") << "plant: {kind: mujoco, friction: 7}\n"; }
+  { std::ofstream(dir / "solref.yaml") << "plant: {solref: [0.0001, 1]}\n"; }
   const std::vector<Case> cases{
       {"campaign --runs 0 --out " + dir.string(), "--runs"},
       {"campaign --runs 2 --jobs 0 --out " + dir.string(), "--jobs"},
@@ -104,6 +107,8 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
       {"campaign --runs 2 --config " + (dir / "bad.yaml").string() + " --out " + dir.string(), "controller.eps"},
       {"campaign --runs 2 --config " + (dir / "loose.yaml").string() + " --out " + dir.string(), "never loosened"},
       {"campaign --runs 2 --config /nonexistent.yaml --out " + dir.string(), "/nonexistent.yaml"},
+      {"campaign --runs 2 --config " + (dir / "plant.yaml").string() + " --out " + dir.string(), "plant.friction"},
+      {"model --mjcf " + (dir / "m.xml").string() + " --config " + (dir / "solref.yaml").string(), "plant.solref"},
       {"walk --controller fast --out " + dir.string(), "controller"},
       {"walk --load -3 --out " + dir.string(), "--load"},
       {"bounds --load-max -1 --out " + (dir / "b.yaml").string(), "--load-max"},
@@ -119,6 +124,26 @@ TEST(CliCampaign, BadFlagsAndConfigsGetOneLineErrors) {
     EXPECT_EQ(countLines(o.text), 1) << c.args << "\n" << o.text;
     EXPECT_NE(o.text.find(c.needle), std::string::npos) << c.args << "\n" << o.text;
   }
+}
+
+// `rcbf model --mjcf FILE` writes a model MuJoCo loads, with the load and the four motors.
+TEST(CliModel, MjcfExportLoadsInMujoco) {
+  const fs::path dir = tempDir("mjcf");
+  fs::create_directories(dir);
+  const std::string file = (dir / "rabbit.xml").string();
+  const Output o = runRcbf("model --load 15 --load-position 0.5 --mjcf " + file);
+  ASSERT_EQ(o.code, 0) << o.text;
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(file.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(m, nullptr) << error;
+  EXPECT_EQ(m->nq, 7);
+  EXPECT_EQ(m->nu, 4);
+  const int load = mj_name2id(m, mjOBJ_BODY, "load");
+  ASSERT_GE(load, 0);
+  EXPECT_EQ(m->body_mass[load], 15.0);
+  EXPECT_EQ(m->body_pos[3 * load + 2], 0.5);
+  EXPECT_NEAR(mj_getTotalmass(m), 47.0, 1e-12);
+  mj_deleteModel(m);
 }
 
 // A small `rcbf bench qp`: one JSON object with the kernel it ran, the three random classes, and our solutions

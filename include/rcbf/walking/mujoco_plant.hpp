@@ -61,7 +61,8 @@ struct PlantMeasurement {
   const FootMeasurement& swingFoot() const { return feet[2 - stance]; }
 };
 
-// The MuJoCo plant: owns mjModel (from mujocoMjcf) and mjData. Not thread-safe; one per thread.
+// The MuJoCo plant: owns mjModel (from mujocoMjcf) and mjData; keeps a reference to the Rabbit it was made from
+// (which must outlive it). Not thread-safe; one per thread.
 //
 // Touch-down rule: at each substep the guard is armed when the swing foot (model foot point) is at least
 // guard.min_step ahead of the stance foot and descending, and stays armed while it stays that far ahead (so a
@@ -116,7 +117,7 @@ class MujocoPlant {
     int act_hip[2], act_knee[2];
     int site_foot[2], geom_foot[2], geom_ground;
   };
-  void finish(bool after_reset);   // end-of-period kinematics into meas_
+  void finish();                   // end-of-period kinematics into meas_
   double rollCoordinate(int leg, const double* qpos) const;  // x_centre - r theta_tibia (geom_xpos current)
   double tibiaAngle(int leg, const double* qpos) const;
   void footForces(Vec2 (&f)[2]) const;  // [F, N] on each foot from d_'s contacts
