@@ -218,11 +218,16 @@ TEST(MujocoPlant, StandsStillOnOneFootWithGravityCompensation) {
 // Dropped from 3 cm onto both feet with a joint PD about the double-support posture: the contact impulse is the
 // change of the robot's vertical momentum plus its weight's impulse (our model's momentum, MuJoCo's forces), and
 // at rest the feet carry m g.
-TEST(MujocoPlant, DroppedRobotsContactForceIsItsWeight) {
+// The same for every integrator, solver and cone (the rk4 path integrates with mj_RungeKutta after the force is
+// read, the others with mj_step2). The impulse balance holds to `balance_tol` of m g t: 1e-3 (measured 1.4e-6 with
+// the defaults), 5e-3 for rk4, whose sampled force is its first stage's while its step uses four (measured 1.2e-3).
+void drop(const MujocoSettings& settings, const char* what, double balance_tol = 1e-3) {
+  SCOPED_TRACE(what);
+  std::printf("%s: ", what);
   const Vec10 x0 = doubleSupport(0.3);
   const Statics st = doubleSupportStatics(x0);
   const double m_total = rabbit().totalMass(), mg = m_total * 9.81;
-  MujocoPlant plant(rabbit());
+  MujocoPlant plant(rabbit(), settings);
   plant.reset(x0, 1, Vec2(0.0, 0.03));
   model::Workspace ws(rabbit().floating());
   const double p0 = model::linearMomentum(rabbit().floating(), ws, plant.qFloating(), plant.vFloating())[1];
@@ -252,10 +257,28 @@ TEST(MujocoPlant, DroppedRobotsContactForceIsItsWeight) {
               first_contact, std::sqrt(2 * 0.03 / 9.81), peak, impulse, mg * t, p[1], balance, impulse_x, p[0],
               late_N / late, mg);
   EXPECT_NEAR(first_contact, std::sqrt(2 * 0.03 / 9.81), 2e-3);
-  EXPECT_LE(std::abs(balance), 1e-3 * mg * t);
+  EXPECT_LE(std::abs(balance), balance_tol * mg * t);
   EXPECT_LE(std::abs(impulse_x - p[0]), 1e-3 * mg * t);
   EXPECT_NEAR(late_N / late, mg, 1e-3 * mg);
   EXPECT_GT(peak, 1.5 * mg);  // the landing is an impact, not a quasi-static touch
+}
+
+TEST(MujocoPlant, DroppedRobotsContactForceIsItsWeight) { drop({}, "defaults"); }
+
+TEST(MujocoPlant, DroppedRobotsContactForceIsItsWeightForEveryIntegratorSolverAndCone) {
+  MujocoSettings s;
+  s.integrator = MujocoIntegrator::kRK4;
+  drop(s, "rk4", 5e-3);
+  s.integrator = MujocoIntegrator::kImplicit;
+  drop(s, "implicit");
+  s = {};
+  s.solver = MujocoSolver::kCG;
+  drop(s, "cg");
+  s.solver = MujocoSolver::kPGS;
+  drop(s, "pgs");
+  s = {};
+  s.cone = MujocoCone::kPyramidal;
+  drop(s, "pyramidal");
 }
 
 // Touch-down: dropped onto both feet (joint PD about the pose), the front foot's guard is armed (ahead,
