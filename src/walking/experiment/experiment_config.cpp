@@ -148,6 +148,13 @@ void ExperimentConfig::validate() const {
     throw std::invalid_argument(s + ": adaptive.masses, adaptive.positions: expected at least one value each");
   if (model.empty()) throw std::invalid_argument(s + ": model: expected a model file path");
   if (bounds.empty()) throw std::invalid_argument(s + ": bounds: expected a bounds file path");
+  // plant: (mujoco_settings.cpp); the MuJoCo timestep must divide the control period.
+  walking::validate(plant.mujoco, s);
+  if (plant.kind == PlantKind::kMujoco) {
+    const double n = std::round(control_period / plant.mujoco.timestep);
+    check(n >= 1 && std::abs(n * plant.mujoco.timestep - control_period) <= 1e-9 * control_period, s,
+          "plant.timestep", "a divisor of simulation.control_period", plant.mujoco.timestep);
+  }
 }
 
 namespace {
@@ -306,7 +313,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
   }
   const Reader r{source};
   r.keys(root, "", {"controller", "barriers", "terrain", "load", "uncertainty", "model", "rotor_inertia", "bounds",
-                    "gaits", "adaptive", "failure", "simulation"});
+                    "gaits", "adaptive", "failure", "simulation", "plant"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction"});
@@ -395,6 +402,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.keys(n, "simulation", {"control_period"});
     r.number(n, "simulation", "control_period", cfg.control_period);
   }
+  if (const auto n = root["plant"]) cfg.plant = parsePlantConfig(n, source);
   cfg.validate();
   return cfg;
 }
@@ -459,6 +467,8 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::EndMap;
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap << YAML::Key << "control_period" << YAML::Value
     << c.control_period << YAML::EndMap;
+  e << YAML::Key << "plant" << YAML::Value;
+  emitYaml(e, c.plant);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
@@ -509,6 +519,7 @@ std::string toJson(const ExperimentConfig& c) {
                   {"torso_angle_max", c.failure.torso_angle_max},
                   {"time_limit", c.failure.time_limit}};
   j["simulation"] = {{"control_period", c.control_period}};
+  j["plant"] = nlohmann::json::parse(toJson(c.plant));
   return j.dump();
 }
 

@@ -3,6 +3,7 @@
 // terrain, load range, failure criteria and run limits. Read from YAML (config/experiment.yaml; every key is
 // documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
 // config/experiment.yaml.
+#include "rcbf/walking/experiment/mujoco_settings.hpp"
 #include "rcbf/walking/experiment/terrain.hpp"
 #include "rcbf/walking/stance/footstep_barriers.hpp"
 
@@ -93,6 +94,7 @@ struct ExperimentConfig {
   AdaptiveSettings adaptive;
   FailureCriteria failure;
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)
+  PlantConfig plant;                // `plant:` (mujoco_settings.hpp): kind rigid (default) or mujoco, its options
 
   // Throws std::invalid_argument naming `source`, the key and the expected range.
   void validate() const;
