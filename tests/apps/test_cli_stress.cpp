@@ -86,8 +86,8 @@ TEST(CliStress, SmallSuiteWritesConsistentResults) {
   EXPECT_EQ(j["seed"].get<int>(), 2);
   for (const char* s : {"paper", "mixed"}) {
     const auto rows = readCsv(out / s / "runs.csv");
-    ASSERT_EQ(rows.size(), 6u) << s;
-    for (const char* c : {"nominal", "robust"}) {
+    ASSERT_EQ(rows.size(), 9u) << s;  // 3 runs x nominal, robust, adaptive
+    for (const char* c : {"nominal", "robust", "adaptive"}) {
       int ok = 0, n = 0;
       for (const auto& r : rows)
         if (r.at("controller") == c) ++n, ok += r.at("success") == "1";

@@ -18,7 +18,7 @@ struct StressSettings {
   std::uint64_t seed = 1;
   int jobs = 1;
   std::vector<std::string> scenarios;  // names; empty = every *.yaml in scenario_dir (defaultScenarioOrder)
-  std::vector<std::string> controllers{"nominal", "robust"};
+  std::vector<std::string> controllers{"nominal", "robust", "adaptive"};
   std::string scenario_dir = "config/scenarios";  // relative: to the working folder, else to the source tree
   std::string out_dir;
   bool resume = false;
