@@ -235,9 +235,10 @@ void bindWalker(py::module_& m) {
       .value("Robust", ControllerKind::Robust)
       .value("Clf", ControllerKind::Clf)
       .value("RobustClf", ControllerKind::RobustClf)
+      .value("Adaptive", ControllerKind::Adaptive)
       .def("__str__", [](ControllerKind k) { return std::string(toString(k)); }, py::prepend());
   m.def("controller_kind_from_string", &controllerKindFromString, py::arg("name"),
-        "'nominal', 'robust', 'clf' or 'robust-clf'");
+        "'nominal', 'robust', 'clf', 'robust-clf' or 'adaptive'");
   m.def("uses_footstep_barriers", &usesFootstepBarriers, py::arg("kind"));
   m.def("is_robust", &isRobust, py::arg("kind"));
   m.def("controller_settings", &controllerSettings, py::arg("config"), py::arg("kind"), py::arg("n_barriers"));
