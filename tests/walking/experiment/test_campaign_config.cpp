@@ -129,3 +129,32 @@ TEST(ConfigCorrection, NonBooleanIsAnErrorNamingTheKey) {
   EXPECT_NE(errorOf("controller: {post_impact_corection: false}").find("controller.post_impact_corection: unknown key"),
             std::string::npos);
 }
+
+// The adaptive controller's section: read, round-tripped, and each bad value named.
+TEST(ConfigAdaptive, ParsesRoundTripsAndNamesBadValues) {
+  const ExperimentConfig c = parseExperimentConfig(
+      "adaptive: {grid: g, masses: [0, 10], positions: [0.1], estimate_after: 0.2, mid_step_switch: false, "
+      "estimated_model: true, oracle: true}\n",
+      "in.yaml");
+  const ExperimentConfig d = parseExperimentConfig(toYaml(c), "out.yaml");
+  EXPECT_EQ(d.adaptive.grid, "g");
+  EXPECT_EQ(d.adaptive.masses, (std::vector<double>{0.0, 10.0}));
+  EXPECT_EQ(d.adaptive.positions, (std::vector<double>{0.1}));
+  EXPECT_EQ(d.adaptive.estimate_after, 0.2);
+  EXPECT_FALSE(d.adaptive.mid_step_switch);
+  EXPECT_TRUE(d.adaptive.estimated_model);
+  EXPECT_TRUE(d.adaptive.oracle);
+  EXPECT_EQ(toYaml(c), toYaml(d));
+  EXPECT_NE(errorOf("adaptive: {masses: [0, 5, 3]}").find("test.yaml: adaptive.masses: expected increasing values"),
+            std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {positions: [0, 0.9]}").find("adaptive.positions: expected increasing values in [0, 0.63]"),
+            std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {estimate_after: 0}").find("adaptive.estimate_after: expected a value in (0, 1] s"),
+            std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {masses: abc}").find("adaptive.masses: expected a list of numbers"), std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {speed: 1}").find("adaptive.speed: unknown key"), std::string::npos);
+  // The design load of the first step: the set's lightest mass at its lowest position.
+  const ExperimentConfig e = parseExperimentConfig("load: {min: 3, max: 12, position: 0.4}\n", "in.yaml");
+  EXPECT_EQ(designLoad(e, 0.24), (std::pair<double, double>{3.0, 0.4}));
+  EXPECT_EQ(designLoad(ExperimentConfig{}, 0.24), (std::pair<double, double>{5.0, 0.24}));
+}
