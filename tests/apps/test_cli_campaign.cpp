@@ -1,6 +1,7 @@
 // `rcbf campaign` / `rcbf walk` end to end with the real walking pipeline: outputs exist and parse, counts are
 // right, J = 1 and J = 2 give the same runs, --resume after an interruption gives the same runs, and bad flags or
 // configs get a one-line error and exit code 2.
+#include "../common/command.hpp"
 #include "../common/files.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,21 +21,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string text;  // stdout and stderr
-};
+using Output = rcbf::testing::CommandOutput;
 
 Output runRcbf(const std::string& args) {
-  const std::string cmd = std::string(RCBF_BINARY_DIR) + "/rcbf " + args + " 2>&1";
-  Output o;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.text += buf.data();
-  const int status = pclose(p);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return rcbf::testing::runCommand(std::string(RCBF_BINARY_DIR) + "/rcbf " + args);
 }
 
 fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_cli_", name); }

@@ -1,5 +1,6 @@
 // The CLI's data folder: found above the program's own location whatever the current folder, overridden by
 // RCBF_DATA_DIR, and a data file in neither folder is one line naming it, exit 2.
+#include "../common/command.hpp"
 #include "../common/files.hpp"
 #include <gtest/gtest.h>
 
@@ -14,23 +15,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string text;  // stdout and stderr
-};
+using Output = rcbf::testing::CommandOutput;
 
 // Runs `prefix RCBF_BINARY_DIR/rcbf args` in the folder `cwd`.
 Output run(const fs::path& cwd, const std::string& prefix, const std::string& args) {
-  const std::string cmd =
-      "cd '" + cwd.string() + "' && " + prefix + " '" + std::string(RCBF_BINARY_DIR) + "/rcbf' " + args + " 2>&1";
-  Output o;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.text += buf.data();
-  const int status = pclose(p);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return rcbf::testing::runCommand("cd '" + cwd.string() + "' && " + prefix + " '" + std::string(RCBF_BINARY_DIR) +
+                                   "/rcbf' " + args);
 }
 
 }  // namespace

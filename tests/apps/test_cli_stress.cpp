@@ -1,6 +1,7 @@
 // `rcbf stress` end to end on a small suite (two scenarios, three runs each, three stones): stress.json and
 // stress.md agree with the runs, the Wilson intervals are recomputed, --resume adds nothing, `rcbf walk
 // --campaign-seed --run` repeats a recorded run of a declared set, and bad scenarios get one line and exit 2.
+#include "../common/command.hpp"
 #include "../common/files.hpp"
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -21,21 +22,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Output {
-  int code = -1;
-  std::string text;
-};
+using Output = rcbf::testing::CommandOutput;
 
 Output runRcbf(const std::string& args) {
-  const std::string cmd = std::string(RCBF_BINARY_DIR) + "/rcbf " + args + " 2>&1";
-  Output o;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return o;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p)) o.text += buf.data();
-  const int status = pclose(p);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
+  return rcbf::testing::runCommand(std::string(RCBF_BINARY_DIR) + "/rcbf " + args);
 }
 
 std::vector<std::map<std::string, std::string>> readCsv(const fs::path& p) {
