@@ -106,12 +106,6 @@ std::pair<int, double> bracket(const std::vector<double>& v, double x) {
   return {i, (x - v[static_cast<std::size_t>(i)]) / (v[static_cast<std::size_t>(i + 1)] - v[static_cast<std::size_t>(i)])};
 }
 
-std::string shortest(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 GaitGrid::GaitGrid(std::vector<double> masses, std::vector<double> positions, std::vector<GaitLibrary> cells)
@@ -123,7 +117,10 @@ GaitGrid::GaitGrid(std::vector<double> masses, std::vector<double> positions, st
 }
 
 std::string GaitGrid::cellName(double mass, double position) {
-  return mass == 0.0 ? std::string("m0") : "m" + shortest(mass) + "_d" + shortest(position);
+  if (mass == 0.0) return "m0";
+  std::ostringstream s;
+  s << 'm' << mass << "_d" << position;
+  return s.str();
 }
 
 GaitGrid GaitGrid::load(const std::string& folder, std::vector<double> masses, std::vector<double> positions) {

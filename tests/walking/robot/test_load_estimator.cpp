@@ -69,7 +69,9 @@ TEST(LoadEstimator, RecoversTheLoadFromExactAccelerations) {
     }
     const LoadEstimate e = est.estimate(0.0, 30.0);
     EXPECT_NEAR(e.mass, m, 1e-6) << m << " kg at " << d;
-    if (m > 0) EXPECT_NEAR(e.position, d, 1e-6) << m << " kg at " << d;
+    if (m > 0) {
+      EXPECT_NEAR(e.position, d, 1e-6) << m << " kg at " << d;
+    }
     EXPECT_NEAR(e.phi(2), m * d * d, 1e-6);
     EXPECT_LT(e.residual_rms, 1e-5);  // N m, against torques of tens of N m (round-off of the normal equations)
     EXPECT_EQ(e.samples, 30);
