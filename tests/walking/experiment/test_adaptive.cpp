@@ -12,7 +12,7 @@ namespace {
 using namespace rcbf::walking;
 
 // On the simulated walk (the true plant, sampled at 1 kHz, ddq by the midpoint rule) the adaptive controller's
-// estimate of a 12 kg load at 0.5 m is within 1 % after the first 150 ms and at every later gait choice.
+// estimate of a 12 kg load at 0.5 m is within 1 % at the first switch (estimate_after) and at every later choice.
 TEST(LoadEstimator, ConvergesWithinTheFirstStepOfAWalk) {
   ExperimentConfig c = loadExperimentConfig(rcbf::resolveDataPath("config/experiment.yaml"));
   c.load_position = 0.5;

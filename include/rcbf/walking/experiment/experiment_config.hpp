@@ -59,7 +59,7 @@ struct AdaptiveSettings {
   std::string grid = "gaits/grid";            // folder of the gait grid (relative paths: to the data root)
   std::vector<double> masses{0.0, 5.0, 10.0, 15.0, 20.0};  // kg, the grid's design load masses
   std::vector<double> positions{0.0, 0.21, 0.42, 0.63};    // m from the hip, the grid's design load positions
-  double estimate_after = 0.15;  // s into the first step: the first estimate is used from then on (mid-step)
+  double estimate_after = 0.25;  // s into the first step: the first estimate is used from then on (mid-step)
   bool mid_step_switch = true;   // switch the first step's gait at estimate_after (else only at impacts)
   bool estimated_model = false;  // the controller's model carries the estimated load (else the nominal model)
   bool oracle = false;           // ablation: the gaits of the true load instead of the estimate's
