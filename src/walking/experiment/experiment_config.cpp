@@ -369,7 +369,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
   }
   if (const auto n = root["adaptive"]) {
     r.keys(n, "adaptive", {"grid", "masses", "positions", "estimate_after", "mid_step_switch", "estimated_model",
-                           "oracle"});
+                           "oracle", "design_load"});
     auto& a = cfg.adaptive;
     r.text(n, "adaptive", "grid", a.grid);
     for (const char* key : {"masses", "positions"}) {
@@ -389,6 +389,16 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     r.boolean(n, "adaptive", "mid_step_switch", a.mid_step_switch);
     r.boolean(n, "adaptive", "estimated_model", a.estimated_model);
     r.boolean(n, "adaptive", "oracle", a.oracle);
+    if (const auto d = n["design_load"]) {
+      double m = 0.0, pos = 0.0;
+      if (!d.IsMap()) r.fail("adaptive.design_load", "expected {mass: KG, position: M}");
+      r.keys(d, "adaptive.design_load", {"mass", "position"});
+      r.number(d, "adaptive.design_load", "mass", m);
+      r.number(d, "adaptive.design_load", "position", pos);
+      check(m >= 0 && m <= 100, source, "adaptive.design_load.mass", "a value in [0, 100] kg", m);
+      check(pos >= 0 && pos <= 0.63, source, "adaptive.design_load.position", "a value in [0, 0.63] m", pos);
+      a.design_load = std::make_pair(m, pos);
+    }
   }
   if (const auto n = root["failure"]) {
     r.keys(n, "failure", {"normal_min", "friction", "hip_height_min", "torso_angle_max", "time_limit"});
@@ -459,7 +469,12 @@ std::string toYaml(const ExperimentConfig& c) {
     << "positions" << YAML::Value << YAML::Flow << c.adaptive.positions << YAML::Key << "estimate_after"
     << YAML::Value << c.adaptive.estimate_after << YAML::Key << "mid_step_switch" << YAML::Value
     << c.adaptive.mid_step_switch << YAML::Key << "estimated_model" << YAML::Value << c.adaptive.estimated_model
-    << YAML::Key << "oracle" << YAML::Value << c.adaptive.oracle << YAML::EndMap;
+    << YAML::Key << "oracle" << YAML::Value << c.adaptive.oracle;
+  if (c.adaptive.design_load)
+    e << YAML::Key << "design_load" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "mass"
+      << YAML::Value << c.adaptive.design_load->first << YAML::Key << "position" << YAML::Value
+      << c.adaptive.design_load->second << YAML::EndMap;
+  e << YAML::EndMap;
   e << YAML::Key << "failure" << YAML::Value << YAML::BeginMap << YAML::Key << "normal_min" << YAML::Value
     << c.failure.normal_min << YAML::Key << "friction" << YAML::Value << c.failure.friction << YAML::Key
     << "hip_height_min" << YAML::Value << c.failure.hip_height_min << YAML::Key << "torso_angle_max" << YAML::Value
@@ -513,6 +528,9 @@ std::string toJson(const ExperimentConfig& c) {
                    {"mid_step_switch", c.adaptive.mid_step_switch},
                    {"estimated_model", c.adaptive.estimated_model},
                    {"oracle", c.adaptive.oracle}};
+  if (c.adaptive.design_load)
+    j["adaptive"]["design_load"] = {{"mass", c.adaptive.design_load->first},
+                                    {"position", c.adaptive.design_load->second}};
   j["failure"] = {{"normal_min", c.failure.normal_min},
                   {"friction", c.failure.friction},
                   {"hip_height_min", c.failure.hip_height_min},
@@ -524,6 +542,7 @@ std::string toJson(const ExperimentConfig& c) {
 }
 
 std::pair<double, double> designLoad(const ExperimentConfig& c, double torso_com) {
+  if (c.adaptive.design_load) return *c.adaptive.design_load;
   return {c.load_min, c.load_position.value_or(torso_com)};
 }
 

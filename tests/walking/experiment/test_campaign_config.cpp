@@ -158,3 +158,19 @@ TEST(ConfigAdaptive, ParsesRoundTripsAndNamesBadValues) {
   EXPECT_EQ(designLoad(e, 0.24), (std::pair<double, double>{3.0, 0.4}));
   EXPECT_EQ(designLoad(ExperimentConfig{}, 0.24), (std::pair<double, double>{5.0, 0.24}));
 }
+
+// A design load given in the config replaces the set's (for one configuration made for a union set).
+TEST(ConfigAdaptive, DesignLoadOverridesTheSetsAndNamesBadValues) {
+  const ExperimentConfig c =
+      parseExperimentConfig("load: {min: 5, max: 15}\nadaptive: {design_load: {mass: 0, position: 0.1}}\n", "in.yaml");
+  EXPECT_EQ(designLoad(c, 0.24), (std::pair<double, double>{0.0, 0.1}));
+  const ExperimentConfig d = parseExperimentConfig(toYaml(c), "out.yaml");
+  ASSERT_TRUE(d.adaptive.design_load.has_value());
+  EXPECT_EQ(*d.adaptive.design_load, (std::pair<double, double>{0.0, 0.1}));
+  EXPECT_NE(errorOf("adaptive: {design_load: {mass: -1, position: 0}}").find("adaptive.design_load.mass"),
+            std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {design_load: {mass: 1, position: 0.9}}").find("adaptive.design_load.position"),
+            std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {design_load: 3}").find("adaptive.design_load: expected {mass: KG, position: M}"),
+            std::string::npos);
+}

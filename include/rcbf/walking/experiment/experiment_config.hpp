@@ -63,6 +63,8 @@ struct AdaptiveSettings {
   bool mid_step_switch = true;   // switch the first step's gait at estimate_after (else only at impacts)
   bool estimated_model = false;  // the controller's model carries the estimated load (else the nominal model)
   bool oracle = false;           // ablation: the gaits of the true load instead of the estimate's
+  // The first step's design load (kg, m from the hip); empty = derived from the declared set (designLoad()).
+  std::optional<std::pair<double, double>> design_load;
 };
 
 // The declared uncertainty set beyond the load mass interval (load_min, load_max) and the terrain ranges
