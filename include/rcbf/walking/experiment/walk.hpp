@@ -1,12 +1,14 @@
 #pragma once
 // One run of the paper's experiment (section V): RABBIT with an unknown torso load (the true plant) walks over
-// the stepping stones of a seed under one of four controllers, all built on the nominal 32 kg model only:
+// the stepping stones of a seed under one of five controllers, all built on the nominal 32 kg model only:
 //   nominal     (A) CBF-CLF-QP with contact constraints (eq. 18), footstep barriers h1, h2, h3
 //   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2, h3
 //   clf         CLF-QP with contact constraints (eq. 13), no footstep barriers (ablation)
 //   robust-clf  robust CLF-QP (eq. 42) with nominal contact constraints, no footstep barriers (ablation)
-// Torque limits |u| <= 150 N m are hard model-free rows in all four (Remark 2). Each step tracks the library gait
-// (or blend) for the distance to the next stone's centre, started at the post-impact state
+//   adaptive    (B), plus an online load estimate (load_estimator.hpp) that picks the gaits from the gait grid
+// Torque limits |u| <= 150 N m are hard model-free rows in all five (Remark 2). Each step tracks the library gait
+// (or blend; adaptive: the grid's blend for its estimate) for the distance to the next stone's centre, started at
+// the post-impact state
 // (config.controller.post_impact_correction, virtual_constraints.hpp startGaitAt). Failure criteria:
 // walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
 #include "rcbf/control/controller.hpp"
