@@ -47,14 +47,10 @@ std::vector<control::RowCoverage> boundsCoverage(const ExperimentConfig& config,
     o.record = true;
     const WalkResult r = walker.walk(o);
     const double t_end = r.failure ? r.failure->t - cutoff : 1e300;
-    std::size_t i = 0;
-    while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
-      const int step = r.trajectory[i].step;
-      const double stance_x = r.trajectory[i].stance_x;
-      std::vector<control::InputSample> kept;
-      for (; i < r.trajectory.size() && r.trajectory[i].step == step && r.trajectory[i].t <= t_end; ++i)
-        if (i % static_cast<std::size_t>(stride) == 0) kept.push_back({r.trajectory[i].x, r.trajectory[i].u});
-      if (kept.empty() || step + 1 > r.terrain.steps() || step >= static_cast<int>(r.step_gaits.size())) continue;
+    for (const StepSamples& g : samplesByStep(r, t_end, stride)) {
+      const int step = g.step;
+      const std::vector<control::InputSample>& kept = g.samples;
+      const double stance_x = g.stance_x;
       barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
       const Gait& gait = r.step_gaits[static_cast<std::size_t>(step)];
       RabbitControlModel nom(nominal, gait, rs);

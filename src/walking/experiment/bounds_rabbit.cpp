@@ -228,6 +228,22 @@ void maxInto(control::UncertaintyBounds& acc, const control::UncertaintyBounds& 
 
 }  // namespace
 
+std::vector<StepSamples> samplesByStep(const WalkResult& r, double t_end, int stride) {
+  std::vector<StepSamples> out;
+  std::size_t i = 0;
+  while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
+    StepSamples g;
+    g.step = r.trajectory[i].step;
+    g.stance_x = r.trajectory[i].stance_x;
+    for (; i < r.trajectory.size() && r.trajectory[i].step == g.step && r.trajectory[i].t <= t_end; ++i)
+      if (i % static_cast<std::size_t>(stride) == 0) g.samples.push_back({r.trajectory[i].x, r.trajectory[i].u});
+    if (g.samples.empty() || g.step + 1 > r.terrain.steps() || g.step >= static_cast<int>(r.step_gaits.size()))
+      continue;
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings, std::ostream* log) {
   settings.validate();
   const walking::Description desc = walking::loadModel(rcbf::resolveDataPath(config.model));
@@ -327,16 +343,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
             if (smp.t <= t_end) es.u_max = es.u_max.cwiseMax(smp.u.cwiseAbs());
           es.u_min = -es.u_max;
         }
-        // Group the kept samples by step (one gait and barrier window per step).
-        std::size_t i = 0;
-        while (i < r.trajectory.size() && r.trajectory[i].t <= t_end) {
-          const int step = r.trajectory[i].step;
-          const double stance_x = r.trajectory[i].stance_x;
-          std::vector<control::InputSample> kept;
-          for (; i < r.trajectory.size() && r.trajectory[i].step == step && r.trajectory[i].t <= t_end; ++i)
-            if (i % static_cast<std::size_t>(settings.state_stride) == 0)
-              kept.push_back({r.trajectory[i].x, r.trajectory[i].u});
-          if (kept.empty() || step + 1 > r.terrain.steps() || step >= static_cast<int>(r.step_gaits.size())) continue;
+        for (const StepSamples& g : samplesByStep(r, t_end, settings.state_stride)) {
+          const int step = g.step;
+          const std::vector<control::InputSample>& kept = g.samples;
+          const double stance_x = g.stance_x;
           barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
           const Family f = family(r.step_gaits[static_cast<std::size_t>(step)]);
           if (settings.method == BoundsMethod::Samples) {

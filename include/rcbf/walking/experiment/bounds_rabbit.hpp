@@ -5,6 +5,7 @@
 // Stored as YAML (config/bounds_15kg.yaml), the file the robust controllers load.
 #include "rcbf/control/uncertainty.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/experiment/walk.hpp"
 
 #include <string>
 #include <vector>
@@ -76,6 +77,16 @@ struct BoundsSettings {
 // samples, then `robust_passes` times walks them with the robust controller (B) using the bounds so far and
 // re-fits over all samples (the last `cutoff` s before a failure left out). Each step is evaluated on the gait it
 // tracked and on its barrier window. Margin applied. Progress lines go to `log` if not null.
+// The recorded (state, torque) samples of a walk up to t_end, every stride-th, grouped by step: the samples the
+// bounds are fitted to and checked on, each with its step (one gait and barrier window) and stance foot x. Steps
+// without samples or without a recorded gait are left out.
+struct StepSamples {
+  int step = 0;
+  double stance_x = 0.0;
+  std::vector<control::InputSample> samples;
+};
+std::vector<StepSamples> samplesByStep(const WalkResult& walk, double t_end, int stride);
+
 BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSettings& settings,
                                 std::ostream* log = nullptr);
 
