@@ -73,7 +73,28 @@ struct SimulationResult {
 using TerminalCheck =
     std::function<std::optional<std::string>(double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u)>;
 
+// One call of Simulator::step: the flow under a held input from the simulator's (t, x) up to t_stop or to the
+// first enabled guard crossing, whichever comes first.
+struct StepResult {
+  enum class Kind {
+    Reached,       // t_stop reached: state() = x(t_stop)
+    Event,         // a guard crossing was located and its reset applied (reset.valid): state() = x_plus
+    InvalidReset,  // a crossing whose reset returned valid = false: state() = x_minus, the simulator stops
+    Failure,       // the integrator failed (message): state() = the last good state at time()
+  };
+  Kind kind = Kind::Reached;
+  double t = 0.0;                  // s, the time reached (t_stop, the crossing, or the failure)
+  int guard = -1;                  // Event / InvalidReset: which guard
+  Eigen::VectorXd x_minus;         // Event / InvalidReset: the state just before the reset
+  ResetResult reset;               // Event / InvalidReset: the system's reset result (x_plus, diagnostics)
+  double bracket = 0.0;            // s, Event / InvalidReset: the width of the bracket the crossing was located in
+  std::string message;             // Failure: how; InvalidReset: the reset's reason
+};
+
 // The integrator workspace for one system; reuse it across runs (one per thread). Not copyable.
+// Two ways to drive it: run() owns the sample loop (controller, observer, terminal check); start() + step() let the
+// caller own it (a plant that advances one held input at a time, experiment/rigid_plant.hpp). run() is start() and
+// step() in a loop, so both give the same numbers.
 class Simulator {
  public:
   // Allocates the integrator for `system` (kept by reference, must outlive the simulator). Throws
@@ -88,6 +109,20 @@ class Simulator {
   // (std::invalid_argument otherwise). `observer` and `terminal` are optional.
   SimulationResult run(double t0, const Eigen::VectorXd& x0, Controller& controller, Observer* observer = nullptr,
                        const TerminalCheck& terminal = {});
+
+  // Sets the state (t0, x0) and forgets the integrator's step-size history. Throws std::invalid_argument if x0 has
+  // the wrong size or is not finite.
+  void start(double t0, const Eigen::VectorXd& x0);
+  // Integrates with u held from time() to t_stop (> time()) or to the first enabled guard crossing; at a crossing
+  // it applies the system's reset. Throws std::invalid_argument if u has the wrong size, t_stop <= time() or a reset
+  // returns a state of the wrong size or not finite.
+  StepResult step(const Eigen::VectorXd& u, double t_stop);
+  double time() const;
+  const Eigen::VectorXd& state() const;
+  // Integrator counters since the last start().
+  long rhsEvaluations() const;
+  long guardEvaluations() const;
+  long integratorSteps() const;
 
   const SimulationSettings& settings() const;
 

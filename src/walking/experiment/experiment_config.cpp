@@ -132,6 +132,9 @@ void ExperimentConfig::validate() const {
         "a value in (0, 1.6) rad", failure.torso_angle_max);
   check(failure.time_limit > 0 && failure.time_limit <= 600, s, "failure.time_limit", "a value in (0, 600] s",
         failure.time_limit);
+  check(failure.slip_max > 0 && failure.slip_max <= 0.005, s, "failure.slip_max",
+        "a value in (0, 0.005] m (stance-foot slip over 5 mm in a step fails; criteria may be tightened, never loosened)",
+        failure.slip_max);
   check(control_period > 0 && control_period <= 0.01, s, "simulation.control_period", "a value in (0, 0.01] s",
         control_period);
   if (gaits.files.empty()) throw std::invalid_argument(s + ": gaits: expected at least one gait file");
@@ -401,12 +404,13 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
     }
   }
   if (const auto n = root["failure"]) {
-    r.keys(n, "failure", {"normal_min", "friction", "hip_height_min", "torso_angle_max", "time_limit"});
+    r.keys(n, "failure", {"normal_min", "friction", "hip_height_min", "torso_angle_max", "time_limit", "slip_max"});
     r.number(n, "failure", "normal_min", cfg.failure.normal_min);
     r.number(n, "failure", "friction", cfg.failure.friction);
     r.number(n, "failure", "hip_height_min", cfg.failure.hip_height_min);
     r.number(n, "failure", "torso_angle_max", cfg.failure.torso_angle_max);
     r.number(n, "failure", "time_limit", cfg.failure.time_limit);
+    r.number(n, "failure", "slip_max", cfg.failure.slip_max);
   }
   if (const auto n = root["simulation"]) {
     r.keys(n, "simulation", {"control_period"});
@@ -479,7 +483,7 @@ std::string toYaml(const ExperimentConfig& c) {
     << c.failure.normal_min << YAML::Key << "friction" << YAML::Value << c.failure.friction << YAML::Key
     << "hip_height_min" << YAML::Value << c.failure.hip_height_min << YAML::Key << "torso_angle_max" << YAML::Value
     << c.failure.torso_angle_max << YAML::Key << "time_limit" << YAML::Value << c.failure.time_limit
-    << YAML::EndMap;
+    << YAML::Key << "slip_max" << YAML::Value << c.failure.slip_max << YAML::EndMap;
   e << YAML::Key << "simulation" << YAML::Value << YAML::BeginMap << YAML::Key << "control_period" << YAML::Value
     << c.control_period << YAML::EndMap;
   e << YAML::Key << "plant" << YAML::Value;
@@ -535,7 +539,8 @@ std::string toJson(const ExperimentConfig& c) {
                   {"friction", c.failure.friction},
                   {"hip_height_min", c.failure.hip_height_min},
                   {"torso_angle_max", c.failure.torso_angle_max},
-                  {"time_limit", c.failure.time_limit}};
+                  {"time_limit", c.failure.time_limit},
+                  {"slip_max", c.failure.slip_max}};
   j["simulation"] = {{"control_period", c.control_period}};
   j["plant"] = nlohmann::json::parse(toJson(c.plant));
   return j.dump();

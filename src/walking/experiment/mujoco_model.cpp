@@ -33,15 +33,19 @@ void contactAttributes(std::ostringstream& s, const MujocoSettings& c) {
     << c.solimp[4] << "\" margin=\"0\"";
 }
 
-void leg(std::ostringstream& s, const walking::Description& d, const MujocoSettings& c, int i, double armature) {
+// Leg i (0, 1) with its links' parameter errors (LinkErrors order: torso, femur_1, femur_2, tibia_1, tibia_2).
+void leg(std::ostringstream& s, const walking::Description& d, const walking::Options& o, const MujocoSettings& c,
+         int i, double armature) {
+  const LinkParams femur = perturbed(d.femur, o.link_errors.links[static_cast<std::size_t>(1 + i)]);
+  const LinkParams tibia = perturbed(d.tibia, o.link_errors.links[static_cast<std::size_t>(3 + i)]);
   const char* rgba = i == 0 ? "0.85 0.35 0.2 1" : "0.2 0.45 0.85 1";
   s << "<body name=\"femur_" << i + 1 << "\" pos=\"0 0 0\">"
     << "<joint name=\"" << mjcf::kHip[i] << "\" type=\"hinge\" axis=\"0 1 0\" armature=\"" << armature << "\"/>";
-  inertial(s, -d.femur.com, d.femur.mass, d.femur.inertia);
+  inertial(s, -femur.com, femur.mass, femur.inertia);
   visual(s, -d.femur.length, 0.03, rgba);
   s << "<body name=\"" << mjcf::kTibia[i] << "\" pos=\"0 0 " << -d.femur.length << "\">"
     << "<joint name=\"" << mjcf::kKnee[i] << "\" type=\"hinge\" axis=\"0 1 0\" armature=\"" << armature << "\"/>";
-  inertial(s, -d.tibia.com, d.tibia.mass, d.tibia.inertia);
+  inertial(s, -tibia.com, tibia.mass, tibia.inertia);
   visual(s, -(d.tibia.length - c.foot_radius), 0.025, rgba);
   // Feet collide with the ground only: contype 1 / conaffinity 2 against the ground's 2 / 1.
   s << "<geom name=\"" << mjcf::kFootGeom[i] << "\" type=\"sphere\" size=\"" << c.foot_radius << "\" pos=\"0 0 "
@@ -79,16 +83,17 @@ std::string mujocoMjcf(const walking::Description& d, const walking::Options& o,
     << "<joint name=\"" << mjcf::kSlideX << "\" type=\"slide\" axis=\"1 0 0\"/>"
     << "<joint name=\"" << mjcf::kSlideZ << "\" type=\"slide\" axis=\"0 0 1\"/>"
     << "<joint name=\"" << mjcf::kPitch << "\" type=\"hinge\" axis=\"0 1 0\"/>";
-  inertial(s, d.torso.com, d.torso.mass, d.torso.inertia);
+  const LinkParams torso = perturbed(d.torso, o.link_errors.links[0]);
+  inertial(s, torso.com, torso.mass, torso.inertia);
   visual(s, d.torso.length, 0.04, "0.5 0.5 0.5 1");
   s << "\n";
   if (o.load_mass > 0.0)
     s << "<body name=\"load\" pos=\"0 0 " << o.loadPosition(d) << "\"><inertial pos=\"0 0 0\" mass=\""
       << o.load_mass << "\" diaginertia=\"0 0 0\"/><geom type=\"box\" size=\"0.06 0.06 0.04\" contype=\"0\""
       << " conaffinity=\"0\" group=\"1\" rgba=\"0.9 0.75 0.1 1\"/></body>\n";
-  leg(s, d, c, 0, armature);
+  leg(s, d, o, c, 0, armature);
   s << "\n";
-  leg(s, d, c, 1, armature);
+  leg(s, d, o, c, 1, armature);
   s << "\n</body>\n</worldbody>\n<actuator>";
   for (int i = 0; i < 2; ++i)
     s << "<motor name=\"" << mjcf::kHip[i] << "\" joint=\"" << mjcf::kHip[i]

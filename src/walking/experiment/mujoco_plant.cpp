@@ -145,6 +145,11 @@ void MujocoPlant::setState(const Vec7& qf, const Vec7& vf, int stance_leg, doubl
     fm.in_contact = contact_[leg] = f[leg][1] > 0;
     slip_ref_[leg] = rollCoordinate(leg, d_->qpos);
   }
+  const FootMeasurement& st = meas_.feet[stance_leg - 1];
+  meas_.stance_force_mean = st.force_mean;
+  meas_.stance_normal_min = st.normal_min;
+  meas_.stance_ratio_max = st.ratio_max;
+  meas_.stance_lost = !st.in_contact;
   finish();
 }
 
@@ -197,7 +202,8 @@ const PlantMeasurement& MujocoPlant::advance(const Vec4& u, double control_perio
   meas_.torque_clamped = u.cwiseAbs().maxCoeff() > kTorqueLimit;
   meas_.substeps = n;
   for (auto& fm : meas_.feet) fm.normal_min = INFINITY;
-  Vec2 sum[2] = {Vec2::Zero(), Vec2::Zero()};
+  meas_.stance_normal_min = INFINITY;
+  Vec2 sum[2] = {Vec2::Zero(), Vec2::Zero()}, stance_sum = Vec2::Zero();
   const bool rk4 = settings_.integrator == MujocoIntegrator::kRK4;
   double qpre[7];
   for (int k = 0; k < n; ++k) {
@@ -244,9 +250,17 @@ const PlantMeasurement& MujocoPlant::advance(const Vec4& u, double control_perio
       meas_.touchdown = true;
       meas_.touchdown_substep = k;
     }
+    const Vec2& fs = f[meas_.touchdown ? o : s];  // this substep's stance foot
+    stance_sum += fs;
+    meas_.stance_normal_min = std::min(meas_.stance_normal_min, fs[1]);
+    if (fs[1] > 0.0)
+      meas_.stance_ratio_max = std::max(meas_.stance_ratio_max, std::abs(fs[0]) / fs[1]);
+    else
+      meas_.stance_lost = true;
   }
   checkWarnings();
   for (int leg = 0; leg < 2; ++leg) meas_.feet[leg].force_mean = sum[leg] / n;
+  meas_.stance_force_mean = stance_sum / n;
   if (meas_.touchdown) {
     stance_ = 3 - stance_;
     armed_ = false;

@@ -3,11 +3,11 @@
 
 #include "rcbf/control/controller.hpp"
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/hybrid/simulator.hpp"
+#include "rcbf/hybrid/controller.hpp"
 #include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/experiment/plant.hpp"
 #include "rcbf/walking/robot/load_estimator.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
-#include "rcbf/walking/robot/rabbit_system.hpp"
 #include "rcbf/walking/stance/footstep_stance_barrier.hpp"
 #include "rcbf/walking/stance/rabbit_control_model.hpp"
 
@@ -186,7 +186,18 @@ WalkResult Walker::walk(const WalkOptions& options) {
     mirror.emplace(I.description, truth_options);
   }
   const Rabbit* truth_mirror = mirror ? &*mirror : nullptr;
-  WalkMonitor monitor(truth, res.terrain, I.config, I.nominal.totalMass(), truth_mirror);
+  PlantSetup setup;
+  setup.truth = &truth;
+  setup.mirror = truth_mirror;
+  setup.impact_friction = I.config.failure.friction;
+  setup.rtol = 1e-8;
+  setup.atol = 1e-9;
+  setup.max_events = res.terrain.steps() + 1;
+  setup.config = I.config.plant;
+  if (options.plant) setup.config.kind = *options.plant;
+  const std::unique_ptr<Plant> plant = makePlant(setup);
+  res.plant = plant->name();
+  WalkMonitor monitor(plant->kinematics(), res.terrain, I.config, I.nominal.totalMass());
   std::optional<Rabbit> oracle;
   if (options.model_load)
     oracle.emplace(I.description, walking::Options{*options.model_load, res.load_position, I.config.rotor_inertia});
@@ -288,72 +299,87 @@ WalkResult Walker::walk(const WalkOptions& options) {
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
   const Vec10 x0 = surfaceState(step_model->gait(), step_model->gait().phase.theta_plus, dtheta_plus);
 
-  struct Obs final : hybrid::Observer {
-    WalkMonitor& monitor;
-    std::function<void(const Vec10*)> begin;
-    Obs(WalkMonitor& m, std::function<void(const Vec10*)> b) : monitor(m), begin(std::move(b)) {}
-    double* now = nullptr;
-    void onEvent(const hybrid::Event& e) override {
-      *now = e.t;
-      if (!monitor.impact(e.t, Vec10(e.x_minus))) return;
-      const Vec10 x_plus = e.reset.x_plus;
-      begin(&x_plus);
+  // The sample loop (zero-order hold): at each sample the controller reads the plant's state; the plant holds the
+  // input until the next sample of the clock t_anchor + k T, or (rigid) until a touch-down, after which the clock
+  // restarts at the touch-down; the monitor checks the sample with the contact of the interval that followed it.
+  const double T = I.config.control_period, t_final = I.config.failure.time_limit;
+  RabbitWorkspace record_ws(plant->kinematics());
+  plant->reset(0.0, x0, monitor.stanceX());
+  double t_anchor = 0.0, t_end = 0.0;
+  long k = 0, samples = 0;
+  int events = 0;
+  enum class End { Monitor, Simulation, InvalidImpact, TimeLimit } end = End::TimeLimit;
+  std::string end_message;
+  while (true) {
+    const double t = plant->time();
+    const Vec10 x = plant->state();
+    const Vec4 u = feedback.compute(t, x);
+    ++samples;
+    t_end = t;
+    if (monitor.failure() || monitor.finished()) {
+      end = End::Monitor;
+      break;
     }
-  } observer(monitor, beginStep);
-  observer.now = &now;
-
-  RabbitSystemSettings plant_settings;
-  plant_settings.impact.friction = I.config.failure.friction;
-  RabbitSystem plant(truth, plant_settings, truth_mirror);
-  hybrid::SimulationSettings ss;
-  ss.t_final = I.config.failure.time_limit;
-  ss.control_period = I.config.control_period;
-  ss.rtol = 1e-8;
-  ss.atol = 1e-9;
-  ss.max_events = res.terrain.steps() + 1;
-  hybrid::Simulator sim(plant, ss);
-
-  RabbitWorkspace record_ws(truth);
-  auto terminal = [&](double t, const Eigen::VectorXd& x, const Eigen::VectorXd& u) -> std::optional<std::string> {
-    if (monitor.failure()) return monitor.failure()->detail;
-    if (monitor.finished()) return std::string("finished");
-    const Vec10 xs = x;
-    const Vec4 us = u;
-    const bool ok = monitor.sample(t, xs, us);
+    ++k;
+    const PlantStep st = plant->advance(u, std::min(t_anchor + static_cast<double>(k) * T, t_final));
+    const bool ok = monitor.sample(t, x, u, st.contact);
     if (options.record) {
       WalkSample s;
       s.t = t;
       s.step = monitor.stepsDone();
       s.gait = gait;
       s.stance_x = monitor.stanceX();
-      s.x = xs;
-      s.u = us;
-      s.lambda = monitor.lastContact();
-      s.footstep = monitor.footstep(xs);
-      s.swing = swingFoot(truth, record_ws, xs).p;
+      s.x = x;
+      s.u = u;
+      s.lambda = st.contact.force;
+      s.slip = st.contact.slip;
+      s.stance_contact = !st.contact.lifted;
+      s.swing_contact = st.contact.swing_contact;
+      s.footstep = monitor.footstep(x);
+      s.swing = swingFoot(plant->kinematics(), record_ws, x).p;
       const control::ControlResult* r = feedback.last();
       s.V = r ? r->V : 0.0;
       s.fallback = r ? static_cast<int>(r->fallback) : 0;
       res.trajectory.push_back(s);
     }
-    if (!ok) return monitor.failure()->detail;
-    return std::nullopt;
-  };
-
-  const hybrid::SimulationResult sr = sim.run(0.0, x0, feedback, &observer, terminal);
-  res.sim_time = sr.t_end;
-  res.control_steps = sr.samples;
+    if (!ok) {
+      end = End::Monitor;
+      break;
+    }
+    t_end = st.t;
+    if (st.status == PlantStep::Status::Failure) {
+      end = End::Simulation;
+      end_message = st.message;
+      break;
+    }
+    if (st.touchdown) {
+      now = st.touchdown->t;
+      if (monitor.impact(*st.touchdown)) beginStep(&st.touchdown->x_plus);
+      if (st.status == PlantStep::Status::Stopped) {
+        end = End::InvalidImpact;
+        end_message = st.touchdown->reason;
+        break;
+      }
+      if (++events >= setup.max_events) break;
+      t_anchor = plant->time();
+      k = 0;
+    } else if (st.t >= t_final) {
+      break;
+    }
+  }
+  res.sim_time = t_end;
+  res.control_steps = samples;
   res.qp_fallbacks = feedback.fallbacks;
   if (!monitor.failure() && !monitor.finished()) {
-    if (sr.reason == hybrid::StopReason::IntegratorFailure)
-      monitor.fail({FailureReason::Simulation, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
-    else if (sr.reason == hybrid::StopReason::InvalidReset)
-      monitor.fail({FailureReason::InvalidImpact, sr.t_end, monitor.stepsDone(), 0, 0, -1, sr.message});
+    if (end == End::Simulation)
+      monitor.fail({FailureReason::Simulation, t_end, monitor.stepsDone(), 0, 0, -1, end_message});
+    else if (end == End::InvalidImpact)
+      monitor.fail({FailureReason::InvalidImpact, t_end, monitor.stepsDone(), 0, 0, -1, end_message});
     else
-      monitor.fail({FailureReason::TimeLimit, sr.t_end, monitor.stepsDone(), sr.t_end, I.config.failure.time_limit,
+      monitor.fail({FailureReason::TimeLimit, t_end, monitor.stepsDone(), t_end, t_final,
                     -static_cast<double>(res.terrain.steps() - monitor.stepsDone()),
                     std::to_string(monitor.stepsDone()) + " of " + std::to_string(res.terrain.steps()) +
-                        " steps in " + std::to_string(I.config.failure.time_limit) + " s"});
+                        " steps in " + std::to_string(t_final) + " s"});
   }
   res.failure = monitor.failure();
   res.success = !res.failure.has_value();

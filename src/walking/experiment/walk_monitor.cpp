@@ -19,6 +19,8 @@ const char* toString(FailureReason r) {
     case FailureReason::InvalidImpact: return "invalid_impact";
     case FailureReason::TimeLimit: return "time_limit";
     case FailureReason::Simulation: return "simulation";
+    case FailureReason::LiftOff: return "lift_off";
+    case FailureReason::Slip: return "slip";
   }
   return "unknown";
 }
@@ -31,11 +33,10 @@ std::string fmt(const char* f, double a, double b) {
 }
 }  // namespace
 
-WalkMonitor::WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config,
-                         double nominal_mass, const Rabbit* mirror)
-    : truth0_(truth), ws0_(truth), mirror_(mirror), terrain_(terrain), config_(config),
-      mg_(nominal_mass * truth.description().gravity) {
-  if (mirror_) mirror_ws_ = std::make_unique<RabbitWorkspace>(*mirror_);
+WalkMonitor::WalkMonitor(const Rabbit& kinematics, const Terrain& terrain, const ExperimentConfig& config,
+                         double nominal_mass)
+    : kinematics_(kinematics), ws_(kinematics), terrain_(terrain), config_(config),
+      mg_(nominal_mass * kinematics.description().gravity) {
   stance_x_ = terrain.stones.front().center;
 }
 
@@ -50,7 +51,7 @@ FootstepWindow WalkMonitor::currentWindow() const {
 
 FootstepValues WalkMonitor::footstep(const Vec10& x) {
   const FootstepWindow w = currentWindow();
-  const SwingFoot sf = swingFoot(truth(), ws(), x);
+  const SwingFoot sf = swingFoot(kinematics_, ws_, x);
   const PositionBarrier b1 = footstepG1(w, config_.barriers, sf.p), b2 = footstepG2(w, config_.barriers, sf.p),
                         b3 = footstepG3(w, config_.barriers, sf.p);
   const double gb = config_.controller.gamma_b;
@@ -64,30 +65,43 @@ FootstepValues WalkMonitor::footstep(const Vec10& x) {
   return v;
 }
 
-bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
+bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact) {
   if (failure_) return false;
   auto& e = extremes_;
   ++e.samples;
   const int step = stepsDone();
   const FailureCriteria& c = config_.failure;
-  last_lambda_ = groundReactionForce(truth(), ws(), x, u);
-  const double F = last_lambda_[0], N = last_lambda_[1];
-  const double n_ratio = N / mg_;
-  e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
+  last_contact_ = contact;
   e.max_abs_u = std::max(e.max_abs_u, u.cwiseAbs().maxCoeff());
+  if (contact.lifted) {
+    const double n_ratio = contact.normal_min / mg_;
+    e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
+    fail({FailureReason::LiftOff, t, step, n_ratio, c.normal_min, n_ratio - c.normal_min,
+          "the stance foot lost contact with the ground"});
+    return false;
+  }
+  const double n_ratio = contact.normal_min / mg_;
+  e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
   if (n_ratio < c.normal_min) {
     fail({FailureReason::NormalForce, t, step, n_ratio, c.normal_min, n_ratio - c.normal_min,
           fmt("N = %.4g m g < %.4g m g", n_ratio, c.normal_min)});
     return false;
   }
-  const double f_ratio = std::abs(F / N);
+  const double f_ratio = contact.ratio_max;
   e.max_friction_ratio = std::max(e.max_friction_ratio, f_ratio);
   if (f_ratio > c.friction) {
     fail({FailureReason::Friction, t, step, f_ratio, c.friction, c.friction - f_ratio,
           fmt("|F/N| = %.4g > %.4g", f_ratio, c.friction)});
     return false;
   }
-  const Points p = points(truth(), ws(), x.head<kNq>());
+  const double slip = std::abs(contact.slip);
+  e.max_slip = std::max(e.max_slip, slip);
+  if (slip > c.slip_max) {
+    fail({FailureReason::Slip, t, step, slip, c.slip_max, c.slip_max - slip,
+          fmt("stance-foot slip %.4g m > %.4g m", slip, c.slip_max)});
+    return false;
+  }
+  const Points p = points(kinematics_, ws_, x.head<kNq>());
   e.min_hip_height = std::min(e.min_hip_height, p.hip.y());
   e.max_abs_torso = std::max(e.max_abs_torso, std::abs(x[kQ1]));
   if (p.hip.y() < c.hip_height_min) {
@@ -116,16 +130,15 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u) {
   return true;
 }
 
-bool WalkMonitor::impact(double t, const Vec10& x_minus) {
+bool WalkMonitor::impact(const Touchdown& td) {
   if (failure_) return false;
   const int target = stepsDone() + 1;
-  const ImpactResult imp = impactMap(truth(), ws(), x_minus, ImpactSettings{config_.failure.friction});
   Landing l;
   l.step = target;
-  l.t = t;
-  l.step_length = imp.step_length;
-  l.foot_x = stance_x_ + imp.step_length;
-  l.impact_valid = imp.valid;
+  l.t = td.t;
+  l.step_length = td.step_length;
+  l.foot_x = td.foot_x;
+  l.impact_valid = td.valid;
   if (target <= terrain_.steps()) {
     const Stone& s = terrain_.stones[static_cast<std::size_t>(target)];
     l.stone_lo = s.lo();
@@ -136,18 +149,14 @@ bool WalkMonitor::impact(double t, const Vec10& x_minus) {
   landings_.push_back(l);
   stance_x_ = l.foot_x;
   if (!l.inside) {
-    fail({FailureReason::OutsideStone, t, target - 1, l.foot_x, l.foot_x < l.stone_lo ? l.stone_lo : l.stone_hi, l.margin, fmt("foot landed at x = %.4f m, stone centre %.4f m", l.foot_x, 0.5 * (l.stone_lo + l.stone_hi))});
+    fail({FailureReason::OutsideStone, td.t, target - 1, l.foot_x, l.foot_x < l.stone_lo ? l.stone_lo : l.stone_hi,
+          l.margin, fmt("foot landed at x = %.4f m, stone centre %.4f m", l.foot_x, 0.5 * (l.stone_lo + l.stone_hi))});
     return false;
   }
-  if (!imp.valid) {
-    // Margin: the lift-off velocity if the old stance foot does not lift off, else friction - |F_imp / N_imp|.
-    const double ratio = std::abs(imp.impulse[0] / imp.impulse[1]);
-    const double margin = imp.liftoff_ok ? config_.failure.friction - ratio : imp.liftoff_velocity;
-    fail({FailureReason::InvalidImpact, t, target - 1, imp.liftoff_ok ? ratio : imp.liftoff_velocity,
-          imp.liftoff_ok ? config_.failure.friction : 0.0, margin, imp.reason});
+  if (!td.valid) {
+    fail({FailureReason::InvalidImpact, td.t, target - 1, td.value, td.limit, td.margin, td.reason});
     return false;
   }
-  if (mirror_) swapped_ = !swapped_;  // the old swing leg is the new stance leg
   return true;
 }
 

@@ -39,6 +39,7 @@ struct FailureCriteria {
   double hip_height_min = 0.5;  // m, hip height above the stance foot
   double torso_angle_max = 0.8; // rad, |q1|
   double time_limit = 15.0;     // s, to finish all steps (a stall detector)
+  double slip_max = 0.005;      // m, |stance-foot slip| since it became the stance foot (plants without a pin)
 };
 
 // The gait(s) tracked. With more than one file (a gait library, sorted by step length) each step tracks the blend

@@ -56,6 +56,12 @@ struct PlantMeasurement {
   bool touchdown = false;
   int touchdown_substep = -1;       // index of that substep in the period
   bool torque_clamped = false;      // some |u_i| > 150 N m was clamped by the motors' ctrlrange
+  // The stance foot of each substep of the last advance: the period's stance leg before the touch-down substep,
+  // the landing leg from it on (after reset: the stance foot's values at that state).
+  Vec2 stance_force_mean = Vec2::Zero();  // [F, N] averaged over the substeps
+  double stance_normal_min = 0.0;         // min N (0 when it had no contact in some substep)
+  double stance_ratio_max = 0.0;          // max |F| / N over the substeps with N > 0
+  bool stance_lost = false;               // some substep without contact (N = 0)
 
   const FootMeasurement& stanceFoot() const { return feet[stance - 1]; }
   const FootMeasurement& swingFoot() const { return feet[2 - stance]; }
@@ -131,7 +137,7 @@ class MujocoPlant {
   mjData_* d_ = nullptr;
   Ids id_{};
   double z0_ = 0.0;           // torso body height at qpos_z = 0
-  mutable RabbitWorkspace ws_;
+  RabbitWorkspace ws_;  // reset()'s extended coordinates
   PlantMeasurement meas_;
   int stance_ = 1;
   bool armed_ = false;

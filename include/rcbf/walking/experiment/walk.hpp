@@ -10,7 +10,8 @@
 // (or blend; adaptive: the grid's blend for its estimate) for the distance to the next stone's centre, started at
 // the post-impact state
 // (config.controller.post_impact_correction, virtual_constraints.hpp startGaitAt). Failure criteria:
-// walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
+// walk_monitor.hpp. The true plant is a Plant (plant.hpp: rigid or mujoco, config.plant.kind or WalkOptions::plant).
+// Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
 #include "rcbf/control/controller.hpp"
 #include "rcbf/control/uncertainty.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
@@ -59,6 +60,8 @@ struct WalkOptions {
   // Oracle ablation: the controller's model carries this load (kg, at the true load's position) instead of
   // none. Empty = the paper's setting (the controller knows the nominal model only).
   std::optional<double> model_load;
+  // The plant (plant.hpp) instead of the config's plant.kind; empty = the config's (rigid by default).
+  std::optional<PlantKind> plant;
   // Called after every control step with the controller that just ran (e.g. to record its QP:
   // controller.lastProblem()). Empty = none.
   std::function<void(const control::Controller&)> on_control_step;
@@ -72,7 +75,10 @@ struct WalkSample {
   double stance_x = 0.0;  // world x of the stance foot
   Vec10 x = Vec10::Zero();
   Vec4 u = Vec4::Zero();
-  Vec2 lambda = Vec2::Zero();  // true plant contact force [F, N]
+  Vec2 lambda = Vec2::Zero();  // stance-foot contact force [F, N] (plant.hpp ContactInterval::force)
+  double slip = 0.0;           // m, stance-foot slip since it became the stance foot (0 on the rigid plant)
+  bool stance_contact = true;  // the stance foot touched the ground throughout the held interval
+  bool swing_contact = false;  // the swing foot touched the ground during it
   Vec2 swing = Vec2::Zero();   // swing foot relative to the stance foot (l_f, h_f)
   FootstepValues footstep;     // g1, g2, g3, h1, h2, h3 on the current barrier window (true kinematics)
   double V = 0.0;              // CLF value
@@ -81,6 +87,7 @@ struct WalkSample {
 
 struct WalkResult {
   WalkOptions options;
+  std::string plant = "rigid";  // the plant the walk ran on (Plant::name())
   double load_position = 0.0;  // m from the hip, the load position of the true plant
   Terrain terrain;
   bool success = false;

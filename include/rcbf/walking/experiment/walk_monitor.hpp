@@ -1,12 +1,14 @@
 #pragma once
 // Failure detection of one stepping-stone run (docs/rabbit.md section 7), on the *true* plant, with the worst values
 // seen. The first failure is kept: which criterion, when, at which step, the value, the limit and by how much.
+// The monitor sees the plant only through the Plant interface's measurements (plant.hpp): the state, the stance
+// foot's contact over each held interval, the touch-downs; so the same criteria hold on every plant.
 #include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/experiment/plant.hpp"
 #include "rcbf/walking/experiment/terrain.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 #include "rcbf/walking/stance/footstep_barriers.hpp"
 
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,12 +23,14 @@ enum class FailureReason {
   HipHeight,      // hip below hip_height_min (a fall)
   TorsoAngle,     // |q1| > torso_angle_max (a fall)
   GroundContact,  // a knee, the hip or the torso top at or below the ground (a fall)
-  InvalidImpact,  // impulse outside the friction cone or the old stance foot does not lift off
+  InvalidImpact,  // impulse outside the friction cone or the old stance foot does not lift off (rigid plant)
   TimeLimit,      // the steps were not finished within time_limit
   Simulation,     // the integrator failed
+  LiftOff,        // the stance foot lost contact with the ground inside a step (a plant without a pin)
+  Slip,           // the stance foot slipped more than slip_max since it became the stance foot (ditto)
 };
 // "none", "outside_stone", "normal_force", "friction", "hip_height", "torso_angle", "ground_contact",
-// "invalid_impact", "time_limit", "simulation".
+// "invalid_impact", "time_limit", "simulation", "lift_off", "slip".
 const char* toString(FailureReason reason);
 
 struct Failure {
@@ -60,6 +64,7 @@ struct RunExtremes {
   double min_g1 = 1e300, min_g2 = 1e300, min_g3 = 1e300;  // position barriers
   double min_hip_height = 1e300;     // m
   double max_abs_torso = 0.0;        // rad
+  double max_slip = 0.0;             // m, max |stance-foot slip| (0 on the rigid plant)
   long samples = 0;
 };
 
@@ -68,20 +73,21 @@ struct FootstepValues {
   double g1 = 0, g2 = 0, g3 = 0, h1 = 0, h2 = 0, h3 = 0;
 };
 
-// The true plant's contact force and kinematics at control samples and impacts, checked against the criteria.
+// The true plant's contact forces and kinematics at control samples and touch-downs, checked against the criteria.
 // Not thread-safe (owns a workspace): one per run.
 class WalkMonitor {
  public:
+  // kinematics: the plant's (Plant::kinematics(); link lengths for the hip height, knees, swing foot, barriers).
   // nominal_mass: m of the thresholds N >= normal_min m g (the 32 kg robot, docs/rabbit.md section 7).
-  // mirror: the plant with legs swapped (RabbitSystem), switched to after every valid landing; none = symmetric.
-  WalkMonitor(const Rabbit& truth, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass,
-              const Rabbit* mirror = nullptr);
+  WalkMonitor(const Rabbit& kinematics, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass);
 
-  // A control sample (state x of the stance phase, input u held from t). Returns false once a failure is recorded.
-  bool sample(double t, const Vec10& x, const Vec4& u);
-  // An impact at t from pre-impact state x_minus (true plant): checks validity and the landing, then advances the
-  // stance foot. Returns false once a failure is recorded.
-  bool impact(double t, const Vec10& x_minus);
+  // A control sample: state x at t, the input u held from t, and the stance foot's contact over the held interval
+  // that followed (Plant::advance). Checked in this order: lift-off, N >= normal_min m g, |F/N| <= friction,
+  // |slip| <= slip_max, hip height, torso angle, ground contact. Returns false once a failure is recorded.
+  bool sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact);
+  // A touch-down (Plant::advance): checks the landing against its stone, then the impact's validity, and advances
+  // the stance foot to the landing foot. Returns false once a failure is recorded.
+  bool impact(const Touchdown& touchdown);
   // Records a failure detected elsewhere (time limit, integrator) unless one is already recorded.
   void fail(const Failure& failure);
 
@@ -96,17 +102,12 @@ class WalkMonitor {
   const std::optional<Failure>& failure() const { return failure_; }
   const std::vector<Landing>& landings() const { return landings_; }
   const RunExtremes& extremes() const { return extremes_; }
-  // Contact force of the true plant at the last sample: [F, N] (N).
-  const Vec2& lastContact() const { return last_lambda_; }
+  // The stance foot's contact over the last sample's interval.
+  const ContactInterval& lastContact() const { return last_contact_; }
 
  private:
-  const Rabbit& truth() const { return swapped_ ? *mirror_ : truth0_; }
-  RabbitWorkspace& ws() { return swapped_ ? *mirror_ws_ : ws0_; }
-  const Rabbit& truth0_;
-  RabbitWorkspace ws0_;
-  const Rabbit* mirror_ = nullptr;
-  std::unique_ptr<RabbitWorkspace> mirror_ws_;
-  bool swapped_ = false;
+  const Rabbit& kinematics_;
+  RabbitWorkspace ws_;
   const Terrain& terrain_;
   ExperimentConfig config_;
   double mg_;
@@ -114,7 +115,7 @@ class WalkMonitor {
   std::vector<Landing> landings_;
   std::optional<Failure> failure_;
   RunExtremes extremes_;
-  Vec2 last_lambda_ = Vec2::Zero();
+  ContactInterval last_contact_;
 };
 
 }  // namespace rcbf::walking

@@ -1,0 +1,39 @@
+#pragma once
+// The MuJoCo plant behind the Plant interface (plant.hpp; docs/mujoco.md "The walk"). MujocoPlant does the physics
+// and the touch-down rule; this class keeps the walk's bookkeeping:
+//   state:      MuJoCo's joint states in the controller's coordinates (leg 1 = the current stance leg)
+//   contact:    over the period's substeps, the stance foot of each substep (the period's stance leg before the
+//               touch-down substep, the landing leg from it on): normal_min = the smallest N, ratio_max = the
+//               largest |F| / N, force = the mean [F, N] (the impulse / period), lifted = some substep without
+//               contact, slip = the stance foot's slip since it became stance (end of period)
+//   touch-down: MujocoPlant's rule (the armed swing foot's normal force above plant.touchdown_force); the stance
+//               switches at the end of that period (zero-order hold), x_plus is the measured state then, the landing
+//               foot's world x is MuJoCo's (the model foot point), never assumed. Always valid: what the rigid
+//               plant checks at its impact, the contact criteria check at every sample here.
+// reset() puts the stance sphere on the ground z = 0 below x = stance_x (MujocoPlant::groundedFoot).
+#include "rcbf/walking/experiment/mujoco_plant.hpp"
+#include "rcbf/walking/experiment/plant.hpp"
+
+namespace rcbf::walking {
+
+class MujocoWalkPlant final : public Plant {
+ public:
+  // Keeps a reference to *setup.truth (must outlive the plant); the MJCF is written from it (its load and link
+  // errors; MuJoCo's legs are fixed, so a plant whose legs differ needs no mirror).
+  explicit MujocoWalkPlant(const PlantSetup& setup);
+
+  const char* name() const override { return "mujoco"; }
+  void reset(double t, const Vec10& x, double stance_x) override;
+  double time() const override { return plant_.measure().time; }
+  const Vec10& state() const override { return plant_.measure().x; }
+  PlantStep advance(const Vec4& u, double t_stop) override;
+  const Rabbit& kinematics() const override { return plant_.rabbit(); }
+
+  const MujocoPlant& mujoco() const { return plant_; }
+
+ private:
+  MujocoPlant plant_;
+  double stance_x_ = 0.0;
+};
+
+}  // namespace rcbf::walking
