@@ -13,6 +13,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
     rcbf::walking::CampaignSettings s;
     std::string controllers = "nominal,robust";
     std::string config;
+    std::string plant;
     bool no_plots = false;
   };
   auto args = std::make_shared<Args>();
@@ -25,6 +26,9 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--controllers", args->controllers, "comma-separated: nominal, robust, clf, robust-clf, adaptive")
       ->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
+  sub->add_option("--plant", args->plant,
+                  "rigid (the project's pinned-foot model, the paper's setting) | mujoco (MuJoCo's compliant contact, "
+                  "docs/mujoco.md); default: the config's plant.kind (rigid)");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/runs.csv");
   sub->add_flag("--no-plots", args->no_plots, "skip the figure");
   sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bar");
@@ -37,8 +41,9 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
       std::string c;
       while (std::getline(ss, c, ',')) args->s.controllers.push_back(c);
       args->s.validate();
-      const ExperimentConfig cfg = loadExperimentConfig(
+      ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
+      if (!args->plant.empty()) cfg.plant.kind = rcbf::cli::plantKindArgument(args->plant);
       const CampaignResult r = runCampaign(args->s, cfg, walkWorkers(cfg));
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate

@@ -22,6 +22,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
     std::int64_t campaign_seed = -1;
     int run_index = -1;
     std::string config;
+    std::string plant;
     std::string out;
     bool no_plots = false;
     double model_load = -1.0;
@@ -41,6 +42,9 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
                   "with --run: the run of a campaign (seed and draw of `rcbf campaign --seed S`, run index I)");
   sub->add_option("--run", args->run_index, "with --campaign-seed: the run index (0-based, runs.csv's run)");
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
+  sub->add_option("--plant", args->plant,
+                  "rigid (the project's pinned-foot model, the paper's setting) | mujoco (MuJoCo's compliant contact, "
+                  "docs/mujoco.md); default: the config's plant.kind (rigid)");
   sub->add_option("--out", args->out, "output directory")->required();
   sub->add_flag("--no-plots", args->no_plots, "skip the figures");
   sub->add_option("--model-load", args->model_load,
@@ -48,8 +52,9 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
   sub->callback([&run, args] {
     run = [args] {
       using namespace rcbf::walking;
-      const ExperimentConfig cfg = loadExperimentConfig(
+      ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
+      if (!args->plant.empty()) cfg.plant.kind = rcbf::cli::plantKindArgument(args->plant);
       WalkOptions o;
       o.controller = controllerKindFromString(args->controller);
       if (!(args->load >= 0.0 && args->load <= 100.0))
@@ -85,7 +90,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
                          (dir / "trajectory.csv").string());
       writeImpactsCsv(r, (dir / "impacts.csv").string());
       std::ofstream(dir / "summary.json") << summaryJson(r, cfg) << "\n";
-      std::cout << "walk: " << toString(o.controller) << ", load " << o.load << " kg at " << r.load_position
+      std::cout << "walk: " << toString(o.controller) << " on the " << r.plant << " plant, load " << o.load << " kg at " << r.load_position
                 << " m, link errors max " << o.link_errors.maxAbs() << " (hash "
                 << hexHash(linkErrorsHash(o.link_errors)) << "), seed " << o.seed << ": "
                 << (r.success ? "success" : std::string("failure (") + toString(r.failure->reason) + ": " +

@@ -2,6 +2,8 @@
 // The `rcbf` command line: each apps/rcbf/cmd_*.cpp registers its subcommand with RCBF_COMMAND.
 #include <CLI/CLI.hpp>
 
+#include "rcbf/walking/experiment/mujoco_settings.hpp"
+
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -18,6 +20,13 @@ inline constexpr int kExitBadInput = 2;  // bad flag, config or model file
 struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+// The value of a `--plant` flag: "rigid" or "mujoco"; InputError otherwise.
+inline walking::PlantKind plantKindArgument(const std::string& name) {
+  if (name == "rigid") return walking::PlantKind::kRigid;
+  if (name == "mujoco") return walking::PlantKind::kMujoco;
+  throw InputError("--plant: expected rigid or mujoco, got '" + name + "'");
+}
 
 // A subcommand adds itself to `app` and sets `run`, which returns the exit code.
 using Setup = std::function<void(CLI::App& app, std::function<int()>& run)>;

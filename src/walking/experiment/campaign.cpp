@@ -43,7 +43,7 @@ const std::vector<std::string>& runColumns() {
   static const std::vector<std::string> c{
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
-      "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash"};
+      "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip"};
   return c;
 }
 
@@ -83,7 +83,7 @@ std::string formatRunLine(const RunRecord& r) {
     << num(r.fail_value) << ',' << num(r.fail_margin) << ',' << r.steps << ',' << num(r.min_landing_margin) << ','
     << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
     << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
-    << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash);
+    << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << r.plant << ',' << num(r.max_slip);
   return s.str();
 }
 
@@ -134,6 +134,10 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
     if (h.empty() || h.size() > 16 || pos != h.size())
       throw std::invalid_argument(source + ": column link_hash: expected up to 16 hex digits, got '" + h + "'");
   }
+  r.plant = f[i++];
+  if (r.plant != "rigid" && r.plant != "mujoco")
+    throw std::invalid_argument(source + ": column plant: expected rigid or mujoco, got '" + r.plant + "'");
+  r.max_slip = toDouble(f[i++], source, "max_slip");
   return r;
 }
 

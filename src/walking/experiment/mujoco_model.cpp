@@ -71,7 +71,8 @@ std::string mujocoMjcf(const walking::Description& d, const walking::Options& o,
     << "<compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
     << "<option gravity=\"0 0 " << -d.gravity << "\" timestep=\"" << c.timestep << "\" integrator=\""
     << mjName(c.integrator) << "\" solver=\"" << mjName(c.solver) << "\" iterations=\"" << c.solver_iterations
-    << "\" tolerance=\"" << c.solver_tolerance << "\" cone=\"" << toString(c.cone) << "\"/>\n"
+    << "\" tolerance=\"" << c.solver_tolerance << "\" cone=\"" << toString(c.cone) << "\" impratio=\""
+    << c.impratio << "\"/>\n"
     << "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n"
     << "<worldbody>\n"
     << "<light pos=\"0 -2 3\" dir=\"0 1 -1\" directional=\"true\"/>\n"

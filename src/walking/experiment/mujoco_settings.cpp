@@ -77,6 +77,7 @@ void validate(const MujocoSettings& s, const std::string& src) {
   check(s.timeconst >= 2 * s.timestep && s.timeconst <= 1.0, src, "solref",
         "a time constant in [2 timestep, 1] s (timestep " + str(s.timestep) + " s)", s.timeconst);
   check(s.dampratio > 0 && s.dampratio <= 10, src, "solref", "a damping ratio in (0, 10]", s.dampratio);
+  check(s.impratio >= 1 && s.impratio <= 100, src, "impratio", "a value in [1, 100]", s.impratio);
   const auto& i = s.solimp;
   check(i[0] > 0 && i[0] < 1, src, "solimp", "dmin in (0, 1)", i[0]);
   check(i[1] >= i[0] && i[1] < 1, src, "solimp", "dmax in [dmin, 1)", i[1]);
@@ -94,7 +95,7 @@ PlantConfig parsePlantConfig(const YAML::Node& node, const std::string& src) {
   if (!node.IsMap()) throw std::invalid_argument(src + ": plant: expected a mapping, got " + describe(node));
   static const std::set<std::string> allowed{"kind",       "timestep",  "solver",    "solver_iterations",
                                              "solver_tolerance", "integrator", "cone", "friction",
-                                             "solref",     "solimp",    "foot_radius", "touchdown_force"};
+                                             "solref",     "solimp",    "impratio", "foot_radius", "touchdown_force"};
   for (const auto& kv : node) {
     const std::string k = kv.first.as<std::string>();
     if (!allowed.count(k)) {
@@ -131,6 +132,7 @@ PlantConfig parsePlantConfig(const YAML::Node& node, const std::string& src) {
       fail(src, "solimp", "a list [dmin, dmax, width m, midpoint, power]", describe(v));
     for (std::size_t i = 0; i < 5; ++i) s.solimp[i] = number(v[i], src, "solimp");
   }
+  if (const auto v = node["impratio"]) s.impratio = number(v, src, "impratio");
   if (const auto v = node["foot_radius"]) s.foot_radius = number(v, src, "foot_radius");
   if (const auto v = node["touchdown_force"]) s.touchdown_force = number(v, src, "touchdown_force");
   validate(s, src);
@@ -153,6 +155,7 @@ void emitYaml(YAML::Emitter& e, const PlantConfig& c) {
   e << YAML::Key << "solimp" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (double v : s.solimp) e << v;
   e << YAML::EndSeq;
+  e << YAML::Key << "impratio" << YAML::Value << s.impratio;
   e << YAML::Key << "foot_radius" << YAML::Value << s.foot_radius;
   e << YAML::Key << "touchdown_force" << YAML::Value << s.touchdown_force;
   e << YAML::EndMap;
@@ -177,6 +180,7 @@ std::string toJson(const PlantConfig& c) {
                       {"friction", s.friction},
                       {"solref", {s.timeconst, s.dampratio}},
                       {"solimp", s.solimp},
+                      {"impratio", s.impratio},
                       {"foot_radius", s.foot_radius},
                       {"touchdown_force", s.touchdown_force}};
   return j.dump();

@@ -9,11 +9,25 @@
 namespace rcbf::walking {
 
 MujocoWalkPlant::MujocoWalkPlant(const PlantSetup& setup)
-    : plant_(*setup.truth, setup.config.mujoco, setup.guard) {}
+    : plant_(*setup.truth, setup.config.mujoco, setup.guard),
+      impact_duration_(5.0 * setup.config.mujoco.timeconst) {}
 
 void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
-  plant_.reset(x, 1, plant_.groundedFoot(x, stance_x), t);
+  // MuJoCo's contact pushes only at a penetration: a sphere put exactly on the ground carries nothing in the first
+  // substep (a lift-off by the criteria). Put it at the depth where its normal force is the robot's weight m g
+  // (bisection on the depth over [0, 1 cm]; the depth is ~1e-5 m at the default contact).
+  const double weight = plant_.rabbit().totalMass() * plant_.rabbit().description().gravity;
+  double lo = 0.0, hi = 0.01;
+  for (int i = 0; i < 50; ++i) {
+    const double depth = 0.5 * (lo + hi);
+    plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, -depth), t);
+    (plant_.measure().feet[0].force_last[1] < weight ? lo : hi) = depth;
+  }
+  plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, -hi), t);
+  depth_ = hi;
   stance_x_ = stance_x;
+  impact_until_ = -1.0;
+  slip_ref_ = plant_.measure().stanceFoot().slip;
 }
 
 PlantStep MujocoWalkPlant::advance(const Vec4& u, double t_stop) {
@@ -26,8 +40,8 @@ PlantStep MujocoWalkPlant::advance(const Vec4& u, double t_stop) {
     r.contact.normal_min = m.stance_normal_min;
     r.contact.ratio_max = m.stance_ratio_max;
     r.contact.lifted = m.stance_lost;
-    r.contact.slip = m.stanceFoot().slip;
     r.contact.swing_contact = m.swingFoot().contact_substeps > 0;
+    const double period = r.t - t0;
     if (m.touchdown) {
       Touchdown td;
       td.t = t0 + (m.touchdown_substep + 1) * plant_.settings().timestep;
@@ -37,6 +51,28 @@ PlantStep MujocoWalkPlant::advance(const Vec4& u, double t_stop) {
       td.step_length = td.foot_x - stance_x_;
       stance_x_ = td.foot_x;
       r.touchdown = td;
+      impact_until_ = td.t + impact_duration_;
+      impulse_.setZero();
+    }
+    if (impact_until_ >= t0) {
+      // In an impact: the landing foot's impulse (from the touch-down substep on: the stance foot of the period's
+      // substeps after it; before it the stance mean is the old foot's, so take the landing foot's own mean).
+      r.contact.in_impact = true;
+      impulse_ += (m.touchdown ? m.stanceFoot().force_mean : m.stance_force_mean) * period;
+      if (r.t >= impact_until_ - 1e-12) {
+        ImpactEnd e;
+        e.t = r.t;
+        e.impulse = impulse_;
+        e.old_lifted = !m.swingFoot().in_contact;
+        e.skid = m.stanceFoot().slip;
+        e.foot_x = m.stance_foot.x();
+        r.impact_end = e;
+        impact_until_ = -1.0;
+        slip_ref_ = m.stanceFoot().slip;
+      }
+      r.contact.slip = 0.0;
+    } else {
+      r.contact.slip = m.stanceFoot().slip - slip_ref_;
     }
   } catch (const std::runtime_error& e) {  // MuJoCo diverged (bad qpos / qvel / qacc)
     r.status = PlantStep::Status::Failure;

@@ -352,6 +352,10 @@ WalkResult Walker::walk(const WalkOptions& options) {
       end_message = st.message;
       break;
     }
+    if (st.impact_end && !monitor.impactEnd(*st.impact_end)) {
+      end = End::Monitor;
+      break;
+    }
     if (st.touchdown) {
       now = st.touchdown->t;
       if (monitor.impact(*st.touchdown)) beginStep(&st.touchdown->x_plus);

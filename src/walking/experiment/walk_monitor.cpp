@@ -73,6 +73,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
   const FailureCriteria& c = config_.failure;
   last_contact_ = contact;
   e.max_abs_u = std::max(e.max_abs_u, u.cwiseAbs().maxCoeff());
+  if (!contact.in_impact) {
   if (contact.lifted) {
     const double n_ratio = contact.normal_min / mg_;
     e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
@@ -101,6 +102,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
           fmt("stance-foot slip %.4g m > %.4g m", slip, c.slip_max)});
     return false;
   }
+  }
   const Points p = points(kinematics_, ws_, x.head<kNq>());
   e.min_hip_height = std::min(e.min_hip_height, p.hip.y());
   e.max_abs_torso = std::max(e.max_abs_torso, std::abs(x[kQ1]));
@@ -127,6 +129,36 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
   e.min_h2 = std::min(e.min_h2, fv.h2);
   e.min_g3 = std::min(e.min_g3, fv.g3);
   e.min_h3 = std::min(e.min_h3, fv.h3);
+  return true;
+}
+
+bool WalkMonitor::impactEnd(const ImpactEnd& end) {
+  if (failure_) return false;
+  const int step = stepsDone() - 1;  // the landing that started the impact
+  const double mu = config_.failure.friction;
+  const double ratio = std::abs(end.impulse[0] / end.impulse[1]);
+  if (!(end.impulse[1] > 0.0) || ratio > mu) {
+    fail({FailureReason::InvalidImpact, end.t, step, ratio, mu, mu - ratio,
+          fmt("impact impulse |F/N| = %.4g > %.4g", ratio, mu)});
+    return false;
+  }
+  if (!end.old_lifted) {
+    fail({FailureReason::InvalidImpact, end.t, step, 0.0, 0.0, -1.0,
+          "the old stance foot is still on the ground at the end of the impact"});
+    return false;
+  }
+  if (!landings_.empty()) {
+    Landing& l = landings_.back();
+    l.margin = std::min(l.margin, std::min(end.foot_x - l.stone_lo, l.stone_hi - end.foot_x));
+    stance_x_ = end.foot_x;
+    if (end.foot_x < l.stone_lo || end.foot_x > l.stone_hi) {
+      l.inside = false;
+      fail({FailureReason::OutsideStone, end.t, step, end.foot_x, end.foot_x < l.stone_lo ? l.stone_lo : l.stone_hi,
+            l.margin, fmt("foot came to rest at x = %.4f m after the impact, stone centre %.4f m", end.foot_x,
+                          0.5 * (l.stone_lo + l.stone_hi))});
+      return false;
+    }
+  }
   return true;
 }
 

@@ -19,7 +19,7 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
   for (const char* n : kCoordinateNames) cols.push_back(std::string("d") + n);
   for (const char* n : {"u31", "u32", "u41", "u42"}) cols.push_back(n);
   for (const char* n : {"F", "N", "N_over_mg", "F_over_N", "swing_x", "swing_z", "g1", "g2", "g3", "h1", "h2", "h3", "V",
-                        "fallback"})
+                        "fallback", "slip", "stance_contact", "swing_contact"})
     cols.push_back(n);
   hybrid::CsvWriter csv(path, cols);
   const double mg = nominal_mass * gravity;
@@ -30,6 +30,7 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
     csv.add(s.swing[0]).add(s.swing[1]);
     csv.add(s.footstep.g1).add(s.footstep.g2).add(s.footstep.g3);
     csv.add(s.footstep.h1).add(s.footstep.h2).add(s.footstep.h3).add(s.V).add(s.fallback);
+    csv.add(s.slip).add(s.stance_contact ? 1 : 0).add(s.swing_contact ? 1 : 0);
     csv.endRow();
   }
 }
@@ -54,6 +55,7 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
   j["qp_kernel"] = qp::toString(qp::autoKernel());  // the controllers' QPs agree across kernels to round-off only
   j["controller"] = toString(r.options.controller);
+  j["plant"] = r.plant;
   j["seed"] = r.options.seed;
   j["load_kg"] = r.options.load;
   j["model_options"] = {{"load_mass", r.options.load},
@@ -109,6 +111,7 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["min_g2"] = finiteOr(e.min_g2, 0.0);
   j["min_normal_ratio"] = finiteOr(e.min_normal_ratio, 0.0);
   j["max_friction_ratio"] = e.max_friction_ratio;
+  j["max_slip"] = e.max_slip;
   j["max_abs_u"] = e.max_abs_u;
   j["qp_fallbacks"] = r.qp_fallbacks;
   j["control_steps"] = r.control_steps;
@@ -147,6 +150,8 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   rec.load_position = r.load_position;
   rec.link_error_max = d.link_errors.maxAbs();
   rec.link_hash = linkErrorsHash(d.link_errors);
+  rec.plant = r.plant;
+  rec.max_slip = r.extremes.max_slip;
   return rec;
 }
 

@@ -54,6 +54,8 @@ struct RunRecord {
   double load_position = 0.0;
   double link_error_max = 0.0;
   std::uint64_t link_hash = 0;
+  std::string plant = "rigid";  // the plant the run walked on (Plant::name())
+  double max_slip = 0.0;        // m, the largest |stance-foot slip| (0 on the rigid plant)
 };
 
 // Column names of runs.csv, in order.

@@ -26,6 +26,9 @@ struct MujocoSettings {
   double timeconst = 0.005;                           // s, solref[0]: contact time constant, >= 2 timestep
   double dampratio = 1.0;                             // solref[1]: contact damping ratio (1 = critical)
   std::array<double, 5> solimp{0.9, 0.95, 0.001, 0.5, 2.0};  // dmin, dmax, width (m), midpoint, power
+  // MuJoCo's `impratio`: friction's constraint impedance over the normal one (elliptic cones). MuJoCo's friction is
+  // a soft constraint that lets a foot creep below the friction limit; a real rubber foot sticks (docs/mujoco.md).
+  double impratio = 1.0;
   double foot_radius = 0.02;                          // m, the foot sphere
   double touchdown_force = 15.0;                      // N, swing-foot normal force that makes a touch-down
 };

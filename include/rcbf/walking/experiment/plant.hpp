@@ -25,6 +25,20 @@ struct ContactInterval {
   bool lifted = false;        // the stance foot had no contact during part of the interval (rigid: never)
   double slip = 0.0;          // m, stance-foot slip along x since it became the stance foot (rigid: 0)
   bool swing_contact = false; // the swing foot touched the ground during the interval (rigid: never before impact)
+  // The interval lies in an impact that takes time (mujoco: from a touch-down for impact_duration): the stance-phase
+  // criteria (lift-off, N, |F/N|, slip) do not apply to it; the impact is judged as a whole at its end (ImpactEnd),
+  // as the rigid plant judges its instantaneous impact. Rigid: never.
+  bool in_impact = false;
+};
+
+// The end of an impact that takes time (mujoco), judged as the rigid impact map is: the landing foot's impulse over
+// the impact inside the friction cone, and the old stance foot off the ground.
+struct ImpactEnd {
+  double t = 0.0;              // s
+  Vec2 impulse = Vec2::Zero(); // [F, N] (N s), the landing foot's ground reaction integrated over the impact
+  bool old_lifted = true;      // the old stance foot had no contact at the impact's end
+  double skid = 0.0;           // m, the landing foot's slip during the impact (for logs; the criteria: impulse)
+  double foot_x = 0.0;         // world x of the landing foot where the impact left it
 };
 
 // A touch-down: the swing foot landed and is the new stance foot (leg 1 of x_plus).
@@ -53,6 +67,7 @@ struct PlantStep {
   double t = 0.0;                     // s, the time reached
   ContactInterval contact;            // over [the previous time(), t]
   std::optional<Touchdown> touchdown;
+  std::optional<ImpactEnd> impact_end;  // mujoco: an impact ended in this interval
   std::string message;                // Failure: why
 };
 

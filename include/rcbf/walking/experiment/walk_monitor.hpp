@@ -83,11 +83,16 @@ class WalkMonitor {
 
   // A control sample: state x at t, the input u held from t, and the stance foot's contact over the held interval
   // that followed (Plant::advance). Checked in this order: lift-off, N >= normal_min m g, |F/N| <= friction,
-  // |slip| <= slip_max, hip height, torso angle, ground contact. Returns false once a failure is recorded.
+  // |slip| <= slip_max (not inside an impact, contact.in_impact), hip height, torso angle, ground contact.
+  // Returns false once a failure is recorded.
   bool sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact);
   // A touch-down (Plant::advance): checks the landing against its stone, then the impact's validity, and advances
   // the stance foot to the landing foot. Returns false once a failure is recorded.
   bool impact(const Touchdown& touchdown);
+  // The end of an impact that takes time (mujoco): the landing foot's impulse |F/N| <= friction and the old stance
+  // foot off the ground (as the rigid impact map's validity), and the landing foot, where the impact left it, still
+  // inside its stone. Returns false once a failure is recorded.
+  bool impactEnd(const ImpactEnd& end);
   // Records a failure detected elsewhere (time limit, integrator) unless one is already recorded.
   void fail(const Failure& failure);
 
