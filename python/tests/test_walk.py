@@ -116,9 +116,11 @@ class Files(unittest.TestCase):
     def test_run_line_round_trip(self):
         header = walking.run_columns()
         self.assertEqual(header[:5], ["run", "seed", "load", "mean_step", "controller"])
-        line = ",".join(["3", "99", "12.5", "0.45", "robust", "1", "none"] + ["0"] * (len(header) - 7))
+        rest = {"plant": "mujoco", "max_slip": "0.0031"}
+        line = ",".join(["3", "99", "12.5", "0.45", "robust", "1", "none"] + [rest.get(c, "0") for c in header[7:]])
         rec = walking.parse_run_line(line, "x.csv")
         self.assertEqual((rec.run, rec.seed, rec.load, rec.controller, rec.success), (3, 99, 12.5, "robust", True))
+        self.assertEqual((rec.plant, rec.max_slip), ("mujoco", 0.0031))
         again = walking.parse_run_line(walking.format_run_line(rec), "x.csv")
         self.assertEqual(walking.format_run_line(again), walking.format_run_line(rec))
 
