@@ -23,15 +23,23 @@ namespace {
 using namespace rcbf::walking;
 using Clock = std::chrono::steady_clock;
 
-// Median wall time (us) of model.evaluate + controller.compute over the recorded states.
+// Median wall time (us) of model.evaluate + controller.compute over the recorded states (each step: the models of
+// the gaits with that step's footstep barrier, and their data, built outside the timed part).
 double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec, ControllerKind kind) {
-  auto barrier = std::make_shared<FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b);
   const RabbitControlSettings rs = rabbitControlSettings(cfg);
   std::vector<std::unique_ptr<RabbitControlModel>> models;
-  for (const auto& g : walker.gaits()) {
-    models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));
-    models.back()->addBarrier(barrier);
-  }
+  std::vector<std::unique_ptr<rcbf::control::SystemData>> data;
+  auto build = [&](const FootstepWindow& stone) {
+    auto barrier = std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, stone);
+    models.clear();
+    data.clear();
+    for (const auto& g : walker.gaits()) {
+      models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));
+      models.back()->addBarrier(barrier);
+      data.push_back(models.back()->createData());
+    }
+  };
+  build(kNominalStone);
   const rcbf::control::Dimensions dims = models[0]->dimensions();
   rcbf::control::ControllerSettings s = controllerSettings(cfg, kind, dims.n_barriers);
   models[0]->applyTorqueBounds(s);
@@ -45,11 +53,12 @@ double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, cons
   for (const auto& smp : rec.trajectory) {
     if (smp.step != step) {
       step = smp.step;
-      if (step + 1 <= rec.terrain.steps()) barrier->setStoneWindow(stepWindow(rec.terrain, step + 1, smp.stance_x));
+      if (step + 1 <= rec.terrain.steps()) build(stepWindow(rec.terrain, step + 1, smp.stance_x));
     }
     const Eigen::VectorXd x = smp.x;
+    const auto g = static_cast<std::size_t>(smp.gait);
     const auto t0 = Clock::now();
-    models[static_cast<std::size_t>(smp.gait)]->evaluate(x, terms);
+    models[g]->evaluate(*data[g], x, terms);
     ctrl.compute(terms);
     times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }

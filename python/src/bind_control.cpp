@@ -11,6 +11,8 @@
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,14 +28,15 @@ using Eigen::VectorXd;
 
 // Lets Python classes derive from AffineSystem: dimensions() and evaluate(x, out) are looked up on the Python
 // object. evaluate() receives the C++ AffineTerms by reference and must write into it (out.y[:] = ... or
-// out.y = ...); the controller has already sized it to dimensions(). `out` is only valid during the call.
+// out.y = ...); the controller has already sized it to dimensions(). `out` is only valid during the call. A Python
+// system has no scratch: the data argument of the C++ evaluate(data, x, out) (the base SystemData) is not passed.
 class PyAffineSystem : public AffineSystem {
  public:
   using AffineSystem::AffineSystem;
   Dimensions dimensions() const override { PYBIND11_OVERRIDE_PURE(Dimensions, AffineSystem, dimensions, ); }
   // PYBIND11_OVERRIDE would pass `out` by copy (pybind11 copies lvalue references), so the override is called
   // with a non-owning reference: Python writes straight into the controller's storage.
-  void evaluate(const VectorXd& x, AffineTerms& out) const override {
+  void evaluate(SystemData&, const VectorXd& x, AffineTerms& out) const override {
     py::gil_scoped_acquire gil;
     py::function override = py::get_override(static_cast<const AffineSystem*>(this), "evaluate");
     if (!override) py::pybind11_fail("AffineSystem.evaluate(x, out) is not implemented in the Python subclass");
@@ -90,16 +93,28 @@ void bindControl(py::module_& m) {
   viewMember<MatrixXd, &AffineTerms::Acu>(terms, "Acu", "k x m");
   viewMember<VectorXd, &AffineTerms::bcu>(terms, "bcu", "k");
 
+  py::class_<SystemData>(m, "SystemData",
+                         "per-thread scratch of one system (AffineSystem.create_data()); use it only with that system");
   py::class_<AffineSystem, PyAffineSystem>(m, "AffineSystem",
                                             "Base class of a control-affine system x' = f(x) + g(x) u. Override "
                                             "dimensions() -> Dimensions and evaluate(x, out: AffineTerms) -> None "
                                             "(call super().__init__() in __init__).")
       .def(py::init<>())
       .def("dimensions", &AffineSystem::dimensions)
-      .def("evaluate", &AffineSystem::evaluate, py::arg("x"), py::arg("out"))
+      .def("create_data", &AffineSystem::createData, py::keep_alive<0, 1>(),
+           "a new SystemData for this system (its scratch; keeps the system alive)")
+      .def("evaluate", [](const AffineSystem& s, const VectorXd& x, AffineTerms& out) {
+             const std::unique_ptr<SystemData> d = s.createData();
+             s.evaluate(*d, x, out);
+           }, py::arg("x"), py::arg("out"), "fills out at x (with a new data object)")
+      .def("evaluate", [](const AffineSystem& s, SystemData& d, const VectorXd& x, AffineTerms& out) {
+             if (!d.createdBy(s)) throw std::invalid_argument("AffineSystem.evaluate: data was not created by this system");
+             s.evaluate(d, x, out);
+           }, py::arg("data"), py::arg("x"), py::arg("out"), "fills out at x, with data from create_data()")
       .def("terms", [](const AffineSystem& s, const VectorXd& x) {
              AffineTerms t(s.dimensions());
-             s.evaluate(x, t);
+             const std::unique_ptr<SystemData> d = s.createData();
+             s.evaluate(*d, x, t);
              return t;
            }, py::arg("x"), "a new AffineTerms evaluated at x");
 
@@ -307,8 +322,13 @@ void bindControl(py::module_& m) {
            py::arg("settings"), py::arg("bounds") = UncertaintyBounds())
       .def("compute", [](Controller& c, const AffineTerms& t) { return c.compute(t); }, py::arg("terms"),
            "one control step from the nominal terms; returns a copy of the ControlResult")
-      .def("compute", [](Controller& c, const AffineSystem& s, const VectorXd& x) { return c.compute(s, x); },
-           py::arg("system"), py::arg("x"), "evaluates system at x, then compute(terms)")
+      .def("compute", [](Controller& c, const AffineSystem& s, const VectorXd& x) {
+             const std::unique_ptr<SystemData> d = s.createData();
+             return c.compute(s, *d, x);
+           }, py::arg("system"), py::arg("x"), "evaluates system at x (with a new data object), then compute(terms)")
+      .def("compute", [](Controller& c, const AffineSystem& s, SystemData& d, const VectorXd& x) { return c.compute(s, d, x); },
+           py::arg("system"), py::arg("data"), py::arg("x"),
+           "evaluates system at x with data from system.create_data(), then compute(terms)")
       .def("set_bounds", &Controller::setBounds, py::arg("bounds"))
       .def_property_readonly("bounds", &Controller::bounds)
       .def_property_readonly("settings", &Controller::settings)

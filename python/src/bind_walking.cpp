@@ -26,14 +26,15 @@ using namespace rcbf::walking;
 
 // Lets Python classes derive from StanceBarrier (extra barrier rows of RabbitControlModel): count(), name(i) and
 // evaluate(ctx, h, Lfh, Lgh), which writes its rows into the numpy views h, Lfh (count) and Lgh (count x 4) of the
-// model's AffineTerms storage. ctx and the views are only valid during the call.
+// model's AffineTerms storage. ctx and the views are only valid during the call. A Python barrier has no scratch
+// (its data is the base StanceBarrierData, not passed to Python).
 class PyStanceBarrier : public StanceBarrier {
  public:
   using StanceBarrier::StanceBarrier;
   int count() const override { PYBIND11_OVERRIDE_PURE(int, StanceBarrier, count, ); }
   std::string name(int i) const override { PYBIND11_OVERRIDE_PURE(std::string, StanceBarrier, name, i); }
-  void evaluate(const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
-                Eigen::Ref<Eigen::MatrixXd> Lgh) const override {
+  void evaluate(StanceBarrierData&, const StanceContext& ctx, Eigen::Ref<Eigen::VectorXd> h,
+                Eigen::Ref<Eigen::VectorXd> Lfh, Eigen::Ref<Eigen::MatrixXd> Lgh) const override {
     py::gil_scoped_acquire gil;
     py::function override = py::get_override(static_cast<const StanceBarrier*>(this), "evaluate");
     if (!override) py::pybind11_fail("StanceBarrier.evaluate(ctx, h, Lfh, Lgh) is not implemented");

@@ -343,13 +343,15 @@ Controller& Controller::operator=(Controller&&) noexcept = default;
 
 const ControlResult& Controller::compute(const AffineTerms& nominal_terms) { return impl_->compute(nominal_terms); }
 
-const ControlResult& Controller::compute(const AffineSystem& nominal, const Eigen::VectorXd& x) {
+const ControlResult& Controller::compute(const AffineSystem& nominal, SystemData& data, const Eigen::VectorXd& x) {
   const Dimensions& d = impl_->dims;
   if (x.size() != d.n_state)
     throw std::invalid_argument("Controller::compute: state has " + std::to_string(x.size()) + " entries, expected n_state = " +
                                 std::to_string(d.n_state));
   if (!x.allFinite()) throw std::invalid_argument("Controller::compute: state x is not finite");
-  nominal.evaluate(x, impl_->scratch_terms);
+  if (!data.createdBy(nominal))
+    throw std::invalid_argument("Controller::compute: data was not created by this system (use nominal.createData())");
+  nominal.evaluate(data, x, impl_->scratch_terms);
   return impl_->compute(impl_->scratch_terms);
 }
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -58,6 +59,16 @@ void splitRow(const Eigen::RowVectorXd& c_n, double f_n, const Eigen::RowVectorX
   d2 = std::abs(delta2);
   d1 = std::abs(b_t - (1.0 + delta2) * b) + boxMax(r_u, io.u_star, u_min, u_max);
 }
+
+// One data object for the nominal model and each true model (checkFamily first: no null truths).
+struct FamilyData {
+  std::unique_ptr<SystemData> nominal;
+  std::vector<std::unique_ptr<SystemData>> truths;
+  FamilyData(const AffineSystem& nom, const std::vector<const AffineSystem*>& tru) : nominal(nom.createData()) {
+    truths.reserve(tru.size());
+    for (const AffineSystem* t : tru) truths.push_back(t->createData());
+  }
+};
 
 Dimensions checkFamily(const char* who, const AffineSystem& nominal, const std::vector<const AffineSystem*>& truths) {
   if (truths.empty()) throw std::invalid_argument(std::string(who) + ": no true models given");
@@ -168,15 +179,16 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
   UncertaintyEstimate est;
   est.raw = UncertaintyBounds::zero(dims);
   AffineTerms nom(dims), tru(dims);
+  const FamilyData data(nominal, truths);
   for (std::size_t k = 0; k < states.size(); ++k) {
     const Eigen::VectorXd& x = states[k];
     if (x.size() != dims.n_state)
       throw std::invalid_argument("estimateUncertainty: state " + std::to_string(k) + " has " + std::to_string(x.size()) +
                                   " entries, expected " + std::to_string(dims.n_state));
     if (!x.allFinite()) throw std::invalid_argument("estimateUncertainty: state " + std::to_string(k) + " is not finite");
-    nominal.evaluate(x, nom);
-    for (const AffineSystem* truth : truths) {
-      truth->evaluate(x, tru);
+    nominal.evaluate(*data.nominal, x, nom);
+    for (std::size_t t = 0; t < truths.size(); ++t) {
+      truths[t]->evaluate(*data.truths[t], x, tru);
       const PointUncertainty pu = pointUncertainty(nom, tru, dims, s.u_min, s.u_max);
       UncertaintyBounds& r = est.raw;
       r.delta_H_max = std::max(r.delta_H_max, pu.delta1.norm());
@@ -257,6 +269,7 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
     throw std::invalid_argument(std::string(who) + ": the models' dimensions differ from the estimator's");
   const int nb = dims.n_barriers, k = dims.n_constraints, m = dims.n_outputs;
   AffineTerms nom(dims), tru(dims);
+  const FamilyData data(nominal, truths);
   IoLinearization io(m);
   Eigen::VectorXd delta1(m);
   Eigen::MatrixXd delta2(m, m);
@@ -268,11 +281,11 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
     if (smp.u.size() != dims.n_inputs || !smp.u.allFinite())
       throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + ": u must be finite with " +
                                   std::to_string(dims.n_inputs) + " entries");
-    nominal.evaluate(smp.x, nom);
+    nominal.evaluate(*data.nominal, smp.x, nom);
     nom.validate(dims);
     io.compute(nom.LgLfy, nom.Lf2y);
-    for (const AffineSystem* truth : truths) {
-      truth->evaluate(smp.x, tru);
+    for (std::size_t t = 0; t < truths.size(); ++t) {
+      truths[t]->evaluate(*data.truths[t], smp.x, tru);
       tru.validate(dims);
       checkSameState(nom, tru, dims);
       outputUncertainty(tru, io, m, delta1, delta2);  // eq. (24), state only

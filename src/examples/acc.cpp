@@ -22,7 +22,7 @@ class AccModel final : public AffineSystem {
  public:
   AccModel(double m, double drag_factor) : m_(m), c_(drag_factor) {}
   Dimensions dimensions() const override { return {3, 1, 1, 1, 0}; }
-  void evaluate(const Eigen::VectorXd& x, AffineTerms& out) const override {
+  void evaluate(SystemData&, const Eigen::VectorXd& x, AffineTerms& out) const override {
     const double v = x(1), z = x(2), fr = drag(c_, v);
     out.y(0) = x(0);              // y = xi
     out.dy(0) = v - kVd;          // y' = v - v_d

@@ -18,7 +18,7 @@ class PointMassModel final : public AffineSystem {
  public:
   PointMassModel(double m, double fx, double fy, double tx, double ty) : m_(m), fx_(fx), fy_(fy), tx_(tx), ty_(ty) {}
   Dimensions dimensions() const override { return {4, 2, 2, 1, 0}; }
-  void evaluate(const Eigen::VectorXd& x, AffineTerms& out) const override {
+  void evaluate(SystemData&, const Eigen::VectorXd& x, AffineTerms& out) const override {
     out.y << x(0) - tx_, x(1) - ty_;  // y = p - target
     out.dy << x(2), x(3);
     out.Lf2y << fx_ / m_, fy_ / m_;   // y'' = (u + F)/m

@@ -57,9 +57,10 @@ ExampleRun runExample(const ExampleConfig& config_in) {
   Controller controller(s.nominal->dimensions(), s.settings, est.bounds);
   std::vector<double> step_us;
   step_us.reserve(static_cast<std::size_t>(s.t_final / s.dt) + 2);
+  const std::unique_ptr<SystemData> data = s.nominal->createData();
   hybrid::FunctionController law([&](double t, const Eigen::VectorXd& x) {
     const auto t0 = std::chrono::steady_clock::now();
-    const ControlResult& r = controller.compute(*s.nominal, x);
+    const ControlResult& r = controller.compute(*s.nominal, *data, x);
     step_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     ExampleSample row;
     row.t = t;

@@ -74,7 +74,7 @@ class Scaled final : public AffineSystem {
  public:
   Scaled(double s, double a) : s_(s), a_(a) {}
   Dimensions dimensions() const override { return {2, 1, 1, 1, 0}; }
-  void evaluate(const Eigen::VectorXd& x, AffineTerms& out) const override {
+  void evaluate(SystemData&, const Eigen::VectorXd& x, AffineTerms& out) const override {
     out.y(0) = x(0);
     out.dy(0) = x(1);
     out.LgLfy(0, 0) = 2.0 * s_;

@@ -175,7 +175,7 @@ class Integrator final : public AffineSystem {
  public:
   explicit Integrator(RowModel m) : m_(m) {}
   Dimensions dimensions() const override { return {2, 1, 1, 1, 1}; }
-  void evaluate(const Eigen::VectorXd& x, AffineTerms& out) const override {
+  void evaluate(SystemData&, const Eigen::VectorXd& x, AffineTerms& out) const override {
     const double p = x(0), v = x(1);
     out.y(0) = p;
     out.dy(0) = v;

@@ -97,8 +97,9 @@ class Controller {
 
   // One control step from the nominal model's terms at the current state (validated: sizes, finiteness).
   const ControlResult& compute(const AffineTerms& nominal_terms);
-  // Convenience: evaluates `nominal` at x (x must be finite and of length n_state), then compute(terms).
-  const ControlResult& compute(const AffineSystem& nominal, const Eigen::VectorXd& x);
+  // Convenience: evaluates `nominal` at x with `data` (from nominal.createData(); x must be finite and of length
+  // n_state), then compute(terms).
+  const ControlResult& compute(const AffineSystem& nominal, SystemData& data, const Eigen::VectorXd& x);
 
   void setBounds(const UncertaintyBounds& bounds);  // validated
   const UncertaintyBounds& bounds() const;

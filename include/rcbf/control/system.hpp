@@ -4,6 +4,8 @@
 // the members of the "true model" family given to the uncertainty estimator (uncertainty.hpp).
 #include <Eigen/Dense>
 
+#include <memory>
+
 namespace rcbf::control {
 
 // Sizes of one system. The outputs have relative degree two and the decoupling matrix is square:
@@ -44,14 +46,38 @@ struct AffineTerms {
   void validate(const Dimensions& dims) const;
 };
 
-// A nominal (or true) model as seen by the controller. Implementations must be thread-compatible: evaluate() is
-// const and writes only into `out`, which has already been resized to dimensions().
+class AffineSystem;
+
+// The per-thread scratch of one system (Crocoddyl's createData, Pinocchio's Model / Data): created by
+// AffineSystem::createData(), used only with the system that created it and only by one thread at a time; it must
+// not outlive that system. The base class is what a system without scratch uses; a system with scratch derives
+// its own data from it.
+class SystemData {
+ public:
+  explicit SystemData(const AffineSystem& owner) : owner_(&owner) {}
+  virtual ~SystemData() = default;
+  SystemData(const SystemData&) = delete;
+  SystemData& operator=(const SystemData&) = delete;
+  // True if `system` created this data.
+  bool createdBy(const AffineSystem& system) const { return owner_ == &system; }
+
+ private:
+  const AffineSystem* owner_;
+};
+
+// A nominal (or true) model as seen by the controller. A system is immutable after construction and may be shared
+// between threads (as const& or shared_ptr<const>): evaluate() is const and keeps all its scratch in `data`, one
+// data object per thread.
 class AffineSystem {
  public:
   virtual ~AffineSystem() = default;
   virtual Dimensions dimensions() const = 0;
-  // Fills `out` with the terms at state x (length n_state). Must not allocate if it can avoid it.
-  virtual void evaluate(const Eigen::VectorXd& x, AffineTerms& out) const = 0;
+  // A new data object for this system (allocates; once per thread, not per step). The default is an empty
+  // SystemData, for systems without scratch.
+  virtual std::unique_ptr<SystemData> createData() const { return std::make_unique<SystemData>(*this); }
+  // Fills `out` (already resized to dimensions()) with the terms at state x (length n_state), using `data` (from
+  // this system's createData()) as scratch. Must not allocate if it can avoid it.
+  virtual void evaluate(SystemData& data, const Eigen::VectorXd& x, AffineTerms& out) const = 0;
 };
 
 }  // namespace rcbf::control

@@ -20,7 +20,9 @@ std::vector<control::RowCoverage> boundsCoverage(const ExperimentConfig& config,
   if (stride < 1) throw std::invalid_argument("coverage stride: expected >= 1, got " + std::to_string(stride));
   const walking::Description desc = walking::loadModel(rcbf::resolveDataPath(config.model));
   const Rabbit nominal(desc, walking::Options{0.0, config.load_position, config.rotor_inertia});
-  auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
+  // The barrier of the step being evaluated (immutable: a new one per step); the first only sizes the models.
+  std::shared_ptr<const FootstepStanceBarrier> barrier =
+      std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b, kNominalStone);
   const RabbitControlSettings rs = rabbitControlSettings(config);
   Walker walker(config);
   walker.setBounds(bounds);
@@ -51,7 +53,8 @@ std::vector<control::RowCoverage> boundsCoverage(const ExperimentConfig& config,
       const int step = g.step;
       const std::vector<control::InputSample>& kept = g.samples;
       const double stance_x = g.stance_x;
-      barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
+      barrier = std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b,
+                                                            stepWindow(r.terrain, step + 1, stance_x));
       const Gait& gait = r.step_gaits[static_cast<std::size_t>(step)];
       RabbitControlModel nom(nominal, gait, rs);
       nom.addBarrier(barrier);

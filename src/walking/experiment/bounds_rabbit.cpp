@@ -287,8 +287,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
     }
   }
 
-  // Each step of a walk is evaluated on the gait it tracked and its barrier window (one shared barrier object).
-  auto barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
+  // Each step of a walk is evaluated on the gait it tracked and its barrier window.
+  // The barrier of the step being evaluated (immutable: a new one per step); the first only sizes the models.
+  std::shared_ptr<const FootstepStanceBarrier> barrier =
+      std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b, kNominalStone);
   const RabbitControlSettings rs = rabbitControlSettings(config);
   Walker walker(config);
   struct Family {
@@ -347,7 +349,8 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
           const int step = g.step;
           const std::vector<control::InputSample>& kept = g.samples;
           const double stance_x = g.stance_x;
-          barrier->setStoneWindow(stepWindow(r.terrain, step + 1, stance_x));
+          barrier = std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b,
+                                                                stepWindow(r.terrain, step + 1, stance_x));
           const Family f = family(r.step_gaits[static_cast<std::size_t>(step)]);
           if (settings.method == BoundsMethod::Samples) {
             samples.add(*f.nominal, f.pointers, kept);

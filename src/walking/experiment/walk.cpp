@@ -77,7 +77,6 @@ struct Walker::Impl {
   Rabbit nominal;
   GaitLibrary library;
   std::optional<GaitGrid> grid;  // loaded when the adaptive controller first runs
-  std::shared_ptr<FootstepStanceBarrier> barrier;
   // The controllers' dimensions and torque bounds, with the footstep barriers and without (each step builds its
   // own model on its gait).
   std::unique_ptr<RabbitControlModel> with_barriers, without_barriers;
@@ -89,13 +88,14 @@ struct Walker::Impl {
         description(walking::loadModel(rcbf::resolveDataPath(cfg.model))),
         nominal(description, walking::Options{0.0, cfg.load_position, cfg.rotor_inertia}) {
     config.validate();
-    barrier = std::make_shared<FootstepStanceBarrier>(config.barriers, config.controller.gamma_b);
     const RabbitControlSettings rs = rabbitControlSettings(config);
     std::vector<GaitFile> gaits;
     for (const auto& f : config.gaits.files) gaits.push_back(loadGait(rcbf::resolveDataPath(f)));
     library = GaitLibrary(std::move(gaits));
     with_barriers = std::make_unique<RabbitControlModel>(nominal, library.gaits()[0].gait, rs);
-    with_barriers->addBarrier(barrier);
+    // Dimensions only: each step builds its barrier on the next stone's window (beginStep).
+    with_barriers->addBarrier(
+        std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b, kNominalStone));
     without_barriers = std::make_unique<RabbitControlModel>(nominal, library.gaits()[0].gait, rs);
   }
 
@@ -141,10 +141,14 @@ namespace {
 class Feedback final : public hybrid::Controller {
  public:
   Feedback(control::Controller& c, const control::Dimensions& dims) : ctrl_(c), terms_(dims) {}
-  void setModel(const RabbitControlModel* m) { model_ = m; }
+  // The model of the step (it must outlive its use here) and a new data object for it.
+  void setModel(const RabbitControlModel* m) {
+    model_ = m;
+    data_ = m->createData();
+  }
   Eigen::VectorXd compute(double t, const Eigen::VectorXd& x) override {
     if (before) before(t, x);
-    model_->evaluate(x, terms_);
+    model_->evaluate(*data_, x, terms_);
     last_ = &ctrl_.compute(terms_);
     if (last_->fallback != control::Fallback::None) ++fallbacks;
     if (on_step) on_step(ctrl_);
@@ -161,6 +165,7 @@ class Feedback final : public hybrid::Controller {
   control::Controller& ctrl_;
   control::AffineTerms terms_;
   const RabbitControlModel* model_ = nullptr;
+  std::unique_ptr<control::SystemData> data_;
   const control::ControlResult* last_ = nullptr;
 };
 
@@ -202,6 +207,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
   int gait = 0;
   double dtheta_plus = 0.0;
   std::unique_ptr<RabbitControlModel> step_model;
+  std::shared_ptr<const FootstepStanceBarrier> step_barrier;  // the footstep barriers of the step (its stone)
 
   // The adaptive controller: a load estimate from the measured motion picks the gaits from the grid (and, with
   // estimated_model, the controller's model); before the first estimate, the design load of the declared set.
@@ -226,7 +232,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
     if (adaptive && A.estimated_model)
       r = std::make_unique<Rabbit>(I.description, walking::Options{est_mass, est_position, I.config.rotor_inertia});
     auto m = std::make_unique<RabbitControlModel>(r ? *r : ctrl_rabbit, g, rabbitControlSettings(I.config));
-    if (barriers) m->addBarrier(I.barrier);
+    if (barriers) m->addBarrier(step_barrier);
     feedback.setModel(m.get());
     step_model = std::move(m);  // the old model (which refers to the old step_rabbit) goes first
     if (r) step_rabbit = std::move(r);
@@ -252,7 +258,8 @@ WalkResult Walker::walk(const WalkOptions& options) {
     updateEstimate(now);
     gait = I.library.closest(distance);
     res.gait_per_step.push_back(gait);
-    I.barrier->setStoneWindow(stepWindow(res.terrain, target, monitor.stanceX()));
+    step_barrier = std::make_shared<const FootstepStanceBarrier>(I.config.barriers, I.config.controller.gamma_b,
+                                                                 stepWindow(res.terrain, target, monitor.stanceX()));
     Gait step_gait = gaitForStep(distance, dtheta_plus);
     if (x_plus && I.config.controller.post_impact_correction) startGaitAt(step_gait, *x_plus);
     res.step_gaits.push_back(step_gait);

@@ -43,8 +43,9 @@ TrackingStep trackingStep(const Rabbit& rabbit, const Gait& gait, const Tracking
   control::ControllerSettings cs = st.controller;
   model.applyTorqueBounds(cs);
   control::Controller ctrl(model.dimensions(), cs);
+  const std::unique_ptr<control::SystemData> data = model.createData();
   hybrid::FunctionController law([&](double, const Eigen::VectorXd& x) -> Eigen::VectorXd {
-    return ctrl.compute(model, x).u;
+    return ctrl.compute(model, *data, x).u;
   });
   RabbitSystem sys(rabbit);
   hybrid::SimulationSettings sim = st.simulation;

@@ -11,16 +11,24 @@ RabbitControlModel::RabbitControlModel(const Rabbit& nominal, const Gait& gait, 
     : rabbit_(nominal),
       gait_(gait),
       settings_(settings),
-      limits_(walking::contactLimits(nominal, settings.min_normal_fraction, settings.friction)),
-      ws_(nominal) {
+      limits_(walking::contactLimits(nominal, settings.min_normal_fraction, settings.friction)) {
   validateGait(gait_);
   if (!(settings.torque_limit > 0.0))
     throw std::invalid_argument("rabbit control model: torque_limit must be > 0 N m, got " +
                                 std::to_string(settings.torque_limit));
-  ctx_.outputs = &outputs_;
-  ctx_.swing.J.setZero(2, kNq);
-  ctx_.swing.Dinv_B.setZero(kNq, kNu);
-  ctx_.swing.Dinv_H.setZero(kNq);
+}
+
+RabbitControlData::RabbitControlData(const RabbitControlModel& model) : control::SystemData(model), ws(model.rabbit()) {
+  ctx.outputs = &outputs;
+  ctx.swing.J.setZero(2, kNq);
+  ctx.swing.Dinv_B.setZero(kNq, kNu);
+  ctx.swing.Dinv_H.setZero(kNq);
+  barriers.reserve(model.barriers().size());
+  for (const auto& b : model.barriers()) barriers.push_back(b->createData());
+}
+
+std::unique_ptr<control::SystemData> RabbitControlModel::createData() const {
+  return std::make_unique<RabbitControlData>(*this);
 }
 
 void RabbitControlModel::addBarrier(std::shared_ptr<const StanceBarrier> barrier) {
@@ -47,45 +55,51 @@ control::Dimensions RabbitControlModel::dimensions() const {
   return d;
 }
 
-void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms& out) const {
-  evaluate(x, out, ctx_);
-}
-
-void RabbitControlModel::evaluate(const Eigen::VectorXd& x, control::AffineTerms& out, StanceContext& ctx) const {
+void RabbitControlModel::evaluate(control::SystemData& data, const Eigen::VectorXd& x, control::AffineTerms& out) const {
+  if (!data.createdBy(*this))
+    throw std::invalid_argument("rabbit control model: evaluate: data was not created by this model (createData())");
+  // createData() of this model made it, so it is a RabbitControlData.
+  RabbitControlData& d = static_cast<RabbitControlData&>(data);
+  if (d.barriers.size() != barriers_.size())
+    throw std::invalid_argument("rabbit control model: evaluate: data was created before the last addBarrier()");
+  RabbitWorkspace& ws = d.ws;
+  OutputTerms& outputs = d.outputs;
+  StanceContext& ctx = d.ctx;
   if (x.size() != kNx)
     throw std::invalid_argument("rabbit control model: state must have length 10, got " + std::to_string(x.size()));
   const Vec10 xs = x;
   const Vec5 q = xs.head<5>(), dq = xs.tail<5>();
   // One pinned-dynamics evaluation and one factorisation of D for the outputs and the barriers.
-  pinnedDynamics(rabbit_, ws_, q, dq);
-  const Eigen::LDLT<Mat5> ldlt(ws_.D);
+  pinnedDynamics(rabbit_, ws, q, dq);
+  const Eigen::LDLT<Mat5> ldlt(ws.D);
   ctx.swing.Dinv_B = ldlt.solve(inputMatrix());
-  ctx.swing.Dinv_H = ldlt.solve(ws_.H);
-  outputDynamicsFromSolved(gait_, q, dq, ctx.swing.Dinv_B, ctx.swing.Dinv_H, outputs_);
-  out.y = outputs_.y;
-  out.dy = outputs_.dy;
-  out.Lf2y = outputs_.Lf2y;
-  out.LgLfy = outputs_.LgLfy;
+  ctx.swing.Dinv_H = ldlt.solve(ws.H);
+  outputDynamicsFromSolved(gait_, q, dq, ctx.swing.Dinv_B, ctx.swing.Dinv_H, outputs);
+  out.y = outputs.y;
+  out.dy = outputs.dy;
+  out.Lf2y = outputs.Lf2y;
+  out.LgLfy = outputs.LgLfy;
   if (!barriers_.empty()) {
     ctx.q = q;
     ctx.dq = dq;
-    ctx.outputs = &outputs_;
-    const SwingFoot sf = swingFoot(rabbit_, ws_, xs);
+    ctx.outputs = &outputs;
+    const SwingFoot sf = swingFoot(rabbit_, ws, xs);
     ctx.swing.r = sf.p;
     ctx.swing.r_dot = sf.v;
     ctx.swing.J = sf.J;
     ctx.swing.Jdot_dq = sf.Jdot_dq;
   }
   if (settings_.contact_constraints) {
-    const ContactRows rows = contactRows(groundReaction(rabbit_, ws_, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_);
+    const ContactRows rows = contactRows(groundReaction(rabbit_, ws, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_);
     out.Acu = rows.A;
     out.bcu = rows.b;
   }
   if (barriers_.empty()) return;
   int row = 0;
-  for (const auto& b : barriers_) {
-    const int n = b->count();
-    b->evaluate(ctx, out.h.segment(row, n), out.Lfh.segment(row, n), out.Lgh.middleRows(row, n));
+  for (std::size_t i = 0; i < barriers_.size(); ++i) {
+    const StanceBarrier& b = *barriers_[i];
+    const int n = b.count();
+    b.evaluate(*d.barriers[i], ctx, out.h.segment(row, n), out.Lfh.segment(row, n), out.Lgh.middleRows(row, n));
     row += n;
   }
 }

@@ -19,8 +19,8 @@ class SwingVelocityBarrier final : public StanceBarrier {
  public:
   int count() const override { return 1; }
   std::string name(int) const override { return "swing_vz"; }
-  void evaluate(const StanceContext& c, Eigen::Ref<Eigen::VectorXd> h, Eigen::Ref<Eigen::VectorXd> Lfh,
-                Eigen::Ref<Eigen::MatrixXd> Lgh) const override {
+  void evaluate(StanceBarrierData&, const StanceContext& c, Eigen::Ref<Eigen::VectorXd> h,
+                Eigen::Ref<Eigen::VectorXd> Lfh, Eigen::Ref<Eigen::MatrixXd> Lgh) const override {
     h(0) = c.swing.r_dot(1);
     Lfh(0) = (c.swing.Jdot_dq - c.swing.J * c.swing.Dinv_H)(1);
     Lgh.row(0) = (c.swing.J * c.swing.Dinv_B).row(1);
@@ -43,7 +43,8 @@ TEST(GaitControlModel, TermsMatchTheGaitLayerAndBarrierContextMatchesFiniteDiffe
   Vec10 x = surfaceState(gait.gait, 0.1, 1.2);
   x(kQ32) += 0.03;
   x(5 + kQ42) -= 0.2;
-  model.evaluate(Eigen::VectorXd(x), terms);
+  const auto data = model.createData();
+  model.evaluate(*data, Eigen::VectorXd(x), terms);
   terms.validate(d);
 
   pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());

@@ -67,8 +67,9 @@ TEST(WalkNominal, FiftyStepsFromAPerturbedStateConvergeWithoutViolations) {
   rcbf::control::ControllerSettings cs = st.controller;
   model.applyTorqueBounds(cs);
   rcbf::control::Controller ctrl(model.dimensions(), cs);
+  const auto data = model.createData();
   rcbf::hybrid::FunctionController law(
-      [&](double, const Eigen::VectorXd& x) -> Eigen::VectorXd { return ctrl.compute(model, x).u; });
+      [&](double, const Eigen::VectorXd& x) -> Eigen::VectorXd { return ctrl.compute(model, *data, x).u; });
   RabbitSystem sys(rabbit);
   rcbf::hybrid::SimulationSettings sim = st.simulation;
   sim.max_events = 50;
