@@ -313,6 +313,19 @@ class RabbitSystem(unittest.TestCase):
         b = control.Controller(dims, s).compute(t)
         np.testing.assert_allclose(a.u, b.u, rtol=0, atol=1e-12)
         self.assertTrue(np.all(np.abs(a.u) <= 150.0 + 1e-9))
+        # A reused data object (create_data) gives the same terms, bit for bit, after other states; the data of
+        # another model is rejected.
+        data = sys.create_data()
+        out = control.AffineTerms(dims)
+        sys.evaluate(data, x + 0.01, out)
+        sys.evaluate(data, x, out)
+        for name in ("y", "dy", "Lf2y", "LgLfy", "Acu", "bcu"):
+            np.testing.assert_array_equal(getattr(out, name), getattr(t, name))
+        c = control.Controller(dims, s).compute(sys, data, x)
+        np.testing.assert_array_equal(c.u, a.u)
+        other = walking.RabbitControlModel(r, make_gait(r))
+        with self.assertRaises(ValueError):
+            sys.evaluate(other.create_data(), x, out)
 
     def test_python_stance_barrier(self):
         r = walking.Rabbit.load(model.default_model_path())
