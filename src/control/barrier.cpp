@@ -6,11 +6,16 @@
 
 namespace rcbf::control {
 
-PositionBarrier positionBarrier(double gamma_b, double g, double Lfg, double Lf2g) {
+double positionBarrierValue(double gamma_b, double g, double g_dot) {
   if (!(gamma_b > 0.0) || !std::isfinite(gamma_b))
     throw std::invalid_argument("positionBarrier: gamma_b = " + std::to_string(gamma_b) + ", expected > 0 (eq. 20)");
+  return gamma_b * g + g_dot;  // eq. (20): h = gamma_b g + g'
+}
+
+PositionBarrier positionBarrier(double gamma_b, double g, double Lfg, double Lf2g) {
   // eq. (20): h = gamma_b g + g',  h' = gamma_b g' + g''.
-  return {gamma_b * g + Lfg, gamma_b * Lfg + Lf2g};
+  const double h = positionBarrierValue(gamma_b, g, Lfg);
+  return {h, gamma_b * Lfg + Lf2g};
 }
 
 void setPositionBarrier(double gamma_b, double g, double Lfg, double Lf2g,

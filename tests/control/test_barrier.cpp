@@ -42,6 +42,15 @@ TEST(Barrier, PositionBarrierMatchesFiniteDifference) {
   }
   EXPECT_THROW(positionBarrier(0.0, 1.0, 0.0, 0.0), std::invalid_argument);
   EXPECT_THROW(positionBarrier(-1.0, 1.0, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(positionBarrierValue(0.0, 1.0, 0.0), std::invalid_argument);
+}
+
+// The value helper is the h of positionBarrier, bit for bit (the footstep barriers and the walk monitor use it).
+TEST(Barrier, PositionBarrierValueIsTheRowsH) {
+  EXPECT_EQ(positionBarrierValue(800.0, 0.03, -1.5), 800.0 * 0.03 + -1.5);
+  for (double g : {-0.2, 1e-7, 0.31})
+    for (double gd : {-3.3, 0.0, 0.7}) EXPECT_EQ(positionBarrierValue(7.5, g, gd), positionBarrier(7.5, g, gd, 2.0).h);
+  EXPECT_EQ(positionBarrier(7.5, 0.1, 0.7, 2.0).Lfh, 7.5 * 0.7 + 2.0);
 }
 
 TEST(Barrier, ReciprocalAndExponentialRows) {

@@ -19,6 +19,9 @@ struct PositionBarrier {
   double Lfh = 0.0;  // gamma_b Lfg + Lf2g
 };
 PositionBarrier positionBarrier(double gamma_b, double g, double Lfg, double Lf2g);
+// Its value alone, eq. (20): h = gamma_b g + g' (g' = dg/dx x'). The one place the library computes h from g (the
+// controllers' rows, the footstep barriers, the walk monitor's h1-h3). Throws like positionBarrier.
+double positionBarrierValue(double gamma_b, double g, double g_dot);
 // Writes row j of (h, Lfh, Lgh) in `terms`-like storage: h(j), Lfh(j), Lgh.row(j) = LgLfg (1 x m). eq. (20)
 void setPositionBarrier(double gamma_b, double g, double Lfg, double Lf2g,
                         const ConstRowRef& LgLfg, int j, Eigen::VectorXd& h,

@@ -1,6 +1,8 @@
 // Failure detection of one stepping-stone run on the true plant.
 #include "rcbf/walking/experiment/walk_monitor.hpp"
 
+#include "rcbf/control/barrier.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -57,10 +59,10 @@ FootstepValues WalkMonitor::footstep(const Vec10& x) {
   FootstepValues v;
   v.g1 = b1.g;
   v.g2 = b2.g;
-  v.h1 = gb * b1.g + b1.dg.dot(sf.v);  // eq. (20)
-  v.h2 = gb * b2.g + b2.dg.dot(sf.v);
+  v.h1 = control::positionBarrierValue(gb, b1.g, b1.dg.dot(sf.v));  // eq. (20)
+  v.h2 = control::positionBarrierValue(gb, b2.g, b2.dg.dot(sf.v));
   v.g3 = b3.g;
-  v.h3 = gb * b3.g + b3.dg.dot(sf.v);
+  v.h3 = control::positionBarrierValue(gb, b3.g, b3.dg.dot(sf.v));
   return v;
 }
 

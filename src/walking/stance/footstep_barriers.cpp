@@ -1,6 +1,8 @@
 // Footstep placement barriers g1, g2, g3 (docs/rabbit.md section 6) and their eq. (20) rows.
 #include "rcbf/walking/stance/footstep_barriers.hpp"
 
+#include "rcbf/control/barrier.hpp"
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -80,9 +82,12 @@ void relativeDegreeTwoRow(const PositionBarrier& g, const SwingFootState& s, dou
   const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 16> dgJ = g.dg.transpose() * s.J;
   out.g = g.g;
   out.g_dot = g.dg.dot(s.r_dot);
-  out.h = gamma_b * out.g + out.g_dot;  // eq. (20)
-  out.Lf_h = gamma_b * out.g_dot + g.dg.dot(s.Jdot_dq) - dgJ.dot(s.Dinv_H.transpose()) +
-             s.r_dot.dot(g.d2g * s.r_dot);
+  // eq. (20) through the control layer's helper: h = gamma_b g + g_dot, h_dot = gamma_b g_dot + Lf2g with
+  // Lf2g = dg Jdot_dq - dg J Dinv_H + r_dot' d2g r_dot. The helper gets Lf2g's first term and the other two are
+  // added after it, left to right: the same operations in the same order as the sum written out.
+  const control::PositionBarrier pb = control::positionBarrier(gamma_b, out.g, out.g_dot, g.dg.dot(s.Jdot_dq));
+  out.h = pb.h;
+  out.Lf_h = pb.Lfh - dgJ.dot(s.Dinv_H.transpose()) + s.r_dot.dot(g.d2g * s.r_dot);
   out.Lg_h.noalias() = dgJ * s.Dinv_B;
 }
 
