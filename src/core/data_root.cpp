@@ -2,6 +2,8 @@
 // against it.
 #include "rcbf/core/data_root.hpp"
 
+#include "rcbf/core/input_error.hpp"
+
 #include <cstdlib>
 #include <stdexcept>
 #include <system_error>
@@ -31,7 +33,7 @@ bool isFile(const fs::path& p) {
 
 void setDataRoot(const fs::path& root) {
   if (!isFolder(root))
-    throw std::invalid_argument("data folder " + root.string() + ": expected an existing folder");
+    throw rcbf::InputError("data folder " + root.string() + ": expected an existing folder");
   storedRoot() = root;
 }
 
@@ -40,10 +42,10 @@ fs::path dataRoot() {
   const char* env = std::getenv("RCBF_DATA_DIR");
   if (env != nullptr && *env != '\0') {
     if (!isFolder(env))
-      throw std::invalid_argument(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
+      throw rcbf::InputError(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
     return fs::path(env);
   }
-  throw std::invalid_argument(
+  throw rcbf::InputError(
       "no data folder: set RCBF_DATA_DIR to the folder holding models/, gaits/ and config/ (the source checkout)");
 }
 
@@ -67,9 +69,9 @@ std::string resolveDataPath(const std::string& path) {
   const fs::path root = dataRoot();
   const fs::path in_root = root / p;
   if (fs::exists(in_root, ec)) return in_root.string();
-  throw std::invalid_argument(path + ": no such file, neither in the current folder (" +
-                              fs::current_path(ec).string() + ") nor in the data folder (" + root.string() +
-                              "; RCBF_DATA_DIR sets another)");
+  throw rcbf::InputError(path + ": no such file, neither in the current folder (" +
+                         fs::current_path(ec).string() + ") nor in the data folder (" + root.string() +
+                         "; RCBF_DATA_DIR sets another)");
 }
 
 }  // namespace rcbf

@@ -10,10 +10,10 @@
 
 namespace rcbf {
 
-// Sets the data folder. Throws std::invalid_argument if it is not a folder. Call it before any thread reads it.
+// Sets the data folder. Throws rcbf::InputError if it is not a folder. Call it before any thread reads it.
 void setDataRoot(const std::filesystem::path& root);
 
-// The data folder: the one setDataRoot set, else $RCBF_DATA_DIR. Throws std::invalid_argument ("no data
+// The data folder: the one setDataRoot set, else $RCBF_DATA_DIR. Throws rcbf::InputError ("no data
 // folder: ...") when neither is set, or when RCBF_DATA_DIR is not a folder.
 std::filesystem::path dataRoot();
 
@@ -25,7 +25,7 @@ std::optional<std::filesystem::path> findDataRoot(const std::filesystem::path& s
 std::string dataPath(const std::string& relative);
 
 // A data file given by the user or a config: `path` itself when absolute or when it exists relative to the current
-// folder, else dataPath(path). Throws std::invalid_argument naming `path`, the current folder and the data folder
+// folder, else dataPath(path). Throws rcbf::InputError naming `path`, the current folder and the data folder
 // when the file is in neither (or, for a relative path, when there is no data folder).
 std::string resolveDataPath(const std::string& path);
 

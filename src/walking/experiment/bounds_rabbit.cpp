@@ -2,6 +2,8 @@
 #include "rcbf/walking/experiment/bounds_rabbit.hpp"
 
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/core/yaml_read.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/experiment/walk.hpp"
@@ -25,14 +27,14 @@ namespace rcbf::walking {
 control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims) {
   control::UncertaintyBounds b = file.bounds;
   if (dims.n_constraints != b.constraint_delta1.size())
-    throw std::invalid_argument("bounds: the file has " + std::to_string(b.constraint_delta1.size()) +
-                                " constraint rows, the controller " + std::to_string(dims.n_constraints));
+    throw rcbf::InputError("bounds: the file has " + std::to_string(b.constraint_delta1.size()) +
+                           " constraint rows, the controller " + std::to_string(dims.n_constraints));
   if (dims.n_barriers == 0) {
     b.barrier_delta1.resize(0);
     b.barrier_delta2.resize(0);
   } else if (dims.n_barriers != b.barrier_delta1.size()) {
-    throw std::invalid_argument("bounds: the file has " + std::to_string(b.barrier_delta1.size()) +
-                                " barrier rows, the controller " + std::to_string(dims.n_barriers));
+    throw rcbf::InputError("bounds: the file has " + std::to_string(b.barrier_delta1.size()) +
+                           " barrier rows, the controller " + std::to_string(dims.n_barriers));
   }
   b.validate(dims);
   return b;
@@ -40,19 +42,14 @@ control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dime
 
 namespace {
 
-[[noreturn]] void fail(const std::string& src, const std::string& key, const std::string& what) {
-  throw std::invalid_argument(src + ": " + key + ": " + what);
-}
+using yaml::fail;
 
 double number(const YAML::Node& n, const std::string& key, const std::string& src) {
   if (!n[key]) fail(src, key, "missing");
-  try {
-    const double v = n[key].as<double>();
-    if (!std::isfinite(v) || v < 0) fail(src, key, "expected a finite number >= 0");
-    return v;
-  } catch (const YAML::Exception&) {
-    fail(src, key, "expected a number");
-  }
+  const std::optional<double> v = yaml::number(n[key]);
+  if (!v) fail(src, key, "expected a number");
+  if (!std::isfinite(*v) || *v < 0) fail(src, key, "expected a finite number >= 0");
+  return *v;
 }
 
 Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, int size, const std::string& src) {
@@ -61,11 +58,9 @@ Eigen::VectorXd vector(const YAML::Node& n, const std::string& key, int size, co
     fail(src, key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n[key].size()));
   Eigen::VectorXd v(size);
   for (int i = 0; i < size; ++i) {
-    try {
-      v[i] = n[key][i].as<double>();
-    } catch (const YAML::Exception&) {
-      fail(src, key, "expected numbers");
-    }
+    const std::optional<double> x = yaml::number(n[key][i]);
+    if (!x) fail(src, key, "expected numbers");
+    v[i] = *x;
     if (!std::isfinite(v[i]) || v[i] < 0) fail(src, key, "expected finite numbers >= 0");
   }
   return v;
@@ -104,11 +99,12 @@ BoundsFile loadBoundsFile(const std::string& path) {
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
-    throw std::invalid_argument(path + ": cannot open the bounds file (make one with `rcbf bounds --out FILE`)");
+    throw rcbf::InputError(path + ": cannot open the bounds file (make one with `rcbf bounds --out FILE`)");
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1));
+    throw rcbf::InputError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1));
   }
-  if (!root["format"] || root["format"].as<std::string>() != "rcbf-bounds-1") fail(path, "format", "expected rcbf-bounds-1");
+  if (!root["format"] || !root["format"].IsScalar() || root["format"].Scalar() != "rcbf-bounds-1")
+    fail(path, "format", "expected rcbf-bounds-1");
   BoundsFile f;
   if (!root["bounds"]) fail(path, "bounds", "missing");
   if (!root["raw"]) fail(path, "raw", "missing");
@@ -186,33 +182,33 @@ std::string boundsToYaml(const BoundsFile& f) {
 
 void saveBoundsFile(const BoundsFile& f, const std::string& path) {
   std::ofstream out(path, std::ios::trunc);
-  if (!out) throw std::invalid_argument(path + ": cannot write the bounds file");
+  if (!out) throw rcbf::InputError(path + ": cannot write the bounds file");
   out << "# Uncertainty bounds of the robust CBF-CLF-QP (paper eqs. 39, 51), written by `rcbf bounds`.\n"
       << boundsToYaml(f);
 }
 
 void BoundsSettings::validate() const {
   if (!(load_max > 0 && load_max <= 100))
-    throw std::invalid_argument("--load-max: expected a value in (0, 100] kg, got " + std::to_string(load_max));
+    throw rcbf::InputError("--load-max: expected a value in (0, 100] kg, got " + std::to_string(load_max));
   if (load_steps < 1 || load_steps > 100)
-    throw std::invalid_argument("--load-steps: expected 1..100, got " + std::to_string(load_steps));
+    throw rcbf::InputError("--load-steps: expected 1..100, got " + std::to_string(load_steps));
   if (!(margin >= 1.0 && margin <= 10.0))
-    throw std::invalid_argument("--margin: expected a value in [1, 10], got " + std::to_string(margin));
+    throw rcbf::InputError("--margin: expected a value in [1, 10], got " + std::to_string(margin));
   if (walks_per_load < 1 || walks_per_load > 100)
-    throw std::invalid_argument("--walks: expected 1..100, got " + std::to_string(walks_per_load));
+    throw rcbf::InputError("--walks: expected 1..100, got " + std::to_string(walks_per_load));
   if (!(cutoff >= 0.0 && cutoff < 5.0))
-    throw std::invalid_argument("bounds cutoff: expected a value in [0, 5) s, got " + std::to_string(cutoff));
-  if (state_stride < 1) throw std::invalid_argument("--stride: expected >= 1, got " + std::to_string(state_stride));
+    throw rcbf::InputError("bounds cutoff: expected a value in [0, 5) s, got " + std::to_string(cutoff));
+  if (state_stride < 1) throw rcbf::InputError("--stride: expected >= 1, got " + std::to_string(state_stride));
   if (!(max_delta2 >= 0.0 && max_delta2 < 1.0))
-    throw std::invalid_argument("--max-delta2: expected a value in [0, 1), got " + std::to_string(max_delta2));
+    throw rcbf::InputError("--max-delta2: expected a value in [0, 1), got " + std::to_string(max_delta2));
   if (position_steps < 2 || position_steps > 50)
-    throw std::invalid_argument("--position-steps: expected 2..50, got " + std::to_string(position_steps));
+    throw rcbf::InputError("--position-steps: expected 2..50, got " + std::to_string(position_steps));
   if (set_draws < 0 || set_draws > 1000)
-    throw std::invalid_argument("--set-draws: expected 0..1000, got " + std::to_string(set_draws));
+    throw rcbf::InputError("--set-draws: expected 0..1000, got " + std::to_string(set_draws));
   if (coverage_draws < 0 || coverage_draws > 10000)
-    throw std::invalid_argument("--coverage-draws: expected 0..10000, got " + std::to_string(coverage_draws));
+    throw rcbf::InputError("--coverage-draws: expected 0..10000, got " + std::to_string(coverage_draws));
   if (robust_passes < 0 || robust_passes > 10)
-    throw std::invalid_argument("--robust-passes: expected 0..10, got " + std::to_string(robust_passes));
+    throw rcbf::InputError("--robust-passes: expected 0..10, got " + std::to_string(robust_passes));
 }
 
 namespace {

@@ -2,12 +2,15 @@
 #include "rcbf/walking/experiment/experiment_config.hpp"
 
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/core/yaml_read.hpp"
 
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -15,14 +18,12 @@
 namespace rcbf::walking {
 namespace {
 
-std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+using yaml::join;
 
 struct Reader {
   const std::string& source;
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::invalid_argument(source + ": " + key + ": " + what);
-  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const { yaml::fail(source, key, what); }
   void keys(const YAML::Node& node, const std::string& path, const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail(path.empty() ? "<root>" : path, "expected a mapping");
     for (const auto& kv : node) {
@@ -30,18 +31,16 @@ struct Reader {
       if (!allowed.count(k)) {
         std::string list;
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-        fail(path.empty() ? k : path + "." + k, "unknown key (expected one of: " + list + ")");
+        fail(join(path, k), "unknown key (expected one of: " + list + ")");
       }
     }
   }
   void number(const YAML::Node& node, const std::string& path, const char* key, double& out) const {
     const YAML::Node v = node[key];
     if (!v) return;
-    try {
-      out = v.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(join(path, key), "expected a number, got '" + v.Scalar() + "'");
-    }
+    const std::optional<double> x = yaml::number(v);
+    if (!x) fail(join(path, key), "expected a number, got '" + v.Scalar() + "'");
+    out = *x;
     if (!std::isfinite(out)) fail(join(path, key), "expected a finite number");
   }
   void integer(const YAML::Node& node, const std::string& path, const char* key, int& out) const {
@@ -74,7 +73,7 @@ void check(bool ok, const std::string& source, const std::string& key, const std
   if (!ok) {
     std::ostringstream s;
     s << source << ": " << key << ": expected " << expected << ", got " << got;
-    throw std::invalid_argument(s.str());
+    throw rcbf::InputError(s.str());
   }
 }
 
@@ -104,7 +103,7 @@ void ExperimentConfig::validate() const {
   try {
     walking::validate(terrain);
   } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(s + ": " + e.what());
+    throw rcbf::InputError(s + ": " + e.what());
   }
   check(load_min >= 0, s, "load.min", ">= 0 kg", load_min);
   check(load_max >= load_min && load_max <= 100, s, "load.max", "a value in [load.min, 100] kg", load_max);
@@ -112,7 +111,7 @@ void ExperimentConfig::validate() const {
                            "a value in [0, 0.63] m (along the torso from the hip)", *load_position);
   if (load_position_max) {
     if (!load_position)
-      throw std::invalid_argument(s + ": uncertainty.load_position.min: expected a value with max");
+      throw rcbf::InputError(s + ": uncertainty.load_position.min: expected a value with max");
     check(*load_position_max >= *load_position && *load_position_max <= 0.63, s, "uncertainty.load_position.max",
           "a value in [min, 0.63] m", *load_position_max);
   }
@@ -134,7 +133,7 @@ void ExperimentConfig::validate() const {
         failure.time_limit);
   check(control_period > 0 && control_period <= 0.01, s, "simulation.control_period", "a value in (0, 0.01] s",
         control_period);
-  if (gaits.files.empty()) throw std::invalid_argument(s + ": gaits: expected at least one gait file");
+  if (gaits.files.empty()) throw rcbf::InputError(s + ": gaits: expected at least one gait file");
   check(adaptive.estimate_after > 0 && adaptive.estimate_after <= 1.0, s, "adaptive.estimate_after",
         "a value in (0, 1] s", adaptive.estimate_after);
   for (std::size_t i = 0; i < adaptive.masses.size(); ++i)
@@ -145,9 +144,9 @@ void ExperimentConfig::validate() const {
               (i == 0 || adaptive.positions[i] > adaptive.positions[i - 1]),
           s, "adaptive.positions", "increasing values in [0, 0.63] m", adaptive.positions[i]);
   if (adaptive.masses.empty() || adaptive.positions.empty())
-    throw std::invalid_argument(s + ": adaptive.masses, adaptive.positions: expected at least one value each");
-  if (model.empty()) throw std::invalid_argument(s + ": model: expected a model file path");
-  if (bounds.empty()) throw std::invalid_argument(s + ": bounds: expected a bounds file path");
+    throw rcbf::InputError(s + ": adaptive.masses, adaptive.positions: expected at least one value each");
+  if (model.empty()) throw rcbf::InputError(s + ": model: expected a model file path");
+  if (bounds.empty()) throw rcbf::InputError(s + ": bounds: expected a bounds file path");
   // plant: (mujoco_settings.cpp); the MuJoCo timestep must divide the control period.
   walking::validate(plant.mujoco, s);
   if (plant.kind == PlantKind::kMujoco) {
@@ -163,8 +162,8 @@ YAML::Node parseYaml(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " +
-                                e.msg);
+    throw rcbf::InputError(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " +
+                           e.msg);
   }
 }
 
@@ -378,11 +377,9 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
       std::vector<double>& v = std::string(key) == "masses" ? a.masses : a.positions;
       v.clear();
       for (const auto& x : n[key]) {
-        try {
-          v.push_back(x.as<double>());
-        } catch (const YAML::Exception&) {
-          r.fail(join("adaptive", key), "expected a list of numbers");
-        }
+        const std::optional<double> d = yaml::number(x);
+        if (!d) r.fail(join("adaptive", key), "expected a list of numbers");
+        v.push_back(*d);
       }
     }
     r.number(n, "adaptive", "estimate_after", a.estimate_after);
@@ -419,7 +416,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
 
 ExperimentConfig loadExperimentConfig(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the experiment config file");
+  if (!in) throw rcbf::InputError(path + ": cannot open the experiment config file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parseExperimentConfig(ss.str(), path);

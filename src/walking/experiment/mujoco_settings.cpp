@@ -1,9 +1,12 @@
 // Reading, validating and writing the `plant:` section.
 #include "rcbf/walking/experiment/mujoco_settings.hpp"
 
+#include "rcbf/core/yaml_read.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -11,16 +14,11 @@
 namespace rcbf::walking {
 namespace {
 
-std::string describe(const YAML::Node& v) {
-  if (v.IsScalar()) return "'" + v.Scalar() + "'";
-  if (v.IsSequence()) return "a list of " + std::to_string(v.size());
-  if (v.IsMap()) return "a mapping";
-  return "nothing";
-}
+using yaml::describe;
 
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& expected,
                        const std::string& got) {
-  throw std::invalid_argument(source + ": plant." + key + ": expected " + expected + ", got " + got);
+  yaml::fail(source, "plant." + key, "expected " + expected + ", got " + got);
 }
 
 std::string str(double v) {
@@ -35,12 +33,9 @@ void check(bool ok, const std::string& source, const std::string& key, const std
 }
 
 double number(const YAML::Node& v, const std::string& source, const std::string& key) {
-  double out = 0.0;
-  try {
-    out = v.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(source, key, "a number", describe(v));
-  }
+  const std::optional<double> x = yaml::number(v);
+  if (!x) fail(source, key, "a number", describe(v));
+  const double out = *x;
   if (!std::isfinite(out)) fail(source, key, "a finite number", describe(v));
   return out;
 }
@@ -91,7 +86,7 @@ void validate(const MujocoSettings& s, const std::string& src) {
 PlantConfig parsePlantConfig(const YAML::Node& node, const std::string& src) {
   PlantConfig c;
   if (!node || node.IsNull()) return c;
-  if (!node.IsMap()) throw std::invalid_argument(src + ": plant: expected a mapping, got " + describe(node));
+  if (!node.IsMap()) yaml::fail(src, "plant", "expected a mapping, got " + describe(node));
   static const std::set<std::string> allowed{"kind",       "timestep",  "solver",    "solver_iterations",
                                              "solver_tolerance", "integrator", "cone", "friction",
                                              "solref",     "solimp",    "foot_radius", "touchdown_force"};
@@ -100,7 +95,7 @@ PlantConfig parsePlantConfig(const YAML::Node& node, const std::string& src) {
     if (!allowed.count(k)) {
       std::string list;
       for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      throw std::invalid_argument(src + ": plant." + k + ": unknown key (expected one of: " + list + ")");
+      yaml::fail(src, "plant." + k, "unknown key (expected one of: " + list + ")");
     }
   }
   MujocoSettings& s = c.mujoco;

@@ -1,39 +1,37 @@
 #include "rcbf/walking/gait/gait.hpp"
 
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/core/yaml_read.hpp"
 #include "rcbf/walking/gait/bezier.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 namespace rcbf::walking {
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
-  throw std::invalid_argument(source + ": " + key + ": " + what);
-}
+using yaml::fail;
 
 YAML::Node child(const YAML::Node& node, const std::string& key, const std::string& path, const std::string& src) {
   if (!node.IsMap()) fail(src, path, "expected a map");
   const YAML::Node c = node[key];
-  if (!c) fail(src, path.empty() ? key : path + "." + key, "missing key");
+  if (!c) fail(src, yaml::join(path, key), "missing key");
   return c;
 }
 
 double number(const YAML::Node& node, const std::string& key, const std::string& path, const std::string& src) {
   const YAML::Node c = child(node, key, path, src);
   const std::string full = path + "." + key;
-  try {
-    const double v = c.as<double>();
-    if (!std::isfinite(v)) fail(src, full, "expected a finite number");
-    return v;
-  } catch (const YAML::Exception&) {
-    fail(src, full, "expected a number, got '" + (c.IsScalar() ? c.Scalar() : std::string("a non-scalar")) + "'");
-  }
+  const std::optional<double> v = yaml::number(c);
+  if (!v) fail(src, full, "expected a number, got '" + (c.IsScalar() ? c.Scalar() : std::string("a non-scalar")) + "'");
+  if (!std::isfinite(*v)) fail(src, full, "expected a finite number");
+  return *v;
 }
 
 }  // namespace
@@ -97,11 +95,9 @@ GaitFile parseGait(const std::string& text, const std::string& src) {
       fail(src, key, "expected a list of degree + 1 = " + std::to_string(M + 1) + " numbers, got " +
                          (row.IsSequence() ? std::to_string(row.size()) + " entries" : "a non-list"));
     for (int k = 0; k <= M; ++k) {
-      try {
-        f.gait.alpha(i, k) = row[k].as<double>();
-      } catch (const YAML::Exception&) {
-        fail(src, key + "[" + std::to_string(k) + "]", "expected a number");
-      }
+      const std::optional<double> a = yaml::number(row[k]);
+      if (!a) fail(src, key + "[" + std::to_string(k) + "]", "expected a number");
+      f.gait.alpha(i, k) = *a;
     }
   }
   validateGait(f.gait, src);
@@ -134,7 +130,7 @@ GaitFile parseGait(const std::string& text, const std::string& src) {
 
 GaitFile loadGait(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open gait file");
+  if (!in) throw rcbf::InputError(path + ": cannot open gait file");
   std::stringstream ss;
   ss << in.rdbuf();
   return parseGait(ss.str(), path);
@@ -193,7 +189,7 @@ std::string gaitToYaml(const GaitFile& f) {
 void saveGait(const GaitFile& f, const std::string& path) {
   const std::string text = gaitToYaml(f);
   std::ofstream out(path);
-  if (!out) throw std::invalid_argument(path + ": cannot write gait file");
+  if (!out) throw rcbf::InputError(path + ": cannot write gait file");
   out << text;
 }
 

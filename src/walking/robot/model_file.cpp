@@ -2,6 +2,8 @@
 #include "rcbf/walking/robot/model_file.hpp"
 
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/core/yaml_read.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -9,6 +11,7 @@
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,9 +23,7 @@ namespace {
 struct Reader {
   std::string source;
 
-  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
-    throw std::invalid_argument(source + ": " + path + ": " + what);
-  }
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const { yaml::fail(source, path, what); }
 
   // The map at `path`, with exactly the keys `allowed`.
   void checkMap(const YAML::Node& node, const std::string& path, std::initializer_list<const char*> allowed) const {
@@ -33,13 +34,13 @@ struct Reader {
       const std::string key = kv.first.as<std::string>();
       bool known = false;
       for (const char* k : allowed) known = known || key == k;
-      if (!known) fail(path.empty() ? key : path + "." + key, "unknown key (expected one of " + list + ")");
+      if (!known) fail(yaml::join(path, key), "unknown key (expected one of " + list + ")");
     }
   }
 
   YAML::Node child(const YAML::Node& node, const std::string& path, const char* key, const char* expect) const {
     const YAML::Node c = node[key];
-    const std::string p = path.empty() ? key : path + "." + key;
+    const std::string p = yaml::join(path, key);
     if (!c) fail(p, std::string("missing (expected ") + expect + ")");
     return c;
   }
@@ -48,9 +49,10 @@ struct Reader {
   double number(const YAML::Node& node, const std::string& path, const char* key, const char* expect,
                 const std::function<bool(double)>& ok) const {
     const YAML::Node c = child(node, path, key, expect);
-    const std::string p = path.empty() ? key : path + "." + key;
-    double x = 0.0;
-    if (!c.IsScalar() || !YAML::convert<double>::decode(c, x)) fail(p, std::string("expected ") + expect);
+    const std::string p = yaml::join(path, key);
+    const std::optional<double> v = c.IsScalar() ? yaml::number(c) : std::nullopt;
+    if (!v) fail(p, std::string("expected ") + expect);
+    const double x = *v;
     if (!std::isfinite(x) || !ok(x)) {
       std::ostringstream s;
       s << "expected " << expect << ", got " << c.as<std::string>();
@@ -83,8 +85,8 @@ Description parseModel(const std::string& yaml_text, const std::string& source) 
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::Exception& e) {
-    throw std::invalid_argument(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
-                                ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
+    throw rcbf::InputError(source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) +
+                           ", column " + std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
   r.checkMap(root, "", {"name", "gravity", "links", "actuators"});
   Description d;
@@ -108,7 +110,7 @@ Description parseModel(const std::string& yaml_text, const std::string& source) 
 
 Description loadModel(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open the model file");
+  if (!in) throw rcbf::InputError(path + ": cannot open the model file");
   std::stringstream text;
   text << in.rdbuf();
   return parseModel(text.str(), path);

@@ -35,10 +35,10 @@ struct BoundsFile {
 };
 
 // The bounds for a controller of dimensions `dims`: all of them for n_b = 3, k = 3; the barrier entries dropped
-// for n_b = 0 (clf, robust-clf). Throws std::invalid_argument for other sizes.
+// for n_b = 0 (clf, robust-clf). Throws rcbf::InputError for other sizes.
 control::UncertaintyBounds boundsFor(const BoundsFile& file, const control::Dimensions& dims);
 
-// YAML I/O; loadBoundsFile throws std::invalid_argument "FILE: KEY: expected ..." on a bad file.
+// YAML I/O; loadBoundsFile throws rcbf::InputError "FILE: KEY: expected ..." on a bad file.
 BoundsFile loadBoundsFile(const std::string& path);
 std::string boundsToYaml(const BoundsFile& file);
 void saveBoundsFile(const BoundsFile& file, const std::string& path);
@@ -69,7 +69,7 @@ struct BoundsSettings {
   // Coverage check: held-out draws of the set, each walked by the robust controller with the fitted bounds on
   // its own terrain; 0 = no check.
   int coverage_draws = 20;
-  void validate() const;    // std::invalid_argument naming the field
+  void validate() const;    // rcbf::InputError naming the field
 };
 
 // Walks the true plants (loads 0..load_max; for a config whose uncertainty set declares a load position range or

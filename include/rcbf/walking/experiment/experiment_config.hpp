@@ -98,7 +98,7 @@ struct ExperimentConfig {
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)
   PlantConfig plant;                // `plant:` (mujoco_settings.hpp): kind rigid (default) or mujoco, its options
 
-  // Throws std::invalid_argument naming `source`, the key and the expected range.
+  // Throws rcbf::InputError naming `source`, the key and the expected range.
   void validate() const;
 };
 

@@ -42,7 +42,7 @@ const char* toString(MujocoSolver s);
 const char* toString(MujocoIntegrator i);
 const char* toString(MujocoCone c);
 
-// Throws std::invalid_argument "SOURCE: plant.KEY: expected ..., got ..." for the first bad value.
+// Throws rcbf::InputError "SOURCE: plant.KEY: expected ..., got ..." for the first bad value.
 void validate(const MujocoSettings& s, const std::string& source);
 // The `plant:` node (a mapping; missing keys keep their defaults), validated.
 PlantConfig parsePlantConfig(const YAML::Node& node, const std::string& source);

@@ -57,11 +57,11 @@ struct GaitFile {
 };
 
 // Checks a gait: degree in kMinGaitDegree..kMaxBezierDegree, 4 rows, finite coefficients, positive leg
-// lengths and theta_minus > theta_plus (strictly increasing phase). Throws std::invalid_argument naming the
+// lengths and theta_minus > theta_plus (strictly increasing phase). Throws rcbf::InputError naming the
 // field and the expectation; `source` prefixes the message (a file name).
 void validateGait(const Gait& gait, const std::string& source = "gait");
 
-// Reads a gait file. Throws std::invalid_argument "FILE: KEY: expected ..., got ..." for a missing file, a YAML
+// Reads a gait file. Throws rcbf::InputError "FILE: KEY: expected ..., got ..." for a missing file, a YAML
 // error, a missing key, a wrong format tag, a coefficient count that does not match `degree`, a degree out
 // of range or a non-increasing phase.
 GaitFile loadGait(const std::string& path);

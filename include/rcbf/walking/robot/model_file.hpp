@@ -10,7 +10,7 @@ namespace rcbf::walking {
 // et al. 2007).
 std::string defaultModelPath();
 
-// Reads and validates a model file. Throws std::invalid_argument with a one-line message naming the file, the
+// Reads and validates a model file. Throws rcbf::InputError with a one-line message naming the file, the
 // key path and the expectation, e.g. "models/x.yaml: links.femur.mass: expected a number > 0, got -6.8", for a
 // missing file, a YAML syntax error, a missing or unknown key, a non-number, mass <= 0, length <= 0,
 // inertia < 0, COM outside [0, length], gravity <= 0, gear ratio <= 0, rotor inertia < 0.

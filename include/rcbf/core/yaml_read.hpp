@@ -1,0 +1,26 @@
+#pragma once
+// The one set of helpers of the data-file readers (model, gait, experiment config with its plant and uncertainty
+// sections, bounds files): the error format every one of them uses,
+//   "<source>: <key path>: <what>"   (one line, rcbf::InputError: the CLI exits 2),
+// and the conversions they share. Each reader keeps its own wording of <what> (the tests pin it).
+#include <yaml-cpp/yaml.h>
+
+#include <optional>
+#include <string>
+
+namespace rcbf::yaml {
+
+// Throws rcbf::InputError(source + ": " + key + ": " + what).
+[[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what);
+
+// The key path "path.key", or "key" at the top level (path empty).
+std::string join(const std::string& path, const std::string& key);
+
+// The node as a number by YAML's own conversion (Node::as<double>), or nothing when it is not one (not a scalar,
+// not a number, an absent node). Any number, also inf and nan: the caller checks finiteness and range.
+std::optional<double> number(const YAML::Node& node);
+
+// The node for a message: its scalar in quotes ('abc'), "a list of N", "a mapping", or "nothing" (null, absent).
+std::string describe(const YAML::Node& node);
+
+}  // namespace rcbf::yaml

@@ -1,0 +1,28 @@
+// The shared helpers of the YAML data-file readers (yaml_read.hpp).
+#include "rcbf/core/yaml_read.hpp"
+
+#include "rcbf/core/input_error.hpp"
+
+namespace rcbf::yaml {
+
+void fail(const std::string& source, const std::string& key, const std::string& what) {
+  throw rcbf::InputError(source + ": " + key + ": " + what);
+}
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::optional<double> number(const YAML::Node& node) {
+  double x = 0.0;
+  if (!node.IsDefined() || !YAML::convert<double>::decode(node, x)) return std::nullopt;
+  return x;
+}
+
+std::string describe(const YAML::Node& v) {
+  if (!v.IsDefined()) return "nothing";  // also an absent key of a const node (whose IsScalar() would throw)
+  if (v.IsScalar()) return "'" + v.Scalar() + "'";
+  if (v.IsSequence()) return "a list of " + std::to_string(v.size());
+  if (v.IsMap()) return "a mapping";
+  return "nothing";
+}
+
+}  // namespace rcbf::yaml
