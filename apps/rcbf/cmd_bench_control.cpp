@@ -82,8 +82,8 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
       o.record = true;
       const WalkResult rec = walker.walk(o);
       nlohmann::json j;
-      j["control_step_us"] = {{"nominal", medianControlStep(cfg, walker, rec, ControllerKind::Nominal)},
-                              {"robust", medianControlStep(cfg, walker, rec, ControllerKind::Robust)},
+      j["control_step_us"] = {{toString(ControllerKind::Nominal), medianControlStep(cfg, walker, rec, ControllerKind::Nominal)},
+                              {toString(ControllerKind::Robust), medianControlStep(cfg, walker, rec, ControllerKind::Robust)},
                               {"states", rec.trajectory.size()}};
       // Best of several passes (the machine may be shared): the same walk, no recording.
       o.record = false;
@@ -93,7 +93,7 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
         const WalkResult again = walker.walk(o);
         if (again.wall_time < w.wall_time) w = again;
       }
-      j["walk"] = {{"controller", "robust"}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
+      j["walk"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
                    {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time},
                    {"passes", passes}};
       const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";

@@ -11,7 +11,7 @@
 RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::CampaignSettings s;
-    std::string controllers = "nominal,robust";
+    std::string controllers = rcbf::cli::joinComma(rcbf::walking::CampaignSettings().controllers);
     std::string config;
     bool no_plots = false;
   };
@@ -22,7 +22,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--seed", args->s.seed, "campaign seed")->capture_default_str();
   sub->add_option("--jobs,-j", args->s.jobs, "worker threads")->capture_default_str();
   sub->add_option("--out", args->s.out_dir, "output directory")->required();
-  sub->add_option("--controllers", args->controllers, "comma-separated: nominal, robust, clf, robust-clf, adaptive")
+  sub->add_option("--controllers", args->controllers, "comma-separated, each " + rcbf::walking::controllerKindNames())
       ->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/runs.csv");

@@ -1,7 +1,8 @@
-// `rcbf example NAME --controller nominal|robust --out DIR`: the small closed-loop examples of the control layer
+// `rcbf example NAME --controller nominal|robust-clf|robust --out DIR`: the small closed-loop examples of the control layer
 // (point mass behind a wall, adaptive cruise control). Writes trajectory.csv and summary.json.
 #include "command.hpp"
 #include "rcbf/examples/control.hpp"
+#include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/version.hpp"
 
 #include <nlohmann/json.hpp>
@@ -44,11 +45,11 @@ void writeTrajectory(const std::filesystem::path& file, const ExampleRun& run) {
   }
 }
 
-nlohmann::json summaryJson(const ExampleRun& run) {
+nlohmann::json summaryJson(const ExampleRun& run, rcbf::walking::ControllerKind kind) {
   const ExampleConfig& c = run.config;
   const auto& s = run.summary;
   nlohmann::json config = {{"example", c.name},
-                           {"controller", rcbf::control::toString(c.mode)},
+                           {"controller", rcbf::walking::toString(kind)},
                            {"barrier", rcbf::control::toString(c.barrier)},
                            {"t_final", c.t_final},
                            {"dt", c.dt},
@@ -86,7 +87,7 @@ nlohmann::json summaryJson(const ExampleRun& run) {
 RCBF_COMMAND(300, [](CLI::App& app, std::function<int()>& run) {
   auto* sub = app.add_subcommand("example", "Run a small control example (point-mass, acc): trajectory.csv, summary.json");
   auto cfg = std::make_shared<ExampleConfig>();
-  auto controller = std::make_shared<std::string>("nominal");
+  auto controller = std::make_shared<std::string>(rcbf::walking::toString(rcbf::walking::ControllerKind::Nominal));
   auto barrier = std::make_shared<std::string>("exponential");
   auto out = std::make_shared<std::string>();
   sub->add_option("name", cfg->name, "point-mass or acc")->required();
@@ -105,7 +106,14 @@ RCBF_COMMAND(300, [](CLI::App& app, std::function<int()>& run) {
   sub->callback([&run, cfg, controller, barrier, out] {
     run = [cfg, controller, barrier, out] {
       ExampleConfig c = *cfg;
-      c.mode = rcbf::control::modeFromString(*controller);
+      // The experiment's controller names (controller_kind.hpp); an example has no footstep barriers and no
+      // load estimate, so of them only the three QP forms.
+      using rcbf::walking::ControllerKind;
+      const ControllerKind kind = rcbf::walking::controllerKindFromString(*controller);
+      if (kind != ControllerKind::Nominal && kind != ControllerKind::RobustClf && kind != ControllerKind::Robust)
+        throw rcbf::InputError("--controller: expected nominal, robust-clf or robust for an example, got '" +
+                               *controller + "'");
+      c.mode = rcbf::walking::controlMode(kind);
       if (*barrier == "exponential") c.barrier = rcbf::control::BarrierKind::Exponential;
       else if (*barrier == "reciprocal") c.barrier = rcbf::control::BarrierKind::Reciprocal;
       else throw rcbf::cli::InputError("--barrier '" + *barrier + "': expected exponential or reciprocal");
@@ -113,9 +121,9 @@ RCBF_COMMAND(300, [](CLI::App& app, std::function<int()>& run) {
       const std::filesystem::path dir(*out);
       std::filesystem::create_directories(dir);
       writeTrajectory(dir / "trajectory.csv", r);
-      const nlohmann::json j = summaryJson(r);
+      const nlohmann::json j = summaryJson(r, kind);
       std::ofstream(dir / "summary.json") << j.dump(2) << "\n";
-      std::cout << c.name << " (" << rcbf::control::toString(c.mode) << "): min_barrier " << r.summary.min_barrier
+      std::cout << c.name << " (" << rcbf::walking::toString(kind) << "): min_barrier " << r.summary.min_barrier
                 << ", max |u| " << r.summary.max_abs_input << " (limit " << r.summary.input_limit << "), qp_fallbacks "
                 << r.summary.qp_fallbacks << ", max du " << r.summary.max_du << " -> " << dir.string() << "\n";
       return rcbf::cli::kExitOk;

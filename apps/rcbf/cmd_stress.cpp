@@ -21,7 +21,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::StressSettings s;
     std::string scenarios;
-    std::string controllers = "nominal,robust,adaptive";
+    std::string controllers = rcbf::cli::joinComma(rcbf::walking::StressSettings().controllers);
     bool no_plots = false;
   };
   auto args = std::make_shared<Args>();
@@ -35,7 +35,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--scenarios", args->scenarios,
                   "comma-separated scenario names (default: every *.yaml of the scenario folder)");
   sub->add_option("--scenario-dir", args->s.scenario_dir, "folder of the scenario configs")->capture_default_str();
-  sub->add_option("--controllers", args->controllers, "comma-separated: nominal, robust, clf, robust-clf, adaptive")
+  sub->add_option("--controllers", args->controllers, "comma-separated, each " + rcbf::walking::controllerKindNames())
       ->capture_default_str();
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/<scenario>/runs.csv");
   sub->add_flag("--no-plots", args->no_plots, "skip the heatmap");

@@ -14,7 +14,7 @@
 
 RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
-    std::string controller = "robust";
+    std::string controller = rcbf::walking::toString(rcbf::walking::WalkOptions().controller);
     double load = 15.0;
     std::uint64_t seed = 3;
     double load_position = std::numeric_limits<double>::quiet_NaN();
@@ -28,7 +28,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("walk", "Walk RABBIT over 10 random stepping stones with an unknown torso load");
-  sub->add_option("--controller", args->controller, "nominal | robust | clf | robust-clf | adaptive")->capture_default_str();
+  sub->add_option("--controller", args->controller, rcbf::walking::controllerKindNames())->capture_default_str();
   sub->add_option("--load", args->load, "torso load of the true plant (kg)")->capture_default_str();
   sub->add_option("--seed", args->seed, "terrain seed")->capture_default_str();
   sub->add_option("--load-position", args->load_position,

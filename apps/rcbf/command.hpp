@@ -1,5 +1,7 @@
 #pragma once
 // The `rcbf` command line: each apps/rcbf/cmd_*.cpp registers its subcommand with RCBF_COMMAND.
+#include "rcbf/core/input_error.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -12,12 +14,18 @@ namespace rcbf::cli {
 // Exit codes shared by all subcommands.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;   // the job ran and reported failure (e.g. a failed walk)
-inline constexpr int kExitBadInput = 2;  // bad flag, config or model file
+inline constexpr int kExitBadInput = 2;  // bad flag, config, model, gait or bounds file (rcbf::InputError)
+inline constexpr int kExitBug = 3;       // an internal error: a broken invariant, an unexpected exception
 
-// A user-facing error: printed as one line "rcbf: <what>" and exits with kExitBadInput.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// A user-facing error (rcbf/core/input_error.hpp): printed as one line "rcbf: <what>", exit kExitBadInput.
+using InputError = rcbf::InputError;
+
+// "a,b,c" (the default of a comma-separated list option).
+inline std::string joinComma(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ",") + i;
+  return s;
+}
 
 // A subcommand adds itself to `app` and sets `run`, which returns the exit code.
 using Setup = std::function<void(CLI::App& app, std::function<int()>& run)>;

@@ -255,9 +255,7 @@ void bindControl(py::module_& m) {
   py::enum_<Mode>(m, "Mode")
       .value("Nominal", Mode::Nominal)
       .value("RobustClf", Mode::RobustClf)
-      .value("Robust", Mode::Robust)
-      .def("__str__", [](Mode mode) { return std::string(toString(mode)); }, py::prepend());
-  m.def("mode_from_string", &modeFromString, py::arg("name"), "'nominal', 'robust-clf' or 'robust'");
+      .value("Robust", Mode::Robust);  // its names are rcbf.walking.ControllerKind's (control_mode)
   py::enum_<Fallback>(m, "Fallback")
       .value("None_", Fallback::None)
       .value("SlackQp", Fallback::SlackQp)

@@ -239,6 +239,7 @@ void bindWalker(py::module_& m) {
       .def("__str__", [](ControllerKind k) { return std::string(toString(k)); }, py::prepend());
   m.def("controller_kind_from_string", &controllerKindFromString, py::arg("name"),
         "'nominal', 'robust', 'clf', 'robust-clf' or 'adaptive'");
+  m.def("control_mode", &controlMode, py::arg("kind"), "the QP form of a kind (rcbf.control.Mode)");
   m.def("uses_footstep_barriers", &usesFootstepBarriers, py::arg("kind"));
   m.def("is_robust", &isRobust, py::arg("kind"));
   m.def("controller_settings", &controllerSettings, py::arg("config"), py::arg("kind"), py::arg("n_barriers"));

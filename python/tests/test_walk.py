@@ -52,6 +52,26 @@ def split_mix(seed, stream):
     return z ^ (z >> 31)
 
 
+class ControllerNames(unittest.TestCase):
+    """The one table of controller names (controller_kind.hpp) from Python."""
+
+    def test_names_round_trip_and_map_to_the_qp_form(self):
+        import rcbf.control as control
+        K, M = walking.ControllerKind, control.Mode
+        expect = {K.Nominal: ("nominal", M.Nominal, True), K.Robust: ("robust", M.Robust, True),
+                  K.Clf: ("clf", M.Nominal, False), K.RobustClf: ("robust-clf", M.RobustClf, False),
+                  K.Adaptive: ("adaptive", M.Robust, True)}
+        for kind, (name, mode, barriers) in expect.items():
+            self.assertEqual(str(kind), name)
+            self.assertEqual(walking.controller_kind_from_string(name), kind)
+            self.assertEqual(walking.control_mode(kind), mode)
+            self.assertEqual(walking.uses_footstep_barriers(kind), barriers)
+            self.assertEqual(walking.is_robust(kind), mode != M.Nominal)
+        with self.assertRaisesRegex(ValueError, "^controller: expected nominal, robust, clf, robust-clf or adaptive, "
+                                                "got 'fast'$"):
+            walking.controller_kind_from_string("fast")
+
+
 class Seeds(unittest.TestCase):
     def test_python_mersenne_twister_is_the_standard_one(self):
         rng = MT19937_64(5489)  # C++ [rand.predef]: the 10000th draw of a default mt19937_64

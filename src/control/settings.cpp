@@ -15,22 +15,6 @@ void positive(const char* field, double v) {
 
 }  // namespace
 
-const char* toString(Mode mode) {
-  switch (mode) {
-    case Mode::Nominal: return "nominal";
-    case Mode::RobustClf: return "robust-clf";
-    case Mode::Robust: return "robust";
-  }
-  return "unknown";
-}
-
-Mode modeFromString(const std::string& name) {
-  if (name == "nominal") return Mode::Nominal;
-  if (name == "robust-clf") return Mode::RobustClf;
-  if (name == "robust") return Mode::Robust;
-  throw std::invalid_argument("controller mode '" + name + "': expected nominal, robust-clf or robust");
-}
-
 const char* toString(Fallback f) {
   switch (f) {
     case Fallback::None: return "none";

@@ -198,7 +198,7 @@ TEST(Controller, ComputeDoesNotAllocate) {
       qp::validate(c.lastProblem());
       g_count = false;
       const long per_solve = g_allocs.load();
-      EXPECT_LE(controller_allocs, per_solve * solves) << toString(mode) << " viol=" << viol;
+      EXPECT_LE(controller_allocs, per_solve * solves) << "mode " << static_cast<int>(mode) << " viol=" << viol;
       if (per_solve > 0) std::printf("note: qp::validate allocates %ld times per solve\n", per_solve);
       // The counter itself works:
       g_count = true;

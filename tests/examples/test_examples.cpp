@@ -90,9 +90,9 @@ TEST(Examples, InputIsLipschitzNoChattering) {
       const ExampleSummary coarse = run(c, mode);
       c.dt /= 2.0;
       const ExampleSummary fine = run(c, mode);
-      EXPECT_LT(fine.max_du, 0.6 * coarse.max_du) << name << " " << toString(mode);
-      EXPECT_LE(coarse.du_sign_changes, 10) << name << " " << toString(mode);
-      EXPECT_LE(fine.du_sign_changes, 10) << name << " " << toString(mode);
+      EXPECT_LT(fine.max_du, 0.6 * coarse.max_du) << name << " mode " << static_cast<int>(mode);
+      EXPECT_LE(coarse.du_sign_changes, 10) << name << " mode " << static_cast<int>(mode);
+      EXPECT_LE(fine.du_sign_changes, 10) << name << " mode " << static_cast<int>(mode);
     }
   }
 }

@@ -22,10 +22,9 @@
 
 namespace rcbf::control {
 
+// The QP's form (what it robustifies). Its user-facing names are the experiment's controller kinds
+// (walking/experiment/controller_kind.hpp: nominal, robust-clf, robust; controlMode() maps them here).
 enum class Mode { Nominal, RobustClf, Robust };
-const char* toString(Mode mode);
-// "nominal", "robust-clf", "robust"; throws std::invalid_argument otherwise.
-Mode modeFromString(const std::string& name);
 
 struct ControllerSettings {
   Mode mode = Mode::Nominal;

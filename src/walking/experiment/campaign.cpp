@@ -1,8 +1,10 @@
 // The stepping-stone campaign: draws, worker threads, runs.csv, resume and summary.json.
 #include "rcbf/walking/experiment/campaign.hpp"
 
+#include "rcbf/core/input_error.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
+#include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/walking/experiment/terrain.hpp"
 #include "rcbf/walking/experiment/uncertainty_set.hpp"
 #include "rcbf/walking/experiment/wilson.hpp"
@@ -68,7 +70,7 @@ double toDouble(const std::string& s, const std::string& source, const char* col
     if (pos != s.size()) throw std::invalid_argument("trailing");
     return v;
   } catch (const std::exception&) {
-    throw std::invalid_argument(source + ": column " + col + ": expected a number, got '" + s + "'");
+    throw rcbf::InputError(source + ": column " + col + ": expected a number, got '" + s + "'");
   }
 }
 
@@ -93,15 +95,15 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   std::string cell;
   while (std::getline(ss, cell, ',')) f.push_back(cell);
   if (f.size() != runColumns().size())
-    throw std::invalid_argument(source + ": expected " + std::to_string(runColumns().size()) + " columns, got " +
-                                std::to_string(f.size()));
+    throw rcbf::InputError(source + ": expected " + std::to_string(runColumns().size()) + " columns, got " +
+                           std::to_string(f.size()));
   RunRecord r;
   int i = 0;
   r.run = static_cast<int>(toDouble(f[i++], source, "run"));
   try {
     r.seed = std::stoull(f[i++]);
   } catch (const std::exception&) {
-    throw std::invalid_argument(source + ": column seed: expected an unsigned integer, got '" + f[1] + "'");
+    throw rcbf::InputError(source + ": column seed: expected an unsigned integer, got '" + f[1] + "'");
   }
   r.load = toDouble(f[i++], source, "load");
   r.mean_step = toDouble(f[i++], source, "mean_step");
@@ -132,17 +134,17 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
       pos = 0;
     }
     if (h.empty() || h.size() > 16 || pos != h.size())
-      throw std::invalid_argument(source + ": column link_hash: expected up to 16 hex digits, got '" + h + "'");
+      throw rcbf::InputError(source + ": column link_hash: expected up to 16 hex digits, got '" + h + "'");
   }
   return r;
 }
 
 std::vector<RunRecord> readRuns(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open runs file");
+  if (!in) throw rcbf::InputError(path + ": cannot open runs file");
   std::string line;
   if (!std::getline(in, line) || line != header())
-    throw std::invalid_argument(path + ": first line must be the runs.csv header '" + header() + "'");
+    throw rcbf::InputError(path + ": first line must be the runs.csv header '" + header() + "'");
   std::vector<RunRecord> out;
   int n = 1;
   while (std::getline(in, line)) {
@@ -154,17 +156,16 @@ std::vector<RunRecord> readRuns(const std::string& path) {
 }
 
 void CampaignSettings::validate() const {
-  if (runs < 1 || runs > 100000) throw std::invalid_argument("--runs: expected 1..100000, got " + std::to_string(runs));
-  if (jobs < 1 || jobs > 256) throw std::invalid_argument("--jobs: expected 1..256, got " + std::to_string(jobs));
-  if (controllers.empty()) throw std::invalid_argument("--controllers: expected at least one controller");
+  if (runs < 1 || runs > 100000) throw rcbf::InputError("--runs: expected 1..100000, got " + std::to_string(runs));
+  if (jobs < 1 || jobs > 256) throw rcbf::InputError("--jobs: expected 1..256, got " + std::to_string(jobs));
+  if (controllers.empty()) throw rcbf::InputError("--controllers: expected at least one controller");
   std::set<std::string> seen;
   for (const auto& c : controllers) {
-    if (c != "nominal" && c != "robust" && c != "clf" && c != "robust-clf" && c != "adaptive")
-      throw std::invalid_argument("--controllers: expected nominal, robust, clf, robust-clf or adaptive, got '" + c +
-                                  "'");
-    if (!seen.insert(c).second) throw std::invalid_argument("--controllers: '" + c + "' given twice");
+    if (!parseControllerKind(c))
+      throw rcbf::InputError("--controllers: expected " + controllerKindNames() + ", got '" + c + "'");
+    if (!seen.insert(c).second) throw rcbf::InputError("--controllers: '" + c + "' given twice");
   }
-  if (out_dir.empty()) throw std::invalid_argument("--out: expected an output directory");
+  if (out_dir.empty()) throw rcbf::InputError("--out: expected an output directory");
 }
 
 std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records) {
@@ -193,7 +194,7 @@ std::vector<RunRecord> recoverRuns(const fs::path& path) {
   std::stringstream ss(text);
   std::string line;
   if (!std::getline(ss, line) || line != header())
-    throw std::invalid_argument(path.string() + ": not a runs.csv file (header mismatch); remove it or drop --resume");
+    throw rcbf::InputError(path.string() + ": not a runs.csv file (header mismatch); remove it or drop --resume");
   std::size_t consumed = line.size() + 1;
   while (std::getline(ss, line)) {
     const bool complete = consumed + line.size() < text.size() && text[consumed + line.size()] == '\n';
@@ -256,8 +257,8 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
       std::ifstream in(id_path);
       std::string prev((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (prev != identity)
-        throw std::invalid_argument(id_path.string() +
-                                    ": --resume with a different seed, run count, controller list or config");
+        throw rcbf::InputError(id_path.string() +
+                               ": --resume with a different seed, run count, controller list or config");
     }
     done = recoverRuns(runs_path);
   } else {
@@ -282,7 +283,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   CampaignResult result;
   std::mutex mutex;
   std::FILE* file = std::fopen(runs_path.c_str(), "a");
-  if (!file) throw std::invalid_argument(runs_path.string() + ": cannot open for appending");
+  if (!file) throw rcbf::InputError(runs_path.string() + ": cannot open for appending");
   std::vector<RunRecord> records = done;
   auto live = summarise(done);
   const int total = settings.runs * static_cast<int>(settings.controllers.size());

@@ -2,6 +2,7 @@
 #include "rcbf/walking/experiment/stress.hpp"
 
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
 
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
@@ -35,15 +36,15 @@ std::string fmt(const char* f, double v) {
 }  // namespace
 
 void StressSettings::validate() const {
-  if (runs < 1 || runs > 100000) throw std::invalid_argument("--runs: expected 1..100000, got " + std::to_string(runs));
-  if (jobs < 1 || jobs > 256) throw std::invalid_argument("--jobs: expected 1..256, got " + std::to_string(jobs));
-  if (out_dir.empty()) throw std::invalid_argument("--out: expected an output directory");
+  if (runs < 1 || runs > 100000) throw rcbf::InputError("--runs: expected 1..100000, got " + std::to_string(runs));
+  if (jobs < 1 || jobs > 256) throw rcbf::InputError("--jobs: expected 1..256, got " + std::to_string(jobs));
+  if (out_dir.empty()) throw rcbf::InputError("--out: expected an output directory");
   std::set<std::string> seen;
   for (const auto& s : scenarios) {
     if (s.empty() || s.find('/') != std::string::npos || s.find('.') != std::string::npos)
-      throw std::invalid_argument("--scenarios: expected scenario names (files " + scenario_dir +
-                                  "/<name>.yaml), got '" + s + "'");
-    if (!seen.insert(s).second) throw std::invalid_argument("--scenarios: '" + s + "' given twice");
+      throw rcbf::InputError("--scenarios: expected scenario names (files " + scenario_dir +
+                             "/<name>.yaml), got '" + s + "'");
+    if (!seen.insert(s).second) throw rcbf::InputError("--scenarios: '" + s + "' given twice");
   }
   CampaignSettings c;
   c.controllers = controllers;
@@ -53,7 +54,7 @@ void StressSettings::validate() const {
 
 std::vector<std::string> scenarioNames(const std::string& dir) {
   const fs::path d = scenarioDir(dir);
-  if (!fs::is_directory(d)) throw std::invalid_argument("--scenario-dir: expected a folder, got '" + dir + "'");
+  if (!fs::is_directory(d)) throw rcbf::InputError("--scenario-dir: expected a folder, got '" + dir + "'");
   std::vector<std::string> found;
   for (const auto& e : fs::directory_iterator(d))
     if (e.is_regular_file() && e.path().extension() == ".yaml") found.push_back(e.path().stem().string());
@@ -86,13 +87,13 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
   settings.validate();
   const std::vector<std::string> names =
       settings.scenarios.empty() ? scenarioNames(settings.scenario_dir) : settings.scenarios;
-  if (names.empty()) throw std::invalid_argument("--scenario-dir: no *.yaml scenario in '" + settings.scenario_dir + "'");
+  if (names.empty()) throw rcbf::InputError("--scenario-dir: no *.yaml scenario in '" + settings.scenario_dir + "'");
   std::vector<ScenarioResult> results;
   const fs::path dir = scenarioDir(settings.scenario_dir);
   for (const auto& n : names) {  // every file first: a bad one stops the suite before any run
     const fs::path file = dir / (n + ".yaml");
     if (!fs::exists(file))
-      throw std::invalid_argument("--scenarios: no scenario '" + n + "' (" + (fs::path(settings.scenario_dir) / (n + ".yaml")).string() + " not found)");
+      throw rcbf::InputError("--scenarios: no scenario '" + n + "' (" + (fs::path(settings.scenario_dir) / (n + ".yaml")).string() + " not found)");
     ScenarioResult r;
     r.name = n;
     r.file = (fs::path(settings.scenario_dir) / (n + ".yaml")).string();

@@ -19,38 +19,9 @@
 
 namespace rcbf::walking {
 
-const char* toString(ControllerKind k) {
-  switch (k) {
-    case ControllerKind::Nominal: return "nominal";
-    case ControllerKind::Robust: return "robust";
-    case ControllerKind::Clf: return "clf";
-    case ControllerKind::RobustClf: return "robust-clf";
-    case ControllerKind::Adaptive: return "adaptive";
-  }
-  return "unknown";
-}
-
-ControllerKind controllerKindFromString(const std::string& name) {
-  if (name == "nominal") return ControllerKind::Nominal;
-  if (name == "robust") return ControllerKind::Robust;
-  if (name == "clf") return ControllerKind::Clf;
-  if (name == "robust-clf") return ControllerKind::RobustClf;
-  if (name == "adaptive") return ControllerKind::Adaptive;
-  throw std::invalid_argument("controller: expected nominal, robust, clf, robust-clf or adaptive, got '" + name + "'");
-}
-
-bool usesFootstepBarriers(ControllerKind k) {
-  return k == ControllerKind::Nominal || k == ControllerKind::Robust || k == ControllerKind::Adaptive;
-}
-bool isRobust(ControllerKind k) {
-  return k == ControllerKind::Robust || k == ControllerKind::RobustClf || k == ControllerKind::Adaptive;
-}
-
 control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, ControllerKind kind, int n_barriers) {
   control::ControllerSettings s;
-  s.mode = kind == ControllerKind::Robust || kind == ControllerKind::Adaptive ? control::Mode::Robust
-           : kind == ControllerKind::RobustClf ? control::Mode::RobustClf
-                                               : control::Mode::Nominal;
+  s.mode = controlMode(kind);
   s.eps = cfg.controller.eps;
   s.p = cfg.controller.p;
   s.p1 = cfg.controller.p1;

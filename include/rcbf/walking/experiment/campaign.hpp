@@ -2,6 +2,7 @@
 // The paper's 100-run experiment (section V): per run a random (load, terrain) draw from the campaign seed, every
 // chosen controller on the same draw, J worker threads, each finished run appended to DIR/runs.csv at once,
 // --resume, and DIR/summary.json. Results depend only on the seed and the config, never on J.
+#include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
 #include "rcbf/walking/robot/biped.hpp"
 
@@ -61,7 +62,7 @@ const std::vector<std::string>& runColumns();
 // One CSV line (no newline), numbers with 17 significant digits; parseRunLine inverts it exactly.
 std::string formatRunLine(const RunRecord& r);
 RunRecord parseRunLine(const std::string& line, const std::string& source);
-// Reads runs.csv (header checked). Throws std::invalid_argument on a malformed file.
+// Reads runs.csv (header checked). Throws rcbf::InputError on a malformed file.
 std::vector<RunRecord> readRuns(const std::string& path);
 
 // Runs one controller on one draw. One worker per thread: it owns all per-run state (models, controller
@@ -77,12 +78,12 @@ struct CampaignSettings {
   int runs = 100;
   std::uint64_t seed = 1;
   int jobs = 1;
-  std::vector<std::string> controllers{"nominal", "robust"};
+  std::vector<std::string> controllers{toString(ControllerKind::Nominal), toString(ControllerKind::Robust)};
   std::string out_dir;
   bool resume = false;     // skip (run, controller) pairs already in runs.csv
   int stop_after = -1;     // test hook: stop after this many new records (>= 0), leaving the campaign unfinished
   bool progress = true;    // progress bar on stderr
-  void validate() const;   // std::invalid_argument naming the field
+  void validate() const;   // rcbf::InputError naming the field
 };
 
 struct ControllerSummary {

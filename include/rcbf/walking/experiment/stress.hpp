@@ -4,6 +4,7 @@
 // DIR/<name>/ with every chosen controller, summarised in DIR/stress.json and DIR/stress.md with 95 % Wilson
 // intervals. Results depend only on the seed, the runs and the scenario files, never on the worker count.
 #include "rcbf/walking/experiment/campaign.hpp"
+#include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
 #include "rcbf/walking/experiment/wilson.hpp"
 
@@ -18,12 +19,13 @@ struct StressSettings {
   std::uint64_t seed = 1;
   int jobs = 1;
   std::vector<std::string> scenarios;  // names; empty = every *.yaml in scenario_dir (defaultScenarioOrder)
-  std::vector<std::string> controllers{"nominal", "robust", "adaptive"};
+  std::vector<std::string> controllers{toString(ControllerKind::Nominal), toString(ControllerKind::Robust),
+                                       toString(ControllerKind::Adaptive)};
   std::string scenario_dir = "config/scenarios";  // relative: to the working folder, else to the source tree
   std::string out_dir;
   bool resume = false;
   bool progress = true;
-  void validate() const;  // std::invalid_argument naming the flag
+  void validate() const;  // rcbf::InputError naming the flag
 };
 
 // The scenario names of a folder: paper, heavy, anywhere, parameters, wide, all (those present), then the other
@@ -37,7 +39,7 @@ struct ScenarioResult {
   CampaignResult campaign;
 };
 
-// Loads every scenario first (a bad file stops the suite before any run: std::invalid_argument naming the file
+// Loads every scenario first (a bad file stops the suite before any run: rcbf::InputError naming the file
 // and the field), then runs each as a campaign into out_dir/<name>/, then writes out_dir/stress.json and
 // out_dir/stress.md (only when every scenario is complete). Progress on stderr.
 std::vector<ScenarioResult> runStress(const StressSettings& settings);

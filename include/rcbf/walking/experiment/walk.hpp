@@ -1,6 +1,7 @@
 #pragma once
 // One run of the paper's experiment (section V): RABBIT with an unknown torso load (the true plant) walks over
-// the stepping stones of a seed under one of five controllers, all built on the nominal 32 kg model only:
+// the stepping stones of a seed under one of five controllers, all built on the nominal 32 kg model only
+// (controller_kind.hpp):
 //   nominal     (A) CBF-CLF-QP with contact constraints (eq. 18), footstep barriers h1, h2, h3
 //   robust      (B) robust CBF-CLF-QP with robust constraints (eq. 59), footstep barriers h1, h2, h3
 //   clf         CLF-QP with contact constraints (eq. 13), no footstep barriers (ablation)
@@ -13,6 +14,7 @@
 // walk_monitor.hpp. Not thread-safe: one Walker per thread (it owns the models, controllers and simulator).
 #include "rcbf/control/controller.hpp"
 #include "rcbf/control/uncertainty.hpp"
+#include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
 #include "rcbf/walking/experiment/walk_monitor.hpp"
 #include "rcbf/walking/gait/gait.hpp"
@@ -30,18 +32,9 @@ namespace rcbf::walking {
 
 struct BoundsFile;
 
-// adaptive: (B) plus an online estimate of the load that picks each step's gait from the gait grid
-// (config.adaptive, load_estimator.hpp, gait_library.hpp); the QP rows are those of (B).
-enum class ControllerKind { Nominal, Robust, Clf, RobustClf, Adaptive };
-// "nominal", "robust", "clf", "robust-clf", "adaptive".
-const char* toString(ControllerKind kind);
-// Throws std::invalid_argument("controller: expected nominal, robust, clf, robust-clf or adaptive, got ...").
-ControllerKind controllerKindFromString(const std::string& name);
-bool usesFootstepBarriers(ControllerKind kind);
-bool isRobust(ControllerKind kind);
-
-// The controller settings of a kind from the config's tuning (same for all kinds except the mode): RES-CLF eps,
-// slack weights, one barrier setting (exponential or reciprocal CBF, gamma) per barrier row, VIOL form.
+// The controller settings of a kind (controller_kind.hpp) from the config's tuning (same for all kinds except the
+// QP form, controlMode(kind)): RES-CLF eps, slack weights, one barrier setting (exponential or reciprocal CBF,
+// gamma) per barrier row, VIOL form.
 // The torque bounds are added by RabbitControlModel::applyTorqueBounds.
 control::ControllerSettings controllerSettings(const ExperimentConfig& config, ControllerKind kind, int n_barriers);
 // The nominal control model's contact rows (eq. 60-61 with the config's design margins) and torque limit.
