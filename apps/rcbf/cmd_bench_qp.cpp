@@ -241,9 +241,9 @@ void setupBenchQp(CLI::App& app, std::function<int()>& run) {
       else if (opt->kernel == "avx2-fma")
         kernel = rcbf::qp::Kernel::Avx2Fma;
       else if (opt->kernel != "auto")
-        throw std::invalid_argument("--kernel: expected auto, generic or avx2-fma, got '" + opt->kernel + "'");
+        throw rcbf::InputError("--kernel: expected auto, generic or avx2-fma, got '" + opt->kernel + "'");
       if (!rcbf::qp::kernelAvailable(kernel))
-        throw std::invalid_argument("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
+        throw rcbf::InputError("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
       nlohmann::json classes = nlohmann::json::array();
       const nlohmann::json clock_start = clockGhz();
       rcbf::cli::spinUp(1.0);

@@ -60,7 +60,7 @@ RCBF_COMMAND(520, [](CLI::App& app, std::function<int()>& run) {
       else if (args->method == "projection")
         args->s.method = BoundsMethod::Projection;
       else
-        throw std::invalid_argument("--method: expected samples or projection, got '" + args->method + "'");
+        throw rcbf::InputError("--method: expected samples or projection, got '" + args->method + "'");
       const ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       // The family spans the declared load range 0..max unless --load-max says otherwise.

@@ -68,9 +68,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
 
 GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
   if (!(a.clearance_floor >= 0.0 && a.clearance_floor < 1.0))
-    throw std::invalid_argument("--clearance-floor: expected a value in [0, 1) m, got " + shortNumber(a.clearance_floor));
+    throw rcbf::InputError("--clearance-floor: expected a value in [0, 1) m, got " + shortNumber(a.clearance_floor));
   if (!(a.descent_rate > 0.0 && a.descent_rate < 10.0))
-    throw std::invalid_argument("--descent-rate: expected a value in (0, 10) m/rad, got " + shortNumber(a.descent_rate));
+    throw rcbf::InputError("--descent-rate: expected a value in (0, 10) m/rad, got " + shortNumber(a.descent_rate));
   GaitOptimizerSettings s;
   s.step_length = step_length;
   if (a.speed > 0.0) s.speed = a.speed;

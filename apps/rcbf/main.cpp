@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <system_error>
@@ -21,6 +22,32 @@ void setDataRootFromExecutable() {
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return;
   if (const auto root = rcbf::findDataRoot(exe.parent_path())) rcbf::setDataRoot(*root);
+}
+
+// Reports the exception that ended the command on `err` and returns its exit code: bad user input (rcbf::InputError,
+// a file or folder that cannot be read or written) one line and 2; anything else is a bug in rcbf: 3, with how to
+// report it.
+int reportError(const std::exception_ptr& error, std::ostream& err) {
+  using namespace rcbf::cli;
+  try {
+    std::rethrow_exception(error);
+  } catch (const rcbf::InputError& e) {
+    err << "rcbf: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    err << "rcbf: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "rcbf: internal error (a bug in rcbf, not in your input): " << e.what() << "\n"
+        << "rcbf: please report it with the command line, this message and the output of `rcbf version` (rcbf "
+        << rcbf::kVersion << " (" << rcbf::kGitDescribe << "))\n";
+    return kExitBug;
+  } catch (...) {
+    err << "rcbf: internal error (a bug in rcbf, not in your input): an exception of unknown type\n"
+        << "rcbf: please report it with the command line, this message and the output of `rcbf version` (rcbf "
+        << rcbf::kVersion << " (" << rcbf::kGitDescribe << "))\n";
+    return kExitBug;
+  }
 }
 
 }  // namespace
@@ -41,14 +68,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
-  } catch (const InputError& e) {
-    std::cerr << "rcbf: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "rcbf: " << e.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "rcbf: error: " << e.what() << "\n";
-    return kExitFailure;
+  } catch (...) {
+    return reportError(std::current_exception(), std::cerr);
   }
 }

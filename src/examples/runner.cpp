@@ -1,5 +1,6 @@
 // The common closed loop of the examples: estimate the bounds, build the controller, simulate the true model.
 #include "setup.hpp"
+#include "rcbf/core/input_error.hpp"
 #include "rcbf/hybrid/simulator.hpp"
 
 #include <algorithm>
@@ -14,24 +15,24 @@ std::vector<std::string> exampleNames() { return {"point-mass", "acc"}; }
 void ExampleConfig::validate() const {
   const std::vector<std::string> names = exampleNames();
   if (std::find(names.begin(), names.end(), name) == names.end())
-    throw std::invalid_argument("example '" + name + "': expected point-mass or acc");
+    throw rcbf::InputError("example '" + name + "': expected point-mass or acc");
   auto finite = [](const char* f, double v) {
-    if (!std::isfinite(v)) throw std::invalid_argument(std::string("example.") + f + " must be finite");
+    if (!std::isfinite(v)) throw rcbf::InputError(std::string("example.") + f + " must be finite");
   };
   finite("t_final", t_final);
   finite("dt", dt);
   finite("force_x", force_x);
   finite("force_y", force_y);
-  if (t_final < 0.0) throw std::invalid_argument("example.t_final must be >= 0 (0 = default)");
-  if (dt < 0.0) throw std::invalid_argument("example.dt must be >= 0 (0 = default)");
+  if (t_final < 0.0) throw rcbf::InputError("example.t_final must be >= 0 (0 = default)");
+  if (dt < 0.0) throw rcbf::InputError("example.dt must be >= 0 (0 = default)");
   if (!(mass_factor_min > 0.0 && mass_factor_min <= 1.0 && mass_factor_max >= 1.0))
-    throw std::invalid_argument("example.mass_factor_min/max: expected 0 < min <= 1 <= max");
-  if (!(mass_factor > 0.0)) throw std::invalid_argument("example.mass_factor must be > 0");
+    throw rcbf::InputError("example.mass_factor_min/max: expected 0 < min <= 1 <= max");
+  if (!(mass_factor > 0.0)) throw rcbf::InputError("example.mass_factor must be > 0");
   if (!(drag_factor_min > 0.0 && drag_factor_min <= 1.0 && drag_factor_max >= 1.0))
-    throw std::invalid_argument("example.drag_factor_min/max: expected 0 < min <= 1 <= max");
-  if (!(drag_factor > 0.0)) throw std::invalid_argument("example.drag_factor must be > 0");
-  if (!(force_max >= 0.0)) throw std::invalid_argument("example.force_max must be >= 0");
-  if (!(margin >= 1.0)) throw std::invalid_argument("example.margin must be >= 1");
+    throw rcbf::InputError("example.drag_factor_min/max: expected 0 < min <= 1 <= max");
+  if (!(drag_factor > 0.0)) throw rcbf::InputError("example.drag_factor must be > 0");
+  if (!(force_max >= 0.0)) throw rcbf::InputError("example.force_max must be >= 0");
+  if (!(margin >= 1.0)) throw rcbf::InputError("example.margin must be >= 1");
 }
 
 ExampleRun runExample(const ExampleConfig& config_in) {
@@ -39,7 +40,7 @@ ExampleRun runExample(const ExampleConfig& config_in) {
   ExampleRun run;
   run.config = config_in;
   detail::ExampleSetup s = run.config.name == "acc" ? detail::makeAcc(run.config) : detail::makePointMass(run.config);
-  if (!(s.dt > 0.0 && s.t_final > s.dt)) throw std::invalid_argument("example: expected 0 < dt < t_final");
+  if (!(s.dt > 0.0 && s.t_final > s.dt)) throw rcbf::InputError("example: expected 0 < dt < t_final");
   run.state_names = s.state_names;
   run.input_names = s.input_names;
 

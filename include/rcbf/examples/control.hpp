@@ -34,7 +34,7 @@ struct ExampleConfig {
   // point-mass target (default behind the wall: the barrier is active at the end)
   double target_x = 1.5, target_y = 0.5;
 
-  // Throws std::invalid_argument naming the field (unknown name, non-positive dt, true model outside the family...).
+  // Throws rcbf::InputError naming the field (unknown name, non-positive dt, true model outside the family...).
   void validate() const;
 };
 

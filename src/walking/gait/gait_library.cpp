@@ -1,5 +1,7 @@
 #include "rcbf/walking/gait/gait_library.hpp"
 
+#include "rcbf/core/input_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -90,10 +92,10 @@ Gait GaitLibrary::gaitFor(double distance, double& dtheta_plus) const {
 namespace {
 
 void checkAxis(const std::vector<double>& v, const char* name) {
-  if (v.empty()) throw std::invalid_argument(std::string("gait grid: ") + name + ": expected at least one value");
+  if (v.empty()) throw rcbf::InputError(std::string("gait grid: ") + name + ": expected at least one value");
   for (std::size_t i = 1; i < v.size(); ++i)
     if (!(v[i] > v[i - 1]))
-      throw std::invalid_argument(std::string("gait grid: ") + name + ": expected increasing values");
+      throw rcbf::InputError(std::string("gait grid: ") + name + ": expected increasing values");
 }
 
 // Index i and weight t of the interval [v[i], v[i+1]] holding x (clamped to the axis): x ~ (1-t) v[i] + t v[i+1].
@@ -113,7 +115,7 @@ GaitGrid::GaitGrid(std::vector<double> masses, std::vector<double> positions, st
   checkAxis(masses_, "masses");
   checkAxis(positions_, "positions");
   if (cells_.size() != masses_.size() * positions_.size())
-    throw std::invalid_argument("gait grid: expected one library per (mass, position) cell");
+    throw rcbf::InputError("gait grid: expected one library per (mass, position) cell");
 }
 
 std::string GaitGrid::cellName(double mass, double position) {
@@ -130,14 +132,14 @@ GaitGrid GaitGrid::load(const std::string& folder, std::vector<double> masses, s
     for (double d : positions) {
       const fs::path dir = fs::path(folder) / cellName(m, d);
       if (!fs::is_directory(dir))
-        throw std::invalid_argument(dir.string() + ": gait grid cell not found (make it with `rcbf gait grid`)");
+        throw rcbf::InputError(dir.string() + ": gait grid cell not found (make it with `rcbf gait grid`)");
       std::vector<std::string> files;
       for (const auto& e : fs::directory_iterator(dir)) {
         const std::string name = e.path().filename().string();
         if (name.rfind("rabbit_", 0) == 0 && e.path().extension() == ".yaml") files.push_back(e.path().string());
       }
       std::sort(files.begin(), files.end());
-      if (files.empty()) throw std::invalid_argument(dir.string() + ": no gait files rabbit_*.yaml");
+      if (files.empty()) throw rcbf::InputError(dir.string() + ": no gait files rabbit_*.yaml");
       std::vector<GaitFile> gaits;
       for (const auto& f : files) gaits.push_back(loadGait(f));
       cells.emplace_back(std::move(gaits));
@@ -172,7 +174,7 @@ Gait GaitGrid::gaitFor(double distance, double mass, double position, double& dt
       g.phase.theta_minus *= w;
       first = false;
     } else {
-      if (gc.degree() != g.degree()) throw std::invalid_argument("gait grid: cells of different gait degrees");
+      if (gc.degree() != g.degree()) throw rcbf::InputError("gait grid: cells of different gait degrees");
       g.alpha += w * gc.alpha;
       g.phase.theta_plus += w * gc.phase.theta_plus;
       g.phase.theta_minus += w * gc.phase.theta_minus;

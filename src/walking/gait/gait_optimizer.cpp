@@ -1,5 +1,6 @@
 #include "rcbf/walking/gait/gait_optimizer.hpp"
 
+#include "rcbf/core/input_error.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/gait/bezier.hpp"
 
@@ -48,31 +49,31 @@ std::string fmt(double v) {
 
 void GaitOptimizerSettings::validate() const {
   auto positive = [](double v, const char* name) {
-    if (!(v > 0.0)) throw std::invalid_argument(std::string("gait optimizer: ") + name + " must be > 0, got " + fmt(v));
+    if (!(v > 0.0)) throw rcbf::InputError(std::string("gait optimizer: ") + name + " must be > 0, got " + fmt(v));
   };
   positive(step_length, "step_length");
   if (speed) positive(*speed, "speed");
   if (degree < 4 || degree > kMaxBezierDegree)
-    throw std::invalid_argument("gait optimizer: degree must be in 4.." + std::to_string(kMaxBezierDegree) +
-                                ", got " + std::to_string(degree));
+    throw rcbf::InputError("gait optimizer: degree must be in 4.." + std::to_string(kMaxBezierDegree) +
+                           ", got " + std::to_string(degree));
   positive(torque_limit, "torque_limit");
-  if (!(min_normal_fraction >= 0.0)) throw std::invalid_argument("gait optimizer: min_normal_fraction must be >= 0");
+  if (!(min_normal_fraction >= 0.0)) throw rcbf::InputError("gait optimizer: min_normal_fraction must be >= 0");
   positive(friction, "friction");
   positive(clearance_mid, "clearance_mid");
-  if (!(clearance_floor >= 0.0)) throw std::invalid_argument("gait optimizer: clearance_floor must be >= 0");
+  if (!(clearance_floor >= 0.0)) throw rcbf::InputError("gait optimizer: clearance_floor must be >= 0");
   positive(descent_rate, "descent_rate");
   if (!(max_eigenvalue > 0.0 && max_eigenvalue < 1.0))
-    throw std::invalid_argument("gait optimizer: max_eigenvalue must be in (0, 1), got " + fmt(max_eigenvalue));
+    throw rcbf::InputError("gait optimizer: max_eigenvalue must be in (0, 1), got " + fmt(max_eigenvalue));
   positive(min_phase_velocity, "min_phase_velocity");
   ZeroDynamicsSettings{steps, samples}.validate();
   ZeroDynamicsSettings{final_steps, final_samples}.validate();
-  if (max_evaluations < 1) throw std::invalid_argument("gait optimizer: max_evaluations must be >= 1");
+  if (max_evaluations < 1) throw rcbf::InputError("gait optimizer: max_evaluations must be >= 1");
   positive(max_seconds, "max_seconds");
   positive(tolerance, "tolerance");
   if (initial && initial->size() != gaitParameterCount(degree))
-    throw std::invalid_argument("gait optimizer: initial guess must have " + std::to_string(gaitParameterCount(degree)) +
-                                " entries for degree " + std::to_string(degree) + ", got " +
-                                std::to_string(initial->size()));
+    throw rcbf::InputError("gait optimizer: initial guess must have " + std::to_string(gaitParameterCount(degree)) +
+                           " entries for degree " + std::to_string(degree) + ", got " +
+                           std::to_string(initial->size()));
 }
 
 Vec5 preImpactConfiguration(const Rabbit& rabbit, double L, double q1, double q41, double q42) {

@@ -1,6 +1,8 @@
 // The five-link biped tree from a model description and options.
 #include "rcbf/walking/robot/biped.hpp"
 
+#include "rcbf/core/input_error.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -47,24 +49,24 @@ void validate(const Description& d, const Options& o) {
       if (!(v > -1.0 && v < 1.0)) {
         msg << d.source << ": option link error " << LinkErrors::kNames[i] << "." << name
             << ": expected a relative error in (-1, 1), got " << v;
-        throw std::invalid_argument(msg.str());
+        throw rcbf::InputError(msg.str());
       }
     const double com = perturbed(*base[i], e).com;
     if (!(com >= 0.0 && com <= base[i]->length)) {
       msg << d.source << ": option link error " << LinkErrors::kNames[i] << ".com: the perturbed COM " << com
           << " m lies outside the link [0, " << base[i]->length << "] m";
-      throw std::invalid_argument(msg.str());
+      throw rcbf::InputError(msg.str());
     }
   }
   if (!(o.load_mass >= 0.0)) {
     msg << d.source << ": option load mass: expected >= 0 kg, got " << o.load_mass;
-    throw std::invalid_argument(msg.str());
+    throw rcbf::InputError(msg.str());
   }
   const double pos = o.loadPosition(d);
   if (!(pos >= 0.0 && pos <= d.torso.length)) {
     msg << d.source << ": option load position: expected in [0, " << d.torso.length << "] m along the torso, got "
         << pos;
-    throw std::invalid_argument(msg.str());
+    throw rcbf::InputError(msg.str());
   }
 }
 

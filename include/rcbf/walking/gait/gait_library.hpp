@@ -46,9 +46,9 @@ class GaitLibrary {
 // the unloaded model's library whatever the position. Stored as folders FOLDER/<cellName(m, d)>/rabbit_<L>.yaml.
 class GaitGrid {
  public:
-  // cells[i * positions.size() + j]. Throws std::invalid_argument on sizes, non-increasing axes or an empty cell.
+  // cells[i * positions.size() + j]. Throws rcbf::InputError on sizes, non-increasing axes or an empty cell.
   GaitGrid(std::vector<double> masses, std::vector<double> positions, std::vector<GaitLibrary> cells);
-  // Reads every cell's gait files (rabbit_*.yaml) from `folder`; throws std::invalid_argument naming a missing
+  // Reads every cell's gait files (rabbit_*.yaml) from `folder`; throws rcbf::InputError naming a missing
   // folder or a bad file.
   static GaitGrid load(const std::string& folder, std::vector<double> masses, std::vector<double> positions);
   // The folder name of a cell: "m0" for mass 0, else "m<mass>_d<position>" (shortest round-trip numbers).

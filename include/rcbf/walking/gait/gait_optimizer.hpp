@@ -42,7 +42,7 @@ struct GaitOptimizerSettings {
   double max_seconds = 240.0;
   double tolerance = 1e-6;              // constraint tolerance (scaled rows) and relative objective tolerance
   std::optional<Eigen::VectorXd> initial;  // decision vector to start from (else a built-in guess)
-  // Throws std::invalid_argument naming the field.
+  // Throws rcbf::InputError naming the field.
   void validate() const;
 };
 

@@ -69,7 +69,7 @@ struct Options {
   double loadPosition(const Description& d) const { return load_position.value_or(d.torso.com); }
 };
 
-// Checks the options against the description; throws std::invalid_argument naming the option
+// Checks the options against the description; throws rcbf::InputError naming the option
 // (load mass < 0, load position outside [0, torso length], a link error outside (-1, 1) or a perturbed COM
 // outside its link).
 void validate(const Description& d, const Options& o);
