@@ -82,8 +82,9 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
       o.record = true;
       const WalkResult rec = walker.walk(o);
       nlohmann::json j;
-      j["control_step_us"] = {{toString(ControllerKind::Nominal), medianControlStep(cfg, walker, rec, ControllerKind::Nominal)},
-                              {toString(ControllerKind::Robust), medianControlStep(cfg, walker, rec, ControllerKind::Robust)},
+      const ControllerKind nominal = ControllerKind::Nominal, robust = ControllerKind::Robust;
+      j["control_step_us"] = {{toString(nominal), medianControlStep(cfg, walker, rec, nominal)},
+                              {toString(robust), medianControlStep(cfg, walker, rec, robust)},
                               {"states", rec.trajectory.size()}};
       // Best of several passes (the machine may be shared): the same walk, no recording.
       o.record = false;

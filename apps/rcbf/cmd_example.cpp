@@ -1,5 +1,5 @@
-// `rcbf example NAME --controller nominal|robust-clf|robust --out DIR`: the small closed-loop examples of the control layer
-// (point mass behind a wall, adaptive cruise control). Writes trajectory.csv and summary.json.
+// `rcbf example NAME --controller nominal|robust-clf|robust --out DIR`: the small closed-loop examples of the control
+// layer (point mass behind a wall, adaptive cruise control). Writes trajectory.csv and summary.json.
 #include "command.hpp"
 #include "rcbf/examples/control.hpp"
 #include "rcbf/walking/experiment/controller_kind.hpp"

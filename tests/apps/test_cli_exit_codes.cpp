@@ -59,6 +59,7 @@ TEST(CliExitCodes, BadInputExitsTwoWithOneLineNamingTheField) {
   { std::ofstream(dir / "gamma.yaml") << "controller: {gamma_b: -1}\n"; }
   { std::ofstream(dir / "typo.yaml") << "controller: {epss: 0.1}\n"; }
   { std::ofstream(dir / "model.yaml") << "name: x\ngravity: fast\nlinks: {}\nactuators: {}\n"; }
+  { std::ofstream(dir / "key.yaml") << "? [1, 2]\n: 3\n"; }  // a key that is no string: yaml-cpp throws
   struct Case {
     std::string args, line;
   };
@@ -69,6 +70,8 @@ TEST(CliExitCodes, BadInputExitsTwoWithOneLineNamingTheField) {
       {"walk --config " + t + " --out " + dir.string(),
        "rcbf: " + t + ": controller.epss: unknown key (expected one of: "},
       {"model --model " + m, "rcbf: " + m + ": gravity: expected a number > 0 (m/s^2)\n"},
+      {"walk --config " + (dir / "key.yaml").string() + " --out " + dir.string(),
+       "rcbf: " + (dir / "key.yaml").string() + ": (yaml): yaml-cpp: error at line 1, column 3: bad conversion\n"},
       {"walk --controller fast --out " + dir.string(),
        "rcbf: controller: expected nominal, robust, clf, robust-clf or adaptive, got 'fast'\n"},
       {"example acc --controller adaptive --out " + dir.string(),

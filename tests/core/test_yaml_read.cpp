@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace rcbf::yaml {
@@ -48,6 +49,21 @@ TEST(YamlRead, NumberAgreesWithAsDouble) {
   EXPECT_FALSE(number(doc["e"]).has_value());
   EXPECT_FALSE(number(doc["f"]).has_value());
   EXPECT_FALSE(number(doc["missing"]).has_value());
+}
+
+TEST(YamlRead, GuardedTurnsOnlyYamlExceptionsIntoInputErrors) {
+  EXPECT_EQ(guarded("f.yaml", [] { return 7; }), 7);
+  const YAML::Node doc = YAML::Load("{a: [1, 2]}");
+  try {
+    guarded("f.yaml", [&] { return doc["a"].as<double>(); });
+    FAIL() << "no throw";
+  } catch (const rcbf::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("f.yaml: (yaml): yaml-cpp: error at line 1, column 5: bad conversion", 0),
+              0u)
+        << e.what();
+  }
+  // Anything else passes through unchanged (a bug stays a bug).
+  EXPECT_THROW(guarded("f.yaml", []() -> int { throw std::logic_error("x"); }), std::logic_error);
 }
 
 TEST(YamlRead, DescribeNamesWhatWasGiven) {

@@ -20,6 +20,17 @@ std::string join(const std::string& path, const std::string& key);
 // not a number, an absent node). Any number, also inf and nan: the caller checks finiteness and range.
 std::optional<double> number(const YAML::Node& node);
 
+// Returns read(); a yaml-cpp exception escaping it (a value of another type where the reader converts without a
+// check) becomes fail(source, "(yaml)", its message): bad file content is always an InputError, never a crash.
+template <class Read>
+auto guarded(const std::string& source, Read&& read) {
+  try {
+    return read();
+  } catch (const YAML::Exception& e) {
+    fail(source, "(yaml)", e.what());
+  }
+}
+
 // The node for a message: its scalar in quotes ('abc'), "a list of N", "a mapping", or "nothing" (null, absent).
 std::string describe(const YAML::Node& node);
 

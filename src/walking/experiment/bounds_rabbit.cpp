@@ -92,9 +92,7 @@ void writeBounds(YAML::Emitter& e, const control::UncertaintyBounds& b) {
   e << YAML::EndMap;
 }
 
-}  // namespace
-
-BoundsFile loadBoundsFile(const std::string& path) {
+BoundsFile readBoundsFile(const std::string& path) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -134,6 +132,12 @@ BoundsFile loadBoundsFile(const std::string& path) {
   if (root["version"]) f.version = root["version"].as<std::string>();
   if (root["qp_kernel"]) f.qp_kernel = root["qp_kernel"].as<std::string>();
   return f;
+}
+
+}  // namespace
+
+BoundsFile loadBoundsFile(const std::string& path) {
+  return yaml::guarded(path, [&] { return readBoundsFile(path); });
 }
 
 std::string boundsToYaml(const BoundsFile& f) {

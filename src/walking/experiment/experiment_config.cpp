@@ -300,9 +300,7 @@ void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& 
   }
 }
 
-}  // namespace
-
-ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
+ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& source) {
   ExperimentConfig cfg;
   cfg.source = source;
   YAML::Node root = withBase(parseYaml(yaml_text, source), source);
@@ -412,6 +410,12 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
   if (const auto n = root["plant"]) cfg.plant = parsePlantConfig(n, source);
   cfg.validate();
   return cfg;
+}
+
+}  // namespace
+
+ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
+  return yaml::guarded(source, [&] { return parseConfig(yaml_text, source); });
 }
 
 ExperimentConfig loadExperimentConfig(const std::string& path) {

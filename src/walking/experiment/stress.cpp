@@ -93,7 +93,8 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
   for (const auto& n : names) {  // every file first: a bad one stops the suite before any run
     const fs::path file = dir / (n + ".yaml");
     if (!fs::exists(file))
-      throw rcbf::InputError("--scenarios: no scenario '" + n + "' (" + (fs::path(settings.scenario_dir) / (n + ".yaml")).string() + " not found)");
+      throw rcbf::InputError("--scenarios: no scenario '" + n + "' (" +
+                             (fs::path(settings.scenario_dir) / (n + ".yaml")).string() + " not found)");
     ScenarioResult r;
     r.name = n;
     r.file = (fs::path(settings.scenario_dir) / (n + ".yaml")).string();

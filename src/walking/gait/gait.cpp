@@ -50,7 +50,9 @@ void validateGait(const Gait& gait, const std::string& source) {
                               ", theta_minus = " + std::to_string(gait.phase.theta_minus));
 }
 
-GaitFile parseGait(const std::string& text, const std::string& src) {
+namespace {
+
+GaitFile parseGaitFile(const std::string& text, const std::string& src) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -126,6 +128,12 @@ GaitFile parseGait(const std::string& text, const std::string& src) {
     for (const auto& kv : prov) f.provenance.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
   }
   return f;
+}
+
+}  // namespace
+
+GaitFile parseGait(const std::string& text, const std::string& src) {
+  return yaml::guarded(src, [&] { return parseGaitFile(text, src); });
 }
 
 GaitFile loadGait(const std::string& path) {

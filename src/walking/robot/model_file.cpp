@@ -75,11 +75,7 @@ struct Reader {
   }
 };
 
-}  // namespace
-
-std::string defaultModelPath() { return dataPath("models/rabbit.yaml"); }
-
-Description parseModel(const std::string& yaml_text, const std::string& source) {
+Description parseModelText(const std::string& yaml_text, const std::string& source) {
   const Reader r{source};
   YAML::Node root;
   try {
@@ -106,6 +102,14 @@ Description parseModel(const std::string& yaml_text, const std::string& source) 
   d.actuators.rotor_inertia =
       r.number(act, "actuators", "rotor_inertia", "a number >= 0 (kg m^2)", [](double x) { return x >= 0.0; });
   return d;
+}
+
+}  // namespace
+
+std::string defaultModelPath() { return dataPath("models/rabbit.yaml"); }
+
+Description parseModel(const std::string& yaml_text, const std::string& source) {
+  return yaml::guarded(source, [&] { return parseModelText(yaml_text, source); });
 }
 
 Description loadModel(const std::string& path) {

@@ -212,3 +212,30 @@ TEST(FootstepBarriers, RowMatchesTheDerivativeOfHAlongSimulatedMotion) {
     }
   }
 }
+
+// The row goes through the control layer's eq. (20) helper with the operations of the sum written out, in the
+// same order: bit-identical to  h = gamma_b g + g_dot  and
+// Lf_h = gamma_b g_dot + dg Jdot_dq - dg J Dinv_H + r_dot' d2g r_dot  (the code before the helper).
+TEST(FootstepBarriers, RowIsTheWrittenOutSumBitForBit) {
+  const Chain c;
+  const FootstepWindow win{0.45, 0.50};
+  for (const double gamma_b : {50.0, 800.0}) {
+    for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.9, -1.2, 0.5), Eigen::Vector3d(0.2, -0.3, 1.1)}) {
+      const Eigen::Vector3d dq(0.8, -0.4, 1.5);
+      const SwingFootState s = c.state(q, dq);
+      for (int which : {1, 2, 3}) {
+        const PositionBarrier g = which == 1   ? footstepG1(win, kShape, s.r)
+                                  : which == 2 ? footstepG2(win, kShape, s.r)
+                                               : footstepG3(win, kShape, s.r);
+        BarrierRow row;
+        relativeDegreeTwoRow(g, s, gamma_b, row);
+        const Eigen::Matrix<double, 1, Eigen::Dynamic, Eigen::RowMajor, 1, 16> dgJ = g.dg.transpose() * s.J;
+        const double g_dot = g.dg.dot(s.r_dot);
+        EXPECT_EQ(row.h, gamma_b * g.g + g_dot) << which;
+        EXPECT_EQ(row.Lf_h, gamma_b * g_dot + g.dg.dot(s.Jdot_dq) - dgJ.dot(s.Dinv_H.transpose()) +
+                                s.r_dot.dot(g.d2g * s.r_dot))
+            << which;
+      }
+    }
+  }
+}
