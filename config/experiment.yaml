@@ -42,10 +42,11 @@ failure:                # may be tightened, never loosened
   hip_height_min: 0.5   # m
   torso_angle_max: 0.8  # rad
   time_limit: 15        # s for the 10 steps (stall detector; the runs that succeed take 5-8 s)
+  slip_max: 0.005       # m, stance-foot slip in a step (plants without a pin: mujoco)
 simulation:
   control_period: 0.001 # s (1 kHz zero-order hold)
 plant:                  # docs/mujoco.md: the defaults and why they are physically reasonable
-  kind: rigid           # rigid (pinned foot, impact map: the paper's setting) or mujoco (not yet read by the walk)
+  kind: rigid           # rigid (pinned foot, impact map: the paper's setting) or mujoco (--plant overrides)
   timestep: 0.0005      # s, MuJoCo step (2 per control period)
   solver: newton        # newton, cg or pgs
   solver_iterations: 100
@@ -55,5 +56,6 @@ plant:                  # docs/mujoco.md: the defaults and why they are physical
   friction: 0.9         # rubber on dry stone (the criterion |F/N| <= 0.8 above is not this)
   solref: [0.005, 1.0]  # contact time constant (s), damping ratio
   solimp: [0.9, 0.95, 0.001, 0.5, 2]
+  impratio: 1           # friction impedance / normal impedance (MuJoCo's default)
   foot_radius: 0.02     # m
   touchdown_force: 15   # N, swing-foot normal force that is a touch-down (guard armed)

@@ -106,6 +106,19 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
       j["walk"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
                    {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time},
                    {"passes", passes}};
+      // The same walk on the MuJoCo plant (docs/mujoco.md), best of the same number of passes: the real-time factor
+      // of what was simulated (a walk that fails stops early; `steps` and `success` say how far it got).
+      o.plant = PlantKind::kMujoco;
+      WalkResult wm = walker.walk(o);
+      for (int p = 1; p < passes; ++p) {
+        const WalkResult again = walker.walk(o);
+        if (again.wall_time < wm.wall_time) wm = again;
+      }
+      j["walk_mujoco"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},
+                          {"steps", wm.landings.size()}, {"success", wm.success}, {"sim_time_s", wm.sim_time},
+                          {"wall_time_s", wm.wall_time}, {"realtime_factor", wm.sim_time / wm.wall_time},
+                          {"passes", passes}};
+      o.plant.reset();
       const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
       for (int jobs : {1, 2}) {
         std::filesystem::remove_all(dir);
