@@ -65,7 +65,8 @@ def fig_stick(tr, summary, out):
     if worst > 1e-6:
         print(f"plot_walk.py: warning: stick figure kinematics differ from the logged swing foot by {worst:.2e} m")
     ok = "success" if summary["success"] else "failure: " + summary["failure"]["reason"]
-    ax.set_title(f"{summary['controller']} controller, {load:g} kg load, seed {summary['seed']}: {ok}")
+    plant = summary.get("plant", "rigid")
+    ax.set_title(f"{summary['controller']} controller, {load:g} kg load, seed {summary['seed']}, {plant} plant: {ok}")
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("z (m)")
@@ -102,7 +103,7 @@ def fig_contact(tr, summary, out):
         axs[1].axhline(s * cfg["friction"], color="r", lw=0.8, ls="--")
     axs[1].set_ylabel("F / N")
     axs[1].set_xlabel("t (s)")
-    axs[0].set_title(f"contact force of the true plant (m = 32 kg), {summary['controller']}, "
+    axs[0].set_title(f"stance-foot contact force, {summary.get('plant', 'rigid')} plant (m = 32 kg), {summary['controller']}, "
                      f"{summary['load_kg']:g} kg")
     fig.tight_layout()
     fig.savefig(out, dpi=150)
