@@ -15,7 +15,7 @@ MujocoWalkPlant::MujocoWalkPlant(const PlantSetup& setup)
 void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
   // MuJoCo's contact pushes only at a penetration: a sphere put exactly on the ground carries nothing in the first
   // substep (a lift-off by the criteria). Put it at the depth where its normal force is the robot's weight m g
-  // (bisection on the depth over [0, 1 cm]; the depth is ~1e-5 m at the default contact).
+  // (bisection on the depth over [0, 1 cm]; at the default contact: 0.22 mm unloaded, 0.34 mm with 15 kg).
   const double weight = plant_.rabbit().totalMass() * plant_.rabbit().description().gravity;
   double lo = 0.0, hi = 0.01;
   for (int i = 0; i < 50; ++i) {
