@@ -150,6 +150,27 @@ TEST(CliPlant, BadPlantIsAOneLineErrorNamingTheFlag) {
   EXPECT_FALSE(fs::exists(dir / "trajectory.csv"));
 }
 
+// The config's side: a loosened slip limit and an unknown plant kind are refused with the key named, exit 2.
+TEST(CliPlant, LooseSlipLimitAndBadPlantKindInAConfigExitTwo) {
+  const fs::path dir = tempDir("bad_config");
+  fs::create_directories(dir);
+  { std::ofstream(dir / "slip.yaml") << "failure: {slip_max: 0.006}\n"; }
+  { std::ofstream(dir / "kind.yaml") << "plant: {kind: bullet}\n"; }
+  struct Case {
+    std::string args, needle;
+  };
+  for (const Case& c : std::vector<Case>{
+           {"walk --config " + (dir / "slip.yaml").string() + " --out " + dir.string(), "failure.slip_max"},
+           {"campaign --runs 2 --no-progress --config " + (dir / "slip.yaml").string() + " --out " + dir.string(),
+            "failure.slip_max"},
+           {"walk --config " + (dir / "kind.yaml").string() + " --out " + dir.string(), "plant.kind"}}) {
+    const Output o = runRcbf(c.args);
+    EXPECT_EQ(o.code, 2) << c.args << "\n" << o.text;
+    EXPECT_EQ(countLines(o.text), 1) << c.args << "\n" << o.text;
+    EXPECT_NE(o.text.find(c.needle), std::string::npos) << c.args << "\n" << o.text;
+  }
+}
+
 TEST(CliPlant, MujocoCampaignRecordsThePlantOfEveryRun) {
   const fs::path dir = tempDir("campaign_mujoco");
   const Output o =
