@@ -40,7 +40,8 @@ PlantStep MujocoWalkPlant::advance(const Vec4& u, double t_stop) {
     r.contact.normal_min = m.stance_normal_min;
     r.contact.ratio_max = m.stance_ratio_max;
     r.contact.lifted = m.stance_lost;
-    r.contact.swing_contact = m.swingFoot().contact_substeps > 0;
+    // The interval's swing foot: before a touch-down's switch, the landing foot.
+    r.contact.swing_contact = (m.touchdown ? m.stanceFoot() : m.swingFoot()).contact_substeps > 0;
     const double period = r.t - t0;
     if (m.touchdown) {
       Touchdown td;
