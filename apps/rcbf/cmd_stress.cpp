@@ -21,6 +21,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::StressSettings s;
     std::string scenarios;
+    std::string shard;
     std::string controllers = rcbf::cli::joinComma(rcbf::walking::StressSettings().controllers);
     bool no_plots = false;
   };
@@ -37,6 +38,9 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
   sub->add_option("--scenario-dir", args->s.scenario_dir, "folder of the scenario configs")->capture_default_str();
   sub->add_option("--controllers", args->controllers, "comma-separated, each " + rcbf::walking::controllerKindNames())
       ->capture_default_str();
+  sub->add_option("--shard", args->shard,
+                  "I/K: run only shard I of K (0-based) of every scenario's runs (the runs i with i mod K = I); join "
+                  "each scenario's shards with `rcbf campaign merge A/<scenario> B/<scenario> ... --out DIR`");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/<scenario>/runs.csv");
   sub->add_flag("--no-plots", args->no_plots, "skip the heatmap");
   sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bars");
@@ -45,6 +49,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
       using namespace rcbf::walking;
       args->s.controllers = split(args->controllers);
       args->s.scenarios = split(args->scenarios);
+      if (!args->shard.empty()) args->s.shard = parseShard(args->shard);
       const std::vector<ScenarioResult> results = runStress(args->s);
       bool complete = true;
       for (const auto& r : results) {

@@ -384,6 +384,13 @@ void bindCampaign(py::module_& m) {
   m.def("read_runs", &readRuns, py::arg("path"));
   m.def("to_run_record", &toRunRecord, py::arg("result"), py::arg("draw"));
 
+  py::class_<Shard>(m, "Shard")
+      .def(py::init<>())
+      .def_readwrite("index", &Shard::index)
+      .def_readwrite("count", &Shard::count)
+      .def("holds", &Shard::holds, py::arg("run"))
+      .def("__repr__", [](const Shard& s) { return "Shard(" + toString(s) + ")"; });
+  m.def("parse_shard", &parseShard, py::arg("text"), "\"I/K\" (0-based) -> Shard");
   py::class_<CampaignSettings>(m, "CampaignSettings")
       .def(py::init<>())
       .def_readwrite("runs", &CampaignSettings::runs)
@@ -394,6 +401,7 @@ void bindCampaign(py::module_& m) {
       .def_readwrite("resume", &CampaignSettings::resume)
       .def_readwrite("stop_after", &CampaignSettings::stop_after)
       .def_readwrite("progress", &CampaignSettings::progress)
+      .def_readwrite("shard", &CampaignSettings::shard)
       .def("validate", &CampaignSettings::validate);
   py::class_<ControllerSummary>(m, "ControllerSummary")
       .def_readonly("runs", &ControllerSummary::runs)
@@ -411,6 +419,8 @@ void bindCampaign(py::module_& m) {
         return runCampaign(s, c, walkWorkers(c));
       }, py::arg("settings"), py::arg("config"), py::call_guard<py::gil_scoped_release>(),
       "the paper's campaign with Walker workers: writes OUT/runs.csv and OUT/summary.json");
+  m.def("merge_campaigns", &mergeCampaigns, py::arg("shard_dirs"), py::arg("out_dir"),
+        "joins the finished shards of one campaign into out_dir as the unsharded campaign (rcbf campaign merge)");
 }
 
 }  // namespace

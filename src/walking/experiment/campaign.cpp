@@ -1,6 +1,8 @@
 // The stepping-stone campaign: draws, worker threads, runs.csv, resume and summary.json.
 #include "rcbf/walking/experiment/campaign.hpp"
 
+#include "campaign_files.hpp"
+
 #include "rcbf/core/input_error.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
@@ -57,11 +59,7 @@ std::string num(double v) {
   return b;
 }
 
-std::string header() {
-  std::string h;
-  for (const auto& c : runColumns()) h += (h.empty() ? "" : ",") + c;
-  return h;
-}
+std::string header() { return detail::runsHeader(); }
 
 double toDouble(const std::string& s, const std::string& source, const char* col) {
   try {
@@ -159,8 +157,77 @@ std::vector<RunRecord> readRuns(const std::string& path) {
   return out;
 }
 
+namespace detail {
+
+std::string runsHeader() {
+  std::string h;
+  for (const auto& c : runColumns()) h += (h.empty() ? "" : ",") + c;
+  return h;
+}
+
+nlohmann::json campaignIdentity(std::uint64_t seed, int runs, const std::vector<std::string>& controllers,
+                                nlohmann::json config, const Shard& shard) {
+  nlohmann::json j;
+  j["seed"] = seed;
+  j["runs"] = runs;
+  j["controllers"] = controllers;
+  config.erase("source");
+  j["config"] = std::move(config);
+  if (!shard.whole()) j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  return j;
+}
+
+nlohmann::json summaryJson(const std::string& version, const std::string& qp_kernel, std::uint64_t seed, int runs,
+                           const nlohmann::json& config, const Shard& shard,
+                           const std::map<std::string, ControllerSummary>& controllers) {
+  nlohmann::json j;
+  j["version"] = version;
+  j["qp_kernel"] = qp_kernel;
+  j["seed"] = seed;
+  j["runs"] = runs;
+  j["config"] = config;
+  if (!shard.whole()) j["shard"] = {{"index", shard.index}, {"count", shard.count}};
+  for (const auto& [name, c] : controllers) {
+    auto& o = j["controllers"][name];
+    o["runs"] = c.runs;
+    o["successes"] = c.successes;
+    o["success_rate"] = c.success_rate;
+    const Interval w = wilsonInterval(c.successes, c.runs);
+    o["wilson95"] = {w.lo, w.hi};
+    o["failures"] = nlohmann::json::object();
+    for (const auto& [reason, n] : c.failures) o["failures"][reason] = n;
+  }
+  return j;
+}
+
+}  // namespace detail
+
+Shard parseShard(const std::string& text) {
+  const auto bad = [&] {
+    return rcbf::InputError("--shard: expected I/K with integers 0 <= I < K (0-based), got '" + text + "'");
+  };
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) throw bad();
+  const auto integer = [&](const std::string& s) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos) throw bad();
+    return std::stoi(s);
+  };
+  Shard sh;
+  sh.index = integer(text.substr(0, slash));
+  sh.count = integer(text.substr(slash + 1));
+  if (sh.count < 1 || sh.index >= sh.count) throw bad();
+  return sh;
+}
+
+std::string toString(const Shard& shard) { return std::to_string(shard.index) + "/" + std::to_string(shard.count); }
+
 void CampaignSettings::validate() const {
   if (runs < 1 || runs > 100000) throw rcbf::InputError("--runs: expected 1..100000, got " + std::to_string(runs));
+  if (shard.count < 1 || shard.index < 0 || shard.index >= shard.count)
+    throw rcbf::InputError("--shard: expected I/K with integers 0 <= I < K (0-based), got " + toString(shard));
+  if (shard.count > runs)
+    throw rcbf::InputError("--shard: expected at most --runs (" + std::to_string(runs) + ") shards, got " +
+                           toString(shard));
   if (jobs < 1 || jobs > 256) throw rcbf::InputError("--jobs: expected 1..256, got " + std::to_string(jobs));
   if (controllers.empty()) throw rcbf::InputError("--controllers: expected at least one controller");
   std::set<std::string> seen;
@@ -217,14 +284,8 @@ std::vector<RunRecord> recoverRuns(const fs::path& path) {
 }
 
 std::string campaignIdentity(const CampaignSettings& s, const ExperimentConfig& config) {
-  nlohmann::json j;
-  j["seed"] = s.seed;
-  j["runs"] = s.runs;
-  j["controllers"] = s.controllers;
-  nlohmann::json cfg = nlohmann::json::parse(toJson(config));
-  cfg.erase("source");
-  j["config"] = cfg;
-  return j.dump(2);
+  return detail::campaignIdentity(s.seed, s.runs, s.controllers, nlohmann::json::parse(toJson(config)), s.shard)
+      .dump(2);
 }
 
 // On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
@@ -262,7 +323,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
       std::string prev((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (prev != identity)
         throw rcbf::InputError(id_path.string() +
-                               ": --resume with a different seed, run count, controller list or config");
+                               ": --resume with a different seed, run count, controller list, shard or config");
     }
     done = recoverRuns(runs_path);
   } else {
@@ -274,11 +335,12 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
     out << identity;
   }
 
-  // Work items: every (run, controller) pair not yet in runs.csv, in run-major order.
+  // Work items: every (run, controller) pair of the shard not yet in runs.csv, in run-major order.
   std::set<std::pair<int, std::string>> have;
   for (const auto& r : done) have.insert({r.run, r.controller});
   std::vector<std::pair<RunDraw, std::string>> todo;
   for (int i = 0; i < settings.runs; ++i) {
+    if (!settings.shard.holds(i)) continue;
     const RunDraw d = drawRun(settings.seed, i, config);
     for (const auto& c : settings.controllers)
       if (!have.count({i, c})) todo.push_back({d, c});
@@ -290,7 +352,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   if (!file) throw rcbf::InputError(runs_path.string() + ": cannot open for appending");
   std::vector<RunRecord> records = done;
   auto live = summarise(done);
-  const int total = settings.runs * static_cast<int>(settings.controllers.size());
+  const int total = settings.shard.runs(settings.runs) * static_cast<int>(settings.controllers.size());
   std::atomic<int> next{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
@@ -341,22 +403,10 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   if (result.complete) {
-    nlohmann::json j;
-    j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
-    j["qp_kernel"] = qp::toString(qp::autoKernel());
-    j["seed"] = settings.seed;
-    j["runs"] = settings.runs;
-    j["config"] = nlohmann::json::parse(toJson(config));
-    for (const auto& [name, c] : result.controllers) {
-      auto& o = j["controllers"][name];
-      o["runs"] = c.runs;
-      o["successes"] = c.successes;
-      o["success_rate"] = c.success_rate;
-      const Interval w = wilsonInterval(c.successes, c.runs);
-      o["wilson95"] = {w.lo, w.hi};
-      o["failures"] = nlohmann::json::object();
-      for (const auto& [reason, n] : c.failures) o["failures"][reason] = n;
-    }
+    const nlohmann::json j =
+        detail::summaryJson(std::string(kVersion) + " (" + kGitDescribe + ")", qp::toString(qp::autoKernel()),
+                            settings.seed, settings.runs, nlohmann::json::parse(toJson(config)), settings.shard,
+                            result.controllers);
     std::ofstream out(dir / "summary.json", std::ios::trunc);
     out << j.dump(2) << '\n';
   }

@@ -47,8 +47,10 @@ void StressSettings::validate() const {
     if (!seen.insert(s).second) throw rcbf::InputError("--scenarios: '" + s + "' given twice");
   }
   CampaignSettings c;
+  c.runs = runs;
   c.controllers = controllers;
   c.out_dir = out_dir;
+  c.shard = shard;
   c.validate();
 }
 
@@ -116,6 +118,7 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
     c.out_dir = (fs::path(settings.out_dir) / r.name).string();
     c.resume = settings.resume;
     c.progress = settings.progress;
+    c.shard = settings.shard;
     r.campaign = runCampaign(c, r.config, walkWorkers(r.config));
   }
   const bool complete =
@@ -133,6 +136,7 @@ std::string stressJson(const StressSettings& settings, const std::vector<Scenari
   j["qp_kernel"] = qp::toString(qp::autoKernel());
   j["seed"] = settings.seed;
   j["runs"] = settings.runs;
+  if (!settings.shard.whole()) j["shard"] = {{"index", settings.shard.index}, {"count", settings.shard.count}};
   j["controllers"] = settings.controllers;
   j["scenario_dir"] = settings.scenario_dir;
   j["order"] = nlohmann::json::array();
@@ -162,7 +166,11 @@ std::string stressJson(const StressSettings& settings, const std::vector<Scenari
 std::string stressMarkdown(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
   std::ostringstream m;
   m << "# Stress suite\n\n"
-    << settings.runs << " runs per scenario, seed " << settings.seed << ", rcbf " << kVersion << " (" << kGitDescribe
+    << settings.runs << " runs per scenario"
+    << (settings.shard.whole() ? std::string() : " (of them shard " + toString(settings.shard) + ": the runs i with i mod " +
+                                                     std::to_string(settings.shard.count) + " = " +
+                                                     std::to_string(settings.shard.index) + ")")
+    << ", seed " << settings.seed << ", rcbf " << kVersion << " (" << kGitDescribe
     << "). Success rate with its 95 % Wilson interval; failure reasons by count.\n\n"
     << "| scenario | uncertainty set | bounds | controller | success | 95 % interval | failures |\n"
     << "|---|---|---|---|---|---|---|\n";

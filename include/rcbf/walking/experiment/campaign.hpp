@@ -1,7 +1,9 @@
 #pragma once
 // The paper's 100-run experiment (section V): per run a random (load, terrain) draw from the campaign seed, every
 // chosen controller on the same draw, J worker threads, each finished run appended to DIR/runs.csv at once,
-// --resume, and DIR/summary.json. Results depend only on the seed and the config, never on J.
+// --resume, and DIR/summary.json. Results depend only on the seed and the config, never on J. A campaign can be
+// split into K shards (`--shard I/K`, one folder each, e.g. the tasks of a cluster job array) and the shards joined
+// again (mergeCampaigns): the merged folder equals the unsharded campaign's.
 #include "rcbf/walking/experiment/controller_kind.hpp"
 #include "rcbf/walking/experiment/experiment_config.hpp"
 #include "rcbf/walking/robot/biped.hpp"
@@ -76,6 +78,20 @@ class RunWorker {
 };
 using WorkerFactory = std::function<std::unique_ptr<RunWorker>()>;
 
+// A slice of a campaign's runs (`--shard I/K`, 0-based like Slurm's SLURM_ARRAY_TASK_ID): shard I of K holds the
+// runs i with i mod K = I (round robin: every shard gets the same mix of draws, so the same work on average, and
+// run i keeps its draw drawRun(seed, i), so the shards' union is the unsharded campaign). K = 1: the whole campaign.
+struct Shard {
+  int index = 0;
+  int count = 1;
+  bool holds(int run) const { return run % count == index; }
+  int runs(int total) const { return total / count + (index < total % count ? 1 : 0); }  // runs of 0..total-1 held
+  bool whole() const { return count == 1; }
+};
+// "I/K" with integers 0 <= I < K; rcbf::InputError naming --shard otherwise. toString is the inverse.
+Shard parseShard(const std::string& text);
+std::string toString(const Shard& shard);
+
 struct CampaignSettings {
   int runs = 100;
   std::uint64_t seed = 1;
@@ -85,7 +101,8 @@ struct CampaignSettings {
   bool resume = false;     // skip (run, controller) pairs already in runs.csv
   int stop_after = -1;     // test hook: stop after this many new records (>= 0), leaving the campaign unfinished
   bool progress = true;    // progress bar on stderr
-  void validate() const;   // rcbf::InputError naming the field
+  Shard shard;             // run only this slice of the runs (campaign.json and summary.json record it)
+  void validate() const;   // rcbf::InputError naming the field (--shard: 0 <= I < K <= runs)
 };
 
 struct ControllerSummary {
@@ -99,17 +116,29 @@ struct CampaignResult {
   std::vector<RunRecord> records;  // all records of runs.csv, sorted by (run, controller)
   std::map<std::string, ControllerSummary> controllers;
   int new_records = 0;             // records computed by this invocation
-  bool complete = false;           // every (run, controller) pair is in runs.csv
+  bool complete = false;           // every (run, controller) pair of the shard is in runs.csv
   double wall_time = 0.0;          // s
 };
 
 // Summaries per controller of a set of records.
 std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records);
 
-// Runs the campaign: writes DIR/runs.csv (appended record by record, flushed, one writer under a mutex) and,
-// when complete, DIR/summary.json (controllers.<name>.success_rate, successes, failures by reason, seed, runs,
-// config, version). Without resume an existing runs.csv is replaced.
+// Runs the campaign (or its shard): writes DIR/campaign.json (what --resume and merge check: seed, runs,
+// controllers, config without its file name, and the shard unless whole), DIR/runs.csv (appended record by
+// record, flushed, one writer under a mutex) and, when complete, DIR/summary.json (controllers.<name>.runs,
+// successes, success_rate, wilson95 = [lo, hi] (wilson.hpp, 95 %), failures by reason; seed, runs, config, version,
+// qp_kernel, and the shard unless whole). Without resume an existing runs.csv is replaced.
 CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
                            const WorkerFactory& factory);
+
+// Joins the complete shards of one campaign (folders written by runCampaign) into out_dir, as the unsharded
+// campaign would have written it: runs.csv sorted by (run, controller), campaign.json and summary.json (the
+// shards' version and qp_kernel). Checks first, each failure one rcbf::InputError line naming the folder: every
+// folder a finished campaign (campaign.json, runs.csv, summary.json); one campaign (seed, runs, controllers,
+// config including its plant, version, qp_kernel: "foreign shard"); no shard given twice and no run in two
+// folders ("overlap"); every (run, controller) present ("gap", naming the missing shard); each record in its
+// shard's slice with its draw's seed. out_dir must not be one of the shards. Returns the merged records and
+// summaries (new_records 0).
+CampaignResult mergeCampaigns(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 
 }  // namespace rcbf::walking

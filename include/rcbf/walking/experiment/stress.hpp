@@ -25,6 +25,7 @@ struct StressSettings {
   std::string out_dir;
   bool resume = false;
   bool progress = true;
+  Shard shard;  // run only this slice of every scenario's runs (campaign.hpp); join DIR/<scenario> with mergeCampaigns
   void validate() const;  // rcbf::InputError naming the flag
 };
 
