@@ -108,3 +108,29 @@ TEST(CliShards, BadShardValuesExitTwoNamingTheFlag) {
   EXPECT_EQ(n.code, 2) << n.text;
   EXPECT_FALSE(fs::exists(dir / "runs.csv"));
 }
+
+// `rcbf stress --shard I/K` shards every scenario; each scenario's shards merge into its unsharded folder.
+TEST(CliShards, StressShardsMergePerScenario) {
+  const fs::path sc = tempDir("scenarios"), whole = tempDir("stress_whole");
+  fs::create_directories(sc);
+  std::ofstream(sc / "paper.yaml") << "base: config/experiment.yaml\nterrain: {stones: 3}\n";
+  const std::string args = "stress --runs 4 --seed 2 --controllers nominal,robust --jobs 2 --no-plots --no-progress "
+                           "--scenario-dir " + sc.string();
+  ASSERT_EQ(runRcbf(args + " --out " + whole.string()).code, 0);
+  std::vector<fs::path> part;
+  for (int i = 0; i < 2; ++i) {
+    part.push_back(tempDir("stress_s" + std::to_string(i)));
+    const Output o = runRcbf(args + " --shard " + std::to_string(i) + "/2 --out " + part.back().string());
+    ASSERT_EQ(o.code, 0) << o.text;
+    const auto j = readJson(part.back() / "stress.json");
+    EXPECT_EQ(j["shard"], nlohmann::json({{"index", i}, {"count", 2}}));
+    EXPECT_EQ(j["scenarios"]["paper"]["controllers"]["robust"]["runs"].get<int>(), 2);
+  }
+  const fs::path merged = tempDir("stress_merged");
+  const Output m = runRcbf("campaign merge " + (part[0] / "paper").string() + " " + (part[1] / "paper").string() +
+                           " --no-plots --out " + merged.string());
+  ASSERT_EQ(m.code, 0) << m.text;
+  EXPECT_EQ(sortedLines(merged / "runs.csv"), sortedLines(whole / "paper" / "runs.csv"));
+  EXPECT_EQ(readJson(merged / "summary.json")["controllers"], readJson(whole / "paper" / "summary.json")["controllers"]);
+  EXPECT_EQ(sortedLines(merged / "runs.csv").size(), 1u + 8u);
+}
