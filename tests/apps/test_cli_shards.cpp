@@ -51,7 +51,7 @@ TEST(CliShards, ThreeShardsMergedEqualTheWholeAndMergeRefusesBadSets) {
   ASSERT_EQ(w.code, 0) << w.text;
   std::vector<fs::path> shard;
   for (int i = 0; i < 3; ++i) {
-    shard.push_back(tempDir("s" + std::to_string(i)));
+    shard.push_back(tempDir(std::string("s").append(std::to_string(i))));
     const Output o = runRcbf(kCampaign + " --shard " + std::to_string(i) + "/3 --out " + shard.back().string());
     ASSERT_EQ(o.code, 0) << o.text;
     EXPECT_NE(o.text.find("campaign shard " + std::to_string(i) + "/3: 2 new runs"), std::string::npos) << o.text;
