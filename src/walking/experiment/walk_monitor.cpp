@@ -67,15 +67,10 @@ FootstepValues WalkMonitor::footstep(const Vec10& x) {
   return v;
 }
 
-bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact) {
-  if (failure_) return false;
+// The stance-phase contact criteria of one held interval: lift-off, N, |F/N|, slip (in this order).
+bool WalkMonitor::checkContact(double t, int step, const ContactInterval& contact) {
   auto& e = extremes_;
-  ++e.samples;
-  const int step = stepsDone();
   const FailureCriteria& c = config_.failure;
-  last_contact_ = contact;
-  e.max_abs_u = std::max(e.max_abs_u, u.cwiseAbs().maxCoeff());
-  if (!contact.in_impact) {
   if (contact.lifted) {
     const double n_ratio = contact.normal_min / mg_;
     e.min_normal_ratio = std::min(e.min_normal_ratio, n_ratio);
@@ -104,7 +99,18 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
           fmt("stance-foot slip %.4g m > %.4g m", slip, c.slip_max)});
     return false;
   }
-  }
+  return true;
+}
+
+bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact) {
+  if (failure_) return false;
+  auto& e = extremes_;
+  ++e.samples;
+  const int step = stepsDone();
+  const FailureCriteria& c = config_.failure;
+  last_contact_ = contact;
+  e.max_abs_u = std::max(e.max_abs_u, u.cwiseAbs().maxCoeff());
+  if (!contact.in_impact && !checkContact(t, step, contact)) return false;
   const Points p = points(kinematics_, ws_, x.head<kNq>());
   e.min_hip_height = std::min(e.min_hip_height, p.hip.y());
   e.max_abs_torso = std::max(e.max_abs_torso, std::abs(x[kQ1]));

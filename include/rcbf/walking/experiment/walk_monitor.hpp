@@ -111,6 +111,7 @@ class WalkMonitor {
   const ContactInterval& lastContact() const { return last_contact_; }
 
  private:
+  bool checkContact(double t, int step, const ContactInterval& contact);
   const Rabbit& kinematics_;
   RabbitWorkspace ws_;
   const Terrain& terrain_;
