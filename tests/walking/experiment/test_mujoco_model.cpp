@@ -85,6 +85,17 @@ TEST(MujocoModel, MassMatrixAndBiasAreOursWithRotorInertia) {
   compareDynamics(o);
 }
 
+// A true plant of the uncertainty set: different errors on every link, so the two legs differ (MuJoCo's legs are
+// fixed: leg 1 carries femur_1 / tibia_1's errors, as the floating tree does).
+TEST(MujocoModel, MassMatrixAndBiasAreOursWithLinkErrors) {
+  walking::Options o;
+  o.load_mass = 10.0;
+  const double e[5][3] = {{0.08, -0.05, 0.03}, {-0.1, 0.07, -0.04}, {0.06, 0.1, 0.05}, {0.09, -0.08, -0.06},
+                          {-0.07, 0.04, 0.08}};
+  for (int i = 0; i < 5; ++i) o.link_errors.links[static_cast<std::size_t>(i)] = {e[i][0], e[i][1], e[i][2]};
+  compareDynamics(o);
+}
+
 TEST(MujocoModel, CarriesTheSettings) {
   MujocoSettings s;
   s.timestep = 0.00025;
