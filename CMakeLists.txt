@@ -22,6 +22,8 @@ find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(ALGLIB REQUIRED)
+# OpenMPI (Debian's libopenmpi-dev): `mpirun -np K rcbf campaign` (apps/rcbf/mpi_campaign.hpp, docs/cluster.md).
+find_package(MPI REQUIRED COMPONENTS CXX)
 
 # Version recorded in every result file: the project version (configure time) and the git revision (every build).
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rcbf/version.hpp @ONLY)

@@ -5,6 +5,8 @@ pkgs=(build-essential cmake git pkg-config
       libeigen3-dev libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libnlopt-dev
       libmujoco-dev libqhull-dev libalglib-dev pybind11-dev python3-dev python3-numpy python3-matplotlib
+      # OpenMPI: `mpirun -np K rcbf campaign` (docs/cluster.md).
+      libopenmpi-dev openmpi-bin
       # MuJoCo's CMake config calls find_dependency(OpenGL); --no-install-recommends does not bring these.
       libgl-dev libglx-dev libopengl-dev)
 missing=()

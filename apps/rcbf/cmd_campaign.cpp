@@ -1,6 +1,8 @@
 // `rcbf campaign`: the paper's 100-run experiment (section V), nominal vs robust on the same random draws;
-// `--shard I/K` runs one slice of it, `rcbf campaign merge` joins the slices (campaign.hpp).
+// `--shard I/K` runs one slice of it, `rcbf campaign merge` joins the slices (campaign.hpp); under
+// `mpirun -np K` the runs are spread over K ranks (mpi_campaign.hpp).
 #include "command.hpp"
+#include "mpi_campaign.hpp"
 #include "plots.hpp"
 
 #include "rcbf/core/data_root.hpp"
@@ -28,7 +30,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
                                              "every chosen controller on each");
   sub->add_option("--runs", args->s.runs, "number of random draws")->capture_default_str();
   sub->add_option("--seed", args->s.seed, "campaign seed")->capture_default_str();
-  sub->add_option("--jobs,-j", args->s.jobs, "worker threads")->capture_default_str();
+  sub->add_option("--jobs,-j", args->s.jobs, "worker threads (of each MPI rank under mpirun)")->capture_default_str();
   sub->add_option("--out", args->s.out_dir, "output directory (required)");
   sub->add_option("--controllers", args->controllers, "comma-separated, each " + rcbf::walking::controllerKindNames())
       ->capture_default_str();
@@ -72,11 +74,20 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
       std::string c;
       while (std::getline(ss, c, ',')) args->s.controllers.push_back(c);
       if (!args->shard.empty()) args->s.shard = parseShard(args->shard);
+      rcbf::cli::MpiJob mpi;  // one rank without mpirun
       args->s.validate();
       ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       if (!args->plant.empty()) cfg.plant.kind = rcbf::cli::plantKindArgument(args->plant);
-      const CampaignResult r = runCampaign(args->s, cfg, walkWorkers(cfg));
+      if (mpi.rank() > 0) {  // a worker rank: runs what rank 0 hands out, writes nothing
+        rcbf::cli::mpiWorker(mpi, args->s.jobs, walkWorkers(cfg), args->s.seed, cfg);
+        return rcbf::cli::kExitOk;
+      }
+      std::vector<int> ran_by_rank;
+      const CampaignResult r =
+          mpi.size() > 1 ? runCampaign(args->s, cfg, walkWorkers(cfg),
+                                       rcbf::cli::mpiCoordinator(mpi, args->s.jobs, walkWorkers(cfg), ran_by_rank))
+                         : runCampaign(args->s, cfg, walkWorkers(cfg));
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate
                   << " %)";
@@ -85,7 +96,13 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
       }
       std::cout << "campaign" << (args->s.shard.whole() ? "" : " shard " + toString(args->s.shard)) << ": "
                 << r.new_records << " new runs in " << r.wall_time << " s"
+                << (mpi.size() > 1 ? " on " + std::to_string(mpi.size()) + " MPI ranks" : std::string())
                 << (r.complete ? "" : " (incomplete: rerun with --resume)") << "\n";
+      if (mpi.size() > 1) {
+        std::cout << "MPI ranks, new runs each:";
+        for (std::size_t k = 0; k < ran_by_rank.size(); ++k) std::cout << " " << k << ": " << ran_by_rank[k];
+        std::cout << "\n";
+      }
       if (r.complete && !args->no_plots) rcbf::cli::runPlot("plot_campaign.py", {args->s.out_dir});
       return rcbf::cli::kExitOk;
     };

@@ -306,8 +306,33 @@ void progressBar(int done, int total, const std::map<std::string, ControllerSumm
 
 }  // namespace
 
+void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue) {
+  std::mutex mutex;
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  auto worker = [&] {
+    try {
+      std::unique_ptr<RunWorker> w = factory();
+      while (!stop) {
+        std::optional<WorkItem> item = queue.next();
+        if (!item) break;
+        const RunRecord r = w->run(item->draw, item->controller);
+        if (stop || !queue.deliver(r)) break;
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+}
+
 CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
-                           const WorkerFactory& factory) {
+                           const WorkerFactory& factory, const CampaignExecutor& executor) {
   settings.validate();
   config.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -338,7 +363,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   // Work items: every (run, controller) pair of the shard not yet in runs.csv, in run-major order.
   std::set<std::pair<int, std::string>> have;
   for (const auto& r : done) have.insert({r.run, r.controller});
-  std::vector<std::pair<RunDraw, std::string>> todo;
+  std::vector<WorkItem> todo;
   for (int i = 0; i < settings.runs; ++i) {
     if (!settings.shard.holds(i)) continue;
     const RunDraw d = drawRun(settings.seed, i, config);
@@ -353,44 +378,42 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   std::vector<RunRecord> records = done;
   auto live = summarise(done);
   const int total = settings.shard.runs(settings.runs) * static_cast<int>(settings.controllers.size());
-  std::atomic<int> next{0};
-  std::atomic<bool> stop{false};
-  std::exception_ptr error;
+  std::size_t next = 0;
+  bool stop = false;
   int new_records = 0;
 
-  auto worker = [&] {
-    try {
-      std::unique_ptr<RunWorker> w = factory();
-      while (!stop) {
-        const int k = next.fetch_add(1);
-        if (k >= static_cast<int>(todo.size())) break;
-        RunRecord r = w->run(todo[k].first, todo[k].second);
-        std::lock_guard<std::mutex> lock(mutex);
-        if (stop) break;
-        std::fprintf(file, "%s\n", formatRunLine(r).c_str());
-        std::fflush(file);
-        records.push_back(r);
-        auto& c = live[r.controller];
-        ++c.runs;
-        c.successes += r.success ? 1 : 0;
-        ++new_records;
-        if (settings.progress)
-          progressBar(static_cast<int>(records.size()), total, live,
-                      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        if (settings.stop_after >= 0 && new_records >= settings.stop_after) stop = true;
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      stop = true;
-    }
+  WorkQueue queue;
+  queue.next = [&]() -> std::optional<WorkItem> {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (stop || next >= todo.size()) return std::nullopt;
+    return todo[next++];
   };
-  std::vector<std::thread> threads;
-  const int jobs = std::min<int>(settings.jobs, std::max<int>(1, static_cast<int>(todo.size())));
-  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
+  queue.deliver = [&](const RunRecord& r) {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (stop) return false;
+    std::fprintf(file, "%s\n", formatRunLine(r).c_str());
+    std::fflush(file);
+    records.push_back(r);
+    auto& c = live[r.controller];
+    ++c.runs;
+    c.successes += r.success ? 1 : 0;
+    ++new_records;
+    if (settings.progress)
+      progressBar(static_cast<int>(records.size()), total, live,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    if (settings.stop_after >= 0 && new_records >= settings.stop_after) stop = true;
+    return !stop;
+  };
+  try {
+    if (executor)
+      executor(queue);
+    else
+      runOnThreads(std::min<int>(settings.jobs, std::max<int>(1, static_cast<int>(todo.size()))), factory, queue);
+  } catch (...) {
+    std::fclose(file);
+    throw;
+  }
   std::fclose(file);
-  if (error) std::rethrow_exception(error);
 
   std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) {
     return a.run != b.run ? a.run < b.run : a.controller < b.controller;

@@ -123,13 +123,33 @@ struct CampaignResult {
 // Summaries per controller of a set of records.
 std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records);
 
+// One work item of a campaign: one controller on one draw.
+struct WorkItem {
+  RunDraw draw;
+  std::string controller;
+};
+// A campaign's pending items and the sink of their records, both thread-safe: next() hands out the next pending
+// item (none when all are handed out or the campaign stops), deliver(record) appends a finished record to runs.csv
+// (flushed) and the progress, and returns false when the campaign stops (the stop_after hook).
+struct WorkQueue {
+  std::function<std::optional<WorkItem>()> next;
+  std::function<bool(const RunRecord&)> deliver;
+};
+// How a campaign's items are run. The default (empty): runOnThreads(settings.jobs, ...) in this process; an MPI job's
+// rank 0 also hands items to the other ranks on request (apps/rcbf/mpi_campaign.hpp, docs/cluster.md).
+using CampaignExecutor = std::function<void(const WorkQueue& queue)>;
+// `jobs` threads, each with its own worker from `factory`, take items from queue.next until none is left and deliver
+// each record; the first exception of a thread stops the others and is rethrown after all joined.
+void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue);
+
 // Runs the campaign (or its shard): writes DIR/campaign.json (what --resume and merge check: seed, runs,
 // controllers, config without its file name, and the shard unless whole), DIR/runs.csv (appended record by
 // record, flushed, one writer under a mutex) and, when complete, DIR/summary.json (controllers.<name>.runs,
 // successes, success_rate, wilson95 = [lo, hi] (wilson.hpp, 95 %), failures by reason; seed, runs, config, version,
 // qp_kernel, and the shard unless whole). Without resume an existing runs.csv is replaced.
+// The records do not depend on the executor (a record depends only on the seed, the run index and the config).
 CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
-                           const WorkerFactory& factory);
+                           const WorkerFactory& factory, const CampaignExecutor& executor = {});
 
 // Joins the complete shards of one campaign (folders written by runCampaign) into out_dir, as the unsharded
 // campaign would have written it: runs.csv sorted by (run, controller), campaign.json and summary.json (the
