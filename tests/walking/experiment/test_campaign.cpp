@@ -1,6 +1,7 @@
 // Campaign machinery with a cheap deterministic worker: draws, J-independence, resume, partial-line recovery,
 // summary counts. (The real walking pipeline is exercised by tests/apps/test_cli_campaign.cpp.)
 #include "../../common/data_root.hpp"
+#include "../../common/fake_worker.hpp"
 #include "../../common/files.hpp"
 #include "rcbf/walking/experiment/campaign.hpp"
 
@@ -17,27 +18,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A stand-in for a walk: the outcome is a fixed function of the draw, the thread it runs on does not matter.
-class FakeWorker : public RunWorker {
- public:
-  RunRecord run(const RunDraw& d, const std::string& controller) override {
-    RunRecord r;
-    r.run = d.index;
-    r.seed = d.seed;
-    r.load = d.load;
-    r.mean_step = makeTerrain({}, d.seed).meanStepLength();
-    r.controller = controller;
-    r.success = controller == "robust" ? d.load < 14.0 : d.load < 6.0;
-    r.reason = r.success ? "none" : (controller == "robust" ? "friction" : "outside_stone");
-    r.min_h1 = d.load * 0.1;
-    r.sim_time = 1.0 / 3.0;
-    return r;
-  }
-};
-
-WorkerFactory fake() {
-  return [] { return std::make_unique<FakeWorker>(); };
-}
+using rcbf::testing::FakeWorker;
+inline WorkerFactory fake() { return rcbf::testing::fakeWorkers(); }
 
 fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_campaign_", name); }
 using rcbf::testing::sortedLines;

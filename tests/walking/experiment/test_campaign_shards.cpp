@@ -2,6 +2,7 @@
 // whole campaign (runs.csv rows, campaign.json and summary.json byte for byte), --resume works per shard, the
 // Wilson interval in summary.json is wilson.hpp's for the counts, and merge refuses a foreign shard, a gap, an
 // overlap and an unfinished shard with one line naming what is wrong.
+#include "../../common/fake_worker.hpp"
 #include "../../common/files.hpp"
 #include "rcbf/core/input_error.hpp"
 #include "rcbf/walking/experiment/campaign.hpp"
@@ -21,27 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The outcome is a fixed function of the draw (as in test_campaign.cpp).
-class FakeWorker : public RunWorker {
- public:
-  RunRecord run(const RunDraw& d, const std::string& controller) override {
-    RunRecord r;
-    r.run = d.index;
-    r.seed = d.seed;
-    r.load = d.load;
-    r.mean_step = makeTerrain({}, d.seed).meanStepLength();
-    r.controller = controller;
-    r.success = controller == "robust" ? d.load < 14.0 : d.load < 6.0;
-    r.reason = r.success ? "none" : (controller == "robust" ? "friction" : "outside_stone");
-    r.min_h1 = d.load * 0.1;
-    r.sim_time = 1.0 / 3.0;
-    return r;
-  }
-};
-
-WorkerFactory fake() {
-  return [] { return std::make_unique<FakeWorker>(); };
-}
+using rcbf::testing::FakeWorker;
+inline WorkerFactory fake() { return rcbf::testing::fakeWorkers(); }
 
 fs::path tempDir(const std::string& name) { return rcbf::testing::tempDir("rcbf_test_shards_", name); }
 using rcbf::testing::sortedLines;
