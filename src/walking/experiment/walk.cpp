@@ -3,7 +3,6 @@
 
 #include "rcbf/control/controller.hpp"
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/hybrid/controller.hpp"
 #include "rcbf/walking/experiment/bounds_rabbit.hpp"
 #include "rcbf/walking/experiment/plant.hpp"
 #include "rcbf/walking/robot/load_estimator.hpp"
@@ -109,17 +108,20 @@ void Walker::setBounds(const BoundsFile& bounds) {
 namespace {
 
 // The sampled feedback: evaluates the active nominal model, runs the QP controller.
-class Feedback final : public hybrid::Controller {
+class Feedback final {
  public:
-  Feedback(control::Controller& c, const control::Dimensions& dims) : ctrl_(c), terms_(dims) {}
+  Feedback(control::Controller& c, const control::Dimensions& dims)
+      : ctrl_(c), terms_(dims), x_(Eigen::VectorXd::Zero(kNx)) {}
   // The model of the step (it must outlive its use here) and a new data object for it.
   void setModel(const RabbitControlModel* m) {
     model_ = m;
     data_ = m->createData();
   }
-  Eigen::VectorXd compute(double t, const Eigen::VectorXd& x) override {
+  // The torques at the sample (t, x).
+  Vec4 compute(double t, const Vec10& x) {
     if (before) before(t, x);
-    model_->evaluate(*data_, x, terms_);
+    x_ = x;  // the AffineSystem interface's vector, kept allocated
+    model_->evaluate(*data_, x_, terms_);
     last_ = &ctrl_.compute(terms_);
     if (last_->fallback != control::Fallback::None) ++fallbacks;
     if (on_step) on_step(ctrl_);
@@ -130,11 +132,12 @@ class Feedback final : public hybrid::Controller {
   std::function<void(const control::Controller&)> on_step;
   // Called at every sample before the model is evaluated (the adaptive controller's estimator and gait switch;
   // it may call setModel).
-  std::function<void(double t, const Eigen::VectorXd& x)> before;
+  std::function<void(double t, const Vec10& x)> before;
 
  private:
   control::Controller& ctrl_;
   control::AffineTerms terms_;
+  Eigen::VectorXd x_;
   const RabbitControlModel* model_ = nullptr;
   std::unique_ptr<control::SystemData> data_;
   const control::ControlResult* last_ = nullptr;
@@ -248,8 +251,7 @@ WalkResult Walker::walk(const WalkOptions& options) {
     useGait(step_gait);
   };
   if (adaptive)
-    feedback.before = [&](double t, const Eigen::VectorXd& xv) {
-      const Vec10 x = xv;
+    feedback.before = [&](double t, const Vec10& x) {
       if (have_previous && t > t_previous && feedback.last())
         estimator->addInterval(x_previous, x, Vec4(feedback.last()->u), t - t_previous);
       have_previous = true;
