@@ -73,8 +73,11 @@ MujocoPlant::~MujocoPlant() {
 }
 
 int MujocoPlant::substeps(double control_period) const {
+  // The period is a difference of clock readings (t_anchor + k T minus MuJoCo's time, which sums its timesteps): its
+  // round-off grows with the time, ~1e-12 s after 6 s of 0.5 ms steps, so the tolerance is a fraction of a timestep
+  // (a relative 1e-9 of the period refused a 6 s walk).
   const double n = std::round(control_period / settings_.timestep);
-  if (!(n >= 1) || std::abs(n * settings_.timestep - control_period) > 1e-9 * control_period)
+  if (!(n >= 1) || std::abs(n * settings_.timestep - control_period) > 1e-6 * settings_.timestep)
     throw std::invalid_argument("MuJoCo plant: the control period " + std::to_string(control_period) +
                                 " s is not a whole number of timesteps (" + std::to_string(settings_.timestep) +
                                 " s)");

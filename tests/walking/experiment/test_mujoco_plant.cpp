@@ -341,6 +341,14 @@ TEST(MujocoPlant, ThePeriodMustBeWholeTimesteps) {
   EXPECT_EQ(plant.substeps(1e-3), 2);
   EXPECT_THROW(plant.substeps(0.7e-3), std::invalid_argument);
   EXPECT_THROW(plant.reset(Vec10::Zero(), 3, Vec2::Zero()), std::invalid_argument);
+  // The walk's period is a difference of clocks: t_anchor + k T minus MuJoCo's time, which sums its timesteps. After
+  // 16 000 steps of 0.5 ms the sum is off by 1.7e-12 s: a whole period still (a 6.7 s walk was refused as an
+  // internal error with the tolerance relative to the period, 1e-12 s).
+  double t = 0.0;
+  for (int i = 0; i < 16000; ++i) t += 0.0005;
+  const double period = (8.0 + 0.001) - t;
+  EXPECT_GT(std::abs(period - 1e-3), 1e-9 * 1e-3) << "the drift this case is about";
+  EXPECT_EQ(plant.substeps(period), 2);
 }
 
 // --- the `plant:` section ------------------------------------------------------------------------------------
