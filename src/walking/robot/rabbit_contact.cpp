@@ -67,6 +67,19 @@ ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
   return r;
 }
 
+Vec10 pinnedProjection(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec2& stance_foot_velocity) {
+  if (stance_foot_velocity.isZero(0.0)) return x;
+  const Vec7 qe = extendedCoordinates(rabbit, ws, x.head<5>());
+  extendedDynamics(rabbit, ws, qe, Vec7::Zero());  // De depends on qe only
+  const Mat27 E = extendedFootJacobian(rabbit, ws, qe, false);
+  const Eigen::LLT<Mat7> De(ws.De);
+  const Eigen::Matrix<double, 7, 2> DinvEt = De.solve(E.transpose());
+  const Eigen::Matrix2d Lambda_inv = E * DinvEt;
+  Vec10 r = x;
+  r.tail<5>() -= (DinvEt * Lambda_inv.ldlt().solve(stance_foot_velocity)).head<5>();
+  return r;
+}
+
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x) {
   pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());
   const Eigen::LDLT<Mat5> ldlt(ws.D);

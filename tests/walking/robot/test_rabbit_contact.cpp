@@ -207,3 +207,70 @@ TEST(RabbitGroundReaction, StandingStillCarriesTheWeight) {
 }
 
 }  // namespace
+
+// The controller's state of a compliant contact's motion (pinnedProjection): a floating motion whose stance foot
+// moves (random: the impact's skid, a vibration) is mapped to the pinned motion nearest in the kinetic-energy
+// metric. Invariants checked: the result is a pinned motion (its hip velocity from the pinned model equals the
+// projected floating velocity, so the stance foot is at rest), the angular momentum about the stance foot is
+// unchanged (a plastic impulse there), the linear momentum changes by an impulse at the foot only, and a pinned
+// motion passes bit for bit.
+TEST(RabbitPinnedProjection, StopsTheStanceFootAndKeepsTheAngularMomentumAboutIt) {
+  for (double load : {0.0, 15.0}) {
+    const Rabbit r = rabbit(load);
+    RabbitWorkspace ws(r);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    double worst_hip = 0, worst_k = 0, moved = 0;
+    for (int k = 0; k < 200; ++k) {
+      const Vec10 x = preImpact(rng);
+      const Vec5 q = x.head<5>();
+      const Vec7 qe = extendedCoordinates(r, ws, q);
+      // A floating motion: the pinned one plus a random stance foot velocity (up to 3 m/s, the landing skid).
+      Vec7 dqe = extendedVelocity(r, ws, q, x.tail<5>());
+      const Vec2 v_foot(3.0 * u(rng), 0.5 * u(rng));
+      dqe.tail<2>() += v_foot;  // moving the hip with fixed angles moves the stance foot by the same velocity
+      ASSERT_LE((extendedFootJacobian(r, ws, qe, false) * dqe - v_foot).norm(), 1e-12);
+      const Vec10 xp = pinnedProjection(r, ws, x, v_foot);
+      EXPECT_EQ(xp.head<5>(), q);
+      moved = std::max(moved, (xp.tail<5>() - x.tail<5>()).norm());
+      // The projected floating velocity: the pinned motion's, with its hip velocity from the pinned model.
+      const Vec7 dqe_plus = extendedVelocity(r, ws, q, xp.tail<5>());
+      EXPECT_LE((extendedFootJacobian(r, ws, qe, false) * dqe_plus).norm(), 1e-12);
+      // The momentum change is an impulse at the stance foot: De (dqe+ - dqe) = E' lambda for some lambda.
+      extendedDynamics(r, ws, qe, Vec7::Zero());
+      const Vec7 dp = ws.De * (dqe_plus - dqe);
+      const Mat27 E = extendedFootJacobian(r, ws, qe, false);
+      const Vec2 lambda = (E * E.transpose()).ldlt().solve(E * dp);
+      worst_hip = std::max(worst_hip, (dp - E.transpose() * lambda).norm() / std::max(1.0, dp.norm()));
+      const model::Vec2 foot = extendedFootPosition(r, ws, qe, false);
+      const double k_minus =
+          model::angularMomentum(r.floating(), ws.floating, toFloatingOrder(qe), toFloatingOrder(dqe), foot);
+      const double k_plus =
+          model::angularMomentum(r.floating(), ws.floating, toFloatingOrder(qe), toFloatingOrder(dqe_plus), foot);
+      worst_k = std::max(worst_k, std::abs(k_plus - k_minus) / std::max(1.0, std::abs(k_minus)));
+      // Pinned motions pass unchanged, bit for bit.
+      EXPECT_EQ(pinnedProjection(r, ws, x, Vec2::Zero()), x);
+    }
+    EXPECT_LE(worst_hip, 1e-10) << "load " << load;
+    EXPECT_LE(worst_k, 1e-10) << "load " << load;
+    EXPECT_GT(moved, 0.5) << "a 3 m/s foot velocity changes the joint rates";
+  }
+}
+
+// The same projection is the impact map seen from the new stance leg: relabel the pre-impact state (the landing
+// foot becomes leg 1, moving at the swing foot's pre-impact velocity) and project: equals impactMap's x+.
+TEST(RabbitPinnedProjection, IsTheImpactMapFromTheLandingLeg) {
+  const Rabbit r = rabbit(10.0);
+  RabbitWorkspace ws(r);
+  std::mt19937 rng(7);
+  for (int k = 0; k < 100; ++k) {
+    const Vec10 xm = preImpact(rng);
+    const ImpactResult res = impactMap(r, ws, xm);
+    const Vec7 qe = extendedCoordinates(r, ws, xm.head<5>());
+    const Vec2 v_swing = extendedFootJacobian(r, ws, qe, true) * extendedVelocity(r, ws, xm.head<5>(), xm.tail<5>());
+    Vec10 xr;
+    xr << relabel(Vec5(xm.head<5>())), relabel(Vec5(xm.tail<5>()));
+    const Vec10 xp = pinnedProjection(r, ws, xr, v_swing);
+    EXPECT_LE((xp - res.x_plus).norm(), 1e-10 * std::max(1.0, res.x_plus.norm())) << k;
+  }
+}

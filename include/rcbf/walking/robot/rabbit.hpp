@@ -162,6 +162,14 @@ struct ImpactResult {
 ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x_minus,
                        const ImpactSettings& settings = {});
 
+// The pinned motion nearest to a floating one whose stance foot (leg 1) moves at `stance_foot_velocity` (world,
+// m/s), in the kinetic-energy metric: dqe+ = dqe - De^-1 E' (E De^-1 E')^-1 E dqe with E the stance foot's Jacobian
+// and E dqe = stance_foot_velocity, i.e. the velocity a plastic impulse at the stance foot leaves (the impact map's
+// projection, applied to leg 1's foot; the angular momentum about the foot is unchanged). Returns [q; dq+]: the
+// pinned model's state of a compliant contact's motion (docs/mujoco.md "The controller's state"). dqe's
+// hip velocity is not needed: the correction depends on E dqe only. A zero foot velocity returns x unchanged.
+Vec10 pinnedProjection(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec2& stance_foot_velocity);
+
 // Stance-foot ground reaction lambda = [F; N] (N; F tangential along +x, N normal along +z) on the robot, affine in
 // the torque: lambda = A(x) u + b(x) (docs/rabbit.md section 3). Computed by Newton for the whole robot on the pinned
 // model, lambda = m (J_c ddq + J_c' dq - g) with ddq = D^-1 (B u - H); equal to the multiplier of the extended
