@@ -72,7 +72,15 @@ Circle footstepCircle3(const FootstepWindow& window, const FootstepBarrierShape&
 
 PositionBarrier footstepG3(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
   const Circle c = footstepCircle3(window, shape);
-  return circleBarrier(r, c.center, c.radius, 1.0);
+  PositionBarrier b = circleBarrier(r, c.center, c.radius, 1.0);
+  // The exit line l_f - x_c2 (x_c2 = 2 a3: O3's right crossing), where it is the larger (header comment).
+  const double line = r.x() - 2.0 * c.center.x();
+  if (shape.exit_line && line > b.g) {
+    b.g = line;
+    b.dg = Eigen::Vector2d(1.0, 0.0);
+    b.d2g.setZero();
+  }
+  return b;
 }
 
 void relativeDegreeTwoRow(const PositionBarrier& g, const SwingFootState& s, double gamma_b, BarrierRow& out) {

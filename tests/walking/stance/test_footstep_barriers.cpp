@@ -239,3 +239,39 @@ TEST(FootstepBarriers, RowIsTheWrittenOutSumBitForBit) {
     }
   }
 }
+
+// exit_line (footstep_barriers.hpp): g3 = max(O3's circle barrier, l_f - x_c2). The ground it forbids is O3's, the
+// line is chosen low and past x_c2 (where the shallow circle gives ~1 mm), the circle behind and high.
+TEST(FootstepBarriers, ExitLineKeepsTheForbiddenGroundAndReplacesTheShallowWallNearTheLanding) {
+  FootstepBarrierShape circle = kShape, line = kShape;
+  circle.clearance = line.clearance = 0.005;  // the config's shallow O3
+  circle.exit_line = false;
+  line.exit_line = true;
+  const FootstepWindow win{0.45, 0.5};
+  const double x_c2 = footstepCircle2(win, line).center.x();
+  EXPECT_NEAR(2.0 * footstepCircle3(win, line).center.x(), x_c2, 1e-15);
+  for (double x = 0.0005; x <= 0.8; x += 0.0005) {
+    const double gc = footstepG3(win, circle, {x, 0.0}).g, gl = footstepG3(win, line, {x, 0.0}).g;
+    EXPECT_GE(gl, gc);
+    if (std::abs(x - x_c2) > 1e-9) {
+      EXPECT_EQ(gc >= 0.0, gl >= 0.0) << "x = " << x;
+    }
+  }
+  // 2 cm past x_c2, 0.5 mm up: the circle gives ~1.6 mm, the line 2 cm with gradient (1, 0) and no curvature.
+  const Eigen::Vector2d land(x_c2 + 0.02, 0.0005);
+  const PositionBarrier c = footstepG3(win, circle, land), l = footstepG3(win, line, land);
+  EXPECT_LT(c.g, 0.003);
+  EXPECT_GT(c.g, 0.0005);
+  EXPECT_DOUBLE_EQ(l.g, land.x() - x_c2);
+  EXPECT_EQ(l.dg, Eigen::Vector2d(1.0, 0.0));
+  EXPECT_TRUE(l.d2g.isZero(0.0));
+  // Behind the stance foot and high in the swing: the circle, unchanged bit for bit.
+  for (const Eigen::Vector2d& r : {Eigen::Vector2d(-0.3, 0.05), Eigen::Vector2d(0.2, 0.08), Eigen::Vector2d(0.1, 0.01)}) {
+    const PositionBarrier a = footstepG3(win, circle, r), b = footstepG3(win, line, r);
+    EXPECT_EQ(a.g, b.g);
+    EXPECT_EQ(a.dg, b.dg);
+    EXPECT_EQ(a.d2g, b.d2g);
+  }
+  // Away from the switch (where the two are equal) the derivatives are the chosen branch's.
+  expectDerivatives([&](const Eigen::Vector2d& x) { return footstepG3(win, line, x); }, land);
+}
