@@ -12,11 +12,13 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
   contact_normal_min: 0.15  # QP row N >= 0.15 m g, eq. (60) (failure at 0.1: a design margin)
   contact_friction: 0.7     # QP rows |F| <= 0.7 N, eq. (61) (failure at 0.8: a design margin)
   post_impact_correction: true  # each step starts its gait at the post-impact state (y = y' = 0 after impact)
+  project_velocity: true  # a moving stance foot (mujoco) projected out of the state (docs/mujoco.md); rigid: no effect
 barriers:               # footstep barriers h1, h2, h3 (docs/rabbit.md section 6)
   R1: 0.5               # m, centre of circle O1 at (-R1, 0)
   clearance: 0.005      # m, apex of circles O2 and O3 above the ground
   angle2_deg: 75        # angle of O2's wall with the ground at l_min (~3 deg through (0,0): docs/rabbit.md section 6)
   inset: 0.005          # m, barrier window = stone edges shrunk by this on each side
+  exit_line: true       # g3 = max(O3, l_f - x_c2): no infeasible h3 in the last mm of a descent (footstep_barriers.hpp)
 terrain:
   stones: 10
   step_min: 0.35

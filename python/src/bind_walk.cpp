@@ -157,7 +157,9 @@ void bindConfig(py::module_& m) {
       .def_readwrite("contact_normal_min", &ControllerTuning::contact_normal_min)
       .def_readwrite("contact_friction", &ControllerTuning::contact_friction)
       .def_readwrite("post_impact_correction", &ControllerTuning::post_impact_correction,
-                     "each step's gait starts at the actual post-impact state (start_gait_at)");
+                     "each step's gait starts at the actual post-impact state (start_gait_at)")
+      .def_readwrite("project_velocity", &ControllerTuning::project_velocity,
+                     "a moving stance foot's velocity projected out of the controller's state (docs/mujoco.md)");
   py::class_<FailureCriteria>(m, "FailureCriteria")
       .def(py::init<>())
       .def_readwrite("normal_min", &FailureCriteria::normal_min)

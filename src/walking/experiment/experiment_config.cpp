@@ -316,7 +316,8 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
                     "gaits", "adaptive", "failure", "simulation", "plant"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
-                             "contact_normal_min", "contact_friction", "post_impact_correction"});
+                             "contact_normal_min", "contact_friction", "post_impact_correction",
+                             "project_velocity"});
     auto& c = cfg.controller;
     r.number(n, "controller", "eps", c.eps);
     r.number(n, "controller", "p", c.p);
@@ -329,15 +330,17 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
     r.number(n, "controller", "contact_normal_min", c.contact_normal_min);
     r.number(n, "controller", "contact_friction", c.contact_friction);
     r.boolean(n, "controller", "post_impact_correction", c.post_impact_correction);
+    r.boolean(n, "controller", "project_velocity", c.project_velocity);
   }
   if (const auto n = root["barriers"]) {
-    r.keys(n, "barriers", {"R1", "clearance", "angle2_deg", "inset"});
+    r.keys(n, "barriers", {"R1", "clearance", "angle2_deg", "inset", "exit_line"});
     double deg = cfg.barriers.angle2 * 180.0 / M_PI;
     r.number(n, "barriers", "angle2_deg", deg);
     cfg.barriers.angle2 = deg * M_PI / 180.0;
     r.number(n, "barriers", "R1", cfg.barriers.R1);
     r.number(n, "barriers", "clearance", cfg.barriers.clearance);
     r.number(n, "barriers", "inset", cfg.barriers.inset);
+    r.boolean(n, "barriers", "exit_line", cfg.barriers.exit_line);
   }
   if (const auto n = root["terrain"]) terrainKeys(r, n, "terrain", cfg.terrain);
   if (const auto n = root["load"]) {
@@ -442,11 +445,12 @@ std::string toYaml(const ExperimentConfig& c) {
     << "torque_limit" << YAML::Value << c.controller.torque_limit << YAML::Key << "contact_normal_min"
     << YAML::Value << c.controller.contact_normal_min << YAML::Key << "contact_friction" << YAML::Value
     << c.controller.contact_friction << YAML::Key << "post_impact_correction" << YAML::Value
-    << c.controller.post_impact_correction << YAML::EndMap;
+    << c.controller.post_impact_correction << YAML::Key << "project_velocity" << YAML::Value
+    << c.controller.project_velocity << YAML::EndMap;
   e << YAML::Key << "barriers" << YAML::Value << YAML::BeginMap << YAML::Key << "R1" << YAML::Value << c.barriers.R1
     << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "angle2_deg" << YAML::Value
     << c.barriers.angle2 * 180.0 / M_PI << YAML::Key << "inset" << YAML::Value
-    << c.barriers.inset << YAML::EndMap;
+    << c.barriers.inset << YAML::Key << "exit_line" << YAML::Value << c.barriers.exit_line << YAML::EndMap;
   e << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap << YAML::Key << "stones" << YAML::Value
     << c.terrain.stones << YAML::Key << "step_min" << YAML::Value << c.terrain.step_min << YAML::Key << "step_max"
     << YAML::Value << c.terrain.step_max << YAML::Key << "width" << YAML::Value << c.terrain.width << YAML::EndMap;
@@ -506,11 +510,13 @@ std::string toJson(const ExperimentConfig& c) {
                      {"torque_limit", c.controller.torque_limit},
                      {"contact_normal_min", c.controller.contact_normal_min},
                      {"contact_friction", c.controller.contact_friction},
-                     {"post_impact_correction", c.controller.post_impact_correction}};
+                     {"post_impact_correction", c.controller.post_impact_correction},
+                     {"project_velocity", c.controller.project_velocity}};
   j["barriers"] = {{"R1", c.barriers.R1},
                    {"clearance", c.barriers.clearance},
                    {"angle2_deg", c.barriers.angle2 * 180.0 / M_PI},
-                   {"inset", c.barriers.inset}};
+                   {"inset", c.barriers.inset},
+                   {"exit_line", c.barriers.exit_line}};
   j["terrain"] = {{"stones", c.terrain.stones},
                   {"step_min", c.terrain.step_min},
                   {"step_max", c.terrain.step_max},

@@ -290,9 +290,18 @@ WalkResult Walker::walk(const WalkOptions& options) {
   int events = 0;
   enum class End { Monitor, Simulation, InvalidImpact, TimeLimit } end = End::TimeLimit;
   std::string end_message;
+  // The controller's state (config.controller.project_velocity): a moving stance foot's velocity removed by the
+  // projection onto the pinned constraint, on the nominal model (the controller's own; the rigid plant's foot is
+  // pinned, its state passes unchanged).
+  RabbitWorkspace estimate_ws(I.nominal);
+  auto controllerState = [&](const Vec10& measured) {
+    return I.config.controller.project_velocity
+               ? pinnedProjection(I.nominal, estimate_ws, measured, plant->stanceFootVelocity())
+               : measured;
+  };
   while (true) {
     const double t = plant->time();
-    const Vec10 x = plant->state();
+    const Vec10 x = controllerState(plant->state());
     const Vec4 u = feedback.compute(t, x);
     ++samples;
     t_end = t;
@@ -338,7 +347,11 @@ WalkResult Walker::walk(const WalkOptions& options) {
     }
     if (st.touchdown) {
       now = st.touchdown->t;
-      if (monitor.impact(*st.touchdown)) beginStep(&st.touchdown->x_plus);
+      // x+ of the post-impact correction: the state measured when the stance switched (the plant's state now).
+      if (monitor.impact(*st.touchdown)) {
+        const Vec10 x_plus = controllerState(st.touchdown->x_plus);
+        beginStep(&x_plus);
+      }
       if (st.status == PlantStep::Status::Stopped) {
         end = End::InvalidImpact;
         end_message = st.touchdown->reason;

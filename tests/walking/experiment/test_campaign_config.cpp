@@ -174,3 +174,34 @@ TEST(ConfigAdaptive, DesignLoadOverridesTheSetsAndNamesBadValues) {
   EXPECT_NE(errorOf("adaptive: {design_load: 3}").find("adaptive.design_load: expected {mass: KG, position: M}"),
             std::string::npos);
 }
+
+// The compliant-contact switches controller.project_velocity and barriers.exit_line (docs/mujoco.md "The
+// controller's state", footstep_barriers.hpp): default true, both values parse and round-trip through YAML and
+// JSON, a non-boolean is one line naming the key.
+TEST(ConfigContactSwitches, DefaultParseRoundTripAndErrors) {
+  struct Key {
+    const char* section;
+    const char* key;
+    bool (*get)(const ExperimentConfig&);
+  };
+  const Key keys[] = {
+      {"controller", "project_velocity", [](const ExperimentConfig& c) { return c.controller.project_velocity; }},
+      {"barriers", "exit_line", [](const ExperimentConfig& c) { return c.barriers.exit_line; }}};
+  for (const Key& k : keys) {
+    const std::string name = std::string(k.section) + "." + k.key;
+    EXPECT_TRUE(k.get(parseExperimentConfig("", "empty"))) << name;
+    for (const bool value : {false, true}) {
+      const std::string text = std::string(k.section) + ": {" + k.key + ": " + (value ? "true" : "false") + "}\n";
+      const ExperimentConfig c = parseExperimentConfig(text, "in.yaml");
+      EXPECT_EQ(k.get(c), value) << name;
+      const std::string yaml = toYaml(c);
+      const ExperimentConfig d = parseExperimentConfig(yaml, "out.yaml");
+      EXPECT_EQ(k.get(d), value) << name << "\n" << yaml;
+      EXPECT_NE(toJson(c).find(std::string("\"") + k.key + "\":" + (value ? "true" : "false")), std::string::npos)
+          << name;
+    }
+    const std::string msg = errorOf(std::string(k.section) + ": {" + k.key + ": maybe}");
+    EXPECT_NE(msg.find(name), std::string::npos) << msg;
+    EXPECT_NE(msg.find("expected true or false"), std::string::npos) << msg;
+  }
+}

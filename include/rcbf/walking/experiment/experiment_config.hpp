@@ -29,6 +29,11 @@ struct ControllerTuning {
   // Each step tracks a transition gait that starts at the actual post-impact state (startGaitAt in
   // virtual_constraints.hpp): the outputs and their rates are zero after every impact.
   bool post_impact_correction = true;
+  // The controller's state from a plant whose stance foot moves (mujoco): the joint velocities projected onto the
+  // pinned model's constraint in the kinetic-energy metric (pinnedProjection in robot/rabbit.hpp: what a plastic
+  // impulse at the stance foot would leave) instead of taken as they are. No effect on the rigid plant (its foot is
+  // pinned). docs/mujoco.md "The controller's state".
+  bool project_velocity = true;
 };
 
 // Failure criteria of a run (docs/rabbit.md section 7). They may be tightened, never loosened: validate() rejects

@@ -32,6 +32,7 @@ class MujocoWalkPlant final : public Plant {
   void reset(double t, const Vec10& x, double stance_x) override;
   double time() const override { return plant_.measure().time; }
   const Vec10& state() const override { return plant_.measure().x; }
+  Vec2 stanceFootVelocity() const override { return plant_.measure().stance_foot_velocity; }
   PlantStep advance(const Vec4& u, double t_stop) override;
   const Rabbit& kinematics() const override { return plant_.rabbit(); }
 

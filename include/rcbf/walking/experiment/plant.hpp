@@ -80,6 +80,9 @@ class Plant {
   virtual double time() const = 0;
   // The measured state in the controller's coordinates (leg 1 the stance leg).
   virtual const Vec10& state() const = 0;
+  // The stance foot's measured world velocity (m/s) at time(): zero on a pinned foot (rigid); a compliant contact's
+  // foot moves (mujoco: the landing skid, the contact's vibration), which state()'s joint velocities do not show.
+  virtual Vec2 stanceFootVelocity() const = 0;
   // Holds u (N m) from time() to t_stop (> time()), or (rigid) to a touch-down before it: the controller samples
   // again at the returned time. A plant whose touch-down takes time (mujoco) always reaches t_stop and switches
   // the stance leg at its end.

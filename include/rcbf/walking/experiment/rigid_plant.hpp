@@ -26,6 +26,7 @@ class RigidPlant final : public Plant {
   void reset(double t, const Vec10& x, double stance_x) override;
   double time() const override { return sim_->time(); }
   const Vec10& state() const override { return x_; }
+  Vec2 stanceFootVelocity() const override { return Vec2::Zero(); }
   PlantStep advance(const Vec4& u, double t_stop) override;
   const Rabbit& kinematics() const override { return system_.rabbit(); }
 
