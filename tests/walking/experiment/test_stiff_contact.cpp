@@ -1,23 +1,24 @@
 // Issue 14's convergence test: with the contact made stiffer (MuJoCo's solref time constant 0.02, 0.01, 0.005,
 // 0.002 s at timestep 0.5 ms, then 0.001 s at 0.25 ms; damping ratio 1) the MuJoCo walk's first step converges to the
 // rigid plant's under the same controller (robust CBF-CLF-QP, 15 kg load, terrain seed 3, the committed config's gait
-// library): the hip path difference and the step time difference shrink at every stiffening.
+// library): the hip path and joint angle differences shrink at every stiffening, the step time difference never
+// grows (it is resolved to a substep: two settings at the same timestep may land in the same substep).
 //   hip path difference: max over the common phase of the first step (the control samples t = k T before either
 //     plant's first touch-down) of |hip_mujoco - hip_rigid|, the hip in the stance foot's frame, from the measured
-//     joint angles (what the controller acts on; MuJoCo's stance foot creeps by 0.95 mm in this step at 0.02 s,
+//     joint angles (what the controller acts on; MuJoCo's stance foot creeps by ~1 mm in this step at 0.02 s,
 //     0.06 mm at 0.001 s, not counted here)
 //   step time difference: |first touch-down time, mujoco - rigid| (rigid: the located impact; mujoco: the end of the
 //     substep whose swing-foot normal force first exceeds plant.touchdown_force = 15 N)
 // The rigid plant's pin is the limit of a stiff contact on a point foot, so the foot sphere is made small here
-// (plant.foot_radius 5 mm). With the default 2 cm sphere the differences stop shrinking below a 0.01 s time constant
-// (hip 6.4, 0.49, 0.78, 0.99, 16.5 mm; step time +7.2, +2.2, +1.7, +1.7, -12.8 ms over the five settings, measured;
-// at 0.0005 s / 0.125 ms the 2 cm foot lifts off in the first interval). Our reading, not proven here: a sphere is not
-// a pin (the ground pushes at its lowest point, up to r sin(theta_tibia) from the model's foot point, and the pinned
-// state that reset() maps moves that point), and a stiffer contact answers that mismatch harder.
-// Measured with the 5 mm foot, softest -> stiffest: hip 7.7, 1.8, 0.78, 0.44, 0.15 mm; step time 7.2, 2.2, 1.7, 1.2,
-// 0.69 ms (the touch-down is resolved to a substep: 0.5 ms, then 0.25 ms); max joint angle difference 83, 19, 7.1,
-// 3.1, 1.3 mrad. The figure reached at the stiffest setting: hip path within 0.15 mm, step time within 0.7 ms.
-// One step only: on whole 10-step walks stiffer contact is not better (chattering after impacts, docs/results.md).
+// (plant.foot_radius 5 mm). With the default 2 cm sphere the differences stopped shrinking below a 0.01 s time
+// constant (session 6, before the exit line and the velocity projection: hip 6.4, 0.49, 0.78, 0.99, 16.5 mm); with
+// both, the 2 cm foot's first step fails its friction criterion at 0.001 s / 0.25 ms (|F/N| 0.9). Our reading, not
+// proven here: a sphere is not a pin (the ground pushes at its lowest point, up to r sin(theta_tibia) from the
+// model's foot point), and a stiffer contact answers that mismatch harder.
+// Measured with the 5 mm foot, softest -> stiffest: hip 6.5, 1.5, 0.67, 0.40, 0.15 mm; step time 5.8, 1.8, 1.3, 1.3,
+// 0.53 ms (resolved to the substep: 0.5 ms, then 0.25 ms); max joint angle difference 72, 17, 6.6, 3.0, 1.5 mrad
+// (printed by the test). The figure reached at the stiffest setting: hip path within 0.15 mm, step time within
+// 0.53 ms. One step only: on whole 10-step walks stiffer contact is not better (docs/results.md, the sweep).
 #include "../../common/data_root.hpp"
 #include "rcbf/walking/experiment/walk.hpp"
 
@@ -25,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -104,14 +106,17 @@ TEST(StiffContact, MujocoFirstStepConvergesToTheRigidPlantsAsTheContactStiffens)
     ASSERT_GT(m.t.size(), 500u);
     d.push_back(difference(m, rigid));
   }
+  for (std::size_t i = 0; i < d.size(); ++i)
+    std::printf("time constant %.3f s: hip %.3f mm, step time %.3f ms, joints %.2f mrad\n", settings[i].timeconst,
+                1e3 * d[i].hip, 1e3 * d[i].step_time, 1e3 * d[i].q);
   for (std::size_t i = 1; i < d.size(); ++i) {
     SCOPED_TRACE("stiffening " + std::to_string(i));
     EXPECT_LT(d[i].hip, d[i - 1].hip);
-    EXPECT_LT(d[i].step_time, d[i - 1].step_time);
+    EXPECT_LE(d[i].step_time, d[i - 1].step_time);
     EXPECT_LT(d[i].q, d[i - 1].q);
   }
-  // The figure at the stiffest setting (measured 0.15 mm, 0.69 ms, 1.3 mrad), and the softest far from it
-  // (7.7 mm, 7.2 ms): the convergence is a factor of 50 in the hip path.
+  // The figure at the stiffest setting (measured 0.15 mm, 0.53 ms, 1.5 mrad), and the softest far from it
+  // (6.5 mm, 5.8 ms): the convergence is a factor of 40 in the hip path.
   EXPECT_LT(d.back().hip, 3e-4);
   EXPECT_LT(d.back().step_time, 1e-3);
   EXPECT_LT(d.back().q, 3e-3);
