@@ -80,13 +80,13 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
       if (!args->plant.empty()) cfg.plant.kind = rcbf::cli::plantKindArgument(args->plant);
       if (mpi.rank() > 0) {  // a worker rank: runs what rank 0 hands out, writes nothing
-        rcbf::cli::mpiWorker(mpi, args->s.jobs, walkWorkers(cfg), args->s.seed, cfg);
+        rcbf::cli::mpiWorker(mpi, args->s.jobs, {walkWorkers(cfg)}, args->s.seed, {cfg});
         return rcbf::cli::kExitOk;
       }
       std::vector<int> ran_by_rank;
       const CampaignResult r =
           mpi.size() > 1 ? runCampaign(args->s, cfg, walkWorkers(cfg),
-                                       rcbf::cli::mpiCoordinator(mpi, args->s.jobs, walkWorkers(cfg), ran_by_rank))
+                                       rcbf::cli::mpiCoordinator(mpi, args->s.jobs, {walkWorkers(cfg)}, ran_by_rank))
                          : runCampaign(args->s, cfg, walkWorkers(cfg));
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate

@@ -14,8 +14,9 @@
 namespace rcbf::cli {
 namespace {
 
-// Message tags. kRequest (worker -> 0, empty): give me an item. kItem (0 -> worker): "RUN CONTROLLER", or empty when
-// none is left. kRecord (worker -> 0): a runs.csv line. kDone (worker -> 0, empty): all my threads finished.
+// Message tags. kRequest (worker -> 0, empty): give me an item. kItem (0 -> worker): "CAMPAIGN RUN CONTROLLER" (the
+// campaign's index: 0 alone, the scenario's in a stress suite), or empty when none is left. kRecord (worker -> 0):
+// "CAMPAIGN " + a runs.csv line. kDone (worker -> 0, empty): all my threads finished.
 constexpr int kRequest = 1, kItem = 2, kRecord = 3, kDone = 4;
 
 void send(const std::string& text, int dest, int tag) {
@@ -53,14 +54,15 @@ MpiJob::~MpiJob() {
   if (initialised_ && std::uncaught_exceptions() == 0) MPI_Finalize();
 }
 
-walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs, const walking::WorkerFactory& factory,
+walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs,
+                                         const std::vector<walking::WorkerFactory>& factories,
                                          std::vector<int>& ran_by_rank) {
-  return [&job, jobs, factory, &ran_by_rank](const walking::WorkQueue& queue) {
+  return [&job, jobs, factories, &ran_by_rank](const walking::WorkQueue& queue) {
     ran_by_rank.assign(static_cast<std::size_t>(job.size()), 0);
     std::mutex count_mutex;
     walking::WorkQueue own = queue;  // rank 0's threads: the same queue, counted
-    own.deliver = [&](const walking::RunRecord& r) {
-      const bool more = queue.deliver(r);
+    own.deliver = [&](int campaign, const walking::RunRecord& r) {
+      const bool more = queue.deliver(campaign, r);
       std::lock_guard<std::mutex> lock(count_mutex);
       ++ran_by_rank[0];
       return more;
@@ -68,7 +70,7 @@ walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs, const walk
     std::exception_ptr local_error;
     std::thread local([&] {
       try {
-        walking::runOnThreads(jobs, factory, own);
+        walking::runOnThreads(jobs, factories, own);
       } catch (...) {
         local_error = std::current_exception();
       }
@@ -85,9 +87,14 @@ walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs, const walk
       const std::string text = receive(st);
       if (st.MPI_TAG == kRequest) {
         const std::optional<walking::WorkItem> item = queue.next();
-        send(item ? std::to_string(item->draw.index) + " " + item->controller : std::string(), st.MPI_SOURCE, kItem);
+        send(item ? std::to_string(item->campaign) + " " + std::to_string(item->draw.index) + " " + item->controller
+                  : std::string(),
+             st.MPI_SOURCE, kItem);
       } else if (st.MPI_TAG == kRecord) {
-        queue.deliver(walking::parseRunLine(text, "MPI rank " + std::to_string(st.MPI_SOURCE)));
+        const std::size_t space = text.find(' ');
+        if (space == std::string::npos) throw std::logic_error("MPI: malformed record '" + text + "'");
+        queue.deliver(std::stoi(text.substr(0, space)),
+                      walking::parseRunLine(text.substr(space + 1), "MPI rank " + std::to_string(st.MPI_SOURCE)));
         std::lock_guard<std::mutex> lock(count_mutex);
         ++ran_by_rank[static_cast<std::size_t>(st.MPI_SOURCE)];
       } else if (st.MPI_TAG == kDone) {
@@ -101,9 +108,12 @@ walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs, const walk
   };
 }
 
-void mpiWorker(const MpiJob& job, int jobs, const walking::WorkerFactory& factory, std::uint64_t seed,
-               const walking::ExperimentConfig& config) {
-  config.validate();
+void mpiWorker(const MpiJob& job, int jobs, const std::vector<walking::WorkerFactory>& factories, std::uint64_t seed,
+               const std::vector<walking::ExperimentConfig>& configs) {
+  if (factories.size() != configs.size())
+    throw std::logic_error("mpiWorker: " + std::to_string(factories.size()) + " worker factories for " +
+                           std::to_string(configs.size()) + " configs");
+  for (const auto& config : configs) config.validate();
   std::mutex mpi;  // MPI_THREAD_SERIALIZED: one thread in MPI at a time
   walking::WorkQueue queue;
   queue.next = [&]() -> std::optional<walking::WorkItem> {
@@ -116,20 +126,26 @@ void mpiWorker(const MpiJob& job, int jobs, const walking::WorkerFactory& factor
       text = receive(st);
     }
     if (text.empty()) return std::nullopt;
-    const std::size_t space = text.find(' ');
-    if (space == std::string::npos) throw std::logic_error("MPI: malformed item '" + text + "'");
+    const std::size_t s1 = text.find(' '), s2 = s1 == std::string::npos ? s1 : text.find(' ', s1 + 1);
+    if (s2 == std::string::npos) throw std::logic_error("MPI: malformed item '" + text + "'");
+    const int campaign = std::stoi(text.substr(0, s1));
+    if (campaign < 0 || campaign >= static_cast<int>(configs.size()))
+      throw std::logic_error("MPI: item of campaign " + std::to_string(campaign) + " of " +
+                             std::to_string(configs.size()));
     walking::WorkItem item;
-    item.draw = walking::drawRun(seed, std::stoi(text.substr(0, space)), config);
-    item.controller = text.substr(space + 1);
+    item.campaign = campaign;
+    item.draw = walking::drawRun(seed, std::stoi(text.substr(s1 + 1, s2 - s1 - 1)),
+                                 configs[static_cast<std::size_t>(campaign)]);
+    item.controller = text.substr(s2 + 1);
     return item;
   };
-  queue.deliver = [&](const walking::RunRecord& r) {
-    const std::string line = walking::formatRunLine(r);
+  queue.deliver = [&](int campaign, const walking::RunRecord& r) {
+    const std::string line = std::to_string(campaign) + " " + walking::formatRunLine(r);
     std::lock_guard<std::mutex> lock(mpi);
     send(line, 0, kRecord);
     return true;
   };
-  walking::runOnThreads(jobs, factory, queue);
+  walking::runOnThreads(jobs, factories, queue);
   send(std::string(), 0, kDone);
 }
 

@@ -200,6 +200,23 @@ nlohmann::json summaryJson(const std::string& version, const std::string& qp_ker
   return j;
 }
 
+// On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
+void progressBar(const std::string& label, int done, int total, const std::map<std::string, ControllerSummary>& live,
+                 double elapsed) {
+  static const bool tty = ::isatty(::fileno(stderr)) != 0;
+  if (!tty && done != total && (total < 10 || done % (total / 10) != 0)) return;
+  const int width = 30;
+  const int fill = total ? done * width / total : width;
+  std::string bar(fill, '#');
+  bar.resize(width, '.');
+  std::fprintf(stderr, tty ? "\r%s[%s] %d/%d" : "%s[%s] %d/%d", label.c_str(), bar.c_str(), done, total);
+  for (const auto& [name, c] : live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
+  const double eta = done ? elapsed / done * (total - done) : 0.0;
+  std::fprintf(stderr, "  %.0f s, ETA %.0f s   ", elapsed, eta);
+  if (done == total || !tty) std::fprintf(stderr, "\n");
+  std::fflush(stderr);
+}
+
 }  // namespace detail
 
 Shard parseShard(const std::string& text) {
@@ -288,36 +305,29 @@ std::string campaignIdentity(const CampaignSettings& s, const ExperimentConfig& 
       .dump(2);
 }
 
-// On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
-void progressBar(int done, int total, const std::map<std::string, ControllerSummary>& live, double elapsed) {
-  static const bool tty = ::isatty(::fileno(stderr)) != 0;
-  if (!tty && done != total && (total < 10 || done % (total / 10) != 0)) return;
-  const int width = 30;
-  const int fill = total ? done * width / total : width;
-  std::string bar(fill, '#');
-  bar.resize(width, '.');
-  std::fprintf(stderr, tty ? "\r[%s] %d/%d" : "[%s] %d/%d", bar.c_str(), done, total);
-  for (const auto& [name, c] : live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
-  const double eta = done ? elapsed / done * (total - done) : 0.0;
-  std::fprintf(stderr, "  %.0f s, ETA %.0f s   ", elapsed, eta);
-  if (done == total || !tty) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
-}
-
 }  // namespace
 
-void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue) {
+void runOnThreads(int jobs, const std::vector<WorkerFactory>& factories, const WorkQueue& queue) {
   std::mutex mutex;
   std::atomic<bool> stop{false};
   std::exception_ptr error;
   auto worker = [&] {
     try {
-      std::unique_ptr<RunWorker> w = factory();
+      std::unique_ptr<RunWorker> w;
+      int w_campaign = -1;
       while (!stop) {
         std::optional<WorkItem> item = queue.next();
         if (!item) break;
+        if (item->campaign < 0 || item->campaign >= static_cast<int>(factories.size()))
+          throw std::logic_error("runOnThreads: item of campaign " + std::to_string(item->campaign) + " of " +
+                                 std::to_string(factories.size()));
+        if (!w || w_campaign != item->campaign) {
+          w.reset();  // one worker at a time: the previous campaign's is done (joinQueues hands out in order)
+          w = factories[static_cast<std::size_t>(item->campaign)]();
+          w_campaign = item->campaign;
+        }
         const RunRecord r = w->run(item->draw, item->controller);
-        if (stop || !queue.deliver(r)) break;
+        if (stop || !queue.deliver(item->campaign, r)) break;
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);
@@ -331,14 +341,39 @@ void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue
   if (error) std::rethrow_exception(error);
 }
 
-CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
-                           const WorkerFactory& factory, const CampaignExecutor& executor) {
+void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue) {
+  runOnThreads(jobs, std::vector<WorkerFactory>{factory}, queue);
+}
+
+struct CampaignRun::State {
+  CampaignSettings settings;
+  ExperimentConfig config;
+  std::chrono::steady_clock::time_point t0;
+  fs::path dir;
+  std::vector<WorkItem> todo;
+  std::vector<RunRecord> records;
+  std::map<std::string, ControllerSummary> live;
+  int total = 0;
+  std::size_t next = 0;
+  bool stop = false;
+  int new_records = 0;
+  std::FILE* file = nullptr;
+  mutable std::mutex mutex;
+  WorkQueue queue;
+  bool finished = false;
+};
+
+CampaignRun::CampaignRun(const CampaignSettings& settings, const ExperimentConfig& config)
+    : state_(std::make_unique<State>()) {
   settings.validate();
   config.validate();
-  const auto t0 = std::chrono::steady_clock::now();
-  const fs::path dir(settings.out_dir);
-  fs::create_directories(dir);
-  const fs::path runs_path = dir / "runs.csv", id_path = dir / "campaign.json";
+  State& st = *state_;
+  st.settings = settings;
+  st.config = config;
+  st.t0 = std::chrono::steady_clock::now();
+  st.dir = fs::path(settings.out_dir);
+  fs::create_directories(st.dir);
+  const fs::path runs_path = st.dir / "runs.csv", id_path = st.dir / "campaign.json";
   const std::string identity = campaignIdentity(settings, config);
 
   std::vector<RunRecord> done;
@@ -363,77 +398,122 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
   // Work items: every (run, controller) pair of the shard not yet in runs.csv, in run-major order.
   std::set<std::pair<int, std::string>> have;
   for (const auto& r : done) have.insert({r.run, r.controller});
-  std::vector<WorkItem> todo;
   for (int i = 0; i < settings.runs; ++i) {
     if (!settings.shard.holds(i)) continue;
     const RunDraw d = drawRun(settings.seed, i, config);
     for (const auto& c : settings.controllers)
-      if (!have.count({i, c})) todo.push_back({d, c});
+      if (!have.count({i, c})) st.todo.push_back({d, c});
   }
 
-  CampaignResult result;
-  std::mutex mutex;
-  std::FILE* file = std::fopen(runs_path.c_str(), "a");
-  if (!file) throw rcbf::InputError(runs_path.string() + ": cannot open for appending");
-  std::vector<RunRecord> records = done;
-  auto live = summarise(done);
-  const int total = settings.shard.runs(settings.runs) * static_cast<int>(settings.controllers.size());
-  std::size_t next = 0;
-  bool stop = false;
-  int new_records = 0;
+  st.file = std::fopen(runs_path.c_str(), "a");
+  if (!st.file) throw rcbf::InputError(runs_path.string() + ": cannot open for appending");
+  st.records = done;
+  st.live = summarise(done);
+  st.total = settings.shard.runs(settings.runs) * static_cast<int>(settings.controllers.size());
 
-  WorkQueue queue;
-  queue.next = [&]() -> std::optional<WorkItem> {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (stop || next >= todo.size()) return std::nullopt;
-    return todo[next++];
+  st.queue.next = [&st]() -> std::optional<WorkItem> {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (st.stop || st.next >= st.todo.size()) return std::nullopt;
+    return st.todo[st.next++];
   };
-  queue.deliver = [&](const RunRecord& r) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (stop) return false;
-    std::fprintf(file, "%s\n", formatRunLine(r).c_str());
-    std::fflush(file);
-    records.push_back(r);
-    auto& c = live[r.controller];
+  st.queue.deliver = [&st](int, const RunRecord& r) {
+    std::lock_guard<std::mutex> lock(st.mutex);
+    if (st.stop) return false;
+    std::fprintf(st.file, "%s\n", formatRunLine(r).c_str());
+    std::fflush(st.file);
+    st.records.push_back(r);
+    auto& c = st.live[r.controller];
     ++c.runs;
     c.successes += r.success ? 1 : 0;
-    ++new_records;
-    if (settings.progress)
-      progressBar(static_cast<int>(records.size()), total, live,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (settings.stop_after >= 0 && new_records >= settings.stop_after) stop = true;
-    return !stop;
+    ++st.new_records;
+    if (st.settings.progress)
+      detail::progressBar("", static_cast<int>(st.records.size()), st.total, st.live,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - st.t0).count());
+    if (st.settings.stop_after >= 0 && st.new_records >= st.settings.stop_after) st.stop = true;
+    return !st.stop;
   };
-  try {
-    if (executor)
-      executor(queue);
-    else
-      runOnThreads(std::min<int>(settings.jobs, std::max<int>(1, static_cast<int>(todo.size()))), factory, queue);
-  } catch (...) {
-    std::fclose(file);
-    throw;
-  }
-  std::fclose(file);
+}
 
+CampaignRun::~CampaignRun() {
+  if (state_ && state_->file) std::fclose(state_->file);
+}
+
+const WorkQueue& CampaignRun::queue() const { return state_->queue; }
+int CampaignRun::pending() const { return static_cast<int>(state_->todo.size()); }
+int CampaignRun::total() const { return state_->total; }
+int CampaignRun::done() const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return static_cast<int>(state_->records.size());
+}
+std::map<std::string, ControllerSummary> CampaignRun::live() const {
+  std::lock_guard<std::mutex> lock(state_->mutex);
+  return state_->live;
+}
+
+CampaignResult CampaignRun::finish() {
+  State& st = *state_;
+  if (st.finished) throw std::logic_error("CampaignRun::finish called twice");
+  st.finished = true;
+  std::fclose(st.file);
+  st.file = nullptr;
+  std::vector<RunRecord> records = st.records;
   std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) {
     return a.run != b.run ? a.run < b.run : a.controller < b.controller;
   });
   records.erase(std::unique(records.begin(), records.end(), sameKey), records.end());
+  CampaignResult result;
   result.records = records;
   result.controllers = summarise(records);
-  result.new_records = new_records;
-  result.complete = static_cast<int>(records.size()) == total;
-  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.new_records = st.new_records;
+  result.complete = static_cast<int>(records.size()) == st.total;
+  result.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - st.t0).count();
 
   if (result.complete) {
     const nlohmann::json j =
         detail::summaryJson(std::string(kVersion) + " (" + kGitDescribe + ")", qp::toString(qp::autoKernel()),
-                            settings.seed, settings.runs, nlohmann::json::parse(toJson(config)), settings.shard,
-                            result.controllers);
-    std::ofstream out(dir / "summary.json", std::ios::trunc);
+                            st.settings.seed, st.settings.runs, nlohmann::json::parse(toJson(st.config)),
+                            st.settings.shard, result.controllers);
+    std::ofstream out(st.dir / "summary.json", std::ios::trunc);
     out << j.dump(2) << '\n';
   }
   return result;
+}
+
+WorkQueue joinQueues(std::vector<WorkQueue> queues) {
+  struct Joined {
+    std::vector<WorkQueue> queues;
+    std::mutex mutex;
+    std::size_t current = 0;  // queues before it have handed out all their items
+  };
+  auto j = std::make_shared<Joined>();
+  j->queues = std::move(queues);
+  WorkQueue q;
+  q.next = [j]() -> std::optional<WorkItem> {
+    std::lock_guard<std::mutex> lock(j->mutex);
+    for (; j->current < j->queues.size(); ++j->current)
+      if (std::optional<WorkItem> item = j->queues[j->current].next()) {
+        item->campaign = static_cast<int>(j->current);
+        return item;
+      }
+    return std::nullopt;
+  };
+  q.deliver = [j](int campaign, const RunRecord& r) {
+    if (campaign < 0 || campaign >= static_cast<int>(j->queues.size()))
+      throw std::logic_error("joinQueues: record of campaign " + std::to_string(campaign) + " of " +
+                             std::to_string(j->queues.size()));
+    return j->queues[static_cast<std::size_t>(campaign)].deliver(0, r);
+  };
+  return q;
+}
+
+CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentConfig& config,
+                           const WorkerFactory& factory, const CampaignExecutor& executor) {
+  CampaignRun run(settings, config);
+  if (executor)
+    executor(run.queue());
+  else
+    runOnThreads(std::min<int>(settings.jobs, std::max<int>(1, run.pending())), factory, run.queue());
+  return run.finish();
 }
 
 }  // namespace rcbf::walking

@@ -100,7 +100,9 @@ void checkSameCampaign(const ShardFolder& first, const ShardFolder& f) {
 
 }  // namespace
 
-CampaignResult mergeCampaigns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+namespace detail {
+
+MergePlan planMerge(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
   if (shard_dirs.empty()) throw rcbf::InputError("campaign merge: expected one or more shard folders");
   if (out_dir.empty()) throw rcbf::InputError("--out: expected an output directory");
   std::vector<ShardFolder> shards;
@@ -151,28 +153,46 @@ CampaignResult mergeCampaigns(const std::vector<std::string>& shard_dirs, const 
   std::sort(records.begin(), records.end(), [](const RunRecord& a, const RunRecord& b) {
     return a.run != b.run ? a.run < b.run : a.controller < b.controller;
   });
+  MergePlan plan;
+  plan.seed = seed;
+  plan.runs = runs;
+  plan.controllers = controllers;
+  plan.identity_config = first.identity.at("config");
+  plan.summary_config = first.summary.contains("config") ? first.summary.at("config") : first.identity.at("config");
+  plan.version = first.summary.value("version", std::string());
+  plan.qp_kernel = first.summary.value("qp_kernel", std::string());
+  plan.records = std::move(records);
+  return plan;
+}
+
+CampaignResult writeMerge(const MergePlan& plan, const std::string& out_dir) {
   CampaignResult result;
-  result.records = records;
-  result.controllers = summarise(records);
+  result.records = plan.records;
+  result.controllers = summarise(plan.records);
   result.complete = true;
 
   const fs::path dir(out_dir);
   fs::create_directories(dir);
   {
     std::ofstream out(dir / "runs.csv", std::ios::trunc);
-    out << detail::runsHeader() << '\n';
-    for (const auto& r : records) out << formatRunLine(r) << '\n';
+    out << runsHeader() << '\n';
+    for (const auto& r : plan.records) out << formatRunLine(r) << '\n';
     if (!out) throw rcbf::InputError((dir / "runs.csv").string() + ": cannot write");
   }
   std::ofstream(dir / "campaign.json", std::ios::trunc)
-      << detail::campaignIdentity(seed, runs, controllers, first.identity.at("config"), Shard{}).dump(2);
+      << campaignIdentity(plan.seed, plan.runs, plan.controllers, plan.identity_config, Shard{}).dump(2);
   std::ofstream(dir / "summary.json", std::ios::trunc)
-      << detail::summaryJson(first.summary.value("version", std::string()),
-                             first.summary.value("qp_kernel", std::string()), seed, runs,
-                             first.summary.contains("config") ? first.summary.at("config") : first.identity.at("config"), Shard{}, result.controllers)
-                 .dump(2)
+      << summaryJson(plan.version, plan.qp_kernel, plan.seed, plan.runs, plan.summary_config, Shard{},
+                     result.controllers)
+             .dump(2)
       << '\n';
   return result;
+}
+
+}  // namespace detail
+
+CampaignResult mergeCampaigns(const std::vector<std::string>& shard_dirs, const std::string& out_dir) {
+  return detail::writeMerge(detail::planMerge(shard_dirs, out_dir), out_dir);
 }
 
 }  // namespace rcbf::walking

@@ -123,24 +123,59 @@ struct CampaignResult {
 // Summaries per controller of a set of records.
 std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>& records);
 
-// One work item of a campaign: one controller on one draw.
+// One work item of a campaign: one controller on one draw. `campaign`: which of several campaigns run as one pool
+// of work the item belongs to (the stress suite: its scenario's index, joinQueues); 0 for a single campaign.
 struct WorkItem {
   RunDraw draw;
   std::string controller;
+  int campaign = 0;
 };
 // A campaign's pending items and the sink of their records, both thread-safe: next() hands out the next pending
-// item (none when all are handed out or the campaign stops), deliver(record) appends a finished record to runs.csv
-// (flushed) and the progress, and returns false when the campaign stops (the stop_after hook).
+// item (none when all are handed out or the campaign stops), deliver(campaign, record) appends a finished record of
+// item.campaign to its runs.csv (flushed) and the progress, and returns false when the campaign stops (the
+// stop_after hook).
 struct WorkQueue {
   std::function<std::optional<WorkItem>()> next;
-  std::function<bool(const RunRecord&)> deliver;
+  std::function<bool(int campaign, const RunRecord&)> deliver;
 };
 // How a campaign's items are run. The default (empty): runOnThreads(settings.jobs, ...) in this process; an MPI job's
 // rank 0 also hands items to the other ranks on request (apps/rcbf/mpi_campaign.hpp, docs/cluster.md).
 using CampaignExecutor = std::function<void(const WorkQueue& queue)>;
-// `jobs` threads, each with its own worker from `factory`, take items from queue.next until none is left and deliver
-// each record; the first exception of a thread stops the others and is rethrown after all joined.
+// `jobs` threads take items from queue.next until none is left and deliver each record; each thread runs an item of
+// campaign c on a worker from factories[c], its own (made on its first item of c, dropped when it moves on to another
+// campaign). The first exception of a thread stops the others and is rethrown after all joined.
+void runOnThreads(int jobs, const std::vector<WorkerFactory>& factories, const WorkQueue& queue);
+// One campaign: runOnThreads(jobs, {factory}, queue).
 void runOnThreads(int jobs, const WorkerFactory& factory, const WorkQueue& queue);
+
+// A campaign in progress, for running several as one pool of work (the stress suite): the constructor validates,
+// writes DIR/campaign.json, starts runs.csv or, with resume, keeps its complete lines, and lists the pending items
+// (every (run, controller) pair of the shard not in runs.csv, run-major); queue() hands them out and appends each
+// record (its `campaign` argument is ignored); finish() sorts the records and writes summary.json when complete.
+// runCampaign is CampaignRun + executor(queue()) + finish(). The object must outlive every use of its queue.
+class CampaignRun {
+ public:
+  CampaignRun(const CampaignSettings& settings, const ExperimentConfig& config);
+  ~CampaignRun();
+  CampaignRun(const CampaignRun&) = delete;
+  CampaignRun& operator=(const CampaignRun&) = delete;
+  const WorkQueue& queue() const;
+  int pending() const;  // items to run (not yet in runs.csv when opened)
+  int total() const;    // records of the complete campaign (or shard)
+  int done() const;     // records in runs.csv so far
+  // The live per-controller counts (runs, successes) of the records so far.
+  std::map<std::string, ControllerSummary> live() const;
+  CampaignResult finish();  // once, after the executor returned
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Several campaigns' queues as one, items in campaign order: next() hands out the first campaign's items until it has
+// none, then the second's, ..., each tagged with its index in `queues` (item.campaign); deliver(c, record) goes to
+// queues[c]. Thread-safe; the queues must outlive the result.
+WorkQueue joinQueues(std::vector<WorkQueue> queues);
 
 // Runs the campaign (or its shard): writes DIR/campaign.json (what --resume and merge check: seed, runs,
 // controllers, config without its file name, and the shard unless whole), DIR/runs.csv (appended record by
