@@ -1,5 +1,7 @@
-// The stress suite: scenarios as campaigns, stress.json and stress.md.
+// The stress suite: scenarios as campaigns run as one pool of work, stress.json and stress.md.
 #include "rcbf/walking/experiment/stress.hpp"
+
+#include "stress_files.hpp"
 
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/core/input_error.hpp"
@@ -11,11 +13,15 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -85,7 +91,7 @@ std::string describeSet(const ExperimentConfig& c) {
   return s.str();
 }
 
-std::vector<ScenarioResult> runStress(const StressSettings& settings) {
+std::vector<ScenarioResult> loadScenarios(const StressSettings& settings) {
   settings.validate();
   const std::vector<std::string> names =
       settings.scenarios.empty() ? scenarioNames(settings.scenario_dir) : settings.scenarios;
@@ -102,14 +108,29 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
     r.file = (fs::path(settings.scenario_dir) / (n + ".yaml")).string();
     r.config = loadExperimentConfig(file.string());
     r.config.source = r.file;
+    r.config.validate();
     results.push_back(std::move(r));
   }
+  return results;
+}
+
+std::vector<WorkerFactory> scenarioWorkers(const std::vector<ScenarioResult>& scenarios) {
+  std::vector<WorkerFactory> f;
+  for (const auto& r : scenarios) f.push_back(walkWorkers(r.config));
+  return f;
+}
+
+std::vector<ScenarioResult> runStress(const StressSettings& settings) {
+  return runStress(settings, loadScenarios(settings));
+}
+
+std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vector<ScenarioResult> results,
+                                      const CampaignExecutor& executor) {
+  settings.validate();
   fs::create_directories(settings.out_dir);
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    ScenarioResult& r = results[i];
-    if (settings.progress)
-      std::cerr << "stress: scenario " << i + 1 << "/" << results.size() << " " << r.name << " ("
-                << describeSet(r.config) << ", bounds " << r.config.bounds << ")\n";
+  // Every scenario's campaign opened first (a --resume of another suite stops it before any run), progress per suite.
+  std::vector<std::unique_ptr<CampaignRun>> runs;
+  for (const ScenarioResult& r : results) {
     CampaignSettings c;
     c.runs = settings.runs;
     c.seed = settings.seed;
@@ -117,10 +138,54 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
     c.controllers = settings.controllers;
     c.out_dir = (fs::path(settings.out_dir) / r.name).string();
     c.resume = settings.resume;
-    c.progress = settings.progress;
+    c.progress = false;
     c.shard = settings.shard;
-    r.campaign = runCampaign(c, r.config, walkWorkers(r.config));
+    runs.push_back(std::make_unique<CampaignRun>(c, r.config));
   }
+  struct Suite {
+    std::mutex mutex;  // taken before a campaign's own (deliver); next() takes none of it
+    std::atomic<bool> stop{false};
+    int done = 0, total = 0, new_records = 0, pending = 0;
+    std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  } suite;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    suite.done += runs[i]->done();
+    suite.total += runs[i]->total();
+    suite.pending += runs[i]->pending();
+    if (settings.progress)
+      std::cerr << "stress: scenario " << i + 1 << "/" << results.size() << " " << results[i].name << " ("
+                << describeSet(results[i].config) << ", bounds " << results[i].config.bounds << "): "
+                << runs[i]->pending() << " of " << runs[i]->total() << " records to run\n";
+  }
+  std::vector<WorkQueue> queues;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const CampaignRun& run = *runs[i];
+    const std::string label = "stress " + results[i].name + " ";
+    WorkQueue q;
+    q.next = [&suite, &run]() -> std::optional<WorkItem> {
+      if (suite.stop) return std::nullopt;
+      return run.queue().next();
+    };
+    q.deliver = [&suite, &run, &settings, label](int, const RunRecord& r) {
+      std::lock_guard<std::mutex> lock(suite.mutex);
+      if (suite.stop || !run.queue().deliver(0, r)) return false;
+      ++suite.done;
+      ++suite.new_records;
+      if (settings.progress)
+        detail::progressBar(label, suite.done, suite.total, run.live(),
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - suite.t0).count());
+      if (settings.stop_after >= 0 && suite.new_records >= settings.stop_after) suite.stop = true;
+      return !suite.stop;
+    };
+    queues.push_back(std::move(q));
+  }
+  const WorkQueue joined = joinQueues(std::move(queues));
+  if (executor)
+    executor(joined);
+  else
+    runOnThreads(std::min(settings.jobs, std::max(1, suite.pending)), scenarioWorkers(results), joined);
+  for (std::size_t i = 0; i < runs.size(); ++i) results[i].campaign = runs[i]->finish();
+
   const bool complete =
       std::all_of(results.begin(), results.end(), [](const ScenarioResult& r) { return r.campaign.complete; });
   if (complete) {
@@ -130,26 +195,43 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings) {
   return results;
 }
 
-std::string stressJson(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+namespace detail {
+
+SuiteSummary suiteSummary(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+  SuiteSummary s;
+  s.version = std::string(kVersion) + " (" + kGitDescribe + ")";
+  s.qp_kernel = qp::toString(qp::autoKernel());
+  s.seed = settings.seed;
+  s.runs = settings.runs;
+  s.shard = settings.shard;
+  s.controllers = settings.controllers;
+  s.scenario_dir = settings.scenario_dir;
+  for (const auto& r : results)
+    s.scenarios.push_back({r.name, r.file, describeSet(r.config), r.config.bounds,
+                           nlohmann::json::parse(toJson(r.config)), r.campaign.controllers});
+  return s;
+}
+
+std::string stressJson(const SuiteSummary& suite) {
   nlohmann::json j;
-  j["version"] = std::string(kVersion) + " (" + kGitDescribe + ")";
-  j["qp_kernel"] = qp::toString(qp::autoKernel());
-  j["seed"] = settings.seed;
-  j["runs"] = settings.runs;
-  if (!settings.shard.whole()) j["shard"] = {{"index", settings.shard.index}, {"count", settings.shard.count}};
-  j["controllers"] = settings.controllers;
-  j["scenario_dir"] = settings.scenario_dir;
+  j["version"] = suite.version;
+  j["qp_kernel"] = suite.qp_kernel;
+  j["seed"] = suite.seed;
+  j["runs"] = suite.runs;
+  if (!suite.shard.whole()) j["shard"] = {{"index", suite.shard.index}, {"count", suite.shard.count}};
+  j["controllers"] = suite.controllers;
+  j["scenario_dir"] = suite.scenario_dir;
   j["order"] = nlohmann::json::array();
-  for (const auto& r : results) {
+  for (const auto& r : suite.scenarios) {
     j["order"].push_back(r.name);
     auto& s = j["scenarios"][r.name];
     s["file"] = r.file;
-    s["set"] = describeSet(r.config);
-    s["bounds"] = r.config.bounds;
-    s["config"] = nlohmann::json::parse(toJson(r.config));
-    s["seed"] = settings.seed;
-    s["runs"] = settings.runs;
-    for (const auto& [name, c] : r.campaign.controllers) {
+    s["set"] = r.set;
+    s["bounds"] = r.bounds;
+    s["config"] = r.config;
+    s["seed"] = suite.seed;
+    s["runs"] = suite.runs;
+    for (const auto& [name, c] : r.controllers) {
       auto& o = s["controllers"][name];
       const Interval w = wilsonInterval(c.successes, c.runs);
       o["runs"] = c.runs;
@@ -163,31 +245,40 @@ std::string stressJson(const StressSettings& settings, const std::vector<Scenari
   return j.dump(2);
 }
 
-std::string stressMarkdown(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+std::string stressMarkdown(const SuiteSummary& suite) {
   std::ostringstream m;
   m << "# Stress suite\n\n"
-    << settings.runs << " runs per scenario"
-    << (settings.shard.whole() ? std::string() : " (of them shard " + toString(settings.shard) + ": the runs i with i mod " +
-                                                     std::to_string(settings.shard.count) + " = " +
-                                                     std::to_string(settings.shard.index) + ")")
-    << ", seed " << settings.seed << ", rcbf " << kVersion << " (" << kGitDescribe
-    << "). Success rate with its 95 % Wilson interval; failure reasons by count.\n\n"
+    << suite.runs << " runs per scenario"
+    << (suite.shard.whole() ? std::string() : " (of them shard " + toString(suite.shard) + ": the runs i with i mod " +
+                                                  std::to_string(suite.shard.count) + " = " +
+                                                  std::to_string(suite.shard.index) + ")")
+    << ", seed " << suite.seed << ", rcbf " << suite.version
+    << ". Success rate with its 95 % Wilson interval; failure reasons by count.\n\n"
     << "| scenario | uncertainty set | bounds | controller | success | 95 % interval | failures |\n"
     << "|---|---|---|---|---|---|---|\n";
-  for (const auto& r : results)
-    for (const auto& name : settings.controllers) {
-      auto it = r.campaign.controllers.find(name);
-      if (it == r.campaign.controllers.end()) continue;
+  for (const auto& r : suite.scenarios)
+    for (const auto& name : suite.controllers) {
+      auto it = r.controllers.find(name);
+      if (it == r.controllers.end()) continue;
       const ControllerSummary& c = it->second;
       const Interval w = wilsonInterval(c.successes, c.runs);
       std::string f;
       for (const auto& [reason, n] : c.failures) f += (f.empty() ? "" : ", ") + reason + " " + std::to_string(n);
-      m << "| " << r.name << " | " << describeSet(r.config) << " | " << r.config.bounds << " | " << name << " | "
-        << c.successes << "/" << c.runs << " (" << fmt("%.0f", 100.0 * c.success_rate) << " %) | "
-        << fmt("%.1f", 100.0 * w.lo) << "-" << fmt("%.1f", 100.0 * w.hi) << " % | " << (f.empty() ? "-" : f)
-        << " |\n";
+      m << "| " << r.name << " | " << r.set << " | " << r.bounds << " | " << name << " | " << c.successes << "/"
+        << c.runs << " (" << fmt("%.0f", 100.0 * c.success_rate) << " %) | " << fmt("%.1f", 100.0 * w.lo) << "-"
+        << fmt("%.1f", 100.0 * w.hi) << " % | " << (f.empty() ? "-" : f) << " |\n";
     }
   return m.str();
+}
+
+}  // namespace detail
+
+std::string stressJson(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+  return detail::stressJson(detail::suiteSummary(settings, results));
+}
+
+std::string stressMarkdown(const StressSettings& settings, const std::vector<ScenarioResult>& results) {
+  return detail::stressMarkdown(detail::suiteSummary(settings, results));
 }
 
 }  // namespace rcbf::walking
