@@ -68,8 +68,8 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
   auto* merge = sub->add_subcommand(
       "merge", "Join the finished shards of one stress suite (rcbf stress --shard I/K) into --out, as the unsharded "
                "suite would write it; refuses a foreign shard, a missing scenario, an overlap and a gap (exit 2)");
-  merge->add_option("dirs", margs->dirs, "the shard folders (each an `rcbf stress --shard I/K --out` folder)")
-      ->required();
+  // Not required() for CLI11: none is mergeStress's one-line error (exit 2).
+  merge->add_option("dirs", margs->dirs, "the shard folders (each an `rcbf stress --shard I/K --out` folder)");
   merge->add_option("--out", margs->out, "output directory of the merged suite")->required();
   merge->add_flag("--no-plots", margs->no_plots, "skip the heatmap");
   merge->callback([&run, margs] {
