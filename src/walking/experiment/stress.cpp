@@ -160,7 +160,10 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vecto
   std::vector<WorkQueue> queues;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const CampaignRun& run = *runs[i];
-    const std::string label = "stress " + results[i].name + " ";
+    std::size_t width = 0;  // labels of one width: a bar redrawn in place leaves no characters of a longer one
+    for (const auto& r : results) width = std::max(width, r.name.size());
+    std::string label = "stress " + results[i].name;
+    label.resize(7 + width + 1, ' ');
     WorkQueue q;
     q.next = [&suite, &run]() -> std::optional<WorkItem> {
       if (suite.stop) return std::nullopt;

@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
+#include <memory>
+#include <mutex>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -85,6 +88,67 @@ TEST(Campaign, ResultsDoNotDependOnTheNumberOfJobs) {
   EXPECT_EQ(sa["controllers"]["robust"]["success_rate"].get<double>(), robust_ok / 40.0);
   const int nominal_fail = 40 - sa["controllers"]["nominal"]["successes"].get<int>();
   EXPECT_EQ(sa["controllers"]["nominal"]["failures"]["outside_stone"].get<int>(), nominal_fail);
+}
+
+// Two campaigns (another seed each) run as one pool (CampaignRun + joinQueues + runOnThreads with a factory each, as
+// the stress suite runs its scenarios): items come campaign by campaign, each record reaches its own runs.csv, and
+// every folder equals its campaign run alone; a thread makes at most one worker per campaign.
+TEST(Campaign, JoinedCampaignsEqualEachRunAlone) {
+  const ExperimentConfig cfg;
+  std::vector<CampaignSettings> settings(2);
+  for (int c = 0; c < 2; ++c) {
+    settings[c].runs = 30;
+    settings[c].seed = 11 + static_cast<std::uint64_t>(c);
+    settings[c].progress = false;
+    settings[c].jobs = 1;
+    settings[c].out_dir = tempDir("alone" + std::to_string(c)).string();
+    ASSERT_TRUE(runCampaign(settings[c], cfg, fake()).complete);
+  }
+  std::vector<std::unique_ptr<CampaignRun>> runs;
+  std::vector<WorkQueue> queues;
+  std::vector<fs::path> dirs;
+  for (int c = 0; c < 2; ++c) {
+    CampaignSettings s = settings[c];
+    dirs.push_back(tempDir("joined" + std::to_string(c)));
+    s.out_dir = dirs.back().string();
+    runs.push_back(std::make_unique<CampaignRun>(s, cfg));
+    queues.push_back(runs.back()->queue());
+  }
+  EXPECT_EQ(runs[0]->pending(), 60);
+  const WorkQueue joined = joinQueues(queues);
+  std::mutex mutex;
+  std::vector<int> order;
+  std::array<int, 2> made{0, 0};
+  WorkQueue watched = joined;
+  watched.next = [&]() -> std::optional<WorkItem> {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::optional<WorkItem> item = joined.next();
+    if (item) order.push_back(item->campaign);
+    return item;
+  };
+  std::vector<WorkerFactory> factories;
+  for (int c = 0; c < 2; ++c)
+    factories.push_back([&, c] {
+      std::lock_guard<std::mutex> lock(mutex);
+      ++made[c];
+      return fake()();
+    });
+  runOnThreads(3, factories, watched);
+  ASSERT_EQ(order.size(), 120u);
+  EXPECT_TRUE(std::is_sorted(order.begin(), order.end()));  // campaign 0's items first
+  EXPECT_EQ(std::count(order.begin(), order.end(), 1), 60);
+  EXPECT_LE(made[0], 3);
+  EXPECT_LE(made[1], 3);
+  EXPECT_GE(made[1], 1);
+  for (int c = 0; c < 2; ++c) {
+    const CampaignResult r = runs[c]->finish();
+    ASSERT_TRUE(r.complete);
+    EXPECT_EQ(r.new_records, 60);
+    EXPECT_EQ(sortedLines(dirs[c] / "runs.csv"), sortedLines(fs::path(settings[c].out_dir) / "runs.csv"));
+    EXPECT_EQ(sortedLines(dirs[c] / "runs.csv").size(), 61u);
+    EXPECT_EQ(sortedLines(dirs[c] / "summary.json"), sortedLines(fs::path(settings[c].out_dir) / "summary.json"));
+  }
+  EXPECT_THROW(joined.deliver(2, RunRecord()), std::logic_error);
 }
 
 TEST(Campaign, ResumeAfterAnInterruptionGivesTheSameResults) {
