@@ -7,6 +7,8 @@ pkgs=(build-essential cmake git pkg-config
       libmujoco-dev libqhull-dev libalglib-dev pybind11-dev python3-dev python3-numpy python3-matplotlib
       # OpenMPI: `mpirun -np K rcbf campaign` (docs/cluster.md).
       libopenmpi-dev openmpi-bin
+      # The viewer (docs/viewer.md): walk.mp4 through ffmpeg; viewer.html / report.html tested in headless Chromium.
+      ffmpeg chromium chromium-driver python3-selenium
       # MuJoCo's CMake config calls find_dependency(OpenGL); --no-install-recommends does not bring these.
       libgl-dev libglx-dev libopengl-dev)
 missing=()
