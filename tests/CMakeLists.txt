@@ -24,3 +24,9 @@ add_test(NAME check_layers_fails
   COMMAND ${RCBF_SCRIPT_PYTHON} -m unittest -v test_check_layers
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/scripts)
 set_tests_properties(check_layers_fails PROPERTIES LABELS layers)
+
+# The viewer pages (viewer.html, report.html) in headless Chromium through Selenium, and walk.mp4
+# (tests/apps/test_viewer.py; it exits 77, reported as skipped, only where no browser is installed, saying so).
+add_test(NAME viewer_browser COMMAND ${RCBF_SCRIPT_PYTHON} ${CMAKE_SOURCE_DIR}/tests/apps/test_viewer.py)
+set_tests_properties(viewer_browser PROPERTIES LABELS apps SKIP_RETURN_CODE 77 TIMEOUT 600
+  ENVIRONMENT "RCBF_CLI=$<TARGET_FILE:rcbf_cli>")

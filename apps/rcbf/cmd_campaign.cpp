@@ -42,7 +42,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
                   "I/K: run only shard I of K (0-based, 0 <= I < K <= runs): the runs i with i mod K = I, into its "
                   "own --out; join the shards with `rcbf campaign merge`");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/runs.csv");
-  sub->add_flag("--no-plots", args->no_plots, "skip the figure");
+  sub->add_flag("--no-plots", args->no_plots, "skip the figure and report.html (docs/viewer.md)");
   sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bar");
   sub->add_option("--stop-after", args->s.stop_after, "test hook: stop after N new records")->group("");
   auto margs = std::make_shared<MergeArgs>();
@@ -103,7 +103,14 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
         for (std::size_t k = 0; k < ran_by_rank.size(); ++k) std::cout << " " << k << ": " << ran_by_rank[k];
         std::cout << "\n";
       }
-      if (r.complete && !args->no_plots) rcbf::cli::runPlot("plot_campaign.py", {args->s.out_dir});
+      if (r.complete && !args->no_plots) {
+        rcbf::cli::runPlot("plot_campaign.py", {args->s.out_dir});
+        // report.html: each run's `rcbf walk` command repeats the flags that choose its config and plant.
+        std::vector<std::string> report{"campaign", args->s.out_dir};
+        if (!args->config.empty()) report.insert(report.end(), {"--config", args->config});
+        if (!args->plant.empty()) report.insert(report.end(), {"--plant", args->plant});
+        rcbf::cli::runPlot("report.py", report, false);
+      }
       return rcbf::cli::kExitOk;
     };
   });

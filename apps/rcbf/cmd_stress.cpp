@@ -42,7 +42,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
                   "I/K: run only shard I of K (0-based) of every scenario's runs (the runs i with i mod K = I); join "
                   "each scenario's shards with `rcbf campaign merge A/<scenario> B/<scenario> ... --out DIR`");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/<scenario>/runs.csv");
-  sub->add_flag("--no-plots", args->no_plots, "skip the heatmap");
+  sub->add_flag("--no-plots", args->no_plots, "skip the heatmap and report.html (docs/viewer.md)");
   sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bars");
   sub->callback([&run, args] {
     run = [args] {
@@ -67,7 +67,10 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
         return rcbf::cli::kExitOk;
       }
       std::cout << "stress: " << args->s.out_dir << "/stress.json, stress.md\n";
-      if (!args->no_plots) rcbf::cli::runPlot("plot_stress.py", {args->s.out_dir});
+      if (!args->no_plots) {
+        rcbf::cli::runPlot("plot_stress.py", {args->s.out_dir});
+        rcbf::cli::runPlot("report.py", {"stress", args->s.out_dir}, false);  // report.html (docs/viewer.md)
+      }
       return rcbf::cli::kExitOk;
     };
   });

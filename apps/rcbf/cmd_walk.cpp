@@ -1,4 +1,4 @@
-// `rcbf walk`: one stepping-stone run of the paper's experiment (section V) and its figures.
+// `rcbf walk`: one stepping-stone run of the paper's experiment (section V), its figures, walk.mp4 and viewer.html.
 #include "command.hpp"
 #include "plots.hpp"
 
@@ -46,7 +46,7 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
                   "rigid (the project's pinned-foot model, the paper's setting) | mujoco (MuJoCo's compliant contact, "
                   "docs/mujoco.md); default: the config's plant.kind (rigid)");
   sub->add_option("--out", args->out, "output directory")->required();
-  sub->add_flag("--no-plots", args->no_plots, "skip the figures");
+  sub->add_flag("--no-plots", args->no_plots, "skip the figures, walk.mp4 and viewer.html (docs/viewer.md)");
   sub->add_option("--model-load", args->model_load,
                   "oracle ablation: the controller's model carries this load (kg, at the config's load position)");
   sub->callback([&run, args] {
@@ -97,7 +97,8 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
                                                 r.failure->detail + ", t = " + std::to_string(r.failure->t) + " s)")
                 << ", " << r.landings.size() << " steps, " << r.sim_time << " s simulated in " << r.wall_time
                 << " s\n";
-      if (!args->no_plots) rcbf::cli::runPlot("plot_walk.py", {args->out});
+      // viewer.html (standard library only), then fig1-3 and walk.mp4 (matplotlib, ffmpeg): one process.
+      if (!args->no_plots) rcbf::cli::runPlot("plot_walk.py", {args->out}, false);
       return r.success ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
     };
   });

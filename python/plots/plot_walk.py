@@ -1,44 +1,32 @@
 #!/usr/bin/python3
-"""Figures of one `rcbf walk` run (paper Figs. 1-3): fig1_stick.png, fig2_cbf.png, fig3_contact.png.
+"""Pictures of one `rcbf walk` run: viewer.html (walk_viewer.py, standard library only), then with matplotlib the
+paper's Figs. 1-3 (fig1_stick.png, fig2_cbf.png, fig3_contact.png) and walk.mp4 (walk_video.py, through ffmpeg).
+One process for all of them: the trajectory is read once and matplotlib imported once (docs/viewer.md).
 
 Usage: /usr/bin/python3 plot_walk.py DIR   (DIR holds trajectory.csv, impacts.csv, summary.json)
 """
-import csv
-import json
 import math
 import os
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    plt = None
 
-FEMUR, TIBIA, TORSO, TORSO_COM = 0.40, 0.40, 0.63, 0.24  # m (docs/rabbit.md section 1)
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in (rows[0].keys() if rows else [])}
-
-
-def leg(top, femur_angle, tibia_angle):
-    """Knee and foot below `top` (hip); a positive absolute angle points the link backwards (Westervelt)."""
-    knee = (top[0] - FEMUR * math.sin(femur_angle), top[1] - FEMUR * math.cos(femur_angle))
-    foot = (knee[0] - TIBIA * math.sin(tibia_angle), knee[1] - TIBIA * math.cos(tibia_angle))
-    return knee, foot
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import walk_viewer  # noqa: E402
+from walk_data import load_position, read_walk  # noqa: E402
 
 
 def points(tr, i):
-    q31, q32, q41, q42, q1 = (tr[k][i] for k in ("q31", "q32", "q41", "q42", "q1"))
-    knee1, foot1 = leg((0.0, 0.0), q1 + q31, q1 + q31 + q41)
-    # Hip relative to the stance foot, then everything in the world frame.
-    hip = (tr["stance_x"][i] - foot1[0], -foot1[1])
-    knee1, foot1 = leg(hip, q1 + q31, q1 + q31 + q41)
-    knee2, foot2 = leg(hip, q1 + q32, q1 + q32 + q42)
-    top = (hip[0] + TORSO * math.sin(q1), hip[1] + TORSO * math.cos(q1))
-    return hip, knee1, foot1, knee2, foot2, top, q1
+    """The model's key points at sample i (trajectory.csv, world frame) and the torso angle."""
+    p = tuple((tr[n + "_x"][i], tr[n + "_z"][i])
+              for n in ("hip", "stance_knee", "stance_foot", "swing_knee", "swing_foot", "torso_top"))
+    return p + (tr["q1"][i],)
 
 
 def fig_stick(tr, summary, out):
@@ -47,23 +35,18 @@ def fig_stick(tr, summary, out):
         ax.add_patch(plt.Rectangle((s["center"] - s["width"] / 2, -0.04), s["width"], 0.04, color="0.35"))
     n = len(tr["t"])
     load = summary.get("load_kg", 0.0)
-    pos = summary["model_options"]["load_position"]
-    pos = TORSO_COM if isinstance(pos, str) else float(pos)
-    worst = 0.0
+    pos = load_position(summary)
     for i in range(0, n, max(1, n // 60)):
         hip, k1, f1, k2, f2, top, q1 = points(tr, i)
-        rel = (f2[0] - f1[0], f2[1] - f1[1])
-        worst = max(worst, abs(rel[0] - tr["swing_x"][i]), abs(rel[1] - tr["swing_z"][i]))
+        length = math.hypot(top[0] - hip[0], top[1] - hip[1])
         ax.plot([f1[0], k1[0], hip[0]], [f1[1], k1[1], hip[1]], color="tab:blue", lw=0.8)
         ax.plot([f2[0], k2[0], hip[0]], [f2[1], k2[1], hip[1]], color="tab:red", lw=0.8)
         ax.plot([hip[0], top[0]], [hip[1], top[1]], color="k", lw=0.8)
         if load > 0:
-            ax.plot(hip[0] + pos * math.sin(q1), hip[1] + pos * math.cos(q1), "o", color="tab:orange",
-                    ms=2 + 0.4 * load, alpha=0.6)
+            ax.plot(hip[0] + pos / length * (top[0] - hip[0]), hip[1] + pos / length * (top[1] - hip[1]), "o",
+                    color="tab:orange", ms=2 + 0.4 * load, alpha=0.6)
     for l in summary["landings"]:
         ax.plot(l["foot_x"], 0.0, "v", color="tab:green" if l["inside"] else "tab:red", ms=6)
-    if worst > 1e-6:
-        print(f"plot_walk.py: warning: stick figure kinematics differ from the logged swing foot by {worst:.2e} m")
     ok = "success" if summary["success"] else "failure: " + summary["failure"]["reason"]
     plant = summary.get("plant", "rigid")
     ax.set_title(f"{summary['controller']} controller, {load:g} kg load, seed {summary['seed']}, {plant} plant: {ok}")
@@ -114,14 +97,16 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     d = sys.argv[1]
-    tr = read_csv(os.path.join(d, "trajectory.csv"))
-    with open(os.path.join(d, "summary.json")) as f:
-        summary = json.load(f)
-    if not tr:
-        sys.exit("plot_walk.py: empty trajectory.csv")
+    tr, summary = read_walk(d)
+    walk_viewer.write_page(d, tr, summary)
+    if plt is None:
+        sys.exit("plot_walk.py: matplotlib is missing for " + sys.executable + ": figures and walk.mp4 skipped "
+                 "(viewer.html is written)")
+    import walk_video
     fig_stick(tr, summary, os.path.join(d, "fig1_stick.png"))
     fig_cbf(tr, summary, os.path.join(d, "fig2_cbf.png"))
     fig_contact(tr, summary, os.path.join(d, "fig3_contact.png"))
+    walk_video.write_video(d, tr, summary)
 
 
 if __name__ == "__main__":

@@ -317,6 +317,11 @@ WalkResult Walker::walk(const WalkOptions& options) {
       s.swing_contact = st.contact.swing_contact;
       s.footstep = monitor.footstep(x);
       s.swing = swingFoot(plant->kinematics(), record_ws, x).p;
+      s.world = points(plant->kinematics(), record_ws, x.head<kNq>());
+      const Vec2 shift = Vec2(s.stance_x + s.slip, 0.0) - s.world.stance_foot;
+      for (Vec2* p : {&s.world.stance_foot, &s.world.stance_knee, &s.world.hip, &s.world.swing_knee,
+                      &s.world.swing_foot, &s.world.torso_top, &s.world.com})
+        *p += shift;
       const control::ControlResult* r = feedback.last();
       s.V = r ? r->V : 0.0;
       s.fallback = r ? static_cast<int>(r->fallback) : 0;

@@ -4,7 +4,9 @@
 #include "rcbf/hybrid/csv_writer.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
+#include "rcbf/walking/experiment/terrain.hpp"
 #include "rcbf/walking/experiment/uncertainty_set.hpp"
+#include "rcbf/walking/stance/footstep_barriers.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +23,10 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
   for (const char* n : {"F", "N", "N_over_mg", "F_over_N", "swing_x", "swing_z", "g1", "g2", "g3", "h1", "h2", "h3", "V",
                         "fallback", "slip", "stance_contact", "swing_contact"})
     cols.push_back(n);
+  for (const char* n : {"stance_foot", "stance_knee", "hip", "swing_knee", "swing_foot", "torso_top"}) {
+    cols.push_back(std::string(n) + "_x");
+    cols.push_back(std::string(n) + "_z");
+  }
   hybrid::CsvWriter csv(path, cols);
   const double mg = nominal_mass * gravity;
   for (const auto& s : r.trajectory) {
@@ -31,6 +37,9 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
     csv.add(s.footstep.g1).add(s.footstep.g2).add(s.footstep.g3);
     csv.add(s.footstep.h1).add(s.footstep.h2).add(s.footstep.h3).add(s.V).add(s.fallback);
     csv.add(s.slip).add(s.stance_contact ? 1 : 0).add(s.swing_contact ? 1 : 0);
+    const Points& w = s.world;
+    for (const Vec2* p : {&w.stance_foot, &w.stance_knee, &w.hip, &w.swing_knee, &w.swing_foot, &w.torso_top})
+      csv.add((*p)[0]).add((*p)[1]);
     csv.endRow();
   }
 }
@@ -48,7 +57,37 @@ void writeImpactsCsv(const WalkResult& r, const std::string& path) {
 
 namespace {
 double finiteOr(double v, double alt) { return std::isfinite(v) && std::abs(v) < 1e299 ? v : alt; }
+
+nlohmann::json circleJson(const char* name, const Eigen::Vector2d& center, double radius, const char* keep) {
+  return {{"name", name}, {"cx", center[0]}, {"cz", center[1]}, {"r", radius}, {"keep", keep}};
+}
 }  // namespace
+
+std::string barrierCirclesJson(const WalkResult& r, const ExperimentConfig& config) {
+  nlohmann::json out = nlohmann::json::array();
+  const FootstepBarrierShape& shape = config.barriers;
+  int step = -1;
+  double stance_x = 0.0;
+  for (const WalkSample& s : r.trajectory) {
+    if (s.step == step && s.stance_x == stance_x) continue;
+    step = s.step;
+    stance_x = s.stance_x;
+    // The window the monitor's footstep values use (WalkMonitor::currentWindow).
+    const int target = std::min(step + 1, r.terrain.steps());
+    const FootstepWindow w = barrierWindow(stepWindow(r.terrain, target, stance_x), shape);
+    const Circle o2 = footstepCircle2(w, shape), o3 = footstepCircle3(w, shape);
+    out.push_back({{"t", s.t},
+                   {"step", step},
+                   {"stance_x", stance_x},
+                   {"l_min", w.l_min},
+                   {"l_max", w.l_max},
+                   {"circles",
+                    {circleJson("O1", Eigen::Vector2d(-shape.R1, 0.0), shape.R1 + w.l_max, "inside"),
+                     circleJson("O2", o2.center, o2.radius, "outside"),
+                     circleJson("O3", o3.center, o3.radius, "outside")}}});
+  }
+  return out.dump();
+}
 
 std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   nlohmann::json j;
@@ -73,6 +112,7 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
     j["model_options"]["link_errors"] = le;
   }
   j["model_options"]["link_hash"] = hexHash(linkErrorsHash(r.options.link_errors));
+  j["model_options"]["load_position_m"] = r.load_position;
   j["success"] = r.success;
   if (r.failure) {
     const Failure& f = *r.failure;
@@ -96,6 +136,10 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["stones"] = nlohmann::json::array();
   for (const auto& s : r.terrain.stones) j["stones"].push_back({{"center", s.center}, {"width", s.width}});
   j["gait_per_step"] = r.gait_per_step;
+  if (!r.trajectory.empty()) {
+    j["barrier_circles"] = nlohmann::json::parse(barrierCirclesJson(r, config));
+    j["barrier_circles_in_qp"] = usesFootstepBarriers(r.options.controller);
+  }
   if (!r.load_choices.empty()) {
     nlohmann::json lc = nlohmann::json::array();
     for (const auto& c : r.load_choices)

@@ -76,6 +76,9 @@ struct WalkSample {
   FootstepValues footstep;     // g1, g2, g3, h1, h2, h3 on the current barrier window (true kinematics)
   double V = 0.0;              // CLF value
   int fallback = 0;            // 0 main QP solved, 1 slack QP, 2 saturation
+  // The plant's key points at x (rabbit.hpp points(), the plant's kinematics) in the world frame, with the stance
+  // foot at (stance_x + slip, 0): for pictures (trajectory.csv, the viewer, docs/viewer.md).
+  Points world;
 };
 
 struct WalkResult {
