@@ -101,6 +101,9 @@ def setUpModule():
     # A failing nominal walk and a successful robust one (the README's demo pair).
     run([RCBF, "walk", "--controller", "nominal", "--load", "15", "--seed", "3", "--out", "walk_nominal"], d, (1,))
     run([RCBF, "walk", "--controller", "robust", "--load", "15", "--seed", "3", "--out", "walk_robust"], d)
+    # The same on MuJoCo's compliant contact (its stance foot slips; its impacts take time).
+    run([RCBF, "walk", "--plant", "mujoco", "--controller", "robust", "--load", "15", "--seed", "3", "--out",
+         "walk_mujoco"], d, (0, 1))
     run([RCBF, "campaign", "--runs", "8", "--seed", "1", "--jobs", "2", "--no-progress", "--out", "campaign"], d)
     run([RCBF, "stress", "--runs", "3", "--seed", "1", "--scenarios", "paper,anywhere", "--controllers",
          "nominal,robust", "--jobs", "2", "--no-progress", "--out", "stress"], d)
@@ -119,6 +122,9 @@ def model_lengths():
     return m
 
 
+WALKS = ("walk_nominal", "walk_robust", "walk_mujoco")
+
+
 class WalkViewer(unittest.TestCase):
     def walk(self, name):
         d = os.path.join(Fixture.dir, name)
@@ -128,7 +134,7 @@ class WalkViewer(unittest.TestCase):
         return d, tr, summary
 
     def test_files_and_size(self):
-        for name in ("walk_nominal", "walk_robust"):
+        for name in WALKS:
             d, tr, summary = self.walk(name)
             page = os.path.join(d, "viewer.html")
             self.assertTrue(os.path.exists(page), page)
@@ -143,7 +149,7 @@ class WalkViewer(unittest.TestCase):
         self.assertLess(size, 2_000_000, "viewer.html of a 10-step walk must stay under 2 MB")
 
     def test_video_frames(self):
-        for name in ("walk_nominal", "walk_robust"):
+        for name in WALKS:
             d, tr, summary = self.walk(name)
             mp4 = os.path.join(d, "walk.mp4")
             self.assertTrue(os.path.exists(mp4), mp4)
@@ -157,7 +163,7 @@ class WalkViewer(unittest.TestCase):
         # Independent forward kinematics (docs/rabbit.md section 2's absolute angles) with the model file's lengths.
         lengths = {link["name"]: link["length_m"] for link in model_lengths()["links"]}
         femur, tibia, torso = lengths["femur"], lengths["tibia"], lengths["torso"]
-        for name in ("walk_nominal", "walk_robust"):
+        for name in WALKS:
             d, tr, _ = self.walk(name)
             worst = 0.0
             for i in range(0, len(tr["t"]), 7):
@@ -178,7 +184,7 @@ class WalkViewer(unittest.TestCase):
             self.assertLess(worst, 1e-9, name)
 
     def test_barrier_circles_give_the_logged_barriers(self):
-        for name in ("walk_nominal", "walk_robust"):
+        for name in WALKS:
             d, tr, summary = self.walk(name)
             entries = summary["barrier_circles"]
             self.assertGreaterEqual(len(entries), summary["steps"])
@@ -236,6 +242,11 @@ class WalkViewer(unittest.TestCase):
         b.js("document.getElementById('to-failure').click()")
         i = max(k for k, t in enumerate(tr["t"]) if t <= f["time"])
         self.assertEqual(b.js("return window.rcbfViewer.index()"), i)
+
+    def test_mujoco_walk_page(self):
+        d, tr, summary = self.check_page("walk_mujoco")
+        self.assertEqual(summary["plant"], "mujoco")
+        self.assertGreater(max(abs(v) for v in tr["slip"]), 0.0)  # the drawn stance foot follows its slip
 
     def test_successful_walk_page_plays(self):
         self.check_page("walk_robust")
