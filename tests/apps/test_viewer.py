@@ -198,6 +198,8 @@ class WalkViewer(unittest.TestCase):
                 for o, g in zip(e["circles"], ("g1", "g2", "g3")):
                     dist = math.hypot(r[0] - o["cx"], r[1] - o["cz"])
                     value = o["r"] - dist if o["keep"] == "inside" else dist - o["r"]
+                    if g == "g3" and e["exit_line"] is not None:  # g3 = max(O3, l_f - x_c2), barriers.exit_line
+                        value = max(value, r[0] - e["exit_line"])
                     worst = max(worst, abs(value - tr[g][i]))
             self.assertLess(worst, 1e-9, name)
 

@@ -52,12 +52,22 @@ function drawRobotView(i) {
   if (b) {
     c.save();
     c.setLineDash([6, 4]);
+    const line = b.exit_line === null || b.exit_line === undefined ? null : px(b.stance_x + b.exit_line, 0)[0];
     for (const o of b.circles) {
       const [X, Y] = px(b.stance_x + o.cx, o.cz);
+      c.save();
+      // g3 = max(O3, l_f - exit_line): O3 forbids only what lies behind its exit line.
+      if (o.name === "O3" && line !== null) { c.beginPath(); c.rect(0, 0, line, c.canvas.height); c.clip(); }
       c.beginPath(); c.arc(X, Y, o.r * view.scale, 0, 2 * Math.PI);
       if (o.keep === "outside") { c.fillStyle = "rgba(198,40,40,0.08)"; c.fill(); }
       c.strokeStyle = o.keep === "inside" ? "#2e7d32" : "#c62828";
       c.lineWidth = 1.2; c.stroke();
+      c.restore();
+    }
+    if (line !== null) {
+      const [, y0] = px(0, 0), [, y1] = px(0, 0.05);
+      c.strokeStyle = "#c62828"; c.lineWidth = 1.2;
+      c.beginPath(); c.moveTo(line, y0); c.lineTo(line, y1); c.stroke();
     }
     c.restore();
     const [wa, wy] = px(b.stance_x + b.l_min, 0), [wb] = px(b.stance_x + b.l_max, 0);

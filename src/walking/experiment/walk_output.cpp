@@ -84,7 +84,9 @@ std::string barrierCirclesJson(const WalkResult& r, const ExperimentConfig& conf
                    {"circles",
                     {circleJson("O1", Eigen::Vector2d(-shape.R1, 0.0), shape.R1 + w.l_max, "inside"),
                      circleJson("O2", o2.center, o2.radius, "outside"),
-                     circleJson("O3", o3.center, o3.radius, "outside")}}});
+                     circleJson("O3", o3.center, o3.radius, "outside")}},
+                   // g3's exit line (barriers.exit_line): g3 = max(O3's value, l_f - exit_line); null without it.
+                   {"exit_line", shape.exit_line ? nlohmann::json(2.0 * o3.center.x()) : nlohmann::json(nullptr)}});
   }
   return out.dump();
 }
