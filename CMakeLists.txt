@@ -13,6 +13,19 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(RCBF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RCBF_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(RCBF_BUILD_PYTHON "Build the pybind11 module" ON)
+# Sanitizer builds (docs/reliability.md): `make sanitize` (address,undefined) and `make tsan` (thread) configure
+# their own build folders with RCBF_SANITIZE; every report is fatal (-fno-sanitize-recover=all).
+set(RCBF_SANITIZE "" CACHE STRING "sanitizers for every target, e.g. address,undefined or thread (empty: none)")
+# libFuzzer targets (`make fuzz`, clang only): fuzz/ built as fuzzers; without it fuzz/ gives the corpus replays.
+option(RCBF_FUZZ "Build the libFuzzer targets of fuzz/ (clang; with RCBF_SANITIZE=address,undefined)" OFF)
+if(RCBF_SANITIZE)
+  add_compile_options(-fsanitize=${RCBF_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RCBF_SANITIZE})
+endif()
+if(RCBF_FUZZ)
+  # Coverage feedback for libFuzzer in every library; the fuzz targets link the fuzzer's main (fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED)
@@ -63,6 +76,11 @@ rcbf_link_row(rcbf_cli rcbf_cli)
 if(RCBF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets of every reader of user files and of the QP (docs/reliability.md): libFuzzer programs with
+# RCBF_FUZZ, else (with the tests) one replay program a target that feeds it its committed corpus, a CTest test.
+if(RCBF_FUZZ OR RCBF_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()
 if(RCBF_BUILD_BENCH)
   add_subdirectory(bench)

@@ -7,6 +7,9 @@ pkgs=(build-essential cmake git pkg-config
       libmujoco-dev libqhull-dev libalglib-dev pybind11-dev python3-dev python3-numpy python3-matplotlib
       # OpenMPI: `mpirun -np K rcbf campaign` (docs/cluster.md).
       libopenmpi-dev openmpi-bin
+      # `make fuzz` (docs/reliability.md): clang-14 with libFuzzer and its sanitizer runtimes. `make sanitize` and
+      # `make tsan` use GCC's runtimes (libasan8, libubsan1, libtsan2), which build-essential's gcc-12 brings.
+      clang-14 libclang-rt-14-dev
       # MuJoCo's CMake config calls find_dependency(OpenGL); --no-install-recommends does not bring these.
       libgl-dev libglx-dev libopengl-dev)
 missing=()
