@@ -1,0 +1,4 @@
+name: x
+gravity: fast
+links: {}
+actuators: {}

@@ -1,0 +1,165 @@
+// Fuzz target: the QP solver (qp::validate, qp::solve, a warm-started qp::Solver, both kernels), bytes -> problem.
+// Decoding: 4 header bytes (n = 1..6, p = 0..min(n, 3), m = 0..8; flags: bounds, H = L L' from the data or raw,
+// one field given a wrong size), then one value a byte: (b - 128) / 16 for b < 240, else a special (a raw double
+// from the next 8 bytes, +-inf, NaN, +-1e300, 1e-300, +-1e-8); 0 once the bytes run out.
+// Oracle (docs/reliability.md): the status is InvalidInput iff validate() refuses the problem; a problem reported
+// Solved has a finite x and satisfies the KKT conditions recomputed here from the raw data (stationarity, primal
+// and dual feasibility, complementarity, each relative to the magnitude of its own terms) within 1e-6.
+#include "fuzz_common.hpp"
+#include "rcbf/qp/problem.hpp"
+#include "rcbf/qp/solver.hpp"
+#include "rcbf/qp/validate.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+namespace {
+
+using namespace rcbf::qp;
+
+class Bytes {
+ public:
+  Bytes(const std::uint8_t* d, std::size_t n) : d_(d), n_(n) {}
+  std::uint8_t byte() { return i_ < n_ ? d_[i_++] : 0; }
+  double value() {
+    if (i_ >= n_) return 0.0;
+    const std::uint8_t b = byte();
+    if (b < 240) return (static_cast<int>(b) - 128) / 16.0;
+    switch (b) {
+      case 240: {
+        std::uint64_t bits = 0;
+        for (int k = 0; k < 8; ++k) bits = bits << 8 | byte();
+        double v;
+        std::memcpy(&v, &bits, sizeof v);
+        return v;
+      }
+      case 241: return kInf;
+      case 242: return -kInf;
+      case 243: return std::numeric_limits<double>::quiet_NaN();
+      case 244: return 1e300;
+      case 245: return -1e300;
+      case 246: return 1e-300;
+      case 247: return 1e-8;
+      case 248: return -1e-8;
+      default: return (static_cast<int>(b) - 248) * 1e3;
+    }
+  }
+
+ private:
+  const std::uint8_t* d_;
+  std::size_t n_, i_ = 0;
+};
+
+double maxAbs(const Eigen::VectorXd& v) { return v.size() ? v.cwiseAbs().maxCoeff() : 0.0; }
+
+// The worst relative KKT residual of (x, y, z, w), from the raw data only (the solver's residuals are not used).
+// Multipliers: L = f + y'(Ax - b) + z'(Cx - clamp) + w'(x - clamp), z_i > 0 on an active upper side, < 0 lower.
+double kktResidual(const Problem& P, const Result& r) {
+  const int n = P.n(), p = P.p(), m = P.m();
+  const Eigen::MatrixXd H = P.H.selfadjointView<Eigen::Lower>();  // the solver reads the lower triangle only
+  const Eigen::VectorXd& x = r.x;
+  Eigen::VectorXd st = H * x + P.g + r.w;
+  Eigen::VectorXd sc = H.cwiseAbs() * x.cwiseAbs() + P.g.cwiseAbs() + r.w.cwiseAbs();
+  if (p) st += P.A.transpose() * r.y, sc += P.A.transpose().cwiseAbs() * r.y.cwiseAbs();
+  if (m) st += P.C.transpose() * r.z, sc += P.C.transpose().cwiseAbs() * r.z.cwiseAbs();
+  double worst = maxAbs(st) / (1.0 + maxAbs(sc));
+  const double mult = 1.0 + std::max({maxAbs(r.y), maxAbs(r.z), maxAbs(r.w)});
+  auto side = [&](double v, double s, double lo, double hi, double t) {
+    const double sl = 1.0 + s + (std::isfinite(lo) ? std::abs(lo) : 0.0);
+    const double su = 1.0 + s + (std::isfinite(hi) ? std::abs(hi) : 0.0);
+    worst = std::max({worst, (lo - v) / sl, (v - hi) / su});
+    if (t > 0) worst = std::max(worst, std::isfinite(hi) ? t * std::abs(hi - v) / (mult * su) : t / mult);
+    if (t < 0) worst = std::max(worst, std::isfinite(lo) ? -t * std::abs(v - lo) / (mult * sl) : -t / mult);
+  };
+  for (int i = 0; i < p; ++i) {
+    const double ax = P.A.row(i).dot(x), s = P.A.row(i).cwiseAbs().dot(x.cwiseAbs());
+    worst = std::max(worst, std::abs(ax - P.b[i]) / (1.0 + s + std::abs(P.b[i])));
+  }
+  for (int i = 0; i < m; ++i) side(P.C.row(i).dot(x), P.C.row(i).cwiseAbs().dot(x.cwiseAbs()), P.l[i], P.u[i], r.z[i]);
+  for (int j = 0; j < n; ++j)
+    side(x[j], std::abs(x[j]), P.lb.size() ? P.lb[j] : -kInf, P.ub.size() ? P.ub[j] : kInf, r.w[j]);
+  return worst;
+}
+
+void check(const Problem& P, const Result& r, const char* what) {
+  const char* refused = validate(P);
+  if ((r.status == Status::InvalidInput) != (refused != nullptr))
+    rcbf::fuzz::fail(std::string(what) + ": status " + toString(r.status) + " but validate() says " +
+                     (refused ? refused : "valid"));
+  if (r.status != Status::Solved) return;
+  if (!r.x.allFinite()) rcbf::fuzz::fail(std::string(what) + ": Solved with a non-finite x");
+  const double k = kktResidual(P, r);
+  if (!(k <= 1e-6)) rcbf::fuzz::fail(std::string(what) + ": Solved but the KKT residual is " + std::to_string(k));
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  Bytes in(data, size);
+  const int n = 1 + in.byte() % 6;
+  const int p = std::min<int>(in.byte() % 4, n);
+  const int m = in.byte() % 9;
+  const std::uint8_t flags = in.byte();
+  const bool bounds = flags & 1, factor = flags & 2, missize = flags & 4;
+  const int which = (flags >> 3) % 9;
+  auto fill = [&](Eigen::MatrixXd& M, int rows, int cols) {
+    M.resize(rows, cols);
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) M(i, j) = in.value();
+  };
+  auto fillv = [&](Eigen::VectorXd& v, int k) {
+    v.resize(k);
+    for (int i = 0; i < k; ++i) v[i] = in.value();
+  };
+  Problem P;
+  Eigen::MatrixXd L;
+  fill(L, n, n);
+  if (factor) {
+    L = L.triangularView<Eigen::Lower>();
+    P.H = L * L.transpose();
+  } else {
+    P.H = L;
+  }
+  fillv(P.g, n);
+  fill(P.A, p, n);
+  fillv(P.b, p);
+  fill(P.C, m, n);
+  fillv(P.l, m);
+  fillv(P.u, m);
+  for (int i = 0; i < m; ++i)  // mostly well-ordered rows: l <= u unless the data says NaN
+    if (P.l[i] > P.u[i] && !(flags & 128)) std::swap(P.l[i], P.u[i]);
+  if (bounds) {
+    fillv(P.lb, n);
+    fillv(P.ub, n);
+    for (int j = 0; j < n; ++j)
+      if (P.lb[j] > P.ub[j] && !(flags & 128)) std::swap(P.lb[j], P.ub[j]);
+  }
+  if (missize) {
+    switch (which) {
+      case 0: P.H.conservativeResize(n, n + 1); P.H.col(n).setZero(); break;
+      case 1: P.A.conservativeResize(p, n + 1); P.A.col(n).setZero(); break;
+      case 2: P.b.conservativeResize(p + 1); P.b[p] = 0.0; break;
+      case 3: P.C.conservativeResize(m, n + 1); P.C.col(n).setZero(); break;
+      case 4: P.l.conservativeResize(m + 1); P.l[m] = 0.0; break;
+      case 5: P.u.conservativeResize(m + 1); P.u[m] = 0.0; break;
+      case 6: P.lb.conservativeResize(n + 1); P.lb.setZero(); break;
+      case 7: P.ub.conservativeResize(n > 1 ? n - 1 : 2); P.ub.setZero(); break;
+      default: P.g.conservativeResize(0); break;
+    }
+  }
+  check(P, solve(P), "solve");
+  for (const Kernel k : {Kernel::Generic, Kernel::Avx2Fma}) {
+    if (!kernelAvailable(k)) continue;
+    Solver s(k);
+    s.setup(std::max(1, P.n()), P.p(), P.m(), P.lb.size() > 0);
+    const Result cold = s.solve(P);
+    check(P, cold, toString(k));
+    check(P, s.solve(P), "warm start");  // the same problem again, from the previous active set
+  }
+  return 0;
+}
