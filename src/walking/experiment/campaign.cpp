@@ -15,12 +15,16 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -61,15 +65,27 @@ std::string num(double v) {
 
 std::string header() { return detail::runsHeader(); }
 
+// strtod, not std::stod: std::stod refuses a subnormal number (ERANGE on underflow), which formatRunLine writes
+// for a margin or slip below 2.2e-308, so a resumed campaign would refuse its own runs.csv (found writing
+// fuzz_runs, whose oracle checks it). Overflow (a number past the largest double) is still refused.
 double toDouble(const std::string& s, const std::string& source, const char* col) {
-  try {
-    std::size_t pos = 0;
-    const double v = std::stod(s, &pos);
-    if (pos != s.size()) throw std::invalid_argument("trailing");
-    return v;
-  } catch (const std::exception&) {
+  const char* begin = s.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  const bool overflow = errno == ERANGE && std::isinf(v);
+  if (s.empty() || end != begin + s.size() || overflow)
     throw rcbf::InputError(source + ": column " + col + ": expected a number, got '" + s + "'");
-  }
+  return v;
+}
+
+// An integer column: a number with no fraction within the range of int (a cast of 1e300 or NaN to int is undefined
+// behaviour; found writing fuzz_runs, which UBSan checks).
+int toInt(const std::string& s, const std::string& source, const char* col) {
+  const double v = toDouble(s, source, col);
+  if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) || v != std::floor(v))
+    throw rcbf::InputError(source + ": column " + col + ": expected an integer, got '" + s + "'");
+  return static_cast<int>(v);
 }
 
 bool sameKey(const RunRecord& a, const RunRecord& b) { return a.run == b.run && a.controller == b.controller; }
@@ -97,7 +113,7 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
                            std::to_string(f.size()));
   RunRecord r;
   int i = 0;
-  r.run = static_cast<int>(toDouble(f[i++], source, "run"));
+  r.run = toInt(f[i++], source, "run");
   try {
     r.seed = std::stoull(f[i++]);
   } catch (const std::exception&) {
@@ -109,17 +125,17 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   r.success = toDouble(f[i++], source, "success") != 0.0;
   r.reason = f[i++];
   r.fail_time = toDouble(f[i++], source, "fail_time");
-  r.fail_step = static_cast<int>(toDouble(f[i++], source, "fail_step"));
+  r.fail_step = toInt(f[i++], source, "fail_step");
   r.fail_value = toDouble(f[i++], source, "fail_value");
   r.fail_margin = toDouble(f[i++], source, "fail_margin");
-  r.steps = static_cast<int>(toDouble(f[i++], source, "steps"));
+  r.steps = toInt(f[i++], source, "steps");
   r.min_landing_margin = toDouble(f[i++], source, "min_landing_margin");
   r.min_h1 = toDouble(f[i++], source, "min_h1");
   r.min_h2 = toDouble(f[i++], source, "min_h2");
   r.min_normal_ratio = toDouble(f[i++], source, "min_normal_ratio");
   r.max_friction_ratio = toDouble(f[i++], source, "max_friction_ratio");
   r.max_abs_u = toDouble(f[i++], source, "max_abs_u");
-  r.qp_fallbacks = static_cast<long>(toDouble(f[i++], source, "qp_fallbacks"));
+  r.qp_fallbacks = toInt(f[i++], source, "qp_fallbacks");
   r.sim_time = toDouble(f[i++], source, "sim_time");
   r.load_position = toDouble(f[i++], source, "load_position");
   r.link_error_max = toDouble(f[i++], source, "link_error_max");
@@ -136,7 +152,7 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   }
   r.plant = f[i++];
   if (r.plant != "rigid" && r.plant != "mujoco")
-    throw std::invalid_argument(source + ": column plant: expected rigid or mujoco, got '" + r.plant + "'");
+    throw rcbf::InputError(source + ": column plant: expected rigid or mujoco, got '" + r.plant + "'");
   r.max_slip = toDouble(f[i++], source, "max_slip");
   return r;
 }
@@ -255,9 +271,30 @@ std::map<std::string, ControllerSummary> summarise(const std::vector<RunRecord>&
 
 namespace {
 
+// The records of a resumed runs.csv must be this campaign's: each (run, controller) of the shard at most once, with
+// its draw's seed. Otherwise (a runs.csv of another campaign under the same campaign.json, two files joined, a line
+// edited) the summary would count foreign or doubled runs (found writing fuzz_resume, whose oracle checks it).
+// Checked before runs.csv is rewritten, so a refused folder is left as it was.
+void checkResumed(const std::vector<RunRecord>& done, const CampaignSettings& s, const fs::path& path) {
+  std::set<std::pair<int, std::string>> seen;
+  for (const RunRecord& r : done) {
+    const std::string what = path.string() + ": run " + std::to_string(r.run) + " controller '" + r.controller + "'";
+    if (r.run < 0 || r.run >= s.runs || !s.shard.holds(r.run))
+      throw rcbf::InputError(what + ": expected a run of this campaign (0.." + std::to_string(s.runs - 1) +
+                             (s.shard.whole() ? "" : ", shard " + toString(s.shard)) + "); remove it or drop --resume");
+    if (std::find(s.controllers.begin(), s.controllers.end(), r.controller) == s.controllers.end())
+      throw rcbf::InputError(what + ": expected one of the campaign's controllers; remove it or drop --resume");
+    if (r.seed != deriveSeed(s.seed, static_cast<std::uint64_t>(r.run)))
+      throw rcbf::InputError(what + ": seed " + std::to_string(r.seed) + " is not the draw's (campaign seed " +
+                             std::to_string(s.seed) + "); remove it or drop --resume");
+    if (!seen.insert({r.run, r.controller}).second)
+      throw rcbf::InputError(what + ": expected once, found twice; remove one or drop --resume");
+  }
+}
+
 // Keeps only the complete, parseable records of an interrupted runs.csv and rewrites it (a kill can leave a
-// partial last line). Returns the kept records.
-std::vector<RunRecord> recoverRuns(const fs::path& path) {
+// partial last line), after checking that they are this campaign's (checkResumed). Returns the kept records.
+std::vector<RunRecord> recoverRuns(const fs::path& path, const CampaignSettings& settings) {
   std::vector<RunRecord> kept;
   std::ifstream in(path, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -267,12 +304,15 @@ std::vector<RunRecord> recoverRuns(const fs::path& path) {
   if (!std::getline(ss, line) || line != header())
     throw rcbf::InputError(path.string() + ": not a runs.csv file (header mismatch); remove it or drop --resume");
   std::size_t consumed = line.size() + 1;
+  int n = 1;
   while (std::getline(ss, line)) {
+    ++n;
     const bool complete = consumed + line.size() < text.size() && text[consumed + line.size()] == '\n';
     consumed += line.size() + 1;
     if (!complete || line.empty()) continue;
-    kept.push_back(parseRunLine(line, path.string()));
+    kept.push_back(parseRunLine(line, path.string() + ":" + std::to_string(n)));
   }
+  checkResumed(kept, settings, path);
   const fs::path tmp = path.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -350,7 +390,7 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
         throw rcbf::InputError(id_path.string() +
                                ": --resume with a different seed, run count, controller list, shard or config");
     }
-    done = recoverRuns(runs_path);
+    done = recoverRuns(runs_path, settings);
   } else {
     std::ofstream out(runs_path, std::ios::trunc);
     out << header() << '\n';

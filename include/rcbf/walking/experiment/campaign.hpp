@@ -63,7 +63,9 @@ struct RunRecord {
 
 // Column names of runs.csv, in order.
 const std::vector<std::string>& runColumns();
-// One CSV line (no newline), numbers with 17 significant digits; parseRunLine inverts it exactly.
+// One CSV line (no newline), numbers with 17 significant digits; parseRunLine inverts it exactly (subnormal numbers
+// included). parseRunLine throws rcbf::InputError naming `source` and the column for a bad cell (integer columns:
+// run, fail_step, steps, qp_fallbacks must be integers within int).
 std::string formatRunLine(const RunRecord& r);
 RunRecord parseRunLine(const std::string& line, const std::string& source);
 // Reads runs.csv (header checked). Throws rcbf::InputError on a malformed file.
@@ -98,7 +100,8 @@ struct CampaignSettings {
   int jobs = 1;
   std::vector<std::string> controllers{toString(ControllerKind::Nominal), toString(ControllerKind::Robust)};
   std::string out_dir;
-  bool resume = false;     // skip (run, controller) pairs already in runs.csv
+  bool resume = false;     // skip (run, controller) pairs already in runs.csv (each must be one of this campaign's
+                           // pairs, once, with its draw's seed: rcbf::InputError naming the line otherwise)
   int stop_after = -1;     // test hook: stop after this many new records (>= 0), leaving the campaign unfinished
   bool progress = true;    // progress bar on stderr
   Shard shard;             // run only this slice of the runs (campaign.json and summary.json record it)
