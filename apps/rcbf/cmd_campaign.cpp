@@ -84,10 +84,11 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
         return rcbf::cli::kExitOk;
       }
       std::vector<int> ran_by_rank;
-      const CampaignResult r =
-          mpi.size() > 1 ? runCampaign(args->s, cfg, walkWorkers(cfg),
-                                       rcbf::cli::mpiCoordinator(mpi, args->s.jobs, walkWorkers(cfg), ran_by_rank))
-                         : runCampaign(args->s, cfg, walkWorkers(cfg));
+      const CampaignResult r = rcbf::cli::namingOutput("--out", args->s.out_dir, [&] {
+        return mpi.size() > 1 ? runCampaign(args->s, cfg, walkWorkers(cfg),
+                                            rcbf::cli::mpiCoordinator(mpi, args->s.jobs, walkWorkers(cfg), ran_by_rank))
+                              : runCampaign(args->s, cfg, walkWorkers(cfg));
+      });
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate
                   << " %)";

@@ -50,7 +50,8 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
       args->s.controllers = split(args->controllers);
       args->s.scenarios = split(args->scenarios);
       if (!args->shard.empty()) args->s.shard = parseShard(args->shard);
-      const std::vector<ScenarioResult> results = runStress(args->s);
+      const std::vector<ScenarioResult> results =
+          rcbf::cli::namingOutput("--out", args->s.out_dir, [&] { return runStress(args->s); });
       bool complete = true;
       for (const auto& r : results) {
         complete = complete && r.campaign.complete;

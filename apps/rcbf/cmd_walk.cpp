@@ -84,12 +84,14 @@ RCBF_COMMAND(500, [](CLI::App& app, std::function<int()>& run) {
       Walker walker(cfg);
       const WalkResult r = walker.walk(o);
       namespace fs = std::filesystem;
-      fs::create_directories(args->out);
       const fs::path dir(args->out);
-      writeTrajectoryCsv(r, walker.nominal().totalMass(), walker.nominal().description().gravity,
-                         (dir / "trajectory.csv").string());
-      writeImpactsCsv(r, (dir / "impacts.csv").string());
-      std::ofstream(dir / "summary.json") << summaryJson(r, cfg) << "\n";
+      rcbf::cli::namingOutput("--out", args->out, [&] {
+        fs::create_directories(dir);
+        writeTrajectoryCsv(r, walker.nominal().totalMass(), walker.nominal().description().gravity,
+                           (dir / "trajectory.csv").string());
+        writeImpactsCsv(r, (dir / "impacts.csv").string());
+        std::ofstream(dir / "summary.json") << summaryJson(r, cfg) << "\n";
+      });
       std::cout << "walk: " << toString(o.controller) << " on the " << r.plant << " plant, load " << o.load << " kg at " << r.load_position
                 << " m, link errors max " << o.link_errors.maxAbs() << " (hash "
                 << hexHash(linkErrorsHash(o.link_errors)) << "), seed " << o.seed << ": "

@@ -6,6 +6,7 @@
 
 #include "rcbf/walking/experiment/mujoco_settings.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,19 @@ inline CLI::App& group(CLI::App& app, const std::string& name, const std::string
   CLI::App* sub = app.add_subcommand(name, description);
   sub->require_subcommand(1);
   return *sub;
+}
+
+// Runs `f`; a filesystem error on `dir` or a path below it (an output folder that cannot be created or written,
+// e.g. --out /proc/x) becomes one rcbf::InputError line naming `flag` (exit 2). Other errors pass through.
+template <class F>
+auto namingOutput(const std::string& flag, const std::string& dir, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::filesystem::filesystem_error& e) {
+    const std::string p = e.path1().string();
+    if (dir.empty() || p.rfind(dir, 0) != 0) throw;
+    throw rcbf::InputError(flag + ": cannot create or write '" + p + "': " + e.code().message());
+  }
 }
 
 struct Registrar {

@@ -34,8 +34,8 @@ int reportError(const std::exception_ptr& error, std::ostream& err) {
   } catch (const rcbf::InputError& e) {
     err << "rcbf: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::filesystem::filesystem_error& e) {
-    err << "rcbf: " << e.what() << "\n";
+  } catch (const std::filesystem::filesystem_error& e) {  // a file or folder a command could not read or write
+    err << "rcbf: " << e.path1().string() << ": " << e.code().message() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     err << "rcbf: internal error (a bug in rcbf, not in your input): " << e.what() << "\n"
@@ -66,8 +66,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
     return run ? run() : kExitOk;
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help: the help text, exit 0
+    // A bad flag: one line naming it (CLI11's own text, e.g. "Could not convert: --runs = many"), exit 2.
+    std::cerr << "rcbf: " << e.what() << "\n";
+    return kExitBadInput;
   } catch (...) {
     return reportError(std::current_exception(), std::cerr);
   }

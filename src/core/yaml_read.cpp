@@ -3,7 +3,21 @@
 
 #include "rcbf/core/input_error.hpp"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 namespace rcbf::yaml {
+
+std::string readFile(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw rcbf::InputError(path + ": is a folder, expected " + what);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw rcbf::InputError(path + ": cannot open " + what);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 void fail(const std::string& source, const std::string& key, const std::string& what) {
   throw rcbf::InputError(source + ": " + key + ": " + what);

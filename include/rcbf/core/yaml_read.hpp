@@ -10,6 +10,11 @@
 
 namespace rcbf::yaml {
 
+// The whole text of the data file `path`; rcbf::InputError "PATH: cannot open WHAT" when it cannot be read, and
+// "PATH: is a folder, expected WHAT" for a folder (which a std::ifstream opens and reads as empty text: a folder
+// given as --config would otherwise run on the defaults).
+std::string readFile(const std::string& path, const std::string& what);
+
 // Throws rcbf::InputError(source + ": " + key + ": " + what).
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what);
 

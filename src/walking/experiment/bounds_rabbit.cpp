@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <filesystem>
 #include <fstream>
 #include <ostream>
 #include <sstream>
@@ -94,6 +95,8 @@ void writeBounds(YAML::Emitter& e, const control::UncertaintyBounds& b) {
 
 BoundsFile readBoundsFile(const std::string& path) {
   YAML::Node root;
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw rcbf::InputError(path + ": is a folder, expected a bounds file");
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {

@@ -423,11 +423,7 @@ ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::
 }
 
 ExperimentConfig loadExperimentConfig(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rcbf::InputError(path + ": cannot open the experiment config file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseExperimentConfig(ss.str(), path);
+  return parseExperimentConfig(yaml::readFile(path, "the experiment config file"), path);
 }
 
 std::string toYaml(const ExperimentConfig& c) {

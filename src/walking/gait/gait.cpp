@@ -137,11 +137,7 @@ GaitFile parseGait(const std::string& text, const std::string& src) {
 }
 
 GaitFile loadGait(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rcbf::InputError(path + ": cannot open gait file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseGait(ss.str(), path);
+  return parseGait(yaml::readFile(path, "gait file"), path);
 }
 
 std::string gaitToYaml(const GaitFile& f) {

@@ -113,11 +113,7 @@ Description parseModel(const std::string& yaml_text, const std::string& source) 
 }
 
 Description loadModel(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw rcbf::InputError(path + ": cannot open the model file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseModel(text.str(), path);
+  return parseModel(yaml::readFile(path, "the model file"), path);
 }
 
 }  // namespace rcbf::walking

@@ -1,0 +1,1 @@
+base: config_base_cycle.yaml

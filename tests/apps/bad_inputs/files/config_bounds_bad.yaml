@@ -1,0 +1,1 @@
+bounds: bounds_missing_key.yaml

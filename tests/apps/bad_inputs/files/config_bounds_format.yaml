@@ -1,0 +1,1 @@
+bounds: bounds_format.yaml

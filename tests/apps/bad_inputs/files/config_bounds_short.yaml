@@ -1,0 +1,1 @@
+bounds: bounds_short_row.yaml

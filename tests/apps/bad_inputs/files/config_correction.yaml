@@ -1,0 +1,1 @@
+controller: {post_impact_correction: 3}

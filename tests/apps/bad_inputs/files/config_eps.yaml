@@ -1,0 +1,1 @@
+controller: {eps: 2}

@@ -1,0 +1,1 @@
+gaits: [gaits/nowhere.yaml]

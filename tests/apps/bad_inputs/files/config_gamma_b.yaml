@@ -1,0 +1,1 @@
+controller: {gamma_b: 0}

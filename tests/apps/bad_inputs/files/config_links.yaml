@@ -1,0 +1,1 @@
+uncertainty: {links: {mass: 0.9}}

@@ -1,0 +1,1 @@
+load: {min: 15, max: 5}

@@ -1,0 +1,1 @@
+failure: {normal_min: 0.05}

@@ -1,0 +1,1 @@
+simulation: {control_period: 0}

@@ -1,0 +1,1 @@
+rotor_inertia: maybe

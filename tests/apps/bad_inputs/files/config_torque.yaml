@@ -1,0 +1,1 @@
+controller: {torque_limit: -150}

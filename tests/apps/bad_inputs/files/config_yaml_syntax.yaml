@@ -1,0 +1,1 @@
+controller: {eps: 0.1

@@ -1,0 +1,2 @@
+format: rcbf-gait-1
+bezier: {degree: 5

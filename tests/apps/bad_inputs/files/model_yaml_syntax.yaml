@@ -1,0 +1,2 @@
+name: r
+gravity: [9.81
