@@ -201,7 +201,10 @@ WalkResult Walker::walk(const WalkOptions& options) {
   const GaitGrid* grid = adaptive ? &I.gaitGrid() : nullptr;
   std::optional<LoadEstimator> estimator;
   if (adaptive) estimator.emplace(I.description, I.config.rotor_inertia);
-  auto [est_mass, est_position] = designLoad(I.config, I.description.torso.com);
+  // Two variables, not a structured binding: the lambdas below capture them (clang 14, the fuzz build's compiler,
+  // cannot capture a structured binding).
+  const std::pair<double, double> design = designLoad(I.config, I.description.torso.com);
+  double est_mass = design.first, est_position = design.second;
   if (adaptive && A.oracle) est_mass = options.load, est_position = res.load_position;
   std::unique_ptr<Rabbit> step_rabbit;  // the estimated model (estimated_model)
   double step_distance = 0.0, now = 0.0;
