@@ -471,7 +471,9 @@ CampaignResult runCampaign(const CampaignSettings& settings, const ExperimentCon
                             settings.seed, settings.runs, nlohmann::json::parse(toJson(config)), settings.shard,
                             result.controllers);
     std::ofstream out(dir / "summary.json", std::ios::trunc);
-    out << j.dump(2) << '\n';
+    // A failure reason read back from runs.csv may hold bytes that are not UTF-8: written as U+FFFD, not nlohmann's
+    // type_error 316 (exit 3; found by fuzz_resume: corpus/resume/crash-non-utf8-reason). Valid text unchanged.
+    out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
   }
   return result;
 }

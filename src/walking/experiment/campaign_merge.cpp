@@ -170,7 +170,7 @@ CampaignResult mergeCampaigns(const std::vector<std::string>& shard_dirs, const 
       << detail::summaryJson(first.summary.value("version", std::string()),
                              first.summary.value("qp_kernel", std::string()), seed, runs,
                              first.summary.contains("config") ? first.summary.at("config") : first.identity.at("config"), Shard{}, result.controllers)
-                 .dump(2)
+                 .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)  // as runCampaign writes it
       << '\n';
   return result;
 }

@@ -190,7 +190,8 @@ YAML::Node withBase(YAML::Node root, const std::string& source, int depth = 0) {
   const std::string name = root["base"].as<std::string>();
   namespace fs = std::filesystem;
   fs::path path = fs::path(source).parent_path() / name;
-  if (fs::path(name).is_absolute() || !fs::exists(path)) {
+  std::error_code ec;  // a name the system refuses (e.g. longer than 255 bytes: found by fuzz_config) is "not there"
+  if (fs::path(name).is_absolute() || !fs::exists(path, ec)) {
     try {
       path = rcbf::resolveDataPath(name);
     } catch (const std::invalid_argument&) {
@@ -540,7 +541,10 @@ std::string toJson(const ExperimentConfig& c) {
                   {"slip_max", c.failure.slip_max}};
   j["simulation"] = {{"control_period", c.control_period}};
   j["plant"] = nlohmann::json::parse(toJson(c.plant));
-  return j.dump();
+  // A file name that is no valid UTF-8 (a config is bytes) is written with U+FFFD in its place instead of ending the
+  // command with nlohmann's type_error 316 (exit 3; found by fuzz_config: corpus/config/crash-non-utf8-bounds).
+  // Valid UTF-8, all the shipped files, is written as before.
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::pair<double, double> designLoad(const ExperimentConfig& c, double torso_com) {
