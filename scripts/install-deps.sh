@@ -9,6 +9,9 @@ pkgs=(build-essential cmake git pkg-config
       libopenmpi-dev openmpi-bin
       # The viewer (docs/viewer.md): walk.mp4 through ffmpeg; viewer.html / report.html tested in headless Chromium.
       ffmpeg chromium chromium-driver python3-selenium
+      # `make fuzz` (docs/reliability.md): clang-14 with libFuzzer and its sanitizer runtimes. `make sanitize` and
+      # `make tsan` use GCC's runtimes (libasan8, libubsan1, libtsan2), which build-essential's gcc-12 brings.
+      clang-14 libclang-rt-14-dev
       # MuJoCo's CMake config calls find_dependency(OpenGL); --no-install-recommends does not bring these.
       libgl-dev libglx-dev libopengl-dev)
 missing=()

@@ -102,10 +102,11 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
         return rcbf::cli::kExitOk;
       }
       std::vector<int> ran_by_rank;
-      const std::vector<ScenarioResult> results =
-          runStress(args->s, std::move(scenarios),
-                    mpi.size() > 1 ? rcbf::cli::mpiCoordinator(mpi, args->s.jobs, factories, ran_by_rank)
-                                   : CampaignExecutor());
+      const std::vector<ScenarioResult> results = rcbf::cli::namingOutput("--out", args->s.out_dir, [&] {
+        return runStress(args->s, std::move(scenarios),
+                         mpi.size() > 1 ? rcbf::cli::mpiCoordinator(mpi, args->s.jobs, factories, ran_by_rank)
+                                        : CampaignExecutor());
+      });
       printResults(results);
       bool complete = true;
       int new_records = 0;

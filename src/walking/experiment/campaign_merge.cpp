@@ -184,7 +184,7 @@ CampaignResult writeMerge(const MergePlan& plan, const std::string& out_dir) {
   std::ofstream(dir / "summary.json", std::ios::trunc)
       << summaryJson(plan.version, plan.qp_kernel, plan.seed, plan.runs, plan.summary_config, Shard{},
                      result.controllers)
-             .dump(2)
+             .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)  // as runCampaign writes it
       << '\n';
   return result;
 }
