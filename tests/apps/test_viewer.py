@@ -19,6 +19,7 @@ import math
 import os
 import shlex
 import shutil
+import socket
 import subprocess
 import sys
 import tempfile
@@ -58,17 +59,48 @@ def run(cmd, cwd, ok=(0,)):
     return p
 
 
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_listening(proc, port, what):
+    deadline = time.time() + 60
+    while True:
+        try:
+            socket.create_connection(("127.0.0.1", port), timeout=1).close()
+            return
+        except OSError:
+            if time.time() > deadline or proc.poll() is not None:
+                proc.kill()
+                raise RuntimeError(f"{what} did not listen on 127.0.0.1:{port}")
+            time.sleep(0.1)
+
+
 class Browser:
+    """Headless Chromium driven by chromedriver. Both are started here and reached at 127.0.0.1 (chromedriver
+    attaches to the running browser through debuggerAddress): selenium's Service and chromedriver's own launch
+    connect to "localhost", which a machine without /etc/hosts (a bare debootstrap root: the fresh-machine check)
+    cannot resolve."""
+
     def __init__(self):
         from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
+        self.profile = tempfile.mkdtemp(prefix="rcbf_chromium_")
+        debug_port, driver_port = free_port(), free_port()
+        self.chromium = subprocess.Popen(
+            [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
+             "--window-size=1200,1000", "--no-first-run", f"--user-data-dir={self.profile}",
+             f"--remote-debugging-port={debug_port}", "about:blank"],
+            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        wait_listening(self.chromium, debug_port, "chromium")
+        self.service = subprocess.Popen([CHROMEDRIVER, f"--port={driver_port}"], stdout=subprocess.DEVNULL,
+                                        stderr=subprocess.DEVNULL)
+        wait_listening(self.service, driver_port, "chromedriver")
         o = webdriver.ChromeOptions()
-        for a in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
-                  "--window-size=1200,1000"):
-            o.add_argument(a)
-        o.binary_location = CHROMIUM
+        o.debugger_address = f"127.0.0.1:{debug_port}"
         o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-        self.driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=o)
+        self.driver = webdriver.Remote(command_executor=f"http://127.0.0.1:{driver_port}", options=o)
 
     def open(self, path):
         self.driver.get("file://" + os.path.abspath(path))
@@ -88,6 +120,10 @@ class Browser:
 
     def quit(self):
         self.driver.quit()
+        for p in (self.service, self.chromium):
+            p.terminate()
+            p.wait()
+        shutil.rmtree(self.profile, ignore_errors=True)
 
 
 class Fixture:
