@@ -6,6 +6,25 @@
 #include <sstream>
 
 namespace rcbf::walking {
+namespace {
+
+// The plastic impulse that brings a foot moving at v (= E dqe) to rest, for the impact map and the pinned
+// projection: [De, -E'; E, 0] [dqe+; F] = [De dqe; 0]  =>  F = -(E De^-1 E')^-1 v,  dqe+ - dqe = De^-1 E' F.
+struct PlasticImpulse {
+  Vec2 impulse;
+  Vec7 velocity_change;
+};
+PlasticImpulse plasticImpulse(const Mat7& De, const Mat27& E, const Vec2& v) {
+  const Eigen::LLT<Mat7> llt(De);
+  const Eigen::Matrix<double, 7, 2> DinvEt = llt.solve(E.transpose());
+  const Eigen::Matrix2d Lambda_inv = E * DinvEt;
+  PlasticImpulse p;
+  p.impulse = -Lambda_inv.ldlt().solve(v);
+  p.velocity_change = DinvEt * p.impulse;
+  return p;
+}
+
+}  // namespace
 
 double swingFootHeight(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q) {
   return model::pointPosition(rabbit.pinned(), ws.pinned, detail::toPinned(q), detail::kSwingFoot).y();
@@ -35,13 +54,10 @@ ImpactResult impactMap(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
   const Vec7 dqe = extendedVelocity(rabbit, ws, q, x_minus.tail<5>());
   extendedDynamics(rabbit, ws, qe, dqe);
   const Mat27 E = extendedFootJacobian(rabbit, ws, qe, true);
-  // [De, -E'; E, 0] [dqe+; F] = [De dqe-; 0]  =>  F = -(E De^-1 E')^-1 E dqe-,  dqe+ = dqe- + De^-1 E' F.
-  const Eigen::LLT<Mat7> De(ws.De);
-  const Eigen::Matrix<double, 7, 2> DinvEt = De.solve(E.transpose());
-  const Eigen::Matrix2d Lambda_inv = E * DinvEt;
   ImpactResult r;
-  r.impulse = -Lambda_inv.ldlt().solve(E * dqe);
-  r.dqe_plus = dqe + DinvEt * r.impulse;
+  const PlasticImpulse p = plasticImpulse(ws.De, E, E * dqe);
+  r.impulse = p.impulse;
+  r.dqe_plus = dqe + p.velocity_change;
   r.step_length = extendedFootPosition(rabbit, ws, qe, true).x() - extendedFootPosition(rabbit, ws, qe, false).x();
   r.liftoff_velocity = (extendedFootJacobian(rabbit, ws, qe, false) * r.dqe_plus).y();
   const double F = r.impulse[0], N = r.impulse[1];
@@ -71,12 +87,9 @@ Vec10 pinnedProjection(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
   if (stance_foot_velocity.isZero(0.0)) return x;
   const Vec7 qe = extendedCoordinates(rabbit, ws, x.head<5>());
   extendedDynamics(rabbit, ws, qe, Vec7::Zero());  // De depends on qe only
-  const Mat27 E = extendedFootJacobian(rabbit, ws, qe, false);
-  const Eigen::LLT<Mat7> De(ws.De);
-  const Eigen::Matrix<double, 7, 2> DinvEt = De.solve(E.transpose());
-  const Eigen::Matrix2d Lambda_inv = E * DinvEt;
+  const PlasticImpulse p = plasticImpulse(ws.De, extendedFootJacobian(rabbit, ws, qe, false), stance_foot_velocity);
   Vec10 r = x;
-  r.tail<5>() -= (DinvEt * Lambda_inv.ldlt().solve(stance_foot_velocity)).head<5>();
+  r.tail<5>() += p.velocity_change.head<5>();
   return r;
 }
 
