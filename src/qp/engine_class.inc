@@ -101,7 +101,7 @@ class Engine final : public detail::SolverEngine {
   [[gnu::always_inline]] inline int beginSolve(const Problem& P, bool warm_start);
   [[gnu::always_inline]] inline void clearActiveSet();
   [[gnu::always_inline]] inline int addEqualities(const Settings& S);
-  int dependentEquality(double tol);
+  int dependentEquality();
   [[gnu::always_inline]] inline void addWarmStart(int n_warm, double dependency_tol);
   [[gnu::always_inline]] inline void dropNegativeMultipliers(int q_eq);
   [[gnu::always_inline]] inline int mostNegativeMultiplier(int q_eq) const;
@@ -120,6 +120,20 @@ class Engine final : public detail::SolverEngine {
   [[gnu::always_inline]] inline void recoverPrimal(const Problem& P, Status status);
   void finish(const Problem& P, Status status);
   [[gnu::always_inline]] inline void rememberActiveSet(int q_eq);
+  // A badly scaled problem (a row norm or max|H_ii| outside [2^-128, 2^128]) is solved as an equilibrated copy:
+  // H, g and each such row with its sides multiplied by a power of two. The squared norms of GI's steps would
+  // otherwise overflow or underflow (fuzz_qp: an infeasible problem with an equality row of 1e300 entries was
+  // reported Solved). Powers of two scale exactly, so x is that of the problem given; the multipliers, the
+  // certificate and the residuals are mapped back. Only this path allocates (the copy).
+  bool badlyScaled() const { return !(scale_min >= 0x1p-128 && scale_max <= 0x1p128); }
+  bool equilibrate(const Problem& P);
+  const Result& solveEquilibrated(const Problem& P, const Settings& S);
+  Problem eq_problem;           // the equilibrated copy
+  std::vector<double> eq_f;     // p + m: the power of two each row of A and C was multiplied by
+  double eq_c = 1.0;            // the power of two H and g were multiplied by
+  bool equilibrating = false;   // solve() runs on eq_problem
+  double h_max = 0.0;           // max|H_ii| (factorize)
+  double scale_min = 0.0, scale_max = 0.0;  // the range of max|H_ii| and every norm in scale (loadData)
 
   // The active set's bookkeeping: constraint (id, s) joins as factor column q (after append) / is set aside.
   void addToActiveSet(int id, int s, bool r_current) {

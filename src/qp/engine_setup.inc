@@ -59,6 +59,7 @@ const char* Engine::factorize(const Problem& P, double zero_tol) {
   double* Lm = L.data();
   double hmax = 0.0;
   for (int i = 0; i < n; ++i) hmax = std::max(hmax, std::abs(H[i + i * n]));
+  h_max = hmax;
   const double pivot_min = zero_tol * std::max(hmax, 1e-300);
   diagonal = true;
   for (int j = 0; j < n && diagonal; ++j)
@@ -237,11 +238,16 @@ void Engine::loadData(const Problem& P, double tol) {
   double* __restrict tl = tol_lo.data();
   double* __restrict th = tol_hi.data();
   double* __restrict isc = inv_scale.data();
+  double smin = h_max, smax = h_max;  // the range of the norms and of max|H_ii|, for badlyScaled()
   for (int id = 0; id < nc; ++id) {
     tl[id] = tol * (scl[id] + std::abs(lo_[id]));
     th[id] = tol * (scl[id] + std::abs(hi_[id]));
     isc[id] = 1.0 / std::max(scl[id], 1e-300);
+    smin = std::min(smin, scl[id]);
+    smax = std::max(smax, scl[id]);
   }
+  scale_min = smin;
+  scale_max = smax;
   double* __restrict el = elo.data();
   double* __restrict eh = ehi.data();
   for (int i = 0; i < mt; ++i) {

@@ -14,6 +14,7 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   const int n_warm = beginSolve(P, S.warm_start);
   if (const char* msg = factorize(P, S.zero_tol)) return reject(Status::NonConvex, msg);
   loadData(P, S.feasibility_tol);
+  if (!equilibrating && badlyScaled() && equilibrate(P)) return solveEquilibrated(P, S);
   clearActiveSet();
   if (const int bad = addEqualities(S); bad >= 0) {
     certificate(bad >> 1, (bad & 1) ? -1 : 1);
@@ -84,13 +85,13 @@ int Engine::addEqualities(const Settings& S) {
   }
   if (ndep == 0) return -1;
   if (ndep < p) dep_eq[ndep] = -1;
-  return dependentEquality(S.feasibility_tol);
+  return dependentEquality();
 }
 
 // Equality phase check: every equality skipped as dependent must hold at the equality-constrained minimiser.
 // Returns an inconsistent one as (j << 1) | (1 if its violated side is the upper one), leaving r = R^-1 Q1'm for
 // its certificate; else -1.
-int Engine::dependentEquality(double tol) {
+int Engine::dependentEquality() {
   subspaceSolve();
   for (int t = 0; t < static_cast<int>(dep_eq.size()); ++t) {
     const int j = dep_eq[t];
@@ -99,7 +100,7 @@ int Engine::dependentEquality(double tol) {
     double val = 0.0;
     for (int k = 0; k < n; ++k) val += mq[k] * v[k];
     const double res_j = val - slo[j];  // = a'x - b
-    if (std::abs(res_j) <= tol * (scale[j] + std::abs(lo[j]))) continue;
+    if (std::abs(res_j) <= tol_lo[j]) continue;  // tol * (||a_j|| + |b_j|), from loadData
     const int s = res_j > 0 ? -1 : 1;  // the side that x violates: s a'x >= s b fails
     if (s < 0)
       for (int k = 0; k < q; ++k) d[k] = -d[k];
@@ -309,9 +310,11 @@ void Engine::finish(const Problem& P, Status status) {
   const double* H = P.H.data();
   double* hx = tmp.data();
   for (int i = 0; i < n; ++i) hx[i] = 0.0;
+  // H x from H's lower triangle, the part the solver reads (the same bits as the whole H when H is symmetric).
   for (int j = 0; j < n; ++j) {
     const double xj = x[j];
-    for (int i = 0; i < n; ++i) hx[i] += H[i + j * n] * xj;
+    for (int i = 0; i < j; ++i) hx[i] += H[j + i * n] * xj;
+    for (int i = j; i < n; ++i) hx[i] += H[i + j * n] * xj;
   }
   double obj = 0.0, dual = 0.0;
   for (int i = 0; i < n; ++i) obj += x[i] * (0.5 * hx[i] + P.g[i]);
@@ -358,4 +361,65 @@ void Engine::rememberActiveSet(int q_eq) {
   last_p = p;
   last_m = m;
   last_bounds = has_bounds;
+}
+
+// eq_problem = P with H, g multiplied by eq_c and row i of A (C) with its sides by eq_f: the power of two that
+// brings max|H_ii| (the row's max|entry|) into [1, 2), for H and for the rows outside the band only (a row with
+// entries below ~1e-162 has scale 0: it is told from a zero row by its max|entry|). False if nothing needs
+// scaling (only zero rows): the solve goes on as it started.
+bool Engine::equilibrate(const Problem& P) {
+  constexpr double lo_ok = 0x1p-128, hi_ok = 0x1p128;
+  auto factor = [](double amax) { return amax > 0.0 ? std::ldexp(1.0, -std::ilogb(amax)) : 1.0; };
+  const double hmax = P.H.diagonal().cwiseAbs().maxCoeff();
+  eq_c = hmax >= lo_ok && hmax <= hi_ok ? 1.0 : factor(hmax);
+  eq_f.assign(p + m, 1.0);
+  bool any = eq_c != 1.0;
+  for (int id = 0; id < p + m; ++id) {
+    if (scale[id] >= lo_ok && scale[id] <= hi_ok) continue;
+    const double amax = id < p ? P.A.row(id).cwiseAbs().maxCoeff() : P.C.row(id - p).cwiseAbs().maxCoeff();
+    eq_f[id] = factor(amax);
+    any |= eq_f[id] != 1.0;
+  }
+  if (!any) return false;
+  Problem& E = eq_problem;
+  E = P;
+  E.H *= eq_c;
+  E.g *= eq_c;
+  for (int j = 0; j < p; ++j) E.A.row(j) *= eq_f[j], E.b[j] *= eq_f[j];
+  for (int i = 0; i < m; ++i) E.C.row(i) *= eq_f[p + i], E.l[i] *= eq_f[p + i], E.u[i] *= eq_f[p + i];
+  return true;
+}
+
+// Solves eq_problem and maps its result back to P: with the Lagrangian of the copy, c f(x) + y_E'(F A x - F b) +
+// ..., the multipliers of P are y = F y_E / c, z = F z_E / c, w = w_E / c; the certificate [F y_E; F z_E; w_E]
+// (a Farkas certificate needs no H); the objective and the residuals recomputed from P.
+const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
+  equilibrating = true;
+  solve(eq_problem, S);
+  equilibrating = false;
+  if (res.status == Status::InvalidInput || res.status == Status::NonConvex) return res;
+  for (int j = 0; j < p; ++j) res.y[j] *= eq_f[j] / eq_c;
+  for (int i = 0; i < m; ++i) res.z[i] *= eq_f[p + i] / eq_c;
+  res.w /= eq_c;
+  for (int id = 0; id < p + m; ++id) res.certificate[id] *= eq_f[id];
+  const Eigen::VectorXd& x_ = res.x;
+  const Eigen::VectorXd hx = P.H.selfadjointView<Eigen::Lower>() * x_;
+  res.objective = x_.dot(0.5 * hx + P.g);
+  Eigen::VectorXd st = hx + P.g;
+  if (has_bounds) st += res.w;
+  if (p) st += P.A.transpose() * res.y;
+  if (m) st += P.C.transpose() * res.z;
+  res.dual_residual = st.cwiseAbs().maxCoeff();
+  double primal = 0.0;
+  if (p) primal = (P.A * x_ - P.b).cwiseAbs().maxCoeff();
+  if (m) {
+    const Eigen::VectorXd cx = P.C * x_;
+    primal = std::max({primal, (P.l - cx).maxCoeff(), (cx - P.u).maxCoeff()});
+  }
+  for (int k = 0; k < (has_bounds ? n : 0); ++k) {
+    if (P.lb.size()) primal = std::max(primal, P.lb[k] - x_[k]);
+    if (P.ub.size()) primal = std::max(primal, x_[k] - P.ub[k]);
+  }
+  res.primal_residual = primal;
+  return res;
 }

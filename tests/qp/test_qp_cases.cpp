@@ -283,5 +283,81 @@ TEST(QpHand, DiagonalFastPathMatchesDensePath) {
   }
 }
 
+// Only H's lower triangle is read: garbage above the diagonal changes neither x nor the objective or residuals.
+TEST(QpHand, OnlyTheLowerTriangleOfHIsRead) {
+  Lcg rng(13);
+  for (int k = 0; k < 50; ++k) {
+    const int n = rng.integer(2, 10);
+    const testing::Constructed c = testing::randomKkt(rng, n, rng.integer(0, 2 * n), 6.0);
+    Problem U = c.P;
+    for (int j = 1; j < n; ++j)
+      for (int i = 0; i < j; ++i) U.H(i, j) = 1e3 * rng.normal();
+    const Result a = solve(c.P), b = solve(U);
+    ASSERT_EQ(a.status, Status::Solved);
+    ASSERT_EQ(b.status, Status::Solved);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.objective, b.objective);
+    EXPECT_EQ(a.dual_residual, b.dual_residual);
+    EXPECT_LE(testing::kkt(c.P, b).worst(), 1e-9);
+  }
+}
+
+// Rows whose sum of squares leaves the normal doubles (entries beyond ~1e154 overflow it, below ~1e-154 underflow
+// it): the feasibility threshold tol * (||row|| + |bound|) must stay finite and the solution must be the one of the
+// same row scaled to 1. fuzz_qp found the first case reported Solved at x = 0 (the row norm was inf).
+TEST(QpExtreme, HugeAndTinyRowsKeepTheirFeasibilityTest) {
+  for (const double s : {1e300, 1e200, 1e-200, 1e-300}) {
+    // fuzz/corpus/qp/solved-infeasible-1e300-row: 0 <= x <= 0 and a'x = b with b != 0.
+    Problem E;
+    E.H = Eigen::Matrix4d::Identity();
+    E.g = Eigen::Vector4d::Zero();
+    E.A = Eigen::RowVector4d(-2.5, s, s, s);
+    E.b = Eigen::VectorXd::Constant(1, s);
+    E.C.resize(0, 4);
+    E.l.resize(0);
+    E.u.resize(0);
+    E.lb = Eigen::Vector4d::Zero();
+    E.ub = Eigen::Vector4d::Zero();
+    const Result e = solve(E);
+    // Tiny s: the residual |b| = s is within the tolerance 1e-10 (||a|| + |b|) of a row of norm 2.5: Solved.
+    EXPECT_EQ(e.status, s > 1.0 ? Status::PrimalInfeasible : Status::Solved) << "equality row scaled by " << s;
+    if (s > 1.0) {
+      EXPECT_EQ(testing::checkCertificate(E, e.certificate), "");
+    }
+    // min 1/2 |x|^2 s.t. s x1 + s x2 >= s: x = (0.5, 0.5) as for s = 1; with x <= 0 as well: infeasible.
+    Problem P = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+    P.C = Eigen::RowVector2d(s, s);
+    P.l = Eigen::VectorXd::Constant(1, s);
+    P.u = Eigen::VectorXd::Constant(1, kInf);
+    const Result r = solve(P);
+    ASSERT_EQ(r.status, Status::Solved) << "row scaled by " << s;
+    EXPECT_NEAR(r.x[0], 0.5, 1e-12) << "row scaled by " << s;
+    EXPECT_NEAR(r.x[1], 0.5, 1e-12) << "row scaled by " << s;
+    EXPECT_NEAR(r.z[0] * s, -0.5, 1e-12) << "row scaled by " << s;  // the multiplier of P's row, not of a copy
+    EXPECT_LE(testing::kkt(P, r).worst(), 1e-9) << "row scaled by " << s;
+    P.ub = Eigen::Vector2d::Zero();
+    const Result q = solve(P);
+    EXPECT_EQ(q.status, Status::PrimalInfeasible) << "row and bounds scaled by " << s;
+    // The checker weighs entries against the largest one, so it is run on the unit row (the row's entry times s):
+    // valid there exactly when the certificate of the scaled row is.
+    Problem U = P;
+    U.C = Eigen::RowVector2d(1, 1);
+    U.l[0] = 1.0;
+    Eigen::VectorXd cert = q.certificate;
+    cert[0] *= s;
+    EXPECT_EQ(testing::checkCertificate(U, cert), "") << "row and bounds scaled by " << s;
+    // The objective scaled instead (H = s I, a unit row): the same x, the multiplier scaled by s.
+    Problem O = box2(s * Eigen::Matrix2d::Identity(), Eigen::Vector2d::Zero());
+    O.C = Eigen::RowVector2d(1, 1);
+    O.l = Eigen::VectorXd::Constant(1, 1.0);
+    O.u = Eigen::VectorXd::Constant(1, kInf);
+    const Result o = solve(O);
+    ASSERT_EQ(o.status, Status::Solved) << "H scaled by " << s;
+    EXPECT_NEAR(o.x[0], 0.5, 1e-12) << "H scaled by " << s;
+    EXPECT_NEAR(o.z[0] / s, -0.5, 1e-12) << "H scaled by " << s;
+    EXPECT_NEAR(o.objective / s, 0.25, 1e-12) << "H scaled by " << s;
+  }
+}
+
 }  // namespace
 }  // namespace rcbf::qp
