@@ -6,12 +6,23 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <vector>
 #include <new>
 
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+// Under a sanitizer (make sanitize), malloc and operator new belong to the sanitizer's allocator: interposing them
+// with glibc's would free its blocks through the wrong allocator. Its allocation hook counts instead.
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
+namespace {
+void countAllocation(const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(countAllocation, nullptr);
+}  // namespace
+#else
 // Counting malloc (glibc: the executable's definition interposes libc's). Eigen allocates with std::malloc,
 // not operator new, so counting operator new alone would miss Eigen temporaries. Only counted, never failed.
 extern "C" void* __libc_malloc(std::size_t size);
@@ -20,7 +31,9 @@ extern "C" void* malloc(std::size_t size) {
   return __libc_malloc(size);
 }
 
-// operator new goes through the counting malloc above.
+// operator new goes through the counting malloc above. new and delete are a matching malloc / free pair, so GCC's
+// -Wmismatched-new-delete (which sees std::free in a delete that inlining placed after a new) does not apply.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   if (void* p = std::malloc(size ? size : 1)) return p;
   throw std::bad_alloc();
@@ -30,6 +43,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace rcbf::qp {
 namespace {
@@ -66,6 +80,12 @@ TEST(QpWarm, SameSolutionFewerIterationsOnPerturbedSequence) {
 // solve() after setup() allocates nothing, for problems of the same sizes, infeasible and invalid ones too.
 void expectNoAllocation(Kernel kernel) {
   SCOPED_TRACE(toString(kernel));
+  {  // the counter sees an Eigen temporary and a new: the zeros below are not a counter that never moves
+    const long before = g_allocations.load();
+    Eigen::VectorXd tmp = Eigen::VectorXd::Random(64);
+    std::vector<double> owned(64);
+    ASSERT_GE(g_allocations.load() - before, 2) << tmp[0] + owned[0];
+  }
   Lcg rng(5);
   for (int t = 0; t < 20; ++t) {
     const int n = rng.integer(1, 20), m = rng.integer(0, 40);
