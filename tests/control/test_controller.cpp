@@ -1,38 +1,15 @@
 // Controller behaviour: infeasible QPs and the fallback chain, torque limits always hold, bad input, and no heap
 // allocation in compute() beyond what the QP solver itself does.
+#include "../common/allocation_counter.hpp"
 #include "random_terms.hpp"
 #include "rcbf/control/controller.hpp"
 #include "rcbf/qp/validate.hpp"
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <new>
-
-namespace {
-std::atomic<bool> g_count{false};
-std::atomic<long> g_allocs{0};
-}  // namespace
-
-// Count every heap allocation (Eigen and operator new both end in malloc) while g_count is set (glibc).
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* malloc(std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-extern "C" void* calloc(std::size_t a, std::size_t b) {
-  if (g_count.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(a, b);
-}
 
 namespace rcbf::control {
 namespace {
@@ -187,24 +164,19 @@ TEST(Controller, ComputeDoesNotAllocate) {
       c.compute(terms[0]);  // first call may size the solver's internals
       c.compute(terms.back());
       long solves = 0;
-      g_allocs = 0;
-      g_count = true;
+      const long a0 = rcbf::testing::heapAllocations();
       for (const AffineTerms& t : terms) solves += c.compute(t).fallback == Fallback::None ? 1 : 2;
-      g_count = false;
-      const long controller_allocs = g_allocs.load();
+      const long controller_allocs = rcbf::testing::heapAllocations() - a0;
       // rcbf::qp::Solver::solve validates its input first; whatever that allocates is the qp layer's, not ours.
-      g_allocs = 0;
-      g_count = true;
+      const long a1 = rcbf::testing::heapAllocations();
       qp::validate(c.lastProblem());
-      g_count = false;
-      const long per_solve = g_allocs.load();
+      const long per_solve = rcbf::testing::heapAllocations() - a1;
       EXPECT_LE(controller_allocs, per_solve * solves) << "mode " << static_cast<int>(mode) << " viol=" << viol;
       if (per_solve > 0) std::printf("note: qp::validate allocates %ld times per solve\n", per_solve);
       // The counter itself works:
-      g_count = true;
+      const long a2 = rcbf::testing::heapAllocations();
       Eigen::VectorXd probe(100);
-      g_count = false;
-      EXPECT_GT(g_allocs.load(), 0);
+      EXPECT_GT(rcbf::testing::heapAllocations() - a2, 0);
       EXPECT_EQ(probe.size(), 100);
     }
   }
