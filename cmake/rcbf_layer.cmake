@@ -97,7 +97,8 @@ function(rcbf_add_layer_tests)
 endfunction()
 
 # rcbf_write_declared(FILE): every row's target and the link libraries CMake gave it, one line each
-# ("target: lib lib ..."), for scripts/check-layers --declared.
+# ("target: lib lib ..."), or "not built: target" for a row this configuration leaves out, for
+# scripts/check-layers --declared.
 function(rcbf_write_declared file)
   set(text "")
   foreach(name IN LISTS RCBF_ROWS)
@@ -110,6 +111,9 @@ function(rcbf_write_declared file)
       continue()
     endif()
     if(NOT TARGET ${target})
+      # A row this configuration does not build (RCBF_BUILD_BENCH / RCBF_BUILD_PYTHON / RCBF_BUILD_TESTS off, as in
+      # the sanitizer builds): named, so that check-layers tells it from a row with no target at all.
+      string(APPEND text "not built: ${target}\n")
       continue()
     endif()
     get_target_property(type ${target} TYPE)

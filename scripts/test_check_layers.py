@@ -117,6 +117,26 @@ class CheckLayersFails(unittest.TestCase):
         self.expect_failure(r"test_qp links rcbf_walking_experiment, which the table does not list", "--declared",
                             declared)
 
+    def test_a_row_left_out_by_the_configuration_passes_and_a_missing_one_fails(self):
+        declared = os.path.join(self.tmp, "declared.txt")
+        lines = []
+        with open(os.path.join(self.tmp, "cmake", "layers.txt")) as f:
+            for line in f:
+                cols = line.split("#", 1)[0].split()
+                if len(cols) == 5 and cols[0] in ("lib", "test", "exe"):
+                    name = "rcbf_" + cols[1] if cols[0] == "lib" else cols[1]
+                    deps = [] if cols[3] == "-" else ["rcbf_" + d for d in cols[3].split(",")]
+                    lines.append(f"{name}: {' '.join(deps)}\n")
+        # test_qp not built (RCBF_BUILD_TESTS off, as the sanitizer builds leave out the benchmarks and Python)
+        kept = [l for l in lines if not l.startswith("test_qp:")]
+        with open(declared, "w") as f:
+            f.writelines(kept + ["not built: test_qp\n"])
+        rc, out = self.run_script("--declared", declared)
+        self.assertEqual(rc, 0, out)
+        with open(declared, "w") as f:
+            f.writelines(kept)
+        self.expect_failure(r"no target test_qp \(a row of the table with no CMake target\)", "--declared", declared)
+
     def test_a_document_with_a_stale_table_fails(self):
         self.edit("DEVELOPERS.md", "| lib | `rcbf_qp` |", "| lib | `rcbf_qp_old` |")
         self.expect_failure(r"DEVELOPERS\.md: the layer table differs", "--docs",
