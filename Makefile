@@ -57,7 +57,10 @@ FUZZ_RUNS ?= 1000000
 sanitize: deps
 	@cmake -S . -B build-asan $(SAN_FLAGS) -DRCBF_SANITIZE=address,undefined > build-asan.configure.log 2>&1 || (cat build-asan.configure.log; exit 1)
 	@cmake --build build-asan -j $(JOBS)
-	@cd build-asan && ctest --output-on-failure -j $(JOBS) --timeout 1800
+	@cd build-asan && ctest --output-on-failure -j $(JOBS) --timeout 1800 -E 'CliMpi'
+	@# The MPI ranks with the slow (DWARF) unwinder: OpenMPI is built without frame pointers, so the fast unwinder's
+	@# leak stacks end in "<unknown module>" and lsan.supp's library names cannot match (docs/reliability.md).
+	@cd build-asan && ASAN_OPTIONS=$(ASAN_OPTIONS):fast_unwind_on_malloc=0 ctest --output-on-failure -j $(JOBS) --timeout 1800 -R 'CliMpi'
 
 # ThreadSanitizer (GCC, -O1): the campaign, stress, determinism and shared-model tests, and a campaign and a stress
 # suite of the CLI, 2 threads each. Not the MPI tests: OpenMPI is uninstrumented and its progress threads and
@@ -73,13 +76,14 @@ tsan: deps
 	@echo "tsan: no report"
 
 # libFuzzer (clang-14, ASan + UBSan): builds fuzz/ as fuzzers and runs each target for SECONDS or FUZZ_RUNS
-# executions (whichever comes first), one at a time, from its committed corpus (fuzz/corpus/NAME, read only).
+# executions (whichever comes first), JOBS targets at a time (one core each), from its committed corpus
+# (fuzz/corpus/NAME, read only).
 fuzz: deps
 	@cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
 	  -DRCBF_FUZZ=ON -DRCBF_SANITIZE=address,undefined -DRCBF_BUILD_TESTS=OFF -DRCBF_BUILD_BENCH=OFF -DRCBF_BUILD_PYTHON=OFF \
 	  > build-fuzz.configure.log 2>&1 || (cat build-fuzz.configure.log; exit 1)
 	@cmake --build build-fuzz -j $(JOBS) --target rcbf_fuzzers
-	@bash scripts/run-fuzz build-fuzz $(SECONDS) $(FUZZ_RUNS)
+	@JOBS=$(JOBS) bash scripts/run-fuzz build-fuzz $(SECONDS) $(FUZZ_RUNS)
 
 clean:
 	rm -rf $(BUILD) $(BUILD).configure.log

@@ -19,7 +19,11 @@ extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(con
                                                          void (*free_hook)(const volatile void*));
 namespace rcbf::testing {
 inline void sanitizerMallocHook(const volatile void*, std::size_t) { countHeapAllocation(); }
-inline const int g_sanitizer_hooks = __sanitizer_install_malloc_and_free_hooks(sanitizerMallocHook, nullptr);
+inline void sanitizerFreeHook(const volatile void*) {}  // the sanitizer installs no malloc hook without a free hook
+// Run at start-up (an unused inline variable's initialiser would not be emitted at all).
+[[gnu::constructor]] static void installSanitizerHooks() {
+  __sanitizer_install_malloc_and_free_hooks(sanitizerMallocHook, sanitizerFreeHook);
+}
 }  // namespace rcbf::testing
 #else
 extern "C" void* __libc_malloc(std::size_t);
