@@ -4,8 +4,8 @@
 // from the next 8 bytes, +-inf, NaN, +-1e300, 1e-300, +-1e-8); 0 once the bytes run out.
 // Oracle (docs/reliability.md): the status is InvalidInput iff validate() refuses the problem; a problem reported
 // Solved has a finite x and satisfies the KKT conditions recomputed here from the raw data (stationarity, primal
-// and dual feasibility, complementarity, each relative to the magnitude of its own terms) within 1e-6, or
-// 1e-6 cond(H) / 1e10 when cond(H) > 1e10.
+// and dual feasibility, complementarity, each relative to the magnitude of its own terms; a row's violation
+// and bound's violation normwise, relative to ||row||_1 max(1, ||x||, ||H^-1 g||) + |bound|) within 1e-6, or 1e-6 cond(H) / 1e10 when cond(H) > 1e10.
 #include "fuzz_common.hpp"
 #include "rcbf/qp/problem.hpp"
 #include "rcbf/qp/solver.hpp"
@@ -17,6 +17,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <sstream>
 #include <string>
 
 namespace {
@@ -77,14 +78,37 @@ double kktResidual(const Problem& P, const Result& r) {
     if (t > 0) worst = std::max(worst, std::isfinite(hi) ? t * std::abs(hi - v) / (mult * su) : t / mult);
     if (t < 0) worst = std::max(worst, std::isfinite(lo) ? -t * std::abs(v - lo) / (mult * sl) : -t / mult);
   };
+  // Rows and bounds: the violation relative to ||row||_1 X + |bound|, X = max(1, ||x||_inf, ||x0||_inf) with
+  // x0 = -H^-1 g the unconstrained minimiser: normwise, on the problem's own scale, as a backward-stable method
+  // is accurate (x to about eps ||x0|| absolute: GI starts from x0). Relative to the componentwise |row| |x|, a
+  // row [1, 1e234] with l = u = 0 would ask for x_2 to 1e-234 absolute (fuzz: x_2 = 3.8e-15 at ||x|| = 0.027,
+  // corpus/qp/row-1e234-normwise-residual); relative to ||row|| ||x|| alone, x = 1e-17 on 0 <= x <= 0 would have
+  // to satisfy a row of 1e300 entries with b = -8 to 1e-17 (corpus/qp/row-1e300-x-at-round-off), and g = 1e300
+  // with 0 <= x <= 0 would ask for x to 1e-10 where x0 = 1e302 (x = 3e284: corpus/qp/g-1e300-bounds-zero).
+  const Eigen::VectorXd x0 = -H.ldlt().solve(P.g);
+  const double xmax = std::max({1.0, maxAbs(x), x0.allFinite() ? maxAbs(x0) : 0.0});
   for (int i = 0; i < p; ++i) {
-    const double ax = P.A.row(i).dot(x), s = P.A.row(i).cwiseAbs().dot(x.cwiseAbs());
+    const double ax = P.A.row(i).dot(x), s = P.A.row(i).cwiseAbs().sum() * xmax;
     worst = std::max(worst, std::abs(ax - P.b[i]) / (1.0 + s + std::abs(P.b[i])));
   }
-  for (int i = 0; i < m; ++i) side(P.C.row(i).dot(x), P.C.row(i).cwiseAbs().dot(x.cwiseAbs()), P.l[i], P.u[i], r.z[i]);
+  for (int i = 0; i < m; ++i) side(P.C.row(i).dot(x), P.C.row(i).cwiseAbs().sum() * xmax, P.l[i], P.u[i], r.z[i]);
   for (int j = 0; j < n; ++j)
-    side(x[j], std::abs(x[j]), P.lb.size() ? P.lb[j] : -kInf, P.ub.size() ? P.ub[j] : kInf, r.w[j]);
+    side(x[j], xmax, P.lb.size() ? P.lb[j] : -kInf, P.ub.size() ? P.ub[j] : kInf, r.w[j]);
   return worst;
+}
+
+// The problem and the result, printed before an oracle failure (so that a finding can be read without a decoder).
+std::string describe(const Problem& P, const Result& r) {
+  std::ostringstream o;
+  o.precision(17);
+  const Eigen::IOFormat f(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
+  o << "H = " << P.H.format(f) << "\ng = " << P.g.transpose().format(f) << "\nA = " << P.A.format(f)
+    << "\nb = " << P.b.transpose().format(f) << "\nC = " << P.C.format(f) << "\nl = " << P.l.transpose().format(f)
+    << "\nu = " << P.u.transpose().format(f) << "\nlb = " << P.lb.transpose().format(f)
+    << "\nub = " << P.ub.transpose().format(f) << "\nstatus " << toString(r.status) << ", x = "
+    << r.x.transpose().format(f) << ", y = " << r.y.transpose().format(f) << ", z = " << r.z.transpose().format(f)
+    << ", w = " << r.w.transpose().format(f) << "\n";
+  return o.str();
 }
 
 void check(const Problem& P, const Result& r, const char* what) {
@@ -103,7 +127,7 @@ void check(const Problem& P, const Result& r, const char* what) {
   const double tol = 1e-6 * std::max(1.0, cond * 1e-10);
   const double k = kktResidual(P, r);
   if (!(k <= tol))
-    rcbf::fuzz::fail(std::string(what) + ": Solved but the KKT residual is " + std::to_string(k) + " (tolerance " +
+    rcbf::fuzz::fail(describe(P, r) + what + ": Solved but the KKT residual is " + std::to_string(k) + " (tolerance " +
                      std::to_string(tol) + ", cond(H) " + std::to_string(cond) + ")");
 }
 

@@ -125,6 +125,14 @@ class Engine final : public detail::SolverEngine {
   // otherwise overflow or underflow (fuzz_qp: an infeasible problem with an equality row of 1e300 entries was
   // reported Solved). Powers of two scale exactly, so x is that of the problem given; the multipliers, the
   // certificate and the residuals are mapped back. Only this path allocates (the copy).
+  // x, y, z and w finite: the sums of a * 0 are 0 (as validate() checks the data).
+  bool finiteResult() const {
+    double s = 0.0;
+    for (int k = 0; k < n; ++k) s += res.x[k] * 0.0 + res.w[k] * 0.0;
+    for (int j = 0; j < p; ++j) s += res.y[j] * 0.0;
+    for (int i = 0; i < m; ++i) s += res.z[i] * 0.0;
+    return s == 0.0;
+  }
   bool badlyScaled() const { return !(scale_min >= 0x1p-128 && scale_max <= 0x1p128); }
   bool equilibrate(const Problem& P);
   const Result& solveEquilibrated(const Problem& P, const Settings& S);

@@ -28,6 +28,11 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   const Status status = activeSetLoop(P, S, q_eq);
   recoverPrimal(P, status);
   finish(P, status);
+  if (status == Status::Solved && !finiteResult()) {
+    res.status = Status::Overflow;
+    res.message = "x or a multiplier is not finite: the data are too large for double precision";
+    return res;
+  }
   if (status == Status::Solved) rememberActiveSet(q_eq);
   return res;
 }
@@ -397,7 +402,7 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
   equilibrating = true;
   solve(eq_problem, S);
   equilibrating = false;
-  if (res.status == Status::InvalidInput || res.status == Status::NonConvex) return res;
+  if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Overflow) return res;
   for (int j = 0; j < p; ++j) res.y[j] *= eq_f[j] / eq_c;
   for (int i = 0; i < m; ++i) res.z[i] *= eq_f[p + i] / eq_c;
   res.w /= eq_c;
@@ -421,5 +426,9 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
     if (P.ub.size()) primal = std::max(primal, x_[k] - P.ub[k]);
   }
   res.primal_residual = primal;
+  if (res.status == Status::Solved && !finiteResult()) {  // a multiplier mapped back beyond the doubles
+    res.status = Status::Overflow;
+    res.message = "x or a multiplier is not finite: the data are too large for double precision";
+  }
   return res;
 }

@@ -283,6 +283,30 @@ TEST(QpHand, DiagonalFastPathMatchesDensePath) {
   }
 }
 
+// fuzz_qp (corpus/qp/multiplier-overflow): b = 1e300 against rows of entries 7000 drives x to ~4e299 and an
+// equality multiplier to inf. Not Solved: Overflow, with its message.
+TEST(QpExtreme, AMultiplierBeyondTheDoublesIsOverflowNotSolved) {
+  Problem P;
+  P.H = Eigen::Matrix4d{{1, -3.9375, -6.5, -8},
+                        {-3.9375, 49.2890625, 72.09375, -40656},
+                        {-6.5, 72.09375, 49000106.25, 48944052},
+                        {-8, -40656, 48944052, 98000128}};
+  P.g = Eigen::Vector4d(7000, -5, 7000, 7000);
+  P.A = Eigen::Matrix<double, 2, 4>{{7000, 7000, -2.375, -2.5}, {-2.5, -8, -8, -8}};
+  P.b = Eigen::Vector2d(-5.6875, 1e300);
+  P.C = Eigen::Matrix<double, 2, 4>{{7000, 7000, -8, 7000}, {-8, 7000, 7000, 7000}};
+  P.l = Eigen::Vector2d(-0.875, 0);
+  P.u = Eigen::Vector2d(0, 0);
+  for (const Kernel k : {Kernel::Generic, Kernel::Avx2Fma}) {
+    if (!kernelAvailable(k)) continue;
+    Solver s(k);
+    const Result& r = s.solve(P);
+    EXPECT_EQ(r.status, Status::Overflow) << toString(k);
+    EXPECT_STREQ(toString(r.status), "overflow");
+    EXPECT_NE(std::string(r.message).find("not finite"), std::string::npos);
+  }
+}
+
 // Only H's lower triangle is read: garbage above the diagonal changes neither x nor the objective or residuals.
 TEST(QpHand, OnlyTheLowerTriangleOfHIsRead) {
   Lcg rng(13);

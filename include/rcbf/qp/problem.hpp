@@ -34,6 +34,7 @@ enum class Status {
   NonConvex,         // a Cholesky pivot of H is <= zero_tol * max|H_ii| (indefinite or semidefinite): x untouched
   InvalidInput,      // wrong sizes, non-finite data or l > u: rejected, x untouched
   MaxIterations,     // iteration limit reached: x is the last iterate
+  Overflow,          // x or a multiplier left the doubles (inf or NaN): data too large for double precision
 };
 
 const char* toString(Status s);
