@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -65,7 +66,20 @@ struct Reader {
     const YAML::Node v = node[key];
     if (!v) return;
     if (!v.IsScalar()) fail(join(path, key), "expected a string");
-    out = v.as<std::string>();
+    out = pathText(v, join(path, key));
+  }
+  // A path (model, bounds, gait files, the grid, base): no control characters. yaml-cpp keeps a lone carriage
+  // return inside a plain scalar and its emitter writes it back unquoted, so such a path did not survive the
+  // config's own writer (fuzz_config: corpus/config/crash-cr-in-bounds); no file name needs one.
+  std::string pathText(const YAML::Node& v, const std::string& key) const {
+    const std::string s = v.as<std::string>();
+    for (const unsigned char ch : s)
+      if (ch < 0x20 || ch == 0x7f) {
+        char hex[8];
+        std::snprintf(hex, sizeof hex, "0x%02x", ch);
+        fail(key, std::string("expected a path without control characters (found byte ") + hex + ")");
+      }
+    return s;
   }
 };
 
@@ -187,7 +201,7 @@ YAML::Node withBase(YAML::Node root, const std::string& source, int depth = 0) {
   const Reader r{source};
   if (!root["base"].IsScalar()) r.fail("base", "expected the path of a base experiment config");
   if (depth > 8) r.fail("base", "expected a chain of at most 8 base configs (a cycle?)");
-  const std::string name = root["base"].as<std::string>();
+  const std::string name = r.pathText(root["base"], "base");
   namespace fs = std::filesystem;
   fs::path path = fs::path(source).parent_path() / name;
   std::error_code ec;  // a name the system refuses (e.g. longer than 255 bytes: found by fuzz_config) is "not there"
@@ -360,12 +374,12 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   r.text(root, "", "bounds", cfg.bounds);
   if (const auto n = root["gaits"]) {
     if (n.IsScalar()) {
-      cfg.gaits.files = {n.as<std::string>()};
+      cfg.gaits.files = {r.pathText(n, "gaits")};
     } else if (n.IsSequence()) {
       cfg.gaits.files.clear();
       for (const auto& g : n) {
         if (!g.IsScalar()) r.fail("gaits", "expected a list of gait file paths");
-        cfg.gaits.files.push_back(g.as<std::string>());
+        cfg.gaits.files.push_back(r.pathText(g, "gaits"));
       }
     } else {
       r.fail("gaits", "expected a gait file path or a list of them");

@@ -80,6 +80,21 @@ TEST(ExperimentConfig, ErrorsNameTheFileAndTheKey) {
   EXPECT_NE(errorOf("gaits: []").find("gaits"), std::string::npos);
 }
 
+// fuzz_config (corpus/config/crash-cr-in-bounds): a carriage return inside a path read, was written back unquoted
+// by yaml-cpp's emitter and read back as another path. Paths refuse control characters, naming the key.
+TEST(ExperimentConfig, PathsWithControlCharactersAreRefusedNamingTheKey) {
+  EXPECT_NE(errorOf("bounds: conco\r\r\r").find("test.yaml: bounds: expected a path without control characters "
+                                                  "(found byte 0x0d)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("model: \"a\\tb.yaml\"").find("model: expected a path without control characters (found "
+                                                   "byte 0x09)"),
+            std::string::npos);
+  EXPECT_NE(errorOf("gaits: [\"g\\x01.yaml\"]").find("gaits: expected a path without control"), std::string::npos);
+  EXPECT_NE(errorOf("adaptive: {grid: \"g\\x7f\"}").find("adaptive.grid: expected a path without control"),
+            std::string::npos);
+  EXPECT_NO_THROW(parseExperimentConfig("bounds: \"bounds/my file (v2).yaml\"", "test.yaml"));
+}
+
 TEST(ExperimentConfig, FailureCriteriaCannotBeLoosened) {
   EXPECT_NE(errorOf("failure: {friction: 0.9}").find("never loosened"), std::string::npos);
   EXPECT_NE(errorOf("failure: {normal_min: 0.05}").find("never loosened"), std::string::npos);
