@@ -137,8 +137,8 @@ class Engine final : public detail::SolverEngine {
   bool equilibrate(const Problem& P);
   const Result& solveEquilibrated(const Problem& P, const Settings& S);
   Problem eq_problem;           // the equilibrated copy
-  std::vector<double> eq_f;     // p + m: the power of two each row of A and C was multiplied by
-  double eq_c = 1.0;            // the power of two H and g were multiplied by
+  std::vector<int> eq_e;        // p + m: row j of A and C was multiplied by 2^eq_e[j]
+  int eq_ec = 0;                // H and g were multiplied by 2^eq_ec
   bool equilibrating = false;   // solve() runs on eq_problem
   double h_max = 0.0;           // max|H_ii| (factorize)
   double scale_min = 0.0, scale_max = 0.0;  // the range of max|H_ii| and every norm in scale (loadData)

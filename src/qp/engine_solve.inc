@@ -368,45 +368,54 @@ void Engine::rememberActiveSet(int q_eq) {
   last_bounds = has_bounds;
 }
 
-// eq_problem = P with H, g multiplied by eq_c and row i of A (C) with its sides by eq_f: the power of two that
-// brings max|H_ii| (the row's max|entry|) into [1, 2), for H and for the rows outside the band only (a row with
-// entries below ~1e-162 has scale 0: it is told from a zero row by its max|entry|). False if nothing needs
-// scaling (only zero rows): the solve goes on as it started.
+// eq_problem = P with H, g multiplied by 2^eq_ec and row j of A (C) with its sides by 2^eq_e[j]: the power of two
+// that brings max|H_ii| (the row's max|entry|) into [1, 2), for H and for the rows outside the band only (a row with
+// entries below ~1e-162 has scale 0: it is told from a zero row by its max|entry|). ldexp, not a product with the
+// factor: a subnormal entry needs a power beyond 2^1023. False if nothing needs scaling (only zero rows), or if the
+// copy is not a valid problem (a side that overflowed: 1e300 against a row of entries 1e-313): the solve then goes
+// on as it started.
 bool Engine::equilibrate(const Problem& P) {
   constexpr double lo_ok = 0x1p-128, hi_ok = 0x1p128;
-  auto factor = [](double amax) { return amax > 0.0 ? std::ldexp(1.0, -std::ilogb(amax)) : 1.0; };
+  auto power = [](double amax) { return amax > 0.0 ? -std::ilogb(amax) : 0; };
   const double hmax = P.H.diagonal().cwiseAbs().maxCoeff();
-  eq_c = hmax >= lo_ok && hmax <= hi_ok ? 1.0 : factor(hmax);
-  eq_f.assign(p + m, 1.0);
-  bool any = eq_c != 1.0;
+  eq_ec = hmax >= lo_ok && hmax <= hi_ok ? 0 : power(hmax);
+  eq_e.assign(p + m, 0);
+  bool any = eq_ec != 0;
   for (int id = 0; id < p + m; ++id) {
     if (scale[id] >= lo_ok && scale[id] <= hi_ok) continue;
     const double amax = id < p ? P.A.row(id).cwiseAbs().maxCoeff() : P.C.row(id - p).cwiseAbs().maxCoeff();
-    eq_f[id] = factor(amax);
-    any |= eq_f[id] != 1.0;
+    eq_e[id] = power(amax);
+    any |= eq_e[id] != 0;
   }
   if (!any) return false;
   Problem& E = eq_problem;
   E = P;
-  E.H *= eq_c;
-  E.g *= eq_c;
-  for (int j = 0; j < p; ++j) E.A.row(j) *= eq_f[j], E.b[j] *= eq_f[j];
-  for (int i = 0; i < m; ++i) E.C.row(i) *= eq_f[p + i], E.l[i] *= eq_f[p + i], E.u[i] *= eq_f[p + i];
-  return true;
+  auto scaled = [](auto&& block, int e) { block = block.unaryExpr([e](double v) { return std::ldexp(v, e); }); };
+  if (eq_ec) scaled(E.H, eq_ec), scaled(E.g, eq_ec);
+  for (int j = 0; j < p; ++j)
+    if (eq_e[j]) scaled(E.A.row(j), eq_e[j]), E.b[j] = std::ldexp(E.b[j], eq_e[j]);
+  for (int i = 0; i < m; ++i)
+    if (const int e = eq_e[p + i]) {
+      scaled(E.C.row(i), e);
+      E.l[i] = std::ldexp(E.l[i], e);
+      E.u[i] = std::ldexp(E.u[i], e);
+    }
+  return validate(E) == nullptr;
 }
 
 // Solves eq_problem and maps its result back to P: with the Lagrangian of the copy, c f(x) + y_E'(F A x - F b) +
-// ..., the multipliers of P are y = F y_E / c, z = F z_E / c, w = w_E / c; the certificate [F y_E; F z_E; w_E]
+// ... (c = 2^eq_ec, F = diag(2^eq_e)), the multipliers of P are y = F y_E / c, z = F z_E / c, w = w_E / c; the
+// certificate [F y_E; F z_E; w_E]
 // (a Farkas certificate needs no H); the objective and the residuals recomputed from P.
 const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
   equilibrating = true;
   solve(eq_problem, S);
   equilibrating = false;
   if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Overflow) return res;
-  for (int j = 0; j < p; ++j) res.y[j] *= eq_f[j] / eq_c;
-  for (int i = 0; i < m; ++i) res.z[i] *= eq_f[p + i] / eq_c;
-  res.w /= eq_c;
-  for (int id = 0; id < p + m; ++id) res.certificate[id] *= eq_f[id];
+  for (int j = 0; j < p; ++j) res.y[j] = std::ldexp(res.y[j], eq_e[j] - eq_ec);
+  for (int i = 0; i < m; ++i) res.z[i] = std::ldexp(res.z[i], eq_e[p + i] - eq_ec);
+  for (int k = 0; k < n; ++k) res.w[k] = std::ldexp(res.w[k], -eq_ec);
+  for (int id = 0; id < p + m; ++id) res.certificate[id] = std::ldexp(res.certificate[id], eq_e[id]);
   const Eigen::VectorXd& x_ = res.x;
   const Eigen::VectorXd hx = P.H.selfadjointView<Eigen::Lower>() * x_;
   res.objective = x_.dot(0.5 * hx + P.g);

@@ -307,6 +307,34 @@ TEST(QpExtreme, AMultiplierBeyondTheDoublesIsOverflowNotSolved) {
   }
 }
 
+// A row of subnormal entries (fuzz_qp, corpus/qp/subnormal-row: 2.8e-313) needs a scaling power beyond 2^1023:
+// applied with ldexp it is exact. Its multiplier, 0.5 / 2.8e-313, is beyond the doubles: Overflow, with x right.
+// A side that the scaling would overflow (1e300 on such a row) keeps the problem unscaled. None is InvalidInput:
+// the problems given are valid.
+TEST(QpExtreme, SubnormalRowsAreScaledWithoutOverflow) {
+  for (const double tiny : {1e-300, 2.8e-313}) {
+    Problem P = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d(-1, -1));  // x = (1, 1) unconstrained
+    P.C = Eigen::RowVector2d(tiny, tiny);
+    P.l = Eigen::VectorXd::Constant(1, -kInf);
+    P.u = Eigen::VectorXd::Constant(1, tiny);  // x1 + x2 <= 1: x = (0.5, 0.5), z = 0.5 / tiny
+    const Result r = solve(P);
+    ASSERT_EQ(r.status, tiny > 1e-308 ? Status::Solved : Status::Overflow) << tiny;
+    EXPECT_NEAR(r.x[0], 0.5, 1e-12) << tiny;
+    EXPECT_NEAR(r.x[1], 0.5, 1e-12) << tiny;
+    if (r.status == Status::Solved) {
+      EXPECT_NEAR(r.z[0] * tiny, 0.5, 1e-12);
+    }
+    P.u[0] = 1e300;  // x1 + x2 <= 1e300 / tiny: inactive (the scaled side overflows for the subnormal row)
+    const Result q = solve(P);
+    ASSERT_EQ(q.status, Status::Solved) << tiny;
+    EXPECT_NEAR(q.x[0], 1.0, 1e-12) << tiny;
+    P.u[0] = kInf;
+    P.l[0] = 1e300;  // x1 + x2 >= 1e300 / tiny: beyond every double
+    EXPECT_NE(solve(P).status, Status::InvalidInput) << tiny;
+    EXPECT_NE(solve(P).status, Status::Solved) << tiny;
+  }
+}
+
 // Only H's lower triangle is read: garbage above the diagonal changes neither x nor the objective or residuals.
 TEST(QpHand, OnlyTheLowerTriangleOfHIsRead) {
   Lcg rng(13);
