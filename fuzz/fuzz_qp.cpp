@@ -101,7 +101,7 @@ double kktResidual(const Problem& P, const Result& r) {
 std::string describe(const Problem& P, const Result& r) {
   std::ostringstream o;
   o.precision(17);
-  const Eigen::IOFormat f(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
+  const Eigen::IOFormat f(17, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
   o << "H = " << P.H.format(f) << "\ng = " << P.g.transpose().format(f) << "\nA = " << P.A.format(f)
     << "\nb = " << P.b.transpose().format(f) << "\nC = " << P.C.format(f) << "\nl = " << P.l.transpose().format(f)
     << "\nu = " << P.u.transpose().format(f) << "\nlb = " << P.lb.transpose().format(f)

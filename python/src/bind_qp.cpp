@@ -49,7 +49,7 @@ void bindQp(py::module_& m) {
       .value("NonConvex", qp::Status::NonConvex)
       .value("InvalidInput", qp::Status::InvalidInput)
       .value("MaxIterations", qp::Status::MaxIterations)
-      .value("Overflow", qp::Status::Overflow)
+      .value("Inaccurate", qp::Status::Inaccurate)
       .def("__str__", [](qp::Status s) { return std::string(qp::toString(s)); }, py::prepend());
 
   py::class_<qp::Problem>(m, "Problem",

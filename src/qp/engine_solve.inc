@@ -28,9 +28,9 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   const Status status = activeSetLoop(P, S, q_eq);
   recoverPrimal(P, status);
   finish(P, status);
-  if (status == Status::Solved && !finiteResult()) {
-    res.status = Status::Overflow;
-    res.message = "x or a multiplier is not finite: the data are too large for double precision";
+  if (status == Status::Solved && !stationary) {  // the solver's own check (finish): not finite, or not stationary
+    res.status = Status::Inaccurate;
+    res.message = kkt_message;
     return res;
   }
   if (status == Status::Solved) rememberActiveSet(q_eq);
@@ -338,7 +338,28 @@ void Engine::finish(const Problem& P, Status status) {
     const double* c = Cm + i_row;
     for (int i = 0; i < n; ++i) st[i] += c[static_cast<Eigen::Index>(i) * m] * zi;
   }
-  for (int i = 0; i < n; ++i) dual = std::max(dual, std::abs(st[i]));
+  double nonfinite = obj * 0.0;  // 0 unless x, y, w or an active z is inf or NaN (they all enter st or obj)
+  for (int i = 0; i < n; ++i) dual = std::max(dual, std::abs(st[i])), nonfinite += st[i] * 0.0;
+  stationary = nonfinite == 0.0;
+  if (stationary && ill_conditioned) {  // max |st_i| / (1 + max_i sum of |terms|): ill-conditioned H only
+    double* sc = mq.data();
+    for (int i = 0; i < n; ++i) sc[i] = std::abs(P.g[i]) + std::abs(res.w[i]);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) sc[i] += std::abs(H[i >= j ? i + j * n : j + i * n] * x[j]);
+    for (int j = 0; j < p; ++j)
+      for (int i = 0; i < n; ++i) sc[i] += std::abs(At.data()[j * n + i] * res.y[j]);
+    for (int k = 0; k < q; ++k) {
+      const int i_row = act[k] - p;
+      if (i_row < 0 || i_row >= m) continue;
+      for (int i = 0; i < n; ++i) sc[i] += std::abs(Cm[i_row + static_cast<Eigen::Index>(i) * m] * res.z[i_row]);
+    }
+    double scmax = 0.0;
+    for (int i = 0; i < n; ++i) scmax = std::max(scmax, sc[i]);
+    stationary = dual <= 1e-6 * (1.0 + scmax);
+    kkt_message = "the stationarity residual exceeds 1e-6 of its terms: H is too ill-conditioned for double precision";
+  } else {
+    kkt_message = "x or a multiplier is not finite: the data are too large for double precision";
+  }
   double primal = 0.0;
   for (int j = 0; j < p; ++j) {
     const double* a = At.data() + j * n;
@@ -411,7 +432,7 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
   equilibrating = true;
   solve(eq_problem, S);
   equilibrating = false;
-  if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Overflow) return res;
+  if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Inaccurate) return res;
   for (int j = 0; j < p; ++j) res.y[j] = std::ldexp(res.y[j], eq_e[j] - eq_ec);
   for (int i = 0; i < m; ++i) res.z[i] = std::ldexp(res.z[i], eq_e[p + i] - eq_ec);
   for (int k = 0; k < n; ++k) res.w[k] = std::ldexp(res.w[k], -eq_ec);
@@ -436,7 +457,7 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
   }
   res.primal_residual = primal;
   if (res.status == Status::Solved && !finiteResult()) {  // a multiplier mapped back beyond the doubles
-    res.status = Status::Overflow;
+    res.status = Status::Inaccurate;
     res.message = "x or a multiplier is not finite: the data are too large for double precision";
   }
   return res;

@@ -9,7 +9,7 @@ const char* toString(Status s) {
     case Status::NonConvex: return "non_convex";
     case Status::InvalidInput: return "invalid_input";
     case Status::MaxIterations: return "max_iterations";
-    case Status::Overflow: return "overflow";
+    case Status::Inaccurate: return "inaccurate";
   }
   return "unknown";
 }

@@ -284,8 +284,8 @@ TEST(QpHand, DiagonalFastPathMatchesDensePath) {
 }
 
 // fuzz_qp (corpus/qp/multiplier-overflow): b = 1e300 against rows of entries 7000 drives x to ~4e299 and an
-// equality multiplier to inf. Not Solved: Overflow, with its message.
-TEST(QpExtreme, AMultiplierBeyondTheDoublesIsOverflowNotSolved) {
+// equality multiplier to inf. Not Solved: Inaccurate, with its message.
+TEST(QpExtreme, AMultiplierBeyondTheDoublesIsInaccurateNotSolved) {
   Problem P;
   P.H = Eigen::Matrix4d{{1, -3.9375, -6.5, -8},
                         {-3.9375, 49.2890625, 72.09375, -40656},
@@ -301,24 +301,24 @@ TEST(QpExtreme, AMultiplierBeyondTheDoublesIsOverflowNotSolved) {
     if (!kernelAvailable(k)) continue;
     Solver s(k);
     const Result& r = s.solve(P);
-    EXPECT_EQ(r.status, Status::Overflow) << toString(k);
-    EXPECT_STREQ(toString(r.status), "overflow");
+    EXPECT_EQ(r.status, Status::Inaccurate) << toString(k);
+    EXPECT_STREQ(toString(r.status), "inaccurate");
     EXPECT_NE(std::string(r.message).find("not finite"), std::string::npos);
   }
 }
 
 // A row of subnormal entries (fuzz_qp, corpus/qp/subnormal-row: 2.8e-313) needs a scaling power beyond 2^1023:
-// applied with ldexp it is exact. Its multiplier, 0.5 / 2.8e-313, is beyond the doubles: Overflow, with x right.
+// applied with ldexp it is exact. Its multiplier, 0.5 / 2.8e-313, is beyond the doubles: Inaccurate, with x right.
 // A side that the scaling would overflow (1e300 on such a row) keeps the problem unscaled. None is InvalidInput:
 // the problems given are valid.
-TEST(QpExtreme, SubnormalRowsAreScaledWithoutOverflow) {
+TEST(QpExtreme, SubnormalRowsAreScaledWithoutOverflowingTheFactor) {
   for (const double tiny : {1e-300, 2.8e-313}) {
     Problem P = box2(Eigen::Matrix2d::Identity(), Eigen::Vector2d(-1, -1));  // x = (1, 1) unconstrained
     P.C = Eigen::RowVector2d(tiny, tiny);
     P.l = Eigen::VectorXd::Constant(1, -kInf);
     P.u = Eigen::VectorXd::Constant(1, tiny);  // x1 + x2 <= 1: x = (0.5, 0.5), z = 0.5 / tiny
     const Result r = solve(P);
-    ASSERT_EQ(r.status, tiny > 1e-308 ? Status::Solved : Status::Overflow) << tiny;
+    ASSERT_EQ(r.status, tiny > 1e-308 ? Status::Solved : Status::Inaccurate) << tiny;
     EXPECT_NEAR(r.x[0], 0.5, 1e-12) << tiny;
     EXPECT_NEAR(r.x[1], 0.5, 1e-12) << tiny;
     if (r.status == Status::Solved) {

@@ -34,7 +34,9 @@ enum class Status {
   NonConvex,         // a Cholesky pivot of H is <= zero_tol * max|H_ii| (indefinite or semidefinite): x untouched
   InvalidInput,      // wrong sizes, non-finite data or l > u: rejected, x untouched
   MaxIterations,     // iteration limit reached: x is the last iterate
-  Overflow,          // x or a multiplier left the doubles (inf or NaN): data too large for double precision
+  Inaccurate,        // the solver's own check failed: x or a multiplier not finite (data too large for double
+                     // precision), or, for an ill-conditioned H (a Cholesky pivot < 1e-8 max|H_ii|), the
+                     // stationarity residual above 1e-6 of its terms; x is the last iterate
 };
 
 const char* toString(Status s);
