@@ -141,9 +141,7 @@ class Engine final : public detail::SolverEngine {
   int eq_ec = 0;                // H and g were multiplied by 2^eq_ec
   bool equilibrating = false;   // solve() runs on eq_problem
   double h_max = 0.0;           // max|H_ii| (factorize)
-  // A Cholesky pivot below 1e-8 max|H_ii| (cond(H) >= 1e8): finish() then checks the stationarity of its result.
-  bool ill_conditioned = false;
-  // finish(): the result is finite and (checked if ill_conditioned) stationary within 1e-6 of its terms; else why not.
+  // finish(): the result is finite and stationary within 1e-6 of a normwise bound of its terms; else why not.
   bool stationary = true;
   const char* kkt_message = "";
   double scale_min = 0.0, scale_max = 0.0;  // the range of max|H_ii| and every norm in scale (loadData)

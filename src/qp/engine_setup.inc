@@ -61,7 +61,6 @@ const char* Engine::factorize(const Problem& P, double zero_tol) {
   for (int i = 0; i < n; ++i) hmax = std::max(hmax, std::abs(H[i + i * n]));
   h_max = hmax;
   const double pivot_min = zero_tol * std::max(hmax, 1e-300);
-  ill_conditioned = false;
   diagonal = true;
   for (int j = 0; j < n && diagonal; ++j)
     for (int i = j + 1; i < n; ++i)
@@ -73,7 +72,6 @@ const char* Engine::factorize(const Problem& P, double zero_tol) {
     for (int j = 0; j < n; ++j) {
       const double h = H[j + j * n];
       if (!(h > pivot_min)) return "H: not positive definite (Cholesky pivot <= zero_tol * max|H_ii|)";
-      ill_conditioned |= h < 1e-8 * hmax;
       dinv[j] = 1.0 / std::sqrt(h);
       x0[j] = -P.g[j] / h;
     }
@@ -95,7 +93,6 @@ const char* Engine::factorize(const Problem& P, double zero_tol) {
       for (int i = j; i < n; ++i) Lj[i] -= f0 * L0[i];
     }
     if (!(Lj[j] > pivot_min)) return "H: not positive definite (Cholesky pivot <= zero_tol * max|H_ii|)";
-    ill_conditioned |= Lj[j] < 1e-8 * hmax;
     const double s = std::sqrt(Lj[j]);
     Lj[j] = s;
     const double inv = 1.0 / s;

@@ -339,27 +339,23 @@ void Engine::finish(const Problem& P, Status status) {
     for (int i = 0; i < n; ++i) st[i] += c[static_cast<Eigen::Index>(i) * m] * zi;
   }
   double nonfinite = obj * 0.0;  // 0 unless x, y, w or an active z is inf or NaN (they all enter st or obj)
-  for (int i = 0; i < n; ++i) dual = std::max(dual, std::abs(st[i])), nonfinite += st[i] * 0.0;
-  stationary = nonfinite == 0.0;
-  if (stationary && ill_conditioned) {  // max |st_i| / (1 + max_i sum of |terms|): ill-conditioned H only
-    double* sc = mq.data();
-    for (int i = 0; i < n; ++i) sc[i] = std::abs(P.g[i]) + std::abs(res.w[i]);
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) sc[i] += std::abs(H[i >= j ? i + j * n : j + i * n] * x[j]);
-    for (int j = 0; j < p; ++j)
-      for (int i = 0; i < n; ++i) sc[i] += std::abs(At.data()[j * n + i] * res.y[j]);
-    for (int k = 0; k < q; ++k) {
-      const int i_row = act[k] - p;
-      if (i_row < 0 || i_row >= m) continue;
-      for (int i = 0; i < n; ++i) sc[i] += std::abs(Cm[i_row + static_cast<Eigen::Index>(i) * m] * res.z[i_row]);
-    }
-    double scmax = 0.0;
-    for (int i = 0; i < n; ++i) scmax = std::max(scmax, sc[i]);
-    stationary = dual <= 1e-6 * (1.0 + scmax);
-    kkt_message = "the stationarity residual exceeds 1e-6 of its terms: H is too ill-conditioned for double precision";
-  } else {
-    kkt_message = "x or a multiplier is not finite: the data are too large for double precision";
+  double hmax_ = 0.0, gmax = 0.0, wmax = 0.0, rows = 0.0;
+  for (int i = 0; i < n; ++i) {
+    dual = std::max(dual, std::abs(st[i]));
+    nonfinite += st[i] * 0.0;
+    hmax_ = std::max(hmax_, std::abs(hx[i]));
+    gmax = std::max(gmax, std::abs(P.g[i]));
+    wmax = std::max(wmax, std::abs(res.w[i]));
   }
+  // The solver's own check: |H x + g + A'y + C'z + w| <= 1e-6 (1 + |Hx| + |g| + |w| + sum |y_j| ||a_j|| + sum |z_i|
+  // ||c_i||), a normwise bound of the terms (O(n + q)). fuzz_qp found Solved results of a nearly singular H
+  // (cond 1e13, x fixed by its bounds) whose multipliers missed it by 0.4-1 of the terms; the walking QPs meet it
+  // with 4e-12 (docs/qp.md).
+  for (int k = 0; k < q; ++k) rows += std::abs(u[k]) * scale[act[k]];
+  stationary = nonfinite == 0.0 && dual <= 1e-6 * (1.0 + hmax_ + gmax + wmax + rows);
+  kkt_message = nonfinite != 0.0
+                    ? "x or a multiplier is not finite: the data are too large for double precision"
+                    : "the stationarity residual exceeds 1e-6 of its terms: H too ill-conditioned for doubles";
   double primal = 0.0;
   for (int j = 0; j < p; ++j) {
     const double* a = At.data() + j * n;

@@ -35,8 +35,8 @@ enum class Status {
   InvalidInput,      // wrong sizes, non-finite data or l > u: rejected, x untouched
   MaxIterations,     // iteration limit reached: x is the last iterate
   Inaccurate,        // the solver's own check failed: x or a multiplier not finite (data too large for double
-                     // precision), or, for an ill-conditioned H (a Cholesky pivot < 1e-8 max|H_ii|), the
-                     // stationarity residual above 1e-6 of its terms; x is the last iterate
+                     // precision), or |Hx + g + A'y + C'z + w| above 1e-6 of a normwise bound of its terms (H too
+                     // ill-conditioned); x is the last iterate
 };
 
 const char* toString(Status s);
