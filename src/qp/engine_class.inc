@@ -134,7 +134,7 @@ class Engine final : public detail::SolverEngine {
     return s == 0.0;
   }
   bool badlyScaled() const { return !(scale_min >= 0x1p-128 && scale_max <= 0x1p128); }
-  bool equilibrate(const Problem& P);
+  int equilibrate(const Problem& P);
   const Result& solveEquilibrated(const Problem& P, const Settings& S);
   Problem eq_problem;           // the equilibrated copy
   std::vector<int> eq_e;        // p + m: row j of A and C was multiplied by 2^eq_e[j]

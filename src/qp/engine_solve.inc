@@ -14,7 +14,13 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   const int n_warm = beginSolve(P, S.warm_start);
   if (const char* msg = factorize(P, S.zero_tol)) return reject(Status::NonConvex, msg);
   loadData(P, S.feasibility_tol);
-  if (!equilibrating && badlyScaled() && equilibrate(P)) return solveEquilibrated(P, S);
+  if (!equilibrating && badlyScaled()) {
+    const int e = equilibrate(P);
+    if (e == 1) return solveEquilibrated(P, S);
+    if (e == 2)
+      return reject(Status::Inaccurate,
+                    "a side of a row is beyond the doubles once the row is scaled to unit size: no double x meets it");
+  }
   clearActiveSet();
   if (const int bad = addEqualities(S); bad >= 0) {
     certificate(bad >> 1, (bad & 1) ? -1 : 1);
@@ -388,10 +394,11 @@ void Engine::rememberActiveSet(int q_eq) {
 // eq_problem = P with H, g multiplied by 2^eq_ec and row j of A (C) with its sides by 2^eq_e[j]: the power of two
 // that brings max|H_ii| (the row's max|entry|) into [1, 2), for H and for the rows outside the band only (a row with
 // entries below ~1e-162 has scale 0: it is told from a zero row by its max|entry|). ldexp, not a product with the
-// factor: a subnormal entry needs a power beyond 2^1023. False if nothing needs scaling (only zero rows), or if the
-// copy is not a valid problem (a side that overflowed: 1e300 against a row of entries 1e-313): the solve then goes
-// on as it started.
-bool Engine::equilibrate(const Problem& P) {
+// factor: a subnormal entry needs a power beyond 2^1023. Returns 0 if nothing needs scaling (only zero rows: the
+// solve goes on as it started), 1 with the copy in eq_problem, 2 if a side the row must reach overflowed (b, or
+// l -> +inf, u -> -inf: 1e300 against a row of entries 1e-300 asks for |x| >= 1e600, fuzz_qp); a side that
+// overflowed away from the row (l -> -inf, u -> +inf) is no constraint in doubles and stays infinite.
+int Engine::equilibrate(const Problem& P) {
   constexpr double lo_ok = 0x1p-128, hi_ok = 0x1p128;
   auto power = [](double amax) { return amax > 0.0 ? -std::ilogb(amax) : 0; };
   const double hmax = P.H.diagonal().cwiseAbs().maxCoeff();
@@ -404,7 +411,7 @@ bool Engine::equilibrate(const Problem& P) {
     eq_e[id] = power(amax);
     any |= eq_e[id] != 0;
   }
-  if (!any) return false;
+  if (!any) return 0;
   Problem& E = eq_problem;
   E = P;
   auto scaled = [](auto&& block, int e) { block = block.unaryExpr([e](double v) { return std::ldexp(v, e); }); };
@@ -417,7 +424,11 @@ bool Engine::equilibrate(const Problem& P) {
       E.l[i] = std::ldexp(E.l[i], e);
       E.u[i] = std::ldexp(E.u[i], e);
     }
-  return validate(E) == nullptr;
+  for (int j = 0; j < p; ++j)
+    if (!std::isfinite(E.b[j])) return 2;
+  for (int i = 0; i < m; ++i)
+    if (E.l[i] == kInf || E.u[i] == -kInf) return 2;
+  return 1;
 }
 
 // Solves eq_problem and maps its result back to P: with the Lagrangian of the copy, c f(x) + y_E'(F A x - F b) +

@@ -330,8 +330,8 @@ TEST(QpExtreme, SubnormalRowsAreScaledWithoutOverflowingTheFactor) {
     EXPECT_NEAR(q.x[0], 1.0, 1e-12) << tiny;
     P.u[0] = kInf;
     P.l[0] = 1e300;  // x1 + x2 >= 1e300 / tiny: beyond every double
-    EXPECT_NE(solve(P).status, Status::InvalidInput) << tiny;
-    EXPECT_NE(solve(P).status, Status::Solved) << tiny;
+    EXPECT_EQ(solve(P).status, Status::Inaccurate) << tiny;
+    EXPECT_NE(std::string(solve(P).message).find("beyond the doubles"), std::string::npos) << tiny;
   }
 }
 

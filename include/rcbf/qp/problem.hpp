@@ -36,7 +36,8 @@ enum class Status {
   MaxIterations,     // iteration limit reached: x is the last iterate
   Inaccurate,        // the solver's own check failed: x or a multiplier not finite (data too large for double
                      // precision), or |Hx + g + A'y + C'z + w| above 1e-6 of a normwise bound of its terms (H too
-                     // ill-conditioned); x is the last iterate
+                     // ill-conditioned), or a side out of reach once its row is scaled (1e300 on a row of 1e-300);
+                     // x is the last iterate (untouched in the last case)
 };
 
 const char* toString(Status s);
