@@ -397,7 +397,8 @@ void Engine::rememberActiveSet(int q_eq) {
 // factor: a subnormal entry needs a power beyond 2^1023. Returns 0 if nothing needs scaling (only zero rows: the
 // solve goes on as it started), 1 with the copy in eq_problem, 2 if a side the row must reach overflowed (b, or
 // l -> +inf, u -> -inf: 1e300 against a row of entries 1e-300 asks for |x| >= 1e600, fuzz_qp); a side that
-// overflowed away from the row (l -> -inf, u -> +inf) is no constraint in doubles and stays infinite.
+// overflowed away from the row (l -> -inf, u -> +inf) is no constraint in doubles and stays infinite; 0 also if
+// the copy is invalid otherwise.
 int Engine::equilibrate(const Problem& P) {
   constexpr double lo_ok = 0x1p-128, hi_ok = 0x1p128;
   auto power = [](double amax) { return amax > 0.0 ? -std::ilogb(amax) : 0; };
@@ -428,7 +429,7 @@ int Engine::equilibrate(const Problem& P) {
     if (!std::isfinite(E.b[j])) return 2;
   for (int i = 0; i < m; ++i)
     if (E.l[i] == kInf || E.u[i] == -kInf) return 2;
-  return 1;
+  return validate(E) == nullptr ? 1 : 0;  // e.g. H or g overflowed (an off-diagonal far above max|H_ii|): unscaled
 }
 
 // Solves eq_problem and maps its result back to P: with the Lagrangian of the copy, c f(x) + y_E'(F A x - F b) +
