@@ -355,8 +355,8 @@ void Engine::finish(const Problem& P, Status status) {
   }
   // The solver's own check: |H x + g + A'y + C'z + w| <= 1e-6 (1 + |Hx| + |g| + |w| + sum |y_j| ||a_j|| + sum |z_i|
   // ||c_i||), a normwise bound of the terms (O(n + q)). fuzz_qp found Solved results of a nearly singular H
-  // (cond 1e13, x fixed by its bounds) whose multipliers missed it by 0.4-1 of the terms; the walking QPs meet it
-  // with 4e-12 (docs/qp.md).
+  // (cond 1e13, x fixed by its bounds) whose multipliers missed it by 0.4-1 of the terms; the walking QPs' KKT
+  // residuals are ~4e-12 (docs/qp.md), far inside.
   for (int k = 0; k < q; ++k) rows += std::abs(u[k]) * scale[act[k]];
   stationary = nonfinite == 0.0 && dual <= 1e-6 * (1.0 + hmax_ + gmax + wmax + rows);
   kkt_message = nonfinite != 0.0
