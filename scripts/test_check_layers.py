@@ -94,19 +94,22 @@ class CheckLayersFails(unittest.TestCase):
             f.write("int x;\n")
         self.expect_failure(r"src/stray/x\.cpp: belongs to no row")
 
-    def test_cmake_linking_a_target_the_table_does_not_list_fails(self):
-        declared = os.path.join(self.tmp, "declared.txt")
-        rows = []
+    def declared_lines(self):
+        """What CMake would declare if every row linked exactly what the table lists ("target: lib lib ...")."""
+        lines = []
         with open(os.path.join(self.tmp, "cmake", "layers.txt")) as f:
             for line in f:
                 cols = line.split("#", 1)[0].split()
                 if len(cols) == 5 and cols[0] in ("lib", "test", "exe"):
                     name = "rcbf_" + cols[1] if cols[0] == "lib" else cols[1]
                     deps = [] if cols[3] == "-" else ["rcbf_" + d for d in cols[3].split(",")]
-                    rows.append((name, deps))
+                    lines.append(f"{name}: {' '.join(deps)}\n")
+        return lines
+
+    def test_cmake_linking_a_target_the_table_does_not_list_fails(self):
+        declared = os.path.join(self.tmp, "declared.txt")
         with open(declared, "w") as f:
-            for name, deps in rows:
-                f.write(f"{name}: {' '.join(deps)}\n")
+            f.writelines(self.declared_lines())
         rc, out = self.run_script("--declared", declared)
         self.assertEqual(rc, 0, out)
         # test_qp linking the walking layer through a hand-written target_link_libraries
@@ -119,16 +122,8 @@ class CheckLayersFails(unittest.TestCase):
 
     def test_a_row_left_out_by_the_configuration_passes_and_a_missing_one_fails(self):
         declared = os.path.join(self.tmp, "declared.txt")
-        lines = []
-        with open(os.path.join(self.tmp, "cmake", "layers.txt")) as f:
-            for line in f:
-                cols = line.split("#", 1)[0].split()
-                if len(cols) == 5 and cols[0] in ("lib", "test", "exe"):
-                    name = "rcbf_" + cols[1] if cols[0] == "lib" else cols[1]
-                    deps = [] if cols[3] == "-" else ["rcbf_" + d for d in cols[3].split(",")]
-                    lines.append(f"{name}: {' '.join(deps)}\n")
         # test_qp not built (RCBF_BUILD_TESTS off, as the sanitizer builds leave out the benchmarks and Python)
-        kept = [l for l in lines if not l.startswith("test_qp:")]
+        kept = [l for l in self.declared_lines() if not l.startswith("test_qp:")]
         with open(declared, "w") as f:
             f.writelines(kept + ["not built: test_qp\n"])
         rc, out = self.run_script("--declared", declared)
