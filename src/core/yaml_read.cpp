@@ -3,6 +3,7 @@
 
 #include "rcbf/core/input_error.hpp"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,17 @@ std::optional<double> number(const YAML::Node& node) {
   double x = 0.0;
   if (!node.IsDefined() || !YAML::convert<double>::decode(node, x)) return std::nullopt;
   return x;
+}
+
+std::string path(const YAML::Node& node, const std::string& source, const std::string& key) {
+  const std::string s = node.as<std::string>();
+  for (const unsigned char ch : s)
+    if (ch < 0x20 || ch == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", ch);
+      fail(source, key, std::string("expected a path without control characters (found byte ") + hex + ")");
+    }
+  return s;
 }
 
 std::string describe(const YAML::Node& v) {

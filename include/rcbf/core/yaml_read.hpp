@@ -36,6 +36,12 @@ auto guarded(const std::string& source, Read&& read) {
   }
 }
 
+// The scalar node as a file path: fail(source, key, "expected a path without control characters (found byte 0x0d)")
+// for a byte below 0x20 or 0x7f. yaml-cpp keeps a lone carriage return inside a plain scalar and its emitter writes
+// it back unquoted, so such a path did not survive a reader's own writer (fuzz_config: corpus/config/
+// crash-cr-in-bounds); no file name needs one.
+std::string path(const YAML::Node& node, const std::string& source, const std::string& key);
+
 // The node for a message: its scalar in quotes ('abc'), "a list of N", "a mapping", or "nothing" (null, absent).
 std::string describe(const YAML::Node& node);
 

@@ -9,7 +9,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -68,19 +67,7 @@ struct Reader {
     if (!v.IsScalar()) fail(join(path, key), "expected a string");
     out = pathText(v, join(path, key));
   }
-  // A path (model, bounds, gait files, the grid, base): no control characters. yaml-cpp keeps a lone carriage
-  // return inside a plain scalar and its emitter writes it back unquoted, so such a path did not survive the
-  // config's own writer (fuzz_config: corpus/config/crash-cr-in-bounds); no file name needs one.
-  std::string pathText(const YAML::Node& v, const std::string& key) const {
-    const std::string s = v.as<std::string>();
-    for (const unsigned char ch : s)
-      if (ch < 0x20 || ch == 0x7f) {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x", ch);
-        fail(key, std::string("expected a path without control characters (found byte ") + hex + ")");
-      }
-    return s;
-  }
+  std::string pathText(const YAML::Node& v, const std::string& key) const { return yaml::path(v, source, key); }
 };
 
 void check(bool ok, const std::string& source, const std::string& key, const std::string& expected, double got) {

@@ -67,7 +67,7 @@ GaitFile parseGaitFile(const std::string& text, const std::string& src) {
                             (format.IsScalar() ? format.Scalar() : "a non-scalar") + "'");
 
   const YAML::Node model = child(root, "model", "", src);
-  f.model_file = child(model, "file", "model", src).as<std::string>();
+  f.model_file = yaml::path(child(model, "file", "model", src), src, "model.file");
   f.load_mass = number(model, "load_mass", "model", src);
   if (model["load_position"]) f.load_position = number(model, "load_position", "model", src);
   try {

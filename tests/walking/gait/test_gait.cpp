@@ -200,6 +200,8 @@ TEST(GaitFile, BadFilesNameTheKeyAndTheExpectation) {
   expectError(std::regex_replace(t, std::regex("rcbf-gait-1"), "other"), "format: expected 'rcbf-gait-1'");
   expectError(std::regex_replace(t, std::regex("  speed: [^\\n]*\\n"), "  speed: fast\n"),
               "properties.speed: expected a number");
+  expectError(std::regex_replace(t, std::regex("file: models/rabbit.yaml"), "file: \"models/rabbit\\r.yaml\""),
+              "model.file: expected a path without control characters (found byte 0x0d)");
   EXPECT_THROW(loadGait("/nonexistent/gait.yaml"), std::invalid_argument);
 }
 
