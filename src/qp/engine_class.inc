@@ -7,7 +7,8 @@
 //   engine_solve.inc      solve() and its steps: the scan, the step lengths, the certificate, finish
 namespace {
 constexpr int kInactive = 0;
-constexpr int kExcluded = 2;  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
+constexpr int kExcluded = 2;
+constexpr const char* kNotFinite = "x or a multiplier is not finite: the data are too large for double precision";  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
 }  // namespace
 
 class Engine final : public detail::SolverEngine {
@@ -118,21 +119,14 @@ class Engine final : public detail::SolverEngine {
   [[gnu::always_inline]] inline void takeStep(double t, bool dependent);
   void certificate(int id, int s);
   [[gnu::always_inline]] inline void recoverPrimal(const Problem& P, Status status);
-  void finish(const Problem& P, Status status);
+  // Fills the result; returns why it fails the solver's own check (not finite, not stationary), or nullptr.
+  const char* finish(const Problem& P, Status status);
   [[gnu::always_inline]] inline void rememberActiveSet(int q_eq);
   // A badly scaled problem (a row norm or max|H_ii| outside [2^-128, 2^128]) is solved as an equilibrated copy:
   // H, g and each such row with its sides multiplied by a power of two. The squared norms of GI's steps would
   // otherwise overflow or underflow (fuzz_qp: an infeasible problem with an equality row of 1e300 entries was
   // reported Solved). Powers of two scale exactly, so x is that of the problem given; the multipliers, the
   // certificate and the residuals are mapped back. Only this path allocates (the copy).
-  // x, y, z and w finite: the sums of a * 0 are 0 (as validate() checks the data).
-  bool finiteResult() const {
-    double s = 0.0;
-    for (int k = 0; k < n; ++k) s += res.x[k] * 0.0 + res.w[k] * 0.0;
-    for (int j = 0; j < p; ++j) s += res.y[j] * 0.0;
-    for (int i = 0; i < m; ++i) s += res.z[i] * 0.0;
-    return s == 0.0;
-  }
   bool badlyScaled() const { return !(scale_min >= 0x1p-128 && scale_max <= 0x1p128); }
   int equilibrate(const Problem& P);
   const Result& solveEquilibrated(const Problem& P, const Settings& S);
@@ -141,9 +135,6 @@ class Engine final : public detail::SolverEngine {
   int eq_ec = 0;                // H and g were multiplied by 2^eq_ec
   bool equilibrating = false;   // solve() runs on eq_problem
   double h_max = 0.0;           // max|H_ii| (factorize)
-  // finish(): the result is finite and stationary within 1e-6 of a normwise bound of its terms; else why not.
-  bool stationary = true;
-  const char* kkt_message = "";
   double scale_min = 0.0, scale_max = 0.0;  // the range of max|H_ii| and every norm in scale (loadData)
 
   // The active set's bookkeeping: constraint (id, s) joins as factor column q (after append) / is set aside.

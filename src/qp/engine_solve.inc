@@ -33,10 +33,10 @@ const Result& Engine::solve(const Problem& P, const Settings& S) {
   dropNegativeMultipliers(q_eq);
   const Status status = activeSetLoop(P, S, q_eq);
   recoverPrimal(P, status);
-  finish(P, status);
-  if (status == Status::Solved && !stationary) {  // the solver's own check (finish): not finite, or not stationary
+  const char* inaccurate = finish(P, status);
+  if (status == Status::Solved && inaccurate) {
     res.status = Status::Inaccurate;
-    res.message = kkt_message;
+    res.message = inaccurate;
     return res;
   }
   if (status == Status::Solved) rememberActiveSet(q_eq);
@@ -295,7 +295,7 @@ void Engine::recoverPrimal(const Problem& P, Status status) {
 }
 
 // Fills the multipliers, the active set and the residuals recomputed from the raw data.
-void Engine::finish(const Problem& P, Status status) {
+const char* Engine::finish(const Problem& P, Status status) {
   res.status = status;
   res.message = "";
   for (int k = 0; k < n; ++k) res.x[k] = x[k];
@@ -358,10 +358,11 @@ void Engine::finish(const Problem& P, Status status) {
   // (cond 1e13, x fixed by its bounds) whose multipliers missed it by 0.4-1 of the terms; the walking QPs' KKT
   // residuals are ~4e-12 (docs/qp.md), far inside.
   for (int k = 0; k < q; ++k) rows += std::abs(u[k]) * scale[act[k]];
-  stationary = nonfinite == 0.0 && dual <= 1e-6 * (1.0 + hmax_ + gmax + wmax + rows);
-  kkt_message = nonfinite != 0.0
-                    ? "x or a multiplier is not finite: the data are too large for double precision"
-                    : "the stationarity residual exceeds 1e-6 of its terms: H too ill-conditioned for doubles";
+  const char* inaccurate = nullptr;
+  if (nonfinite != 0.0)
+    inaccurate = kNotFinite;
+  else if (!(dual <= 1e-6 * (1.0 + hmax_ + gmax + wmax + rows)))
+    inaccurate = "the stationarity residual exceeds 1e-6 of its terms: H too ill-conditioned for doubles";
   double primal = 0.0;
   for (int j = 0; j < p; ++j) {
     const double* a = At.data() + j * n;
@@ -375,6 +376,7 @@ void Engine::finish(const Problem& P, Status status) {
   res.objective = obj;
   res.primal_residual = primal;
   res.dual_residual = dual;
+  return inaccurate;
 }
 
 // The inequality active set of this solution, for a warm start of the next solve of the same sizes.
@@ -402,8 +404,7 @@ void Engine::rememberActiveSet(int q_eq) {
 int Engine::equilibrate(const Problem& P) {
   constexpr double lo_ok = 0x1p-128, hi_ok = 0x1p128;
   auto power = [](double amax) { return amax > 0.0 ? -std::ilogb(amax) : 0; };
-  const double hmax = P.H.diagonal().cwiseAbs().maxCoeff();
-  eq_ec = hmax >= lo_ok && hmax <= hi_ok ? 0 : power(hmax);
+  eq_ec = h_max >= lo_ok && h_max <= hi_ok ? 0 : power(h_max);  // h_max = max|H_ii| (factorize)
   eq_e.assign(p + m, 0);
   bool any = eq_ec != 0;
   for (int id = 0; id < p + m; ++id) {
@@ -440,7 +441,8 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
   equilibrating = true;
   solve(eq_problem, S);
   equilibrating = false;
-  if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Inaccurate) return res;
+  if (res.status == Status::InvalidInput || res.status == Status::NonConvex || res.status == Status::Inaccurate)
+    return res;
   for (int j = 0; j < p; ++j) res.y[j] = std::ldexp(res.y[j], eq_e[j] - eq_ec);
   for (int i = 0; i < m; ++i) res.z[i] = std::ldexp(res.z[i], eq_e[p + i] - eq_ec);
   for (int k = 0; k < n; ++k) res.w[k] = std::ldexp(res.w[k], -eq_ec);
@@ -464,9 +466,9 @@ const Result& Engine::solveEquilibrated(const Problem& P, const Settings& S) {
     if (P.ub.size()) primal = std::max(primal, x_[k] - P.ub[k]);
   }
   res.primal_residual = primal;
-  if (res.status == Status::Solved && !finiteResult()) {  // a multiplier mapped back beyond the doubles
-    res.status = Status::Inaccurate;
-    res.message = "x or a multiplier is not finite: the data are too large for double precision";
+  if (res.status == Status::Solved && !(res.y.allFinite() && res.z.allFinite() && res.w.allFinite())) {
+    res.status = Status::Inaccurate;  // a multiplier mapped back beyond the doubles
+    res.message = kNotFinite;
   }
   return res;
 }
