@@ -100,7 +100,6 @@ double kktResidual(const Problem& P, const Result& r) {
 // The problem and the result, printed before an oracle failure (so that a finding can be read without a decoder).
 std::string describe(const Problem& P, const Result& r) {
   std::ostringstream o;
-  o.precision(17);
   const Eigen::IOFormat f(17, Eigen::DontAlignCols, ", ", "; ", "", "", "[", "]");
   o << "H = " << P.H.format(f) << "\ng = " << P.g.transpose().format(f) << "\nA = " << P.A.format(f)
     << "\nb = " << P.b.transpose().format(f) << "\nC = " << P.C.format(f) << "\nl = " << P.l.transpose().format(f)

@@ -7,8 +7,9 @@
 //   engine_solve.inc      solve() and its steps: the scan, the step lengths, the certificate, finish
 namespace {
 constexpr int kInactive = 0;
-constexpr int kExcluded = 2;
-constexpr const char* kNotFinite = "x or a multiplier is not finite: the data are too large for double precision";  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
+constexpr int kExcluded = 2;  // dependent, no blocking multiplier, but satisfied at the refreshed iterate
+// Status::Inaccurate's message for a result that is not finite (finish, solveEquilibrated).
+constexpr const char* kNotFinite = "x or a multiplier is not finite: the data are too large for double precision";
 }  // namespace
 
 class Engine final : public detail::SolverEngine {
