@@ -1,15 +1,17 @@
-// `rcbf gait optimize|check|library`: design RABBIT gaits on the hybrid zero dynamics, check a gait file, and
-// build the step-length library (docs/gait.md).
+// `rcbf gait optimize|check|library|grid`: design RABBIT gaits on the hybrid zero dynamics, check a gait file,
+// build the step-length library and the load grid of libraries (the algorithms: walking/gait/gait_library_build.hpp;
+// this file parses the flags, calls them and prints; docs/gait.md).
 #include "command.hpp"
 
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/gait/gait_library.hpp"
+#include "rcbf/walking/gait/gait_library_build.hpp"
 #include "rcbf/walking/gait/gait_optimizer.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/stance/gait_check.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -93,24 +95,39 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
   return c + " --out " + out;
 }
 
+// The one-line summary of a written gait (stdout) and, when infeasible, why (stderr).
+void printGait(const BuiltGait& b) {
+  const GaitProperties& P = b.properties;
+  std::cout << b.path << ": " << (b.feasible ? "feasible" : "INFEASIBLE") << ", step " << P.step_length
+            << " m, speed " << P.speed << " m/s, max |u| " << P.max_abs_torque << " N m, min N "
+            << P.min_normal_force << " m g, max |F/N| " << P.max_friction_ratio << ", cost " << b.objective
+            << " N^2 m s, " << b.evaluations << " evaluations, " << std::fixed << std::setprecision(1) << b.seconds
+            << " s\n"
+            << std::defaultfloat << std::setprecision(6);
+  if (!b.feasible) std::cerr << "rcbf gait optimize: no feasible gait (max violation " << b.max_violation << ")\n";
+}
+
+const GaitBuildProgress kPrint{[](const std::string& line) { std::cerr << line << "\n"; }, printGait};
+
 // Optimises one gait, writes it, prints a one-line summary; returns whether it is feasible.
 bool optimizeOne(const OptimizeArgs& a, const Rabbit& rabbit, double step_length, const std::string& out,
-                 const std::optional<Eigen::VectorXd>& initial, const std::string& how = "") {
+                 const std::optional<Eigen::VectorXd>& initial) {
   GaitOptimizerSettings s = settingsFor(a, step_length);
   s.initial = initial;
   const GaitOptimizerResult r = optimizeGait(rabbit, s, &std::cerr);
   const std::string model_path = a.model.empty() ? rcbf::walking::defaultModelPath() : a.model;
-  const GaitFile f =
-      gaitFile(r, s, rabbit, recordedModelPath(model_path), how.empty() ? command(a, step_length, out) : how);
+  const GaitFile f = gaitFile(r, s, rabbit, recordedModelPath(model_path), command(a, step_length, out));
   if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
   saveGait(f, out);
-  const GaitProperties& P = f.properties;
-  std::cout << out << ": " << (r.feasible ? "feasible" : "INFEASIBLE") << ", step " << P.step_length << " m, speed "
-            << P.speed << " m/s, max |u| " << P.max_abs_torque << " N m, min N " << P.min_normal_force
-            << " m g, max |F/N| " << P.max_friction_ratio << ", cost " << r.objective << " N^2 m s, "
-            << r.evaluations << " evaluations, " << std::fixed << std::setprecision(1) << r.seconds << " s\n"
-            << std::defaultfloat << std::setprecision(6);
-  if (!r.feasible) std::cerr << "rcbf gait optimize: no feasible gait (max violation " << r.max_violation << ")\n";
+  BuiltGait b;
+  b.path = out;
+  b.feasible = r.feasible;
+  b.max_violation = r.max_violation;
+  b.objective = r.objective;
+  b.evaluations = r.evaluations;
+  b.seconds = r.seconds;
+  b.properties = f.properties;
+  printGait(b);
   return r.feasible;
 }
 
@@ -125,39 +142,47 @@ Rabbit loadRabbit(const OptimizeArgs& a) {
   return Rabbit::load(a.model.empty() ? rcbf::walking::defaultModelPath() : a.model, o);
 }
 
-std::string libraryFileName(double step_length) {
-  std::ostringstream name;
-  name << "rabbit_" << std::fixed << std::setprecision(2) << step_length << ".yaml";
-  return name.str();
+// --step-length against the longest step the model's legs can span (maxStepSpan).
+void checkStepLength(const Rabbit& rabbit, double step_length, const std::string& flag) {
+  const double span = maxStepSpan(rabbit);
+  if (!(step_length <= span))
+    throw rcbf::InputError(flag + ": expected a step of at most " + shortNumber(span) + " m (" +
+                           shortNumber(kMaxStepSpanFraction) + " of twice the leg length femur + tibia), got " +
+                           shortNumber(step_length) + " m");
 }
 
-// The step-length library 0.30..0.60 m (0.05 apart) of `rabbit` into `dir`. Each gait starts from initial[k] when
-// given (e.g. the same step length of a neighbouring design load), else from the middle outwards, each from its
-// neighbour's solution (the middle one from the built-in guess). Returns whether every gait is feasible.
-bool buildLibrary(const OptimizeArgs& a, const Rabbit& rabbit, const std::string& dir,
-                  const std::vector<std::optional<Eigen::VectorXd>>& initial, const std::string& how_prefix) {
-  bool all = true;
-  std::optional<Eigen::VectorXd> from_mid;
-  std::string mid_name;
-  for (int dir_sign : {-1, +1}) {
-    std::optional<Eigen::VectorXd> init = dir_sign < 0 ? std::nullopt : from_mid;
-    std::string from = dir_sign < 0 ? "" : mid_name;
-    for (int k = dir_sign < 0 ? 3 : 4; k >= 0 && k <= 6; k += dir_sign) {
-      const double L = 0.30 + 0.05 * k;
-      const std::string name = libraryFileName(L);
-      const std::string out = (fs::path(dir) / name).string();
-      const bool given = static_cast<std::size_t>(k) < initial.size() && initial[static_cast<std::size_t>(k)];
-      if (given) init = initial[static_cast<std::size_t>(k)], from = "the neighbouring load's " + name;
-      const std::string how = how_prefix + " (step " + shortNumber(L) + " m, degree " + std::to_string(a.degree) +
-                              (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
-      all = optimizeOne(a, rabbit, L, out, init, how) && all;
-      const GaitFile g = loadGait(out);
-      init = gaitParameters(g.gait, g.properties.dtheta_plus);
-      from = name;
-      if (k == 3) from_mid = init, mid_name = from;
-    }
-  }
-  return all;
+// The step grid of `library` / `grid` (defaults: StepGrid), checked as flags.
+void addStepGridOptions(CLI::App* sub, StepGrid& g) {
+  sub->add_option("--step-first", g.first, "Shortest step length of the library (m)")->capture_default_str();
+  sub->add_option("--step-spacing", g.spacing, "Spacing of the library's step lengths (m)")->capture_default_str();
+  sub->add_option("--step-count", g.count, "Number of step lengths")->capture_default_str();
+}
+
+void checkStepGrid(const Rabbit& rabbit, const StepGrid& g) {
+  if (!(g.first > 0.0)) throw rcbf::InputError("--step-first: expected a step length > 0 m, got " + shortNumber(g.first));
+  if (!(g.spacing > 0.0)) throw rcbf::InputError("--step-spacing: expected > 0 m, got " + shortNumber(g.spacing));
+  if (g.count < 1) throw rcbf::InputError("--step-count: expected an integer >= 1, got " + std::to_string(g.count));
+  checkStepLength(rabbit, g.length(g.count - 1), "--step-count (longest step --step-first + --step-spacing (count - 1))");
+}
+
+// The flags of a library / grid build as recorded in its files: the step grid only when not the default.
+std::string stepGridFlags(const StepGrid& g) {
+  const StepGrid d;
+  if (g.first == d.first && g.spacing == d.spacing && g.count == d.count) return "";
+  return " --step-first " + shortNumber(g.first) + " --step-spacing " + shortNumber(g.spacing) + " --step-count " +
+         std::to_string(g.count);
+}
+
+GaitLibraryJob jobFor(const OptimizeArgs& a, const std::string& command) {
+  GaitLibraryJob job;
+  job.design = settingsFor(a, a.step_length);
+  job.model_file = recordedModelPath(a.model.empty() ? rcbf::walking::defaultModelPath() : a.model);
+  job.command = command;
+  return job;
+}
+
+bool allFeasible(const std::vector<BuiltGait>& gaits) {
+  return std::all_of(gaits.begin(), gaits.end(), [](const BuiltGait& g) { return g.feasible; });
 }
 
 void setupGait(CLI::App& app, std::function<int()>& run) {
@@ -172,6 +197,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   o->callback([&run] {
     run = [] {
       const Rabbit rabbit = loadRabbit(opt);
+      checkStepLength(rabbit, opt.step_length, "--step-length");
       std::optional<Eigen::VectorXd> init;
       if (!opt.init.empty()) {
         const GaitFile g = loadGait(opt.init);
@@ -183,68 +209,55 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   });
 
   static OptimizeArgs lib;
+  static StepGrid lib_steps;
   auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart)");
   addDesignOptions(l, lib);
+  addStepGridOptions(l, lib_steps);
   l->add_option("--out", lib.out, "Output folder")->required();
   l->callback([&run] {
     run = [] {
+      const Rabbit rabbit = loadRabbit(lib);
+      checkStepGrid(rabbit, lib_steps);
       const std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
-                              " --descent-rate " + shortNumber(lib.descent_rate) + " --out " + lib.out;
-      return buildLibrary(lib, loadRabbit(lib), lib.out, {}, how) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+                              " --descent-rate " + shortNumber(lib.descent_rate) + stepGridFlags(lib_steps) +
+                              " --out " + lib.out;
+      const auto built = buildGaitLibrary(rabbit, jobFor(lib, how), lib_steps, lib.out, kPrint);
+      return allFeasible(built) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
     };
   });
 
   static OptimizeArgs grid;
-  static std::vector<double> grid_masses{0, 5, 10, 15, 20}, grid_positions{0, 0.21, 0.42, 0.63};
+  static GaitGridSpec grid_spec;
   auto* gr = gait.add_subcommand("grid", "Gait libraries for a grid of torso loads (mass x position), for the "
                                          "adaptive controller (docs/gait.md)");
   addDesignOptions(gr, grid);
-  gr->add_option("--masses", grid_masses, "Load masses (kg), increasing")->delimiter(',')->capture_default_str();
-  gr->add_option("--positions", grid_positions, "Load positions along the torso from the hip (m), increasing")
+  addStepGridOptions(gr, grid_spec.steps);
+  gr->add_option("--masses", grid_spec.masses, "Load masses (kg), increasing")->delimiter(',')->capture_default_str();
+  gr->add_option("--positions", grid_spec.positions, "Load positions along the torso from the hip (m), increasing")
       ->delimiter(',')
       ->capture_default_str();
   gr->add_option("--out", grid.out, "Output folder (one subfolder a cell)")->required();
   gr->callback([&run] {
     run = [] {
-      for (std::size_t i = 0; i < grid_masses.size(); ++i)
-        if (!(grid_masses[i] >= 0.0 && grid_masses[i] <= 100.0 && (i == 0 || grid_masses[i] > grid_masses[i - 1])))
+      const auto& masses = grid_spec.masses;
+      const auto& positions = grid_spec.positions;
+      if (masses.empty()) throw rcbf::cli::InputError("--masses: expected at least one mass (kg)");
+      if (positions.empty()) throw rcbf::cli::InputError("--positions: expected at least one position (m)");
+      for (std::size_t i = 0; i < masses.size(); ++i)
+        if (!(masses[i] >= 0.0 && masses[i] <= 100.0 && (i == 0 || masses[i] > masses[i - 1])))
           throw rcbf::cli::InputError("--masses: expected increasing values in [0, 100] kg, got " +
-                                      shortNumber(grid_masses[i]));
-      for (std::size_t i = 0; i < grid_positions.size(); ++i)
-        if (!(grid_positions[i] >= 0.0 && (i == 0 || grid_positions[i] > grid_positions[i - 1])))
+                                      shortNumber(masses[i]));
+      for (std::size_t i = 0; i < positions.size(); ++i)
+        if (!(positions[i] >= 0.0 && (i == 0 || positions[i] > positions[i - 1])))
           throw rcbf::cli::InputError("--positions: expected increasing values >= 0 m, got " +
-                                      shortNumber(grid_positions[i]));
-      bool all = true;
-      bool unloaded_done = false;
-      // Each position's cells in increasing mass, each gait started from the same step length one mass below.
-      for (double d : grid_positions) {
-        std::vector<std::optional<Eigen::VectorXd>> previous(7);
-        for (double m : grid_masses) {
-          if (m == 0.0 && unloaded_done) {
-            const std::string dir = (fs::path(grid.out) / GaitGrid::cellName(0.0, d)).string();
-            for (int k = 0; k < 7; ++k) {
-              const GaitFile g = loadGait((fs::path(dir) / libraryFileName(0.30 + 0.05 * k)).string());
-              previous[static_cast<std::size_t>(k)] = gaitParameters(g.gait, g.properties.dtheta_plus);
-            }
-            continue;
-          }
-          OptimizeArgs a = grid;
-          a.load = m;
-          a.load_position = d;
-          const std::string dir = (fs::path(grid.out) / GaitGrid::cellName(m, d)).string();
-          std::cerr << "rcbf gait grid: cell " << GaitGrid::cellName(m, d) << "\n";
-          const std::string how = "rcbf gait grid --clearance-floor " + shortNumber(grid.clearance_floor) +
-                                  " --descent-rate " + shortNumber(grid.descent_rate) + " --out " + grid.out +
-                                  " (load " + shortNumber(m) + " kg at " + shortNumber(d) + " m)";
-          all = buildLibrary(a, loadRabbit(a), dir, previous, how) && all;
-          for (int k = 0; k < 7; ++k) {
-            const GaitFile g = loadGait((fs::path(dir) / libraryFileName(0.30 + 0.05 * k)).string());
-            previous[static_cast<std::size_t>(k)] = gaitParameters(g.gait, g.properties.dtheta_plus);
-          }
-          if (m == 0.0) unloaded_done = true;
-        }
-      }
-      return all ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+                                      shortNumber(positions[i]));
+      const std::string model_path = grid.model.empty() ? rcbf::walking::defaultModelPath() : grid.model;
+      checkStepGrid(Rabbit::load(model_path), grid_spec.steps);
+      const std::string how = "rcbf gait grid --clearance-floor " + shortNumber(grid.clearance_floor) +
+                              " --descent-rate " + shortNumber(grid.descent_rate) +
+                              stepGridFlags(grid_spec.steps) + " --out " + grid.out;
+      const auto built = buildGaitGrid(model_path, jobFor(grid, how), grid_spec, grid.out, kPrint);
+      return allFeasible(built) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
     };
   });
 

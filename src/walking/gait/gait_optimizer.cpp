@@ -98,6 +98,11 @@ Vec5 preImpactConfiguration(const Rabbit& rabbit, double L, double q1, double q4
   return q;
 }
 
+double maxStepSpan(const Rabbit& rabbit) {
+  const Description& d = rabbit.description();
+  return kMaxStepSpanFraction * 2.0 * (d.femur.length + d.tibia.length);
+}
+
 int gaitParameterCount(int degree) { return kNamed + 4 * (degree - 3) + 1; }
 
 Gait gaitFromParameters(const Rabbit& rabbit, RabbitWorkspace& ws, const GaitOptimizerSettings& s,
@@ -201,11 +206,21 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
 
 GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettings& s, std::ostream* progress) {
   s.validate();
+  if (!(s.step_length <= maxStepSpan(rabbit)))
+    throw rcbf::InputError("gait optimizer: step_length: expected at most " + fmt(maxStepSpan(rabbit)) +
+                           " m (maxStepSpan), got " + fmt(s.step_length));
   RabbitWorkspace ws(rabbit);
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::VectorXd p0 = s.initial ? *s.initial : initialGaitParameters(rabbit, ws, s);
   const int n = static_cast<int>(p0.size());
-  const GaitEvaluation e0 = evaluateGaitParameters(rabbit, ws, s, p0, s.steps);
+  GaitEvaluation e0;
+  try {
+    e0 = evaluateGaitParameters(rabbit, ws, s, p0, s.steps);
+  } catch (const std::invalid_argument& e) {
+    throw rcbf::InputError("gait optimizer: step_length " + fmt(s.step_length) + " m: the " +
+                           (s.initial ? "given" : "built-in") + " initial guess is not a step (" + e.what() +
+                           "); expected a shorter step or another initial guess");
+  }
   int n_ineq = 0, n_eq = 0;
   for (const auto& r : e0.rows) (r.equality ? n_eq : n_ineq)++;
   const double f_scale = std::max(e0.objective, 1.0);

@@ -71,6 +71,13 @@ struct GaitOptimizerResult {
 // std::invalid_argument if the legs cannot reach.
 Vec5 preImpactConfiguration(const Rabbit& rabbit, double step_length, double q1, double q41, double q42);
 
+// The longest step the optimiser accepts (m): kMaxStepSpanFraction of the legs' full span 2 (femur + tibia), the
+// distance between the feet with both knees straight and the hip on the ground (RABBIT: 1.0 of 1.6 m). Measured with
+// the built-in initial guess: up to 1.0 m it is a valid step (the optimiser then reports feasible or not); from
+// about 1.05 m its impact reverses the phase velocity (the inter-leg angle is too wide), so no step to start from.
+inline constexpr double kMaxStepSpanFraction = 0.625;
+double maxStepSpan(const Rabbit& rabbit);
+
 // Number of decision variables for a degree.
 int gaitParameterCount(int degree);
 // The gait of decision vector p (hybrid invariance imposed); throws std::invalid_argument if p is not
@@ -96,7 +103,8 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
 GaitFile gaitFile(const GaitOptimizerResult& result, const GaitOptimizerSettings& settings, const Rabbit& rabbit,
                   const std::string& model_file, const std::string& command);
 
-// Runs the optimisation; one progress line per 200 evaluations to `progress` (may be null).
+// Runs the optimisation; one progress line per 200 evaluations to `progress` (may be null). Throws
+// rcbf::InputError for bad settings, also a step longer than maxStepSpan.
 GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettings& settings,
                                  std::ostream* progress = nullptr);
 

@@ -1,0 +1,82 @@
+#pragma once
+// Building gait libraries (docs/gait.md "Gait library", "Gait grid"): the step-length library of one model (the
+// paper's experiment tracks, per step, the blend of the library gaits around the distance to the next stone) and the
+// grid of such libraries over torso loads (the adaptive controller's `gaits/grid`). Each gait is optimised by
+// optimizeGait, warm-started from its neighbour's solution (continuation), written as a gait file and re-read to
+// start the next one. The functions never print: progress goes to the callbacks.
+#include "rcbf/walking/gait/gait_optimizer.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace rcbf::walking {
+
+// The step lengths of a library: first + spacing k, k = 0..count-1 (m). The default is the paper's 0.30..0.60 m.
+struct StepGrid {
+  double first = 0.30;
+  double spacing = 0.05;
+  int count = 7;
+  double length(int k) const { return first + spacing * k; }
+  // The index whose length is closest to `length` (the first on a tie): where a continuation starts.
+  int closest(double length) const;
+  // Throws rcbf::InputError naming the field (first > 0, spacing > 0, count >= 1).
+  void validate() const;
+};
+
+// The default load grid of `rcbf gait grid` (the adaptive controller's gaits/grid): masses (kg) x positions along
+// the torso from the hip (m), each cell a step-length library of `steps`.
+struct GaitGridSpec {
+  std::vector<double> masses{0, 5, 10, 15, 20};
+  std::vector<double> positions{0, 0.21, 0.42, 0.63};
+  StepGrid steps;
+};
+
+// The file name of a library gait: "rabbit_0.45.yaml" (two decimals).
+std::string libraryFileName(double step_length);
+
+// What is common to every gait of a build.
+struct GaitLibraryJob {
+  GaitOptimizerSettings design;  // step_length and initial are set per gait
+  std::string model_file;        // recorded in each gait file (relative to the data folder when inside it)
+  std::string command;           // recorded as the start of each file's `command`; the gait's step, degree and
+                                 // warm start are appended in parentheses
+};
+
+// One gait as built: its file, the optimiser's summary and the file's properties.
+struct BuiltGait {
+  std::string path;
+  double step_length = 0.0;
+  bool feasible = false;
+  double max_violation = 0.0;
+  double objective = 0.0;
+  int evaluations = 0;
+  double seconds = 0.0;
+  std::string started_from;      // "" = the built-in initial guess
+  GaitProperties properties;
+  std::vector<ConstraintValue> constraints;  // worst row of each group (optimizeGait)
+};
+
+// Progress of a build: `line` gets the optimiser's progress lines and one line per cell of a grid (may be
+// empty); `gait` gets each gait once it is written (may be empty).
+struct GaitBuildProgress {
+  std::function<void(const std::string&)> line;
+  std::function<void(const BuiltGait&)> gait;
+};
+
+// The step-length library of `rabbit` into `dir` (created): from the gait closest to 0.45 m outwards, each gait
+// from its neighbour's solution, the first from the built-in initial guess; or, for k with initial[k] set, from
+// initial[k] (e.g. the same step length of a neighbouring load). Returns the gaits in the order built.
+std::vector<BuiltGait> buildGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
+                                        const std::string& dir, const GaitBuildProgress& progress = {},
+                                        const std::vector<std::optional<Eigen::VectorXd>>& initial = {});
+
+// The load grid: for each position, the cells in increasing mass, each gait started from the same step length of
+// the cell one mass below (the mass-0 cell, the unloaded model, is built once into FOLDER/m0). Each cell's model is
+// the model file `model_path` with the cell's load. `command` of each cell is job.command + " (load M kg at D m)".
+// Throws rcbf::InputError for non-increasing or negative axes.
+std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLibraryJob& job,
+                                     const GaitGridSpec& grid, const std::string& dir,
+                                     const GaitBuildProgress& progress = {});
+
+}  // namespace rcbf::walking

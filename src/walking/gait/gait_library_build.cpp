@@ -1,0 +1,186 @@
+#include "rcbf/walking/gait/gait_library_build.hpp"
+
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/walking/gait/gait_library.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <streambuf>
+
+namespace rcbf::walking {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shortNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+// An ostream buffer that hands each complete line (without its newline) to a callback.
+class LineBuffer : public std::streambuf {
+ public:
+  explicit LineBuffer(const std::function<void(const std::string&)>& f) : f_(f) {}
+  ~LineBuffer() override {
+    if (!line_.empty() && f_) f_(line_);
+  }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (c == traits_type::eof()) return traits_type::not_eof(c);
+    if (c == '\n') {
+      if (f_) f_(line_);
+      line_.clear();
+    } else {
+      line_.push_back(static_cast<char>(c));
+    }
+    return c;
+  }
+
+ private:
+  const std::function<void(const std::string&)>& f_;
+  std::string line_;
+};
+
+// Optimises the gait of step length L from `initial`, writes it to `out`, reports it; returns it with the decision vector
+// of the re-read file (the start of the next gait).
+BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, const std::string& out,
+                   const std::optional<Eigen::VectorXd>& initial, const std::string& from,
+                   const GaitBuildProgress& progress, std::optional<Eigen::VectorXd>& next) {
+  GaitOptimizerSettings s = job.design;
+  s.step_length = L;
+  s.initial = initial;
+  LineBuffer buffer(progress.line);
+  std::ostream log(&buffer);
+  const GaitOptimizerResult r = optimizeGait(rabbit, s, progress.line ? &log : nullptr);
+  const std::string how = job.command + " (step " + shortNumber(L) + " m, degree " + std::to_string(s.degree) +
+                          (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
+  const GaitFile f = gaitFile(r, s, rabbit, job.model_file, how);
+  if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
+  saveGait(f, out);
+  BuiltGait b;
+  b.path = out;
+  b.step_length = L;
+  b.feasible = r.feasible;
+  b.max_violation = r.max_violation;
+  b.objective = r.objective;
+  b.evaluations = r.evaluations;
+  b.seconds = r.seconds;
+  b.started_from = from;
+  b.properties = f.properties;
+  b.constraints = r.constraints;
+  if (progress.gait) progress.gait(b);
+  const GaitFile g = loadGait(out);
+  next = gaitParameters(g.gait, g.properties.dtheta_plus);
+  return b;
+}
+
+std::optional<Eigen::VectorXd> parametersOf(const std::string& path) {
+  const GaitFile g = loadGait(path);
+  return gaitParameters(g.gait, g.properties.dtheta_plus);
+}
+
+}  // namespace
+
+int StepGrid::closest(double length) const {
+  int best = 0;
+  for (int k = 1; k < count; ++k)
+    if (std::abs(this->length(k) - length) < std::abs(this->length(best) - length)) best = k;
+  return best;
+}
+
+void StepGrid::validate() const {
+  if (!(first > 0.0 && std::isfinite(first)))
+    throw rcbf::InputError("step grid: first: expected a step length > 0 m, got " + shortNumber(first));
+  if (!(spacing > 0.0 && std::isfinite(spacing)))
+    throw rcbf::InputError("step grid: spacing: expected > 0 m, got " + shortNumber(spacing));
+  if (count < 1) throw rcbf::InputError("step grid: count: expected >= 1, got " + std::to_string(count));
+}
+
+std::string libraryFileName(double step_length) {
+  std::ostringstream name;
+  name << "rabbit_" << std::fixed << std::setprecision(2) << step_length << ".yaml";
+  return name.str();
+}
+
+std::vector<BuiltGait> buildGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
+                                        const std::string& dir, const GaitBuildProgress& progress,
+                                        const std::vector<std::optional<Eigen::VectorXd>>& initial) {
+  steps.validate();
+  std::vector<BuiltGait> built;
+  const int mid = steps.closest(0.45);
+  std::optional<Eigen::VectorXd> from_mid;
+  std::string mid_name;
+  for (int dir_sign : {-1, +1}) {
+    std::optional<Eigen::VectorXd> init = dir_sign < 0 ? std::nullopt : from_mid;
+    std::string from = dir_sign < 0 ? "" : mid_name;
+    for (int k = dir_sign < 0 ? mid : mid + 1; k >= 0 && k < steps.count; k += dir_sign) {
+      const double L = steps.length(k);
+      const std::string name = libraryFileName(L);
+      const std::string out = (fs::path(dir) / name).string();
+      const bool given = static_cast<std::size_t>(k) < initial.size() && initial[static_cast<std::size_t>(k)];
+      if (given) init = initial[static_cast<std::size_t>(k)], from = "the neighbouring load's " + name;
+      std::optional<Eigen::VectorXd> next;
+      built.push_back(buildOne(rabbit, job, L, out, init, from, progress, next));
+      init = next;
+      from = name;
+      if (k == mid) from_mid = init, mid_name = from;
+    }
+  }
+  return built;
+}
+
+std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLibraryJob& job,
+                                     const GaitGridSpec& grid, const std::string& dir,
+                                     const GaitBuildProgress& progress) {
+  grid.steps.validate();
+  const auto& masses = grid.masses;
+  const auto& positions = grid.positions;
+  if (masses.empty()) throw rcbf::InputError("gait grid: masses: expected at least one mass");
+  if (positions.empty()) throw rcbf::InputError("gait grid: positions: expected at least one position");
+  for (std::size_t i = 0; i < masses.size(); ++i)
+    if (!(masses[i] >= 0.0 && masses[i] <= 100.0 && (i == 0 || masses[i] > masses[i - 1])))
+      throw rcbf::InputError("gait grid: masses: expected increasing values in [0, 100] kg, got " +
+                             shortNumber(masses[i]));
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    if (!(positions[i] >= 0.0 && (i == 0 || positions[i] > positions[i - 1])))
+      throw rcbf::InputError("gait grid: positions: expected increasing values >= 0 m, got " +
+                             shortNumber(positions[i]));
+  const int n = grid.steps.count;
+  std::vector<BuiltGait> built;
+  bool unloaded_done = false;
+  // Each position's cells in increasing mass, each gait started from the same step length one mass below.
+  for (double d : positions) {
+    std::vector<std::optional<Eigen::VectorXd>> previous(static_cast<std::size_t>(n));
+    for (double m : masses) {
+      const std::string cell = (fs::path(dir) / GaitGrid::cellName(m, d)).string();
+      if (m == 0.0 && unloaded_done) {
+        for (int k = 0; k < n; ++k)
+          previous[static_cast<std::size_t>(k)] =
+              parametersOf((fs::path(cell) / libraryFileName(grid.steps.length(k))).string());
+        continue;
+      }
+      Options o;
+      o.load_mass = m;
+      o.load_position = d;
+      const Rabbit rabbit = Rabbit::load(model_path, o);
+      if (progress.line) progress.line("gait grid: cell " + GaitGrid::cellName(m, d));
+      GaitLibraryJob cell_job = job;
+      cell_job.command = job.command + " (load " + shortNumber(m) + " kg at " + shortNumber(d) + " m)";
+      const std::vector<BuiltGait> lib = buildGaitLibrary(rabbit, cell_job, grid.steps, cell, progress, previous);
+      built.insert(built.end(), lib.begin(), lib.end());
+      for (int k = 0; k < n; ++k)
+        previous[static_cast<std::size_t>(k)] =
+            parametersOf((fs::path(cell) / libraryFileName(grid.steps.length(k))).string());
+      if (m == 0.0) unloaded_done = true;
+    }
+  }
+  return built;
+}
+
+}  // namespace rcbf::walking
