@@ -12,8 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -40,11 +42,14 @@ std::string shortNumber(double v) {
 
 struct OptimizeArgs {
   double step_length = 0.45;
+  double step_height = 0.0;  // m, the staircase's rise (optimize only; the library's heights: --height-*)
   double speed = 0.0;  // 0: free
   int degree = 5;
   double max_seconds = 240.0;
   double clearance_floor = GaitOptimizerSettings{}.clearance_floor;
   double descent_rate = GaitOptimizerSettings{}.descent_rate;
+  double stone_width = GaitOptimizerSettings{}.stone_width;
+  double corner_clearance = GaitOptimizerSettings{}.corner_clearance;
   std::string model;
   std::string out;
   std::string init;
@@ -66,6 +71,11 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
       ->capture_default_str();
   sub->add_option("--descent-rate", a.descent_rate, "Swing foot dh/dtheta <= -rate at impact (m/rad)")
       ->capture_default_str();
+  sub->add_option("--stone-width", a.stone_width, "Stone width for the corner rows of a step height != 0 (m)")
+      ->capture_default_str();
+  sub->add_option("--corner-clearance", a.corner_clearance,
+                  "Swing foot above each stone corner in its path, step height != 0 (m)")
+      ->capture_default_str();
 }
 
 GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
@@ -73,8 +83,16 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
     throw rcbf::InputError("--clearance-floor: expected a value in [0, 1) m, got " + shortNumber(a.clearance_floor));
   if (!(a.descent_rate > 0.0 && a.descent_rate < 10.0))
     throw rcbf::InputError("--descent-rate: expected a value in (0, 10) m/rad, got " + shortNumber(a.descent_rate));
+  if (!(a.stone_width > 0.0 && a.stone_width < 1.0))
+    throw rcbf::InputError("--stone-width: expected a value in (0, 1) m, got " + shortNumber(a.stone_width));
+  if (!(a.corner_clearance > 0.0 && a.corner_clearance < 1.0))
+    throw rcbf::InputError("--corner-clearance: expected a value in (0, 1) m, got " +
+                           shortNumber(a.corner_clearance));
   GaitOptimizerSettings s;
   s.step_length = step_length;
+  s.step_height = a.step_height;
+  s.stone_width = a.stone_width;
+  s.corner_clearance = a.corner_clearance;
   if (a.speed > 0.0) s.speed = a.speed;
   s.degree = a.degree;
   s.max_seconds = a.max_seconds;
@@ -85,6 +103,10 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
 
 std::string command(const OptimizeArgs& a, double step_length, const std::string& out) {
   std::string c = "rcbf gait optimize --step-length " + shortNumber(step_length);
+  if (a.step_height != 0.0) c += " --step-height " + shortNumber(a.step_height);
+  if (a.stone_width != GaitOptimizerSettings{}.stone_width) c += " --stone-width " + shortNumber(a.stone_width);
+  if (a.corner_clearance != GaitOptimizerSettings{}.corner_clearance)
+    c += " --corner-clearance " + shortNumber(a.corner_clearance);
   if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
   c += " --degree " + std::to_string(a.degree);
   c += " --clearance-floor " + shortNumber(a.clearance_floor) + " --descent-rate " + shortNumber(a.descent_rate);
@@ -142,13 +164,14 @@ Rabbit loadRabbit(const OptimizeArgs& a) {
   return Rabbit::load(a.model.empty() ? rcbf::walking::defaultModelPath() : a.model, o);
 }
 
-// --step-length against the longest step the model's legs can span (maxStepSpan).
-void checkStepLength(const Rabbit& rabbit, double step_length, const std::string& flag) {
+// A step (length, height) against the longest step the model's legs can span (maxStepSpan).
+void checkStepLength(const Rabbit& rabbit, double step_length, const std::string& flag, double step_height = 0.0) {
   const double span = maxStepSpan(rabbit);
-  if (!(step_length <= span))
+  if (!(std::hypot(step_length, step_height) <= span))
     throw rcbf::InputError(flag + ": expected a step of at most " + shortNumber(span) + " m (" +
                            shortNumber(kMaxStepSpanFraction) + " of twice the leg length femur + tibia), got " +
-                           shortNumber(step_length) + " m");
+                           shortNumber(step_length) + " m" +
+                           (step_height != 0.0 ? " at height " + shortNumber(step_height) + " m" : ""));
 }
 
 // The step grid of `library` / `grid` (defaults: StepGrid), checked as flags.
@@ -191,13 +214,18 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   static OptimizeArgs opt;
   auto* o = gait.add_subcommand("optimize", "Optimise a periodic gait for one step length and write its YAML file");
   o->add_option("--step-length", opt.step_length, "Step length (m)")->check(CLI::PositiveNumber);
+  o->add_option("--step-height", opt.step_height,
+                "Step height (m): the swing foot lands this much above the stance foot (a staircase's rise)")
+      ->capture_default_str();
   addDesignOptions(o, opt);
   o->add_option("--init", opt.init, "Gait file to start from (same degree)");
   o->add_option("--out", opt.out, "Output gait file (YAML)")->required();
   o->callback([&run] {
     run = [] {
       const Rabbit rabbit = loadRabbit(opt);
-      checkStepLength(rabbit, opt.step_length, "--step-length");
+      if (!(std::abs(opt.step_height) <= 0.4))
+        throw rcbf::InputError("--step-height: expected a value in [-0.4, 0.4] m, got " + shortNumber(opt.step_height));
+      checkStepLength(rabbit, opt.step_length, "--step-length", opt.step_height);
       std::optional<Eigen::VectorXd> init;
       if (!opt.init.empty()) {
         const GaitFile g = loadGait(opt.init);
@@ -210,18 +238,72 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
 
   static OptimizeArgs lib;
   static StepGrid lib_steps;
-  auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart)");
+  static double height_min = -0.20, height_max = 0.20, height_spacing = 0.0;
+  auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart); with "
+                                           "--height-spacing, also for step heights (stones at different heights)");
   addDesignOptions(l, lib);
   addStepGridOptions(l, lib_steps);
+  l->add_option("--height-min", height_min, "Lowest step height of a step-height library (m, <= 0)")
+      ->capture_default_str();
+  l->add_option("--height-max", height_max, "Highest step height of a step-height library (m, >= 0)")
+      ->capture_default_str();
+  l->add_option("--height-spacing", height_spacing,
+                "Spacing of the step heights (m); 0: the flat library only")
+      ->capture_default_str();
   l->add_option("--out", lib.out, "Output folder")->required();
   l->callback([&run] {
     run = [] {
       const Rabbit rabbit = loadRabbit(lib);
       checkStepGrid(rabbit, lib_steps);
-      const std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
-                              " --descent-rate " + shortNumber(lib.descent_rate) + stepGridFlags(lib_steps) +
-                              " --out " + lib.out;
-      const auto built = buildGaitLibrary(rabbit, jobFor(lib, how), lib_steps, lib.out, kPrint);
+      std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
+                        " --descent-rate " + shortNumber(lib.descent_rate) + stepGridFlags(lib_steps);
+      if (lib.max_seconds != OptimizeArgs{}.max_seconds) how += " --max-seconds " + shortNumber(lib.max_seconds);
+      if (height_spacing == 0.0) {
+        const auto built = buildGaitLibrary(rabbit, jobFor(lib, how + " --out " + lib.out), lib_steps, lib.out, kPrint);
+        return allFeasible(built) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
+      }
+      if (!(height_spacing > 0.0 && height_spacing <= 0.4))
+        throw rcbf::InputError("--height-spacing: expected a value in (0, 0.4] m, got " + shortNumber(height_spacing));
+      if (!(height_min <= 0.0 && height_min >= -0.4))
+        throw rcbf::InputError("--height-min: expected a value in [-0.4, 0] m, got " + shortNumber(height_min));
+      if (!(height_max >= 0.0 && height_max <= 0.4))
+        throw rcbf::InputError("--height-max: expected a value in [0, 0.4] m, got " + shortNumber(height_max));
+      const double below = -height_min / height_spacing, above = height_max / height_spacing;
+      if (std::abs(below - std::round(below)) > 1e-9 || std::abs(above - std::round(above)) > 1e-9)
+        throw rcbf::InputError("--height-spacing: expected to divide --height-min and --height-max, got " +
+                               shortNumber(height_spacing));
+      HeightGrid heights;
+      heights.first = height_min;
+      heights.spacing = height_spacing;
+      heights.count = static_cast<int>(std::round(below) + std::round(above)) + 1;
+      for (int k : {0, heights.count - 1})
+        checkStepLength(rabbit, lib_steps.length(lib_steps.count - 1), "--height-min/--height-max",
+                        heights.height(k));
+      how += " --height-min " + shortNumber(height_min) + " --height-max " + shortNumber(height_max) +
+             " --height-spacing " + shortNumber(height_spacing) + " --out " + lib.out;
+      const GaitLibraryJob job = jobFor(lib, how);
+      int done = 0;
+      const int total = lib_steps.count * heights.count;
+      const auto t0 = std::chrono::steady_clock::now();
+      GaitBuildProgress progress{[](const std::string& line) { std::cerr << line << "\n"; },
+                                 [&](const BuiltGait& b) {
+                                   const double secs =
+                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                                   std::cerr << "rcbf gait library: gait " << ++done << " of " << total << " (step "
+                                             << b.step_length << " m, height " << b.step_height << " m) "
+                                             << (b.feasible ? "feasible" : "INFEASIBLE") << ", " << std::fixed
+                                             << std::setprecision(1) << b.seconds << " s, " << secs << " s in all\n"
+                                             << std::defaultfloat << std::setprecision(6);
+                                   printGait(b);
+                                 }};
+      const auto built = buildHeightGaitLibrary(rabbit, job, lib_steps, heights, lib.out, progress);
+      const std::string table = feasibilityTable(built, job.design);
+      const std::string table_path = (fs::path(lib.out) / "feasibility.txt").string();
+      std::ofstream(table_path) << table;
+      std::cout << table << table_path << ": " << built.size() << " gaits, "
+                << std::count_if(built.begin(), built.end(), [](const BuiltGait& b) { return b.feasible; })
+                << " feasible, " << std::fixed << std::setprecision(1)
+                << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";
       return allFeasible(built) ? rcbf::cli::kExitOk : rcbf::cli::kExitFailure;
     };
   });

@@ -111,6 +111,7 @@ GaitFile parseGaitFile(const std::string& text, const std::string& src) {
     fail(src, "properties.dtheta_plus", "expected > 0 (the phase must increase), got " +
                                             std::to_string(p.dtheta_plus));
   p.step_length = number(props, "step_length", "properties", src);
+  if (props["step_height"]) p.step_height = number(props, "step_height", "properties", src);
   p.step_duration = number(props, "step_duration", "properties", src);
   p.speed = number(props, "speed", "properties", src);
   p.max_abs_torque = number(props, "max_abs_torque", "properties", src);
@@ -171,6 +172,7 @@ std::string gaitToYaml(const GaitFile& f) {
   e << YAML::Key << "properties" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "dtheta_plus" << YAML::Value << p.dtheta_plus;
   e << YAML::Key << "step_length" << YAML::Value << p.step_length;
+  if (p.step_height != 0.0) e << YAML::Key << "step_height" << YAML::Value << p.step_height;  // absent = flat
   e << YAML::Key << "step_duration" << YAML::Value << p.step_duration;
   e << YAML::Key << "speed" << YAML::Value << p.speed;
   e << YAML::Key << "max_abs_torque" << YAML::Value << p.max_abs_torque;

@@ -110,6 +110,70 @@ std::pair<int, double> bracket(const std::vector<double>& v, double x) {
 
 }  // namespace
 
+namespace {
+
+// The index of v within 1e-9 of x, appended if none.
+int axisIndex(std::vector<double>& v, double x) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (std::abs(v[i] - x) <= 1e-9) return static_cast<int>(i);
+  v.push_back(x);
+  return static_cast<int>(v.size()) - 1;
+}
+
+}  // namespace
+
+StepHeightLibrary::StepHeightLibrary(std::vector<GaitFile> gaits) {
+  if (gaits.empty()) throw rcbf::InputError("step-height library: expected at least one gait");
+  for (const auto& g : gaits) {
+    axisIndex(lengths_, g.properties.step_length);
+    axisIndex(heights_, g.properties.step_height);
+  }
+  std::sort(lengths_.begin(), lengths_.end());
+  std::sort(heights_.begin(), heights_.end());
+  const std::size_t nl = lengths_.size(), nh = heights_.size();
+  if (gaits.size() != nl * nh)
+    throw rcbf::InputError("step-height library: expected one gait per (step length, step height) of a grid " +
+                           std::to_string(nl) + " x " + std::to_string(nh) + ", got " + std::to_string(gaits.size()) +
+                           " gaits");
+  std::vector<int> slot(nl * nh, -1);
+  for (std::size_t k = 0; k < gaits.size(); ++k) {
+    const auto i = static_cast<std::size_t>(axisIndex(lengths_, gaits[k].properties.step_length));
+    const auto j = static_cast<std::size_t>(axisIndex(heights_, gaits[k].properties.step_height));
+    if (slot[i * nh + j] >= 0)
+      throw rcbf::InputError("step-height library: two gaits for step length " +
+                             std::to_string(lengths_[i]) + " m, height " + std::to_string(heights_[j]) + " m");
+    if (gaits[k].gait.degree() != gaits.front().gait.degree())
+      throw rcbf::InputError("step-height library: gaits of different degrees");
+    slot[i * nh + j] = static_cast<int>(k);
+  }
+  gaits_.reserve(nl * nh);
+  for (int k : slot) gaits_.push_back(std::move(gaits[static_cast<std::size_t>(k)]));
+}
+
+StepHeightLibrary StepHeightLibrary::load(const std::string& folder, double min_height, double max_height) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(folder))
+    throw rcbf::InputError(folder + ": step-height library not found (make it with `rcbf gait library --height-spacing`)");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(folder)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("rabbit_", 0) == 0 && e.path().extension() == ".yaml") files.push_back(e.path().string());
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<GaitFile> gaits;
+  for (const auto& f : files) {
+    GaitFile g = loadGait(f);
+    const double h = g.properties.step_height;
+    if (h >= min_height - 1e-9 && h <= max_height + 1e-9) gaits.push_back(std::move(g));
+  }
+  return StepHeightLibrary(std::move(gaits));
+}
+
+const GaitFile& StepHeightLibrary::gait(int i, int j) const {
+  return gaits_.at(static_cast<std::size_t>(i) * heights_.size() + static_cast<std::size_t>(j));
+}
+
+
 GaitGrid::GaitGrid(std::vector<double> masses, std::vector<double> positions, std::vector<GaitLibrary> cells)
     : masses_(std::move(masses)), positions_(std::move(positions)), cells_(std::move(cells)) {
   checkAxis(masses_, "masses");
@@ -149,6 +213,21 @@ GaitGrid GaitGrid::load(const std::string& folder, std::vector<double> masses, s
 
 const GaitLibrary& GaitGrid::cell(int i, int j) const {
   return cells_.at(static_cast<std::size_t>(i) * positions_.size() + static_cast<std::size_t>(j));
+}
+
+Gait StepHeightLibrary::gaitFor(double distance, double height, double& dtheta_plus) const {
+  const auto [i, tl] = bracket(lengths_, distance);
+  const auto [j, th] = bracket(heights_, height);
+  const int i1 = std::min(i + 1, static_cast<int>(lengths_.size()) - 1);
+  const int j1 = std::min(j + 1, static_cast<int>(heights_.size()) - 1);
+  const std::pair<double, std::pair<int, int>> corners[4] = {{(1 - tl) * (1 - th), {i, j}},
+                                                             {(1 - tl) * th, {i, j1}},
+                                                             {tl * (1 - th), {i1, j}},
+                                                             {tl * th, {i1, j1}}};
+  std::vector<std::pair<double, const GaitFile*>> parts;
+  for (const auto& [w, c] : corners)
+    if (w != 0.0) parts.emplace_back(w, &gait(c.first, c.second));
+  return blendGaits(parts, dtheta_plus);
 }
 
 Gait GaitGrid::gaitFor(double distance, double mass, double position, double& dtheta_plus) const {

@@ -47,18 +47,21 @@ class LineBuffer : public std::streambuf {
   std::string line_;
 };
 
-// Optimises the gait of step length L from `initial`, writes it to `out`, reports it; returns it with the decision vector
+// Optimises the gait (L, dh) from `initial`, writes it to `out`, reports it; returns it with the decision vector
 // of the re-read file (the start of the next gait).
-BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, const std::string& out,
+BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, double dh, const std::string& out,
                    const std::optional<Eigen::VectorXd>& initial, const std::string& from,
                    const GaitBuildProgress& progress, std::optional<Eigen::VectorXd>& next) {
   GaitOptimizerSettings s = job.design;
   s.step_length = L;
+  s.step_height = dh;
   s.initial = initial;
   LineBuffer buffer(progress.line);
   std::ostream log(&buffer);
   const GaitOptimizerResult r = optimizeGait(rabbit, s, progress.line ? &log : nullptr);
-  const std::string how = job.command + " (step " + shortNumber(L) + " m, degree " + std::to_string(s.degree) +
+  std::string step = "step " + shortNumber(L) + " m";
+  if (dh != 0.0) step += ", height " + shortNumber(dh) + " m";
+  const std::string how = job.command + " (" + step + ", degree " + std::to_string(s.degree) +
                           (from.empty() ? ", built-in initial guess" : ", started from " + from) + ")";
   const GaitFile f = gaitFile(r, s, rabbit, job.model_file, how);
   if (const fs::path parent = fs::path(out).parent_path(); !parent.empty()) fs::create_directories(parent);
@@ -66,6 +69,7 @@ BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, co
   BuiltGait b;
   b.path = out;
   b.step_length = L;
+  b.step_height = dh;
   b.feasible = r.feasible;
   b.max_violation = r.max_violation;
   b.objective = r.objective;
@@ -75,8 +79,12 @@ BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, co
   b.properties = f.properties;
   b.constraints = r.constraints;
   if (progress.gait) progress.gait(b);
-  const GaitFile g = loadGait(out);
-  next = gaitParameters(g.gait, g.properties.dtheta_plus);
+  try {
+    const GaitFile g = loadGait(out);
+    next = gaitParameters(g.gait, g.properties.dtheta_plus);
+  } catch (const rcbf::InputError&) {  // no orbit (theta+' = 0): nothing to start the next gait from
+    next.reset();
+  }
   return b;
 }
 
@@ -102,9 +110,28 @@ void StepGrid::validate() const {
   if (count < 1) throw rcbf::InputError("step grid: count: expected >= 1, got " + std::to_string(count));
 }
 
-std::string libraryFileName(double step_length) {
+double HeightGrid::height(int k) const { return std::nearbyint((first + spacing * k) * 1e9) / 1e9; }
+
+int HeightGrid::flat() const {
+  for (int k = 0; k < count; ++k)
+    if (height(k) == 0.0) return k;
+  return -1;
+}
+
+void HeightGrid::validate() const {
+  if (!(spacing > 0.0 && std::isfinite(spacing)))
+    throw rcbf::InputError("height grid: spacing: expected > 0 m, got " + shortNumber(spacing));
+  if (count < 1) throw rcbf::InputError("height grid: count: expected >= 1, got " + std::to_string(count));
+  if (flat() < 0)
+    throw rcbf::InputError("height grid: expected the height 0 among first + spacing k, got first " +
+                           shortNumber(first) + ", spacing " + shortNumber(spacing));
+}
+
+std::string libraryFileName(double step_length, double step_height) {
   std::ostringstream name;
-  name << "rabbit_" << std::fixed << std::setprecision(2) << step_length << ".yaml";
+  name << "rabbit_" << std::fixed << std::setprecision(2) << step_length;
+  if (step_height != 0.0) name << '_' << std::showpos << step_height;
+  name << ".yaml";
   return name.str();
 }
 
@@ -126,7 +153,7 @@ std::vector<BuiltGait> buildGaitLibrary(const Rabbit& rabbit, const GaitLibraryJ
       const bool given = static_cast<std::size_t>(k) < initial.size() && initial[static_cast<std::size_t>(k)];
       if (given) init = initial[static_cast<std::size_t>(k)], from = "the neighbouring load's " + name;
       std::optional<Eigen::VectorXd> next;
-      built.push_back(buildOne(rabbit, job, L, out, init, from, progress, next));
+      built.push_back(buildOne(rabbit, job, L, 0.0, out, init, from, progress, next));
       init = next;
       from = name;
       if (k == mid) from_mid = init, mid_name = from;
@@ -181,6 +208,62 @@ std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLi
     }
   }
   return built;
+}
+
+std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
+                                              const HeightGrid& heights, const std::string& dir,
+                                              const GaitBuildProgress& progress) {
+  steps.validate();
+  heights.validate();
+  std::vector<BuiltGait> built = buildGaitLibrary(rabbit, job, steps, dir, progress);
+  const int flat = heights.flat();
+  for (int k = 0; k < steps.count; ++k) {
+    const double L = steps.length(k);
+    const std::string flat_name = libraryFileName(L);
+    const std::optional<Eigen::VectorXd> flat_p = parametersOf((fs::path(dir) / flat_name).string());
+    for (int dir_sign : {+1, -1}) {
+      std::optional<Eigen::VectorXd> init = flat_p;
+      std::string from = flat_name;
+      for (int j = flat + dir_sign; j >= 0 && j < heights.count; j += dir_sign) {
+        const double dh = heights.height(j);
+        const std::string name = libraryFileName(L, dh);
+        std::optional<Eigen::VectorXd> next;
+        const std::string out = (fs::path(dir) / name).string();
+        const std::string aside = (fs::path(dir) / "infeasible" / name).string();
+        built.push_back(buildOne(rabbit, job, L, dh, out, init, from, progress, next));
+        if (built.back().feasible) {
+          init = next;
+          from = name;
+        } else {  // kept aside (not a library gait); the next height starts from the last feasible one
+          fs::create_directories(fs::path(aside).parent_path());
+          fs::rename(out, aside);
+          built.back().path = aside;
+        }
+      }
+    }
+  }
+  return built;
+}
+
+std::string feasibilityTable(const std::vector<BuiltGait>& gaits, const GaitOptimizerSettings& design) {
+  std::vector<const BuiltGait*> rows;
+  for (const auto& g : gaits) rows.push_back(&g);
+  std::stable_sort(rows.begin(), rows.end(), [](const BuiltGait* a, const BuiltGait* b) {
+    return a->step_height != b->step_height ? a->step_height < b->step_height : a->step_length < b->step_length;
+  });
+  std::ostringstream t;
+  t << "# step_length_m step_height_m max_abs_u_Nm (limit " << design.torque_limit << ") min_N_mg (limit "
+    << design.min_normal_fraction << ") max_abs_F_over_N (limit " << design.friction
+    << ") max_violation feasible seconds file\n";
+  for (const BuiltGait* g : rows) {
+    const GaitProperties& P = g->properties;
+    t << std::fixed << std::setprecision(2) << g->step_length << ' ' << std::showpos << g->step_height
+      << std::noshowpos << ' ' << std::setprecision(1) << P.max_abs_torque << ' ' << std::setprecision(3)
+      << P.min_normal_force << ' ' << P.max_friction_ratio << ' ' << std::scientific << std::setprecision(2)
+      << g->max_violation << ' ' << (g->feasible ? "yes" : "NO") << ' ' << std::fixed << std::setprecision(1)
+      << g->seconds << ' ' << fs::path(g->path).filename().string() << '\n';
+  }
+  return t.str();
 }
 
 }  // namespace rcbf::walking

@@ -39,6 +39,19 @@ void parameterBounds(int degree, std::vector<double>& lo, std::vector<double>& h
   lo[n - 1] = 0.2, hi[n - 1] = 5.0;  // theta+'
 }
 
+// The lowest swing foot height where the foot crosses x = x_edge between two samples (linear between them; the
+// samples run from x = -L to L, so it crosses every edge inside); +inf if it does not.
+double heightAtCrossing(const std::vector<OrbitSample>& samples, double x_edge) {
+  double z = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < samples.size(); ++i) {
+    const Vec2 a = samples[i].swing_foot, b = samples[i + 1].swing_foot;
+    if ((a(0) - x_edge) * (b(0) - x_edge) > 0.0 || a(0) == b(0)) continue;
+    const double t = (x_edge - a(0)) / (b(0) - a(0));
+    z = std::min(z, a(1) + t * (b(1) - a(1)));
+  }
+  return z;
+}
+
 std::string fmt(double v) {
   std::ostringstream s;
   s << std::setprecision(6) << v;
@@ -52,6 +65,9 @@ void GaitOptimizerSettings::validate() const {
     if (!(v > 0.0)) throw rcbf::InputError(std::string("gait optimizer: ") + name + " must be > 0, got " + fmt(v));
   };
   positive(step_length, "step_length");
+  if (!std::isfinite(step_height)) throw rcbf::InputError("gait optimizer: step_height must be finite");
+  positive(stone_width, "stone_width");
+  positive(corner_clearance, "corner_clearance");
   if (speed) positive(*speed, "speed");
   if (degree < 4 || degree > kMaxBezierDegree)
     throw rcbf::InputError("gait optimizer: degree must be in 4.." + std::to_string(kMaxBezierDegree) +
@@ -76,19 +92,38 @@ void GaitOptimizerSettings::validate() const {
                            std::to_string(initial->size()));
 }
 
-Vec5 preImpactConfiguration(const Rabbit& rabbit, double L, double q1, double q41, double q42) {
+Vec5 preImpactConfiguration(const Rabbit& rabbit, double L, double q1, double q41, double q42, double dh) {
   const double lf = rabbit.description().femur.length, lt = rabbit.description().tibia.length;
   auto leg = [&](double k) { return std::sqrt(lf * lf + lt * lt + 2.0 * lf * lt * std::cos(k)); };
   const double r1 = leg(q41), r2 = leg(q42);
-  // Hip at the upper intersection of the circles |p| = r1 (stance foot at 0) and |p - (L, 0)| = r2.
-  const double xh = (r1 * r1 - r2 * r2 + L * L) / (2.0 * L);
-  const double zh2 = r1 * r1 - xh * xh;
-  if (!(zh2 > 0.0) || !(L > 0.0))
+  double xh = 0.0, zh = 0.0;
+  bool reach = L > 0.0;
+  if (dh == 0.0) {
+    // Hip at the upper intersection of the circles |p| = r1 (stance foot at 0) and |p - (L, 0)| = r2.
+    xh = (r1 * r1 - r2 * r2 + L * L) / (2.0 * L);
+    const double zh2 = r1 * r1 - xh * xh;
+    reach = reach && zh2 > 0.0;
+    if (reach) zh = std::sqrt(zh2);
+  } else {
+    // The same with the swing foot at P = (L, dh): a along P from the stance foot, h across it (upwards); the hip
+    // must be above both feet.
+    const double d = std::hypot(L, dh);
+    const double a = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
+    const double h2 = r1 * r1 - a * a;
+    reach = reach && h2 > 0.0;
+    if (reach) {
+      const double h = std::sqrt(h2);
+      xh = (a * L - h * dh) / d;
+      zh = (a * dh + h * L) / d;
+      reach = zh > std::max(0.0, dh);
+    }
+  }
+  if (!reach)
     throw std::invalid_argument("pre-impact configuration: legs of lengths " + fmt(r1) + ", " + fmt(r2) +
-                                " m cannot span a step of " + fmt(L) + " m");
-  const double zh = std::sqrt(zh2);
+                                " m cannot span a step of " + fmt(L) + " m" +
+                                (dh == 0.0 ? std::string() : " and height " + fmt(dh) + " m"));
   const double theta1 = std::atan2(xh, zh);      // stance foot -> hip
-  const double theta2 = std::atan2(xh - L, zh);  // swing foot -> hip
+  const double theta2 = std::atan2(xh - L, zh - dh);  // swing foot -> hip
   Vec5 q;
   q(kQ1) = q1;
   q(kQ41) = q41;
@@ -110,7 +145,7 @@ Gait gaitFromParameters(const Rabbit& rabbit, RabbitWorkspace& ws, const GaitOpt
   const int M = s.degree;
   if (p.size() != gaitParameterCount(M))
     throw std::invalid_argument("gait parameters: expected " + std::to_string(gaitParameterCount(M)) + " entries");
-  const Vec5 q_minus = preImpactConfiguration(rabbit, s.step_length, p(0), p(1), p(2));
+  const Vec5 q_minus = preImpactConfiguration(rabbit, s.step_length, p(0), p(1), p(2), s.step_height);
   Gait g;
   g.alpha.setZero(kNu, M + 1);
   g.alpha.col(M) = q_minus.head<4>();
@@ -142,7 +177,7 @@ Eigen::VectorXd initialGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
   // relabelled impact configuration to the pre-impact one, the swing knee folds mid-step.
   const int M = s.degree;
   const double q1 = 0.1, q41 = 0.25, q42 = 0.1;
-  const Vec5 q_minus = preImpactConfiguration(rabbit, s.step_length, q1, q41, q42);
+  const Vec5 q_minus = preImpactConfiguration(rabbit, s.step_length, q1, q41, q42, s.step_height);
   const Vec4 a0 = relabel(q_minus).head<4>(), aM = q_minus.head<4>();
   Eigen::VectorXd p(gaitParameterCount(M));
   p(0) = q1, p(1) = q41, p(2) = q42;
@@ -173,6 +208,7 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
   const double w_plus = dtp * dtp;
   const Orbit o = evaluateStep(rabbit, ws, g, zd, w_plus, s.samples);
   const double mg = rabbit.description().totalMass() * rabbit.description().gravity;
+  const double dh = s.step_height;
   e.objective = o.properties.torque_cost;
   auto add = [&](std::string name, double v, bool eq = false) { e.rows.push_back({std::move(name), v, eq}); };
   add("periodicity", zd.periodicityDefect(w_plus) / w_plus, true);
@@ -190,8 +226,22 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
     add("normal_force" + at, s.min_normal_fraction - S.lambda(1) / mg);
     add("friction+" + at, (S.lambda(0) - s.friction * S.lambda(1)) / mg);
     add("friction-" + at, (-S.lambda(0) - s.friction * S.lambda(1)) / mg);
-    if (i > 0 && i < s.samples - 1)
-      add("clearance" + at, (s.clearance_floor * 4.0 * S.s * (1.0 - S.s) - S.swing_foot(1)) / s.clearance_mid);
+    if (i > 0 && i < s.samples - 1)  // above the line dh (2 s - 1) from the start height -dh to the end height dh
+      add("clearance" + at, (s.clearance_floor * 4.0 * S.s * (1.0 - S.s) + dh * (2.0 * S.s - 1.0) - S.swing_foot(1)) /
+                                s.clearance_mid);
+  }
+  if (dh != 0.0) {  // the stone corners that stick up into the foot's path (none at dh = 0)
+    const double w2 = 0.5 * s.stone_width, L = s.step_length;
+    auto corner = [&](const char* name, double x_edge, double top) {
+      add(name, (top + s.corner_clearance - heightAtCrossing(o.samples, x_edge)) / s.clearance_mid);
+    };
+    if (dh > 0.0) {
+      corner("corner_current_back", -w2, 0.0);
+      corner("corner_target_near", L - w2, dh);
+    } else {
+      corner("corner_previous_front", -L + w2, -dh);
+      corner("corner_current_front", w2, 0.0);
+    }
   }
   add("clearance_mid", (s.clearance_mid - o.properties.min_clearance_mid) / s.clearance_mid);
   const SwingFoot end = swingFoot(rabbit, ws, surfaceState(g, g.phase.theta_minus, 1.0));
@@ -206,9 +256,10 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
 
 GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettings& s, std::ostream* progress) {
   s.validate();
-  if (!(s.step_length <= maxStepSpan(rabbit)))
-    throw rcbf::InputError("gait optimizer: step_length: expected at most " + fmt(maxStepSpan(rabbit)) +
-                           " m (maxStepSpan), got " + fmt(s.step_length));
+  if (!(std::hypot(s.step_length, s.step_height) <= maxStepSpan(rabbit)))
+    throw rcbf::InputError("gait optimizer: step_length, step_height: expected a step of at most " +
+                           fmt(maxStepSpan(rabbit)) + " m (maxStepSpan), got " + fmt(s.step_length) + ", " +
+                           fmt(s.step_height));
   RabbitWorkspace ws(rabbit);
   const auto t0 = std::chrono::steady_clock::now();
   const Eigen::VectorXd p0 = s.initial ? *s.initial : initialGaitParameters(rabbit, ws, s);
@@ -391,6 +442,7 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
   GaitFile f;
   f.gait = r.gait;
   f.properties = r.orbit.properties;
+  f.properties.step_height = s.step_height;
   f.model_file = model_file;
   f.load_mass = rabbit.options().load_mass;
   if (f.load_mass > 0.0) f.load_position = rabbit.options().loadPosition(rabbit.description());
@@ -411,6 +463,11 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
   p.emplace_back("seconds", fmt(r.seconds));
   p.emplace_back("nlopt_status", r.status);
   p.emplace_back("settings.step_length", fmt(s.step_length));
+  if (s.step_height != 0.0) {
+    p.emplace_back("settings.step_height", fmt(s.step_height));
+    p.emplace_back("settings.stone_width", fmt(s.stone_width));
+    p.emplace_back("settings.corner_clearance", fmt(s.corner_clearance));
+  }
   p.emplace_back("settings.speed", s.speed ? fmt(*s.speed) : "free");
   p.emplace_back("settings.degree", std::to_string(s.degree));
   p.emplace_back("settings.torque_limit", fmt(s.torque_limit));

@@ -31,6 +31,8 @@ struct Gait {
 struct GaitProperties {
   double dtheta_plus = 0.0;        // rad/s, phase velocity just after impact on the periodic orbit
   double step_length = 0.0;        // m
+  double step_height = 0.0;        // m, swing foot height at impact above the stance foot (the design's staircase
+                                   // rise; the file's properties.step_height, absent = 0)
   double step_duration = 0.0;      // s
   double speed = 0.0;              // m/s
   double max_abs_torque = 0.0;     // N m

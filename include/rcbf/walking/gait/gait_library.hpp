@@ -41,6 +41,32 @@ class GaitLibrary {
   std::vector<GaitFile> gaits_;
 };
 
+// Gaits on a grid of step lengths x step heights (stones at different heights, docs/gait.md "Stepping stones at
+// different heights"): each gait is periodic on a staircase of its rise (GaitProperties::step_height); a step to a
+// stone at distance L and height dh tracks the bilinear blend of the four gaits around (L, dh), clamped to the
+// grid (a node's gait itself, exactly, at a node). The blend is linear in alpha, theta+, theta- and dtheta+ as
+// GaitLibrary's; startGaitAt absorbs its hybrid-invariance defect.
+class StepHeightLibrary {
+ public:
+  // Throws rcbf::InputError unless the gaits fill a grid lengths x heights (each a distinct value to 1e-9 m,
+  // one gait per node) of one degree.
+  explicit StepHeightLibrary(std::vector<GaitFile> gaits);
+  // Reads the rabbit_*.yaml of `folder` whose step height lies in [min_height, max_height] (to 1e-9 m; a built
+  // library keeps its infeasible gaits aside, so a full grid may be a band of its heights); throws
+  // rcbf::InputError naming a missing folder, a bad file or a grid with holes.
+  static StepHeightLibrary load(const std::string& folder, double min_height = -1.0, double max_height = 1.0);
+  const std::vector<double>& lengths() const { return lengths_; }
+  const std::vector<double>& heights() const { return heights_; }
+  // The gait at node (i, j): lengths()[i], heights()[j].
+  const GaitFile& gait(int i, int j) const;
+  // The bilinear blend for a step of length `distance` and height `height` (m).
+  Gait gaitFor(double distance, double height, double& dtheta_plus) const;
+
+ private:
+  std::vector<double> lengths_, heights_;
+  std::vector<GaitFile> gaits_;  // gaits_[i * heights_.size() + j]
+};
+
 // Step-length libraries on a grid of design loads: masses (kg, increasing) x positions along the torso (m from the
 // hip, increasing). Cell (i, j) is the library of the model with masses[i] at positions[j]; a cell of mass 0 is
 // the unloaded model's library whatever the position. Stored as folders FOLDER/<cellName(m, d)>/rabbit_<L>.yaml.

@@ -1,7 +1,9 @@
 #pragma once
-// Building gait libraries (docs/gait.md "Gait library", "Gait grid"): the step-length library of one model (the
-// paper's experiment tracks, per step, the blend of the library gaits around the distance to the next stone) and the
-// grid of such libraries over torso loads (the adaptive controller's `gaits/grid`). Each gait is optimised by
+// Building gait libraries (docs/gait.md "Gait library", "Gait grid", "Stepping stones at different heights"): the
+// step-length library of one model (the paper's experiment tracks, per step, the blend of the library gaits around
+// the distance to the next stone), the grid of such libraries over torso loads (the adaptive controller's
+// `gaits/grid`) and the library over step length x step height (staircase-periodic gaits, gait_optimizer.hpp,
+// blended by StepHeightLibrary). Each gait is optimised by
 // optimizeGait, warm-started from its neighbour's solution (continuation), written as a gait file and re-read to
 // start the next one. The functions never print: progress goes to the callbacks.
 #include "rcbf/walking/gait/gait_optimizer.hpp"
@@ -24,6 +26,20 @@ struct StepGrid {
   void validate() const;
 };
 
+// The step heights of a library over step length x step height: first + spacing k, k = 0..count-1 (m), rounded to
+// 1e-9 m (so that 0.15 is the double nearest 0.15); one of them must be 0 (the flat gaits the continuation starts
+// from).
+struct HeightGrid {
+  double first = -0.20;
+  double spacing = 0.05;
+  int count = 9;
+  double height(int k) const;
+  // The index of the height 0; -1 when none.
+  int flat() const;
+  // Throws rcbf::InputError naming the field (spacing > 0, count >= 1, a height 0 among them).
+  void validate() const;
+};
+
 // The default load grid of `rcbf gait grid` (the adaptive controller's gaits/grid): masses (kg) x positions along
 // the torso from the hip (m), each cell a step-length library of `steps`.
 struct GaitGridSpec {
@@ -32,12 +48,13 @@ struct GaitGridSpec {
   StepGrid steps;
 };
 
-// The file name of a library gait: "rabbit_0.45.yaml" (two decimals).
-std::string libraryFileName(double step_length);
+// The file name of a library gait: "rabbit_0.45.yaml" (two decimals), with a step height other than 0
+// "rabbit_0.45_+0.10.yaml" (signed, two decimals).
+std::string libraryFileName(double step_length, double step_height = 0.0);
 
 // What is common to every gait of a build.
 struct GaitLibraryJob {
-  GaitOptimizerSettings design;  // step_length and initial are set per gait
+  GaitOptimizerSettings design;  // step_length, step_height and initial are set per gait
   std::string model_file;        // recorded in each gait file (relative to the data folder when inside it)
   std::string command;           // recorded as the start of each file's `command`; the gait's step, degree and
                                  // warm start are appended in parentheses
@@ -46,7 +63,7 @@ struct GaitLibraryJob {
 // One gait as built: its file, the optimiser's summary and the file's properties.
 struct BuiltGait {
   std::string path;
-  double step_length = 0.0;
+  double step_length = 0.0, step_height = 0.0;
   bool feasible = false;
   double max_violation = 0.0;
   double objective = 0.0;
@@ -78,5 +95,18 @@ std::vector<BuiltGait> buildGaitLibrary(const Rabbit& rabbit, const GaitLibraryJ
 std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLibraryJob& job,
                                      const GaitGridSpec& grid, const std::string& dir,
                                      const GaitBuildProgress& progress = {});
+
+// The library over step length x step height into `dir`: first the flat gaits (height 0, as buildGaitLibrary),
+// then for each step length the heights outwards from 0, up and down, each from the neighbouring height's solution
+// of the same step length. A gait the optimiser cannot make feasible is moved to DIR/infeasible/ (its file keeps
+// the failing numbers) and the next height starts from the last feasible one. Returns the gaits in the order built.
+std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
+                                              const HeightGrid& heights, const std::string& dir,
+                                              const GaitBuildProgress& progress = {});
+
+// The feasibility table of a build (one row a gait, sorted by step height then length): step length and height
+// (m), max |u| (N m) against the torque limit, min N / (m g), max |F/N|, the optimiser's max violation and whether it
+// met every constraint, and the time; columns separated by spaces, a header line first.
+std::string feasibilityTable(const std::vector<BuiltGait>& gaits, const GaitOptimizerSettings& design);
 
 }  // namespace rcbf::walking

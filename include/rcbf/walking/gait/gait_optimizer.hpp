@@ -10,6 +10,12 @@
 //              |F| <= friction N, swing foot h(s) >= clearance_floor 4 s (1 - s) and h(1/2) >= clearance_mid,
 //              swing foot descending at impact, impulse in the friction cone, old stance foot lifting off,
 //              optionally speed = target (equality);
+// with a step height dh != 0 (a staircase of constant rise dh, docs/gait.md "Stepping stones at different heights"):
+// the swing foot lands at (L, dh), the clearance floor is measured from the line dh (2 s - 1) between the start
+// height -dh and the end height dh, and the foot passes each stone corner that sticks up into its path at least
+// corner_clearance above it: stepping up the current stone's back corner (-w/2, 0) and the target's near corner
+// (L - w/2, dh), stepping down the previous stone's front corner (-L + w/2, -dh) and the current stone's front
+// corner (w/2, 0), w the stone width; at dh = 0 these rows are absent and every row is today's, bit for bit;
 // all constraint rows on `samples` points of s. NLopt SLSQP with forward-difference gradients.
 #include "rcbf/walking/gait/zero_dynamics.hpp"
 
@@ -23,6 +29,9 @@ namespace rcbf::walking {
 
 struct GaitOptimizerSettings {
   double step_length = 0.45;            // m
+  double step_height = 0.0;             // m, swing foot height at impact above the stance foot (a staircase's rise)
+  double stone_width = 0.05;            // m, width of the stones (centred at 0 and L) for the corner rows
+  double corner_clearance = 0.02;       // m, swing foot above a stone corner it passes (dh != 0 only)
   std::optional<double> speed;          // m/s, equality constraint when set
   int degree = 5;                       // Bezier degree M (>= 4)
   double torque_limit = 150.0;          // N m
@@ -66,10 +75,11 @@ struct GaitOptimizerResult {
   std::string status;                        // NLopt's result code
 };
 
-// The pre-impact configuration q- with the stance foot at the origin and the swing foot on the ground
-// step_length ahead, for torso angle q1 and knee angles q41 (stance) and q42 (swing). Throws
-// std::invalid_argument if the legs cannot reach.
-Vec5 preImpactConfiguration(const Rabbit& rabbit, double step_length, double q1, double q41, double q42);
+// The pre-impact configuration q- with the stance foot at the origin and the swing foot at (step_length,
+// step_height), for torso angle q1 and knee angles q41 (stance) and q42 (swing): the hip at the upper intersection
+// of the circles of the two leg lengths around the feet. Throws std::invalid_argument if the legs cannot reach.
+Vec5 preImpactConfiguration(const Rabbit& rabbit, double step_length, double q1, double q41, double q42,
+                            double step_height = 0.0);
 
 // The longest step the optimiser accepts (m): kMaxStepSpanFraction of the legs' full span 2 (femur + tibia), the
 // distance between the feet with both knees straight and the hip on the ground (RABBIT: 1.0 of 1.6 m). Measured with
@@ -104,7 +114,7 @@ GaitFile gaitFile(const GaitOptimizerResult& result, const GaitOptimizerSettings
                   const std::string& model_file, const std::string& command);
 
 // Runs the optimisation; one progress line per 200 evaluations to `progress` (may be null). Throws
-// rcbf::InputError for bad settings, also a step longer than maxStepSpan.
+// rcbf::InputError for bad settings, also a step (|(step_length, step_height)|) longer than maxStepSpan.
 GaitOptimizerResult optimizeGait(const Rabbit& rabbit, const GaitOptimizerSettings& settings,
                                  std::ostream* progress = nullptr);
 

@@ -1,0 +1,159 @@
+// Gaits for stones at different heights (gait_optimizer.hpp step_height, gait_library.hpp StepHeightLibrary): the
+// pre-impact configuration puts the swing foot at (L, dh); at dh = 0 the optimiser's rows are the flat ones and
+// the file has no step_height; the committed library gaits/heights meets its boundary conditions at its height
+// (foot at (L, dh), hybrid invariance, periodicity) and blends exactly at its nodes, bilinearly between.
+#include "../../common/data_root.hpp"
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/walking/gait/gait_library.hpp"
+#include "rcbf/walking/gait/gait_library_build.hpp"
+#include "rcbf/walking/gait/virtual_constraints.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+namespace {
+
+using namespace rcbf::walking;
+
+const Rabbit& rabbit() {
+  static const Rabbit r = Rabbit::load(defaultModelPath());
+  return r;
+}
+
+const StepHeightLibrary& heights() {
+  // The full grid of the committed library: every step length is feasible at heights -0.15..+0.10 m
+  // (gaits/heights/feasibility.txt).
+  static const StepHeightLibrary lib = StepHeightLibrary::load(rcbf::resolveDataPath("gaits/heights"), -0.15, 0.10);
+  return lib;
+}
+
+Vec2 swingFootAt(RabbitWorkspace& ws, const Vec5& q) {
+  Vec10 x;
+  x << q, Vec5::Zero();
+  return swingFoot(rabbit(), ws, x).p;
+}
+
+TEST(StepHeight, PreImpactConfigurationPutsTheSwingFootAtLengthAndHeight) {
+  RabbitWorkspace ws(rabbit());
+  for (double dh : {-0.2, -0.05, 0.0, 0.1, 0.2})
+    for (double L : {0.3, 0.45, 0.65}) {
+      const Vec5 q = preImpactConfiguration(rabbit(), L, 0.1, 0.25, 0.1, dh);
+      const Vec2 p = swingFootAt(ws, q);
+      EXPECT_NEAR(p(0), L, 1e-12) << L << " " << dh;
+      EXPECT_NEAR(p(1), dh, 1e-12) << L << " " << dh;
+    }
+  // dh = 0 is the flat formula itself.
+  const Vec5 a = preImpactConfiguration(rabbit(), 0.45, 0.1, 0.25, 0.1);
+  const Vec5 b = preImpactConfiguration(rabbit(), 0.45, 0.1, 0.25, 0.1, 0.0);
+  EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
+  EXPECT_THROW(preImpactConfiguration(rabbit(), 0.45, 0.1, 0.25, 0.1, 1.0), std::invalid_argument);
+}
+
+TEST(StepHeight, FlatSettingsHaveTodaysRowsAndNoStepHeightInTheFile) {
+  RabbitWorkspace ws(rabbit());
+  const GaitFile flat = loadGait(rcbf::resolveDataPath("gaits/library/rabbit_0.45.yaml"));
+  GaitOptimizerSettings s;
+  s.step_length = 0.45;
+  s.clearance_floor = 0.06;
+  const Eigen::VectorXd p = gaitParameters(flat.gait, flat.properties.dtheta_plus);
+  const GaitEvaluation e = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  const Gait g = gaitFromParameters(rabbit(), ws, s, p);
+  const ZeroDynamics zd = integrateZeroDynamics(rabbit(), ws, g, {s.steps, s.samples});
+  const Orbit o = evaluateStep(rabbit(), ws, g, zd, p(p.size() - 1) * p(p.size() - 1), s.samples);
+  int clearance = 0;
+  for (const auto& r : e.rows) {
+    EXPECT_EQ(r.name.rfind("corner", 0), std::string::npos) << r.name;
+    if (r.name.rfind("clearance[", 0) == 0) {
+      const OrbitSample& S = o.samples[static_cast<std::size_t>(++clearance)];
+      EXPECT_EQ(r.value, (s.clearance_floor * 4.0 * S.s * (1.0 - S.s) - S.swing_foot(1)) / s.clearance_mid);
+    }
+  }
+  EXPECT_EQ(clearance, s.samples - 2);
+  GaitOptimizerResult res;
+  res.gait = g;
+  res.orbit = o;
+  const std::string text = gaitToYaml(gaitFile(res, s, rabbit(), "models/rabbit.yaml", "test"));
+  EXPECT_EQ(text.find("step_height"), std::string::npos);
+  EXPECT_EQ(parseGait(text, "flat").properties.step_height, 0.0);
+  s.step_height = 0.1;
+  const GaitFile up = parseGait(gaitToYaml(gaitFile(res, s, rabbit(), "models/rabbit.yaml", "test")), "up");
+  EXPECT_EQ(up.properties.step_height, 0.1);
+  const GaitEvaluation eu = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  int corners = 0;
+  for (const auto& r : eu.rows) corners += r.name.rfind("corner", 0) == 0;
+  EXPECT_EQ(corners, 2);
+}
+
+TEST(StepHeight, HeightGridAndFileNames) {
+  const HeightGrid h;
+  ASSERT_EQ(h.count, 9);
+  EXPECT_EQ(h.flat(), 4);
+  EXPECT_EQ(h.height(4), 0.0);
+  EXPECT_EQ(h.height(7), 0.15);
+  EXPECT_EQ(h.height(0), -0.2);
+  EXPECT_EQ(libraryFileName(0.45, 0.1), "rabbit_0.45_+0.10.yaml");
+  EXPECT_EQ(libraryFileName(0.30, -0.2), "rabbit_0.30_-0.20.yaml");
+  EXPECT_EQ(libraryFileName(0.45, 0.0), "rabbit_0.45.yaml");
+  EXPECT_THROW((HeightGrid{0.05, 0.05, 3}).validate(), rcbf::InputError);  // no height 0
+  EXPECT_THROW((HeightGrid{-0.1, 0.05, 0}).validate(), rcbf::InputError);
+}
+
+TEST(StepHeightLibrary, EveryGaitMeetsItsBoundaryConditionsAtItsHeight) {
+  namespace fs = std::filesystem;
+  EXPECT_EQ(heights().lengths().size(), 8u);
+  EXPECT_EQ(heights().heights().size(), 6u);
+  EXPECT_THROW(StepHeightLibrary::load(rcbf::resolveDataPath("gaits/heights")), rcbf::InputError);  // holes
+  RabbitWorkspace ws(rabbit());
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(rcbf::resolveDataPath("gaits/heights"))) {
+    if (e.path().extension() != ".yaml") continue;
+    const GaitFile f = loadGait(e.path().string());
+    const std::string at = e.path().filename().string();
+    ++n;
+    // The swing foot at (L, dh) at theta-, the stance foot at the origin (the foot positions are relative to it).
+    const Vec5 q_minus = surfacePoint(f.gait, f.gait.phase.theta_minus).q;
+    const Vec2 foot = swingFootAt(ws, q_minus);
+    EXPECT_NEAR(foot(0), f.properties.step_length, 1e-9) << at;
+    EXPECT_NEAR(foot(1), f.properties.step_height, 1e-9) << at;
+    EXPECT_EQ(at, libraryFileName(std::round(f.properties.step_length * 100) / 100, f.properties.step_height));
+    // Hybrid invariance: the impact of the end of Z lands on Z.
+    EXPECT_LT(hybridInvarianceResidual(rabbit(), ws, f.gait), 1e-9) << at;
+    // Periodicity: delta^2 w(theta-) = w+ (the optimiser's equality, 10 x its tolerance 1e-6, at its 100 steps).
+    const ZeroDynamics zd = integrateZeroDynamics(rabbit(), ws, f.gait, {100, 26});
+    const double w_plus = f.properties.dtheta_plus * f.properties.dtheta_plus;
+    EXPECT_LT(std::abs(zd.periodicityDefect(w_plus)) / w_plus, 1e-5) << at;
+    bool feasible = false;
+    for (const auto& [k, v] : f.provenance) feasible = feasible || (k == "feasible" && v == "true");
+    EXPECT_TRUE(feasible) << at;
+  }
+  EXPECT_EQ(n, 60);  // 72 built, 12 infeasible kept aside in gaits/heights/infeasible
+}
+
+TEST(StepHeightLibrary, BlendIsTheGaitAtANodeAndBilinearBetween) {
+  const StepHeightLibrary& lib = heights();
+  double dp = 0.0;
+  for (int i : {0, 3, 7})
+    for (int j : {0, 3, 5}) {
+      const GaitFile& f = lib.gait(i, j);
+      const Gait g = lib.gaitFor(lib.lengths()[i], lib.heights()[j], dp);
+      EXPECT_EQ((g.alpha - f.gait.alpha).cwiseAbs().maxCoeff(), 0.0) << i << " " << j;
+      EXPECT_EQ(g.phase.theta_plus, f.gait.phase.theta_plus);
+      EXPECT_EQ(g.phase.theta_minus, f.gait.phase.theta_minus);
+      EXPECT_EQ(dp, f.properties.dtheta_plus);
+    }
+  const double L = 0.25 * lib.lengths()[2] + 0.75 * lib.lengths()[3];
+  const double h = 0.5 * (lib.heights()[3] + lib.heights()[4]);
+  const Gait g = lib.gaitFor(L, h, dp);
+  Eigen::MatrixXd expected = 0.25 * 0.5 * (lib.gait(2, 3).gait.alpha + lib.gait(2, 4).gait.alpha) +
+                             0.75 * 0.5 * (lib.gait(3, 3).gait.alpha + lib.gait(3, 4).gait.alpha);
+  EXPECT_LT((g.alpha - expected).cwiseAbs().maxCoeff(), 1e-12);
+  // Outside the grid: clamped to the nearest edge.
+  const Gait far = lib.gaitFor(2.0, 1.0, dp);
+  EXPECT_EQ((far.alpha - lib.gait(7, 5).gait.alpha).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
