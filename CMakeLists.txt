@@ -37,6 +37,8 @@ find_package(mujoco REQUIRED)
 find_package(ALGLIB REQUIRED)
 # OpenMPI (Debian's libopenmpi-dev): `mpirun -np K rcbf campaign` (apps/rcbf/mpi_campaign.hpp, docs/cluster.md).
 find_package(MPI REQUIRED COMPONENTS CXX)
+# urdfdom (Debian's liburdfdom-dev, its config in lib/<arch>/urdfdom/cmake): the URDF model reader (docs/model.md).
+find_package(urdfdom REQUIRED CONFIG)
 
 # Version recorded in every result file: the project version (configure time) and the git revision (every build).
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rcbf/version.hpp @ONLY)

@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(build-essential cmake git pkg-config
       libeigen3-dev libsundials-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
       libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev libnlopt-dev
-      libmujoco-dev libqhull-dev libalglib-dev pybind11-dev python3-dev python3-numpy python3-matplotlib
+      libmujoco-dev libqhull-dev liburdfdom-dev libalglib-dev pybind11-dev python3-dev python3-numpy python3-matplotlib
       # OpenMPI: `mpirun -np K rcbf campaign` (docs/cluster.md).
       libopenmpi-dev openmpi-bin
       # The viewer (docs/viewer.md): walk.mp4 through ffmpeg; viewer.html / report.html tested in headless Chromium.

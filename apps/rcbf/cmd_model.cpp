@@ -1,4 +1,5 @@
-// `rcbf model`: summary of a biped model file (total mass, link table, actuators, options), text or JSON.
+// `rcbf model`: summary of a biped model file, YAML or URDF (total mass, link table, actuators, options, a URDF's
+// joint map), text or JSON; it also writes the model as YAML (--yaml), URDF (--urdf) or MJCF (--mjcf).
 #include "command.hpp"
 
 #include "rcbf/core/data_root.hpp"
@@ -6,6 +7,7 @@
 #include "rcbf/walking/experiment/mujoco_model.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
+#include "rcbf/walking/robot/urdf_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace {
 
@@ -41,6 +44,33 @@ nlohmann::json summary(const Description& d, const Options& o, double total_mass
                   {"load_position_m", o.loadPosition(d)},
                   {"rotor_inertia", o.rotor_inertia}};
   return j;
+}
+
+// A URDF's joint map: q_model = sign * q_urdf + offset, limits in model coordinates.
+nlohmann::json urdfJson(const UrdfBiped& u) {
+  nlohmann::json joints = nlohmann::json::array();
+  for (const UrdfJoint& j : u.joints) {
+    nlohmann::json o = {{"name", j.name}, {"coordinate", j.coordinate}, {"sign", j.sign}, {"offset_rad", j.offset}};
+    if (j.lower) o["lower_rad"] = *j.lower;
+    if (j.upper) o["upper_rad"] = *j.upper;
+    joints.push_back(o);
+  }
+  return {{"links", u.links}, {"torso_offset_rad", u.torso_offset}, {"joints", joints}};
+}
+
+void printUrdf(const UrdfBiped& u) {
+  std::printf("URDF links: torso %s, femurs %s %s, tibias %s %s; q_torso = root pitch %+.6g\n", u.links[0].c_str(),
+              u.links[1].c_str(), u.links[2].c_str(), u.links[3].c_str(), u.links[4].c_str(), u.torso_offset);
+  for (const UrdfJoint& j : u.joints) {
+    std::printf("  %s = %s%s %+.6g", j.coordinate.c_str(), j.sign > 0 ? "" : "-", j.name.c_str(), j.offset);
+    if (j.lower) std::printf(", limits [%.6g, %.6g] rad", *j.lower, *j.upper);
+    std::printf("\n");
+  }
+}
+
+void writeText(const std::string& flag, const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  if (!(out << text)) throw rcbf::cli::InputError(flag + ": cannot write " + path);
 }
 
 void printText(const Description& d, const Options& o, double total_mass) {
@@ -72,10 +102,13 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
     bool json = false;
     std::string mjcf;
     std::string config;
+    std::string yaml;
+    std::string urdf;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("model", "Summary of a model file: total mass, link table, options");
-  sub->add_option("--model", args->file, "model file (YAML; default: models/rabbit.yaml)");
+  sub->add_option("--model", args->file, "model file (YAML, or URDF when it ends in .urdf; default: "
+                                        "models/rabbit.yaml)");
   sub->add_option("--load", args->load, "torso point load, kg")->capture_default_str();
   sub->add_option("--load-position", args->load_position, "load position along the torso from the hip, m "
                                                           "(default: the torso COM)");
@@ -85,9 +118,14 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
                                         "MuJoCo's viewer (`simulate FILE`)");
   sub->add_option("--config", args->config, "experiment config whose `plant:` section sets the MJCF's options "
                                             "(default: the plant defaults)");
+  sub->add_option("--yaml", args->yaml, "also write the model as a YAML model file (docs/model.md)");
+  sub->add_option("--urdf", args->urdf, "also write the model as URDF (docs/model.md \"URDF\")");
   sub->callback([&run, args] {
     run = [args] {
-      const Description d = loadModel(args->file.empty() ? defaultModelPath() : args->file);
+      const std::string path = args->file.empty() ? defaultModelPath() : rcbf::resolveDataPath(args->file);
+      std::optional<UrdfBiped> urdf;
+      if (isUrdfPath(path)) urdf = readUrdf(path);
+      const Description d = urdf ? urdf->description : loadModel(path);
       Options o;
       o.load_mass = args->load;
       if (args->load_position >= 0.0) o.load_position = args->load_position;
@@ -99,13 +137,18 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
             args->config.empty() ? rcbf::walking::MujocoSettings{}
                                  : rcbf::walking::loadExperimentConfig(args->config).plant.mujoco;
         const std::string xml = rcbf::walking::mujocoMjcf(d, o, settings);
-        std::ofstream out(args->mjcf);
-        if (!(out << xml)) throw rcbf::cli::InputError("--mjcf: cannot write " + args->mjcf);
+        writeText("--mjcf", args->mjcf, xml);
       }
-      if (args->json)
-        std::cout << summary(d, o, rabbit.totalMass()).dump(2) << "\n";
-      else
+      if (!args->yaml.empty()) writeText("--yaml", args->yaml, writeModel(d));
+      if (!args->urdf.empty()) writeText("--urdf", args->urdf, writeUrdf(d));
+      if (args->json) {
+        nlohmann::json j = summary(d, o, rabbit.totalMass());
+        if (urdf) j["urdf"] = urdfJson(*urdf);
+        std::cout << j.dump(2) << "\n";
+      } else {
         printText(d, o, rabbit.totalMass());
+        if (urdf) printUrdf(*urdf);
+      }
       return rcbf::cli::kExitOk;
     };
   });

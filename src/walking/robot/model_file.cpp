@@ -4,9 +4,11 @@
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/core/input_error.hpp"
 #include "rcbf/core/yaml_read.hpp"
+#include "rcbf/walking/robot/urdf_file.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -113,7 +115,29 @@ Description parseModel(const std::string& yaml_text, const std::string& source) 
 }
 
 Description loadModel(const std::string& path) {
+  if (isUrdfPath(path)) return readUrdf(path).description;
   return parseModel(yaml::readFile(path, "the model file"), path);
+}
+
+std::string writeModel(const Description& d) {
+  auto num = [](double x) {
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, r.ptr);
+  };
+  YAML::Emitter name;
+  name << d.name;  // quoted when it needs to be
+  std::ostringstream s;
+  s << "# A biped model file (docs/model.md), written by rcbf from " << d.source << ".\n"
+    << "name: " << name.c_str() << "\n"
+    << "gravity: " << num(d.gravity) << "\n"
+    << "links:\n";
+  for (const auto& [key, l] : {std::pair{"torso", &d.torso}, {"femur", &d.femur}, {"tibia", &d.tibia}})
+    s << "  " << key << ":\n    mass: " << num(l->mass) << "\n    length: " << num(l->length)
+      << "\n    inertia: " << num(l->inertia) << "\n    com: " << num(l->com) << "\n";
+  s << "actuators:\n  gear_ratio: " << num(d.actuators.gear_ratio) << "\n  rotor_inertia: "
+    << num(d.actuators.rotor_inertia) << "\n";
+  return s.str();
 }
 
 }  // namespace rcbf::walking
