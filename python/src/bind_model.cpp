@@ -4,6 +4,7 @@
 #include "rcbf/model/planar.hpp"
 #include "rcbf/walking/robot/biped.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
+#include "rcbf/walking/robot/urdf_file.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
@@ -84,7 +85,27 @@ void bindModel(py::module_& m) {
       .def("effective_load_position", &Options::loadPosition, py::arg("description"));
 
   m.def("default_model_path", &defaultModelPath);
-  m.def("load_model", &loadModel, py::arg("path"), "reads and validates a model file (ValueError on bad input)");
+  m.def("load_model", &loadModel, py::arg("path"),
+        "reads and validates a model file, YAML or URDF (a path ending in .urdf; ValueError on bad input)");
+  m.def("write_model", &writeModel, py::arg("description"), "the YAML model file of a description");
+
+  py::class_<UrdfJoint>(m, "UrdfJoint", "A URDF joint and its model coordinate: q = sign * q_urdf + offset (rad)")
+      .def_readonly("name", &UrdfJoint::name)
+      .def_readonly("coordinate", &UrdfJoint::coordinate)
+      .def_readonly("sign", &UrdfJoint::sign)
+      .def_readonly("offset", &UrdfJoint::offset)
+      .def_readonly("lower", &UrdfJoint::lower)
+      .def_readonly("upper", &UrdfJoint::upper);
+  py::class_<UrdfBiped>(m, "UrdfBiped", "A URDF biped: description, joints (hip_1, hip_2, knee_1, knee_2), links")
+      .def_readonly("description", &UrdfBiped::description)
+      .def_readonly("joints", &UrdfBiped::joints)
+      .def_readonly("links", &UrdfBiped::links)
+      .def_readonly("torso_offset", &UrdfBiped::torso_offset);
+  m.def("read_urdf", &readUrdf, py::arg("path"), "reads a URDF biped with its joint map (docs/model.md \"URDF\")");
+  m.def("parse_urdf", &parseUrdf, py::arg("xml"), py::arg("source") = "<string>");
+  m.def("model_from_urdf", [](const std::string& path) { return readUrdf(path).description; }, py::arg("path"),
+        "the Description of a URDF biped");
+  m.def("write_urdf", &writeUrdf, py::arg("description"), "the URDF of a description (zero joint offsets)");
   m.def("parse_model", &parseModel, py::arg("yaml_text"), py::arg("source") = "<string>");
   m.def("validate", &validate, py::arg("description"), py::arg("options"));
   m.def("loaded_torso", &loadedTorso, py::arg("description"), py::arg("options"));
