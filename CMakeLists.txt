@@ -49,7 +49,8 @@ add_custom_target(rcbf_git_describe
   COMMENT "git describe")
 add_library(rcbf_version STATIC ${RCBF_GIT_CPP})
 add_dependencies(rcbf_version rcbf_git_describe)
-target_include_directories(rcbf_version PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(rcbf_version PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
 
 # ALGLIB's CMake file defines variables only: one imported target for the table.
 add_library(ALGLIB::alglib INTERFACE IMPORTED)
@@ -90,6 +91,9 @@ endif()
 if(RCBF_BUILD_PYTHON AND EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# `cmake --install`: the layers as rcbf::NAME, the program and its data, the Python module (cmake/install.cmake).
+include(cmake/install.cmake)
 
 # What CMake declared for every target of the table, for scripts/check-layers (the CTest test check_layers).
 rcbf_write_declared(${CMAKE_BINARY_DIR}/layers-declared.txt)

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 namespace py = pybind11;
 
@@ -19,14 +20,22 @@ py::module_ submodule(py::module_& parent, const char* name, const char* doc) {
 }
 
 // The data folder: RCBF_DATA_DIR if set, else the source checkout the module was built in, found above the
-// module's own file (build/python/rcbf*.so -> the checkout); set_data_root() changes it.
+// module's own file (build/python/rcbf*.so -> the checkout), else the folder named in rcbf.data_dir beside it (an
+// install); set_data_root() changes it.
 void setDataRootFromModule() {
   const char* env = std::getenv("RCBF_DATA_DIR");
   if (env != nullptr && *env != '\0') return;  // rcbf::dataRoot() reads it
   Dl_info info;
   if (dladdr(reinterpret_cast<void*>(&setDataRootFromModule), &info) == 0 || info.dli_fname == nullptr) return;
-  if (const auto root = rcbf::findDataRoot(std::filesystem::path(info.dli_fname).parent_path()))
+  const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();
+  if (const auto root = rcbf::findDataRoot(dir)) {
     rcbf::setDataRoot(*root);
+    return;
+  }
+  // Installed into site-packages by `cmake --install` (cmake/install.cmake): rcbf.data_dir beside it names the data.
+  std::ifstream file(dir / "rcbf.data_dir");
+  std::string line;
+  if (std::getline(file, line) && std::filesystem::is_directory(line)) rcbf::setDataRoot(line);
 }
 
 }  // namespace

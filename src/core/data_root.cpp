@@ -53,8 +53,12 @@ std::optional<fs::path> findDataRoot(const fs::path& start) {
   std::error_code ec;
   fs::path p = fs::weakly_canonical(start, ec);
   if (ec) p = start;
+  auto holdsData = [](const fs::path& d) {
+    return isFile(d / "models" / "rabbit.yaml") && isFile(d / "config" / "experiment.yaml");
+  };
   while (true) {
-    if (isFile(p / "models" / "rabbit.yaml") && isFile(p / "config" / "experiment.yaml")) return p;
+    if (holdsData(p)) return p;
+    if (holdsData(p / "share" / "rcbf")) return p / "share" / "rcbf";  // an install: PREFIX/bin -> PREFIX/share/rcbf
     if (!p.has_parent_path() || p.parent_path() == p) return std::nullopt;
     p = p.parent_path();
   }

@@ -18,7 +18,8 @@ void setDataRoot(const std::filesystem::path& root);
 std::filesystem::path dataRoot();
 
 // The nearest folder at or above `start` that holds models/rabbit.yaml and config/experiment.yaml (the data
-// folder of a source checkout, found from a program or module built inside it), or nothing.
+// folder of a source checkout, found from a program or module built inside it), or whose share/rcbf does (an
+// install: PREFIX/bin/rcbf finds PREFIX/share/rcbf), or nothing.
 std::optional<std::filesystem::path> findDataRoot(const std::filesystem::path& start);
 
 // The data folder's file `relative` (e.g. "models/rabbit.yaml"), whether or not it exists.
