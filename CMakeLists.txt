@@ -37,6 +37,8 @@ find_package(mujoco REQUIRED)
 find_package(ALGLIB REQUIRED)
 # OpenMPI (Debian's libopenmpi-dev): `mpirun -np K rcbf campaign` (apps/rcbf/mpi_campaign.hpp, docs/cluster.md).
 find_package(MPI REQUIRED COMPONENTS CXX)
+# urdfdom (Debian's liburdfdom-dev, its config in lib/<arch>/urdfdom/cmake): the URDF model reader (docs/model.md).
+find_package(urdfdom REQUIRED CONFIG)
 
 # Version recorded in every result file: the project version (configure time) and the git revision (every build).
 configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/rcbf/version.hpp @ONLY)
@@ -47,7 +49,8 @@ add_custom_target(rcbf_git_describe
   COMMENT "git describe")
 add_library(rcbf_version STATIC ${RCBF_GIT_CPP})
 add_dependencies(rcbf_version rcbf_git_describe)
-target_include_directories(rcbf_version PUBLIC ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(rcbf_version PUBLIC $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:include>)
 
 # ALGLIB's CMake file defines variables only: one imported target for the table.
 add_library(ALGLIB::alglib INTERFACE IMPORTED)
@@ -88,6 +91,9 @@ endif()
 if(RCBF_BUILD_PYTHON AND EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
   add_subdirectory(python)
 endif()
+
+# `cmake --install`: the layers as rcbf::NAME, the program and its data, the Python module (cmake/install.cmake).
+include(cmake/install.cmake)
 
 # What CMake declared for every target of the table, for scripts/check-layers (the CTest test check_layers).
 rcbf_write_declared(${CMAKE_BINARY_DIR}/layers-declared.txt)
