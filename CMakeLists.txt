@@ -65,7 +65,7 @@ rcbf_add_layer_libraries()
 set_source_files_properties(src/qp/solver.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 # The whole library, for a program of your own.
 add_library(rcbf INTERFACE)
-target_link_libraries(rcbf INTERFACE rcbf_walking_experiment rcbf_examples)
+target_link_libraries(rcbf INTERFACE rcbf_walking_batch rcbf_walking_bounds rcbf_examples)
 
 # The command-line tool: every apps/rcbf/cmd_*.cpp registers its own subcommand.
 file(GLOB RCBF_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/rcbf/*.cpp)

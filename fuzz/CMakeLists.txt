@@ -5,10 +5,10 @@
 set(RCBF_FUZZ_TARGETS model gait config bounds runs resume qp)
 set(RCBF_FUZZ_LIBS_model rcbf_walking_robot)
 set(RCBF_FUZZ_LIBS_gait rcbf_walking_gait)
-set(RCBF_FUZZ_LIBS_config rcbf_walking_experiment)
-set(RCBF_FUZZ_LIBS_bounds rcbf_walking_experiment)
-set(RCBF_FUZZ_LIBS_runs rcbf_walking_experiment)
-set(RCBF_FUZZ_LIBS_resume rcbf_walking_experiment)
+set(RCBF_FUZZ_LIBS_config rcbf_walking_config)
+set(RCBF_FUZZ_LIBS_bounds rcbf_walking_config)
+set(RCBF_FUZZ_LIBS_runs rcbf_walking_batch)
+set(RCBF_FUZZ_LIBS_resume rcbf_walking_batch)
 set(RCBF_FUZZ_LIBS_qp rcbf_qp rcbf_core)  # rcbf_core: the data folder of fuzz_common.hpp
 
 if(RCBF_FUZZ)

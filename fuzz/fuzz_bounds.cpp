@@ -2,7 +2,7 @@
 // Oracle: refused with rcbf::InputError, or read; bounds that read survive their writer (boundsToYaml of the
 // re-read file is the same text), and boundsFor gives the robust controllers' bounds or refuses with InputError.
 #include "fuzz_common.hpp"
-#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/config/bounds_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace rcbf::walking;

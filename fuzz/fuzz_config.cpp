@@ -3,7 +3,7 @@
 // Oracle: refused with rcbf::InputError, or read and valid; a config that reads survives its writer (toYaml of
 // the re-read config is the same text) and has a JSON form (what campaign.json records).
 #include "fuzz_common.hpp"
-#include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/config/experiment_config.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -5,7 +5,7 @@
 // Oracle: refused with rcbf::InputError, or the resumed campaign is complete and its runs.csv holds exactly the
 // campaign's (run, controller) pairs, each once, each with its draw's seed, and reads back as the result's records.
 #include "fuzz_common.hpp"
-#include "rcbf/walking/experiment/campaign.hpp"
+#include "rcbf/walking/batch/campaign.hpp"
 
 #include <filesystem>
 #include <memory>

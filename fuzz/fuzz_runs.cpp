@@ -2,7 +2,7 @@
 // walking::parseRunLine a line). Oracle: refused with rcbf::InputError, or read; every record read survives the
 // writer: formatRunLine of the re-parsed line is the same text (runs.csv's 17 digits invert exactly, campaign.hpp).
 #include "fuzz_common.hpp"
-#include "rcbf/walking/experiment/campaign.hpp"
+#include "rcbf/walking/batch/campaign.hpp"
 
 #include <vector>
 

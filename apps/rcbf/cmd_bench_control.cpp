@@ -6,8 +6,9 @@
 #include "command.hpp"
 
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/bounds_rabbit.hpp"
-#include "rcbf/walking/experiment/walk_output.hpp"
+#include "rcbf/walking/bounds/bounds_estimate.hpp"
+#include "rcbf/walking/batch/walk_worker.hpp"
+#include "rcbf/walking/walk/walk_output.hpp"
 #include "rcbf/walking/stance/footstep_stance_barrier.hpp"
 #include "rcbf/walking/stance/rabbit_control_model.hpp"
 
@@ -40,13 +41,9 @@ double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, cons
     }
   };
   build(kNominalStone);
-  const rcbf::control::Dimensions dims = models[0]->dimensions();
-  rcbf::control::ControllerSettings s = controllerSettings(cfg, kind, dims.n_barriers);
-  models[0]->applyTorqueBounds(s);
-  const rcbf::control::UncertaintyBounds b =
-      isRobust(kind) ? boundsFor(loadBoundsFile(rcbf::resolveDataPath(cfg.bounds)), dims) : rcbf::control::UncertaintyBounds::zero(dims);
-  rcbf::control::Controller ctrl(dims, s, b);
-  rcbf::control::AffineTerms terms(dims);
+  const ControllerSpec& spec = walker.setup().controller(kind);
+  rcbf::control::Controller ctrl(spec.dims, spec.settings, spec.bounds);
+  rcbf::control::AffineTerms terms(spec.dims);
   std::vector<double> times;
   times.reserve(rec.trajectory.size());
   int step = -1;
@@ -83,7 +80,8 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
       if (args->runs < 1) throw rcbf::cli::InputError("--runs: expected >= 1, got " + std::to_string(args->runs));
       const ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
-      Walker walker(cfg);
+      const std::vector<ControllerKind> kinds{ControllerKind::Nominal, ControllerKind::Robust};
+      Walker walker(loadWalkSetup(cfg, kinds));
       WalkOptions o;
       o.controller = ControllerKind::Robust;
       o.load = 15.0;
@@ -108,17 +106,18 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
                    {"passes", passes}};
       // The same walk on the MuJoCo plant (docs/mujoco.md), best of the same number of passes: the real-time factor
       // of what was simulated (a walk that fails stops early; `steps` and `success` say how far it got).
-      o.plant = PlantKind::kMujoco;
-      WalkResult wm = walker.walk(o);
+      ExperimentConfig on_mujoco = cfg;
+      on_mujoco.plant.kind = PlantKind::Mujoco;
+      Walker mujoco(loadWalkSetup(on_mujoco, kinds));
+      WalkResult wm = mujoco.walk(o);
       for (int p = 1; p < passes; ++p) {
-        const WalkResult again = walker.walk(o);
+        const WalkResult again = mujoco.walk(o);
         if (again.wall_time < wm.wall_time) wm = again;
       }
       j["walk_mujoco"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},
                           {"steps", wm.landings.size()}, {"success", wm.success}, {"sim_time_s", wm.sim_time},
                           {"wall_time_s", wm.wall_time}, {"realtime_factor", wm.sim_time / wm.wall_time},
                           {"passes", passes}};
-      o.plant.reset();
       const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
       for (int jobs : {1, 2}) {
         std::filesystem::remove_all(dir);
@@ -128,9 +127,9 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
         cs.jobs = jobs;
         cs.out_dir = dir.string();
         cs.progress = false;
-        const CampaignResult r = runCampaign(cs, cfg, walkWorkers(cfg));
+        const CampaignResult r = runCampaign(cs, cfg, walkWorkers(cfg, cs.controllers));
         j["campaign"]["runs"] = args->runs;
-        j["campaign"]["controllers"] = cs.controllers;
+        j["campaign"]["controllers"] = names(cs.controllers);
         j["campaign"]["wall_time_s_j" + std::to_string(jobs)] = r.wall_time;
       }
       std::filesystem::remove_all(dir);

@@ -7,7 +7,7 @@
 
 #include "rcbf/reference/mujoco/rabbit.hpp"
 #include "rcbf/version.hpp"
-#include "rcbf/walking/experiment/mujoco_plant.hpp"
+#include "rcbf/walking/plant/mujoco_plant.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 

@@ -6,7 +6,7 @@
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/reference/alglib/qp.hpp"
 #include "rcbf/version.hpp"
-#include "rcbf/walking/experiment/walk.hpp"
+#include "rcbf/walking/walk/walk.hpp"
 
 #include <nlohmann/json.hpp>
 

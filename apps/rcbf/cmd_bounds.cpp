@@ -2,7 +2,7 @@
 #include "command.hpp"
 
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/bounds_rabbit.hpp"
+#include "rcbf/walking/bounds/bounds_estimate.hpp"
 
 #include <iostream>
 #include <stdexcept>

@@ -6,7 +6,9 @@
 #include "plots.hpp"
 
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/walk_output.hpp"
+#include "rcbf/walking/batch/walk_worker.hpp"
+#include "rcbf/walking/plant/plant_kind.hpp"
+#include "rcbf/walking/walk/walk_output.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -14,7 +16,7 @@
 RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::CampaignSettings s;
-    std::string controllers = rcbf::cli::joinComma(rcbf::walking::CampaignSettings().controllers);
+    std::string controllers = rcbf::walking::joinControllerList(rcbf::walking::CampaignSettings().controllers);
     std::string config;
     std::string plant;
     std::string shard;
@@ -69,26 +71,23 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
     if (merge->parsed()) return;  // `rcbf campaign merge`: its own callback set `run`
     run = [args] {
       using namespace rcbf::walking;
-      args->s.controllers.clear();
-      std::stringstream ss(args->controllers);
-      std::string c;
-      while (std::getline(ss, c, ',')) args->s.controllers.push_back(c);
+      args->s.controllers = parseControllerList(args->controllers, "--controllers");
       if (!args->shard.empty()) args->s.shard = parseShard(args->shard);
       rcbf::cli::MpiJob mpi;  // one rank without mpirun
       args->s.validate();
       ExperimentConfig cfg = loadExperimentConfig(
           args->config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : args->config);
-      if (!args->plant.empty()) cfg.plant.kind = rcbf::cli::plantKindArgument(args->plant);
+      if (!args->plant.empty()) cfg.plant.kind = plantKindFromString(args->plant, "--plant");
       if (mpi.rank() > 0) {  // a worker rank: runs what rank 0 hands out, writes nothing
-        rcbf::cli::mpiWorker(mpi, args->s.jobs, {walkWorkers(cfg)}, args->s.seed, {cfg});
+        rcbf::cli::mpiWorker(mpi, args->s.jobs, {walkWorkers(cfg, args->s.controllers)}, args->s.seed, {cfg});
         return rcbf::cli::kExitOk;
       }
       std::vector<int> ran_by_rank;
       const CampaignResult r = rcbf::cli::namingOutput("--out", args->s.out_dir, [&] {
         return mpi.size() > 1
-                   ? runCampaign(args->s, cfg, walkWorkers(cfg),
-                                 rcbf::cli::mpiCoordinator(mpi, args->s.jobs, {walkWorkers(cfg)}, ran_by_rank))
-                   : runCampaign(args->s, cfg, walkWorkers(cfg));
+                   ? runCampaign(args->s, cfg, walkWorkers(cfg, args->s.controllers),
+                                 rcbf::cli::mpiCoordinator(mpi, args->s.jobs, {walkWorkers(cfg, args->s.controllers)}, ran_by_rank))
+                   : runCampaign(args->s, cfg, walkWorkers(cfg, args->s.controllers));
       });
       for (const auto& [name, s] : r.controllers) {
         std::cout << name << ": " << s.successes << "/" << s.runs << " successes (" << 100.0 * s.success_rate

@@ -2,7 +2,7 @@
 // layer (point mass behind a wall, adaptive cruise control). Writes trajectory.csv and summary.json.
 #include "command.hpp"
 #include "rcbf/examples/control.hpp"
-#include "rcbf/walking/experiment/controller_kind.hpp"
+#include "rcbf/walking/walk/controller_kind.hpp"
 #include "rcbf/version.hpp"
 
 #include <nlohmann/json.hpp>

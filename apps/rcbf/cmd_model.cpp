@@ -2,8 +2,8 @@
 #include "command.hpp"
 
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/experiment_config.hpp"
-#include "rcbf/walking/experiment/mujoco_model.hpp"
+#include "rcbf/walking/config/experiment_config.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 

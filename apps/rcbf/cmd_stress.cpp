@@ -4,7 +4,7 @@
 #include "mpi_campaign.hpp"
 #include "plots.hpp"
 
-#include "rcbf/walking/experiment/stress.hpp"
+#include "rcbf/walking/batch/stress.hpp"
 
 #include <chrono>
 #include <iostream>
@@ -36,7 +36,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
     rcbf::walking::StressSettings s;
     std::string scenarios;
     std::string shard;
-    std::string controllers = rcbf::cli::joinComma(rcbf::walking::StressSettings().controllers);
+    std::string controllers = rcbf::walking::joinControllerList(rcbf::walking::StressSettings().controllers);
     bool no_plots = false;
   };
   struct MergeArgs {
@@ -88,13 +88,13 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
     if (merge->parsed()) return;  // `rcbf stress merge`: its own callback set `run`
     run = [args] {
       using namespace rcbf::walking;
-      args->s.controllers = split(args->controllers);
+      args->s.controllers = parseControllerList(args->controllers, "--controllers");
       args->s.scenarios = split(args->scenarios);
       if (!args->shard.empty()) args->s.shard = parseShard(args->shard);
       const auto t0 = std::chrono::steady_clock::now();
       rcbf::cli::MpiJob mpi;  // one rank without mpirun
       std::vector<ScenarioResult> scenarios = loadScenarios(args->s);
-      const std::vector<WorkerFactory> factories = scenarioWorkers(scenarios);
+      const std::vector<WorkerFactory> factories = scenarioWorkers(scenarios, args->s.controllers);
       if (mpi.rank() > 0) {  // a worker rank: runs what rank 0 hands out (of every scenario), writes nothing
         std::vector<ExperimentConfig> configs;
         for (const auto& r : scenarios) configs.push_back(r.config);

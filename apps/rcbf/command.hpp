@@ -4,7 +4,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include "rcbf/walking/experiment/mujoco_settings.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -28,13 +27,6 @@ inline std::string joinComma(const std::vector<std::string>& items) {
   std::string s;
   for (const auto& i : items) s += (s.empty() ? "" : ",") + i;
   return s;
-}
-
-// The value of a `--plant` flag: "rigid" or "mujoco"; InputError otherwise.
-inline walking::PlantKind plantKindArgument(const std::string& name) {
-  if (name == "rigid") return walking::PlantKind::kRigid;
-  if (name == "mujoco") return walking::PlantKind::kMujoco;
-  throw InputError("--plant: expected rigid or mujoco, got '" + name + "'");
 }
 
 // A subcommand adds itself to `app` and sets `run`, which returns the exit code.

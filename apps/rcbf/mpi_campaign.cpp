@@ -87,7 +87,7 @@ walking::CampaignExecutor mpiCoordinator(const MpiJob& job, int jobs,
       const std::string text = receive(st);
       if (st.MPI_TAG == kRequest) {
         const std::optional<walking::WorkItem> item = queue.next();
-        send(item ? std::to_string(item->campaign) + " " + std::to_string(item->draw.index) + " " + item->controller
+        send(item ? std::to_string(item->campaign) + " " + std::to_string(item->draw.index) + " " + walking::toString(item->controller)
                   : std::string(),
              st.MPI_SOURCE, kItem);
       } else if (st.MPI_TAG == kRecord) {
@@ -136,7 +136,7 @@ void mpiWorker(const MpiJob& job, int jobs, const std::vector<walking::WorkerFac
     item.campaign = campaign;
     item.draw = walking::drawRun(seed, std::stoi(text.substr(s1 + 1, s2 - s1 - 1)),
                                  configs[static_cast<std::size_t>(campaign)]);
-    item.controller = text.substr(s2 + 1);
+    item.controller = walking::controllerKindFromString(text.substr(s2 + 1));
     return item;
   };
   queue.deliver = [&](int campaign, const walking::RunRecord& r) {

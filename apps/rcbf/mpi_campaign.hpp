@@ -6,8 +6,8 @@
 // (campaign, run, controller) item per request, to ranks 1..K-1; each of those runs them on its own --jobs threads
 // and sends back every finished record as its runs.csv line (formatRunLine; parseRunLine inverts it exactly), so
 // the records equal those of `--jobs 1`. Without mpirun the program is one rank and MPI is never initialised.
-#include "rcbf/walking/experiment/campaign.hpp"
-#include "rcbf/walking/experiment/experiment_config.hpp"
+#include "rcbf/walking/batch/campaign.hpp"
+#include "rcbf/walking/config/experiment_config.hpp"
 
 #include <cstdint>
 #include <vector>

@@ -4,13 +4,14 @@
 // worker threads), except a WalkOptions.on_control_step callable, which takes the GIL back for each call.
 #include "bindings.hpp"
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/walking/experiment/bounds_rabbit.hpp"
-#include "rcbf/walking/experiment/campaign.hpp"
-#include "rcbf/walking/experiment/experiment_config.hpp"
-#include "rcbf/walking/experiment/terrain.hpp"
-#include "rcbf/walking/experiment/walk.hpp"
-#include "rcbf/walking/experiment/walk_monitor.hpp"
-#include "rcbf/walking/experiment/walk_output.hpp"
+#include "rcbf/walking/bounds/bounds_estimate.hpp"
+#include "rcbf/walking/batch/campaign.hpp"
+#include "rcbf/walking/config/experiment_config.hpp"
+#include "rcbf/walking/plant/terrain.hpp"
+#include "rcbf/walking/walk/walk.hpp"
+#include "rcbf/walking/walk/walk_monitor.hpp"
+#include "rcbf/walking/batch/walk_worker.hpp"
+#include "rcbf/walking/walk/walk_output.hpp"
 
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>

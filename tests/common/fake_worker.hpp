@@ -1,8 +1,8 @@
 #pragma once
 // A stand-in for a walk in campaign tests (header-only): the outcome is a fixed function of the draw, so the thread
-// or shard it runs on does not matter. Include after rcbf/walking/experiment/campaign.hpp.
-#include "rcbf/walking/experiment/campaign.hpp"
-#include "rcbf/walking/experiment/terrain.hpp"
+// or shard it runs on does not matter. Include after rcbf/walking/batch/campaign.hpp.
+#include "rcbf/walking/batch/campaign.hpp"
+#include "rcbf/walking/plant/terrain.hpp"
 
 #include <memory>
 #include <string>

@@ -1,5 +1,5 @@
 # The stepping-stone experiment of the paper (section V). Every key is optional (defaults in
-# include/rcbf/walking/experiment/experiment_config.hpp); meanings and choices: docs/experiment.md.
+# include/rcbf/walking/config/experiment_config.hpp); meanings and choices: docs/experiment.md.
 controller:             # shared by nominal (A), robust (B), clf and robust-clf
   eps: 0.1              # RES-CLF eps, eq. (9)
   p: 100                # CLF slack weight, eqs. (13, 18)

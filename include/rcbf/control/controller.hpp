@@ -23,7 +23,7 @@
 namespace rcbf::control {
 
 // The QP's form (what it robustifies). Its user-facing names are the experiment's controller kinds
-// (walking/experiment/controller_kind.hpp: nominal, robust-clf, robust; controlMode() maps them here).
+// (walking/walk/controller_kind.hpp: nominal, robust-clf, robust; controlMode() maps them here).
 enum class Mode { Nominal, RobustClf, Robust };
 
 struct ControllerSettings {

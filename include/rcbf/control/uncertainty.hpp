@@ -88,7 +88,7 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
 // the tightening of the robust row at its boundary, Delta_1 / (1 - Delta_2), over Delta_2 in [0, max_delta2],
 // with Delta_1 >= 0. A load that scales a contact force (N_t ~ (1 + load/m) N) becomes a Delta_2, not a Delta_1 of
 // the size of the force. The bound holds on the sampled (x, u) distribution, which is why the samples come from
-// closed-loop runs of the controllers that use it (walking/experiment/bounds_rabbit.hpp iterates: walks, fit, walks
+// closed-loop runs of the controllers that use it (walking/bounds/bounds_estimate.hpp iterates: walks, fit, walks
 // with the fitted bounds, re-fit).
 
 // A state and the input applied there.

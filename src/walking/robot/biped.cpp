@@ -12,6 +12,12 @@
 
 namespace rcbf::walking {
 
+void checkLoadMass(double mass, const std::string& field) {
+  if (!(mass >= 0.0 && mass <= kLoadMassMax))
+    throw rcbf::InputError(field + ": expected a value in [0, " + std::to_string(static_cast<int>(kLoadMassMax)) +
+                           "] kg, got " + std::to_string(mass));
+}
+
 using model::Base;
 using model::Link;
 using model::Planar;

@@ -1,6 +1,6 @@
 // The online load estimate of the adaptive controller (load_estimator.hpp): the regressor against an independent
 // evaluation (the loaded model's inverse dynamics), exact recovery from exact accelerations, the clamp. Its
-// convergence on a simulated walk: tests/walking/experiment/test_adaptive.cpp.
+// convergence on a simulated walk: tests/walking/walk/test_adaptive.cpp.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/walking/robot/load_estimator.hpp"

@@ -69,6 +69,11 @@ struct Options {
   double loadPosition(const Description& d) const { return load_position.value_or(d.torso.com); }
 };
 
+// The heaviest torso load any load option, range or grid accepts (kg): a limit of the tool, not of a robot.
+inline constexpr double kLoadMassMax = 100.0;
+// Throws rcbf::InputError("FIELD: expected a value in [0, 100] kg, got MASS") unless 0 <= mass <= kLoadMassMax.
+void checkLoadMass(double mass, const std::string& field);
+
 // Checks the options against the description; throws rcbf::InputError naming the option
 // (load mass < 0, load position outside [0, torso length], a link error outside (-1, 1) or a perturbed COM
 // outside its link).

@@ -1,0 +1,90 @@
+// The gait policies of the controller kinds.
+#include "rcbf/walking/walk/gait_policy.hpp"
+
+#include "rcbf/walking/gait/gait_library.hpp"
+#include "rcbf/walking/gait/virtual_constraints.hpp"
+#include "rcbf/walking/robot/load_estimator.hpp"
+
+namespace rcbf::walking {
+
+namespace {
+
+class LibraryGaits final : public GaitPolicy {
+ public:
+  explicit LibraryGaits(const GaitLibrary& library) : library_(library) {}
+  Gait stepGait(double, double distance, double& dtheta_plus) override { return library_.gaitFor(distance, dtheta_plus); }
+
+ private:
+  const GaitLibrary& library_;
+};
+
+class LoadEstimateGaits final : public GaitPolicy {
+ public:
+  LoadEstimateGaits(const WalkSetup& s, std::pair<double, double> true_load)
+      : s_(s), A_(s.config.adaptive), estimator_(s.description, s.config.rotor_inertia) {
+    std::tie(mass_, position_) = A_.oracle ? true_load : designLoad(s.config, s.description.torso.com);
+  }
+
+  Gait stepGait(double t, double distance, double& dtheta_plus) override {
+    distance_ = distance;
+    have_previous_ = false;  // no estimator interval across an impact
+    update(t);
+    return s_.grid->gaitFor(distance, mass_, position_, dtheta_plus);
+  }
+
+  std::optional<Gait> atSample(double t, const Vec10& x, const Vec4* held, int steps_done) override {
+    if (have_previous_ && t > t_previous_ && held) estimator_.addInterval(x_previous_, x, *held, t - t_previous_);
+    have_previous_ = true;
+    t_previous_ = t;
+    x_previous_ = x;
+    // Mid-step switch in the first step: the estimate's gait from the current phase on, started at the current
+    // state, replaces the design load's.
+    if (!A_.mid_step_switch || A_.oracle || switched_ || steps_done != 0 || t < A_.estimate_after) return std::nullopt;
+    switched_ = true;
+    update(t);
+    double dp = 0.0;
+    Gait g = s_.grid->gaitFor(distance_, mass_, position_, dp);
+    const double theta = phaseAngle(g.phase, x.head<5>());
+    if (!(theta > g.phase.theta_plus && theta < g.phase.theta_minus)) return std::nullopt;
+    g = restrictGait(g, theta);
+    if (!startGaitAt(g, x)) return std::nullopt;
+    return g;
+  }
+
+  std::unique_ptr<Rabbit> controllerModel() const override {
+    if (!A_.estimated_model) return nullptr;
+    return std::make_unique<Rabbit>(s_.description, Options{mass_, position_, s_.config.rotor_inertia});
+  }
+
+  std::vector<LoadChoice> loadChoices() const override { return choices_; }
+
+ private:
+  // The estimate from the samples so far (none yet, or the oracle: unchanged), recorded as a choice at t.
+  void update(double t) {
+    if (!A_.oracle && estimator_.samples() > 0) {
+      const LoadEstimate e = estimator_.estimate(A_.masses.front(), A_.masses.back());
+      mass_ = e.mass;
+      position_ = e.position;
+    }
+    choices_.push_back({t, mass_, position_, estimator_.samples()});
+  }
+
+  const WalkSetup& s_;
+  const AdaptiveSettings& A_;
+  LoadEstimator estimator_;
+  double mass_ = 0.0, position_ = 0.0, distance_ = 0.0;
+  bool have_previous_ = false, switched_ = false;
+  double t_previous_ = 0.0;
+  Vec10 x_previous_ = Vec10::Zero();
+  std::vector<LoadChoice> choices_;
+};
+
+}  // namespace
+
+std::unique_ptr<GaitPolicy> makeGaitPolicy(GaitPolicyKind kind, const WalkSetup& setup,
+                                           std::pair<double, double> true_load) {
+  if (kind == GaitPolicyKind::LoadEstimate) return std::make_unique<LoadEstimateGaits>(setup, true_load);
+  return std::make_unique<LibraryGaits>(setup.library);
+}
+
+}  // namespace rcbf::walking
