@@ -61,6 +61,27 @@ class CheckLayersFails(unittest.TestCase):
         self.append("include/rcbf/walking/robot/contact.hpp", '\n#include "rcbf/walking/gait/bezier.hpp"\n')
         self.expect_failure(r"contact\.hpp: includes rcbf/walking/gait/bezier\.hpp of walking_gait")
 
+    def test_an_include_into_each_walking_room_from_below_fails(self):
+        # The rooms of the walking experiment, each including a room above it: one finding each.
+        cases = [
+            ("src/walking/stance/footstep_barriers.cpp", "rcbf/walking/plant/terrain.hpp", "walking_plant",
+             "walking_stance"),
+            ("src/walking/plant/terrain.cpp", "rcbf/walking/config/experiment_config.hpp", "walking_config",
+             "walking_plant"),
+            ("src/walking/config/uncertainty_set.cpp", "rcbf/walking/walk/walk.hpp", "walking_walk", "walking_config"),
+            ("src/walking/walk/walk_monitor.cpp", "rcbf/walking/bounds/bounds_estimate.hpp", "walking_bounds",
+             "walking_walk"),
+            ("src/walking/bounds/bounds_coverage.cpp", "rcbf/walking/batch/campaign.hpp", "walking_batch",
+             "walking_bounds"),
+        ]
+        for path, header, room, user in cases:
+            with self.subTest(room=room):
+                self.tearDown()
+                self.setUp()
+                self.append(path, f'\n#include "{header}"\n')
+                self.expect_failure(re.escape(f"{os.path.basename(path)}: includes {header} of {room}, which {user} "
+                                              "may not include"))
+
     def test_a_test_program_including_a_layer_it_does_not_link_fails(self):
         self.append("tests/qp/test_qp_warm.cpp", '\n#include "rcbf/reference/mujoco/rabbit.hpp"\n')
         self.expect_failure(r"test_qp_warm\.cpp: includes rcbf/reference/mujoco/rabbit\.hpp of reference_mujoco, "

@@ -1,5 +1,6 @@
 // The MuJoCo plant's MJCF (mujoco_model.hpp): it loads, carries the settings, and its dynamics and geometry are
 // our model's (mass matrix and bias against walking::makeBiped, foot sites against our kinematics).
+#include "../../common/data_root.hpp"
 #include "rcbf/model/planar.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/plant/mujoco_model.hpp"
