@@ -135,10 +135,10 @@ class CheckLayersFails(unittest.TestCase):
         self.assertEqual(rc, 0, out)
         # test_qp linking the walking layer through a hand-written target_link_libraries
         text = open(declared).read()
-        text = re.sub(r"^test_qp: (.*)$", r"test_qp: \1 rcbf_walking_experiment", text, flags=re.M)
+        text = re.sub(r"^test_qp: (.*)$", r"test_qp: \1 rcbf_walking_batch", text, flags=re.M)
         with open(declared, "w") as f:
             f.write(text)
-        self.expect_failure(r"test_qp links rcbf_walking_experiment, which the table does not list", "--declared",
+        self.expect_failure(r"test_qp links rcbf_walking_batch, which the table does not list", "--declared",
                             declared)
 
     def test_a_row_left_out_by_the_configuration_passes_and_a_missing_one_fails(self):
