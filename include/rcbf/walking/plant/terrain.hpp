@@ -30,6 +30,7 @@ void validate(const TerrainSettings& settings);
 struct Stone {
   double center = 0.0;  // m, world x
   double width = 0.0;   // m
+  double top = 0.0;     // m, world z of the top surface (vertical faces down to the floor); 0 on flat terrain
   double lo() const { return center - 0.5 * width; }
   double hi() const { return center + 0.5 * width; }
   bool contains(double x) const { return x >= lo() && x <= hi(); }

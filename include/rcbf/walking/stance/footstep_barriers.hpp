@@ -41,6 +41,11 @@ namespace rcbf::walking {
 struct FootstepWindow {
   double l_min = 0.0;
   double l_max = 0.0;
+  // m, the target stone's top above the stance stone's top (0 on flat ground; > 0 a step up).
+  double height = 0.0;
+  // m, where the stance stone's top ends in front of the stance foot (its front edge, the corner a step down must
+  // clear); infinite on flat ground, where no corner stands between the feet.
+  double stance_front = 1e300;
 };
 
 // Shape of the three barrier circles O1, O2, O3.
