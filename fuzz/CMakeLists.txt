@@ -2,8 +2,9 @@
 # LLVMFuzzerTestOneInput. With RCBF_FUZZ (clang, `make fuzz`): the libFuzzer program fuzz_NAME. Otherwise (the
 # normal build, any compiler): fuzz_replay_NAME, the same target with a plain main (replay_main.cpp) that feeds it
 # every file of corpus/NAME, and the CTest test fuzz_corpus_NAME that runs it.
-set(RCBF_FUZZ_TARGETS model gait config bounds runs resume qp)
+set(RCBF_FUZZ_TARGETS model urdf gait config bounds runs resume qp)
 set(RCBF_FUZZ_LIBS_model rcbf_walking_robot)
+set(RCBF_FUZZ_LIBS_urdf rcbf_walking_robot)
 set(RCBF_FUZZ_LIBS_gait rcbf_walking_gait)
 set(RCBF_FUZZ_LIBS_config rcbf_walking_config)
 set(RCBF_FUZZ_LIBS_bounds rcbf_walking_config)

@@ -103,7 +103,7 @@ RobotPlan planRobot(const Description& d, const RobotInitSettings& settings) {
   p.terrain_min = roundTo(0.35 * s, 0.005);
   p.terrain_max = roundTo(0.55 * s, 0.005);
   p.load_max = settings.load_max.value_or(roundTo(15.0 * p.mass_scale, 0.1));
-  p.load_min = std::min(roundTo(5.0 * p.mass_scale, 0.1), p.load_max / 3.0);
+  p.load_min = roundTo(std::min(5.0 * p.mass_scale, p.load_max / 3.0), 0.1);
   p.barrier_R1 = roundTo(0.5 * s, 0.005);
   p.hip_height_min = std::min(0.5, roundTo(0.5 * s, 0.005));
 
