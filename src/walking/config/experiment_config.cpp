@@ -139,6 +139,8 @@ void ExperimentConfig::validate() const {
   check(control_period > 0 && control_period <= 0.01, s, "simulation.control_period", "a value in (0, 0.01] s",
         control_period);
   if (gaits.files.empty()) throw rcbf::InputError(s + ": gaits: expected at least one gait file");
+  check(height_gaits.min <= height_gaits.max && height_gaits.min >= -1.0 && height_gaits.max <= 1.0, s,
+        "height_gaits.max", "a value in [height_gaits.min, 1] m", height_gaits.max);
   check(adaptive.estimate_after > 0 && adaptive.estimate_after <= 1.0, s, "adaptive.estimate_after",
         "a value in (0, 1] s", adaptive.estimate_after);
   for (std::size_t i = 0; i < adaptive.masses.size(); ++i)
@@ -316,7 +318,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   }
   const Reader r{source};
   r.keys(root, "", {"controller", "barriers", "terrain", "load", "uncertainty", "model", "rotor_inertia", "bounds",
-                    "gaits", "adaptive", "failure", "simulation", "plant"});
+                    "gaits", "height_gaits", "adaptive", "failure", "simulation", "plant"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction",
@@ -372,6 +374,13 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
     } else {
       r.fail("gaits", "expected a gait file path or a list of them");
     }
+  }
+  if (const auto n = root["height_gaits"]) {
+    if (!n.IsMap()) r.fail("height_gaits", "expected {folder: DIR, min: M, max: M}");
+    r.keys(n, "height_gaits", {"folder", "min", "max"});
+    r.text(n, "height_gaits", "folder", cfg.height_gaits.folder);
+    r.number(n, "height_gaits", "min", cfg.height_gaits.min);
+    r.number(n, "height_gaits", "max", cfg.height_gaits.max);
   }
   if (const auto n = root["adaptive"]) {
     r.keys(n, "adaptive", {"grid", "masses", "positions", "estimate_after", "mid_step_switch", "estimated_model",
@@ -472,6 +481,10 @@ std::string toYaml(const ExperimentConfig& c) {
   e << YAML::Key << "gaits" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : c.gaits.files) e << g;
   e << YAML::EndSeq;
+  if (!c.height_gaits.folder.empty())
+    e << YAML::Key << "height_gaits" << YAML::Value << YAML::BeginMap << YAML::Key << "folder" << YAML::Value
+      << c.height_gaits.folder << YAML::Key << "min" << YAML::Value << c.height_gaits.min << YAML::Key << "max"
+      << YAML::Value << c.height_gaits.max << YAML::EndMap;
   e << YAML::Key << "adaptive" << YAML::Value << YAML::BeginMap << YAML::Key << "grid" << YAML::Value
     << c.adaptive.grid << YAML::Key << "masses" << YAML::Value << YAML::Flow << c.adaptive.masses << YAML::Key
     << "positions" << YAML::Value << YAML::Flow << c.adaptive.positions << YAML::Key << "estimate_after"
@@ -531,6 +544,9 @@ std::string toJson(const ExperimentConfig& c) {
   j["model"] = c.model;
   j["bounds"] = c.bounds;
   j["gaits"] = c.gaits.files;
+  // Only when set, so that the records of configs without it stay as they were.
+  if (!c.height_gaits.folder.empty())
+    j["height_gaits"] = {{"folder", c.height_gaits.folder}, {"min", c.height_gaits.min}, {"max", c.height_gaits.max}};
   j["adaptive"] = {{"grid", c.adaptive.grid},
                    {"masses", c.adaptive.masses},
                    {"positions", c.adaptive.positions},

@@ -27,7 +27,9 @@ PositionBarrier circleBarrier(const Eigen::Vector2d& r, const Eigen::Vector2d& c
 FootstepWindow barrierWindow(const FootstepWindow& stone, const FootstepBarrierShape& shape) {
   if (!(shape.inset >= 0.0)) throw std::invalid_argument("footstep barriers: inset must be >= 0, got " + std::to_string(shape.inset));
   if (!(shape.R1 > 0.0)) throw std::invalid_argument("footstep barriers: R1 must be > 0, got " + std::to_string(shape.R1));
-  FootstepWindow w{stone.l_min + shape.inset, stone.l_max - shape.inset};
+  FootstepWindow w = stone;
+  w.l_min = stone.l_min + shape.inset;
+  w.l_max = stone.l_max - shape.inset;
   if (!(w.l_max > w.l_min))
     throw std::invalid_argument("footstep barriers: window [" + std::to_string(stone.l_min) + ", " +
                                 std::to_string(stone.l_max) + "] is empty after inset " + std::to_string(shape.inset));
@@ -43,13 +45,13 @@ Circle footstepCircle2(const FootstepWindow& window, const FootstepBarrierShape&
   const double cs = std::cos(shape.angle2);
   const double d = shape.clearance * cs / (1.0 - cs);
   Circle c;
-  c.center = Eigen::Vector2d(window.l_min - d * std::tan(shape.angle2), -d);
+  c.center = Eigen::Vector2d(window.l_min - d * std::tan(shape.angle2), window.height - d);
   c.radius = d / cs;
   return c;
 }
 
 PositionBarrier footstepG1(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
-  return circleBarrier(r, Eigen::Vector2d(-shape.R1, 0.0), shape.R1 + window.l_max, -1.0);
+  return circleBarrier(r, Eigen::Vector2d(-shape.R1, window.height), shape.R1 + window.l_max, -1.0);
 }
 
 PositionBarrier footstepG2(const FootstepWindow& window, const FootstepBarrierShape& shape, const Eigen::Vector2d& r) {
@@ -57,9 +59,31 @@ PositionBarrier footstepG2(const FootstepWindow& window, const FootstepBarrierSh
   return circleBarrier(r, c.center, c.radius, 1.0);
 }
 
+bool hasHeights(const FootstepWindow& window) { return window.stance_front < 1e299; }
+
+double footstepCorner(const FootstepWindow& window) {
+  return hasHeights(window) && window.height < 0.0 ? window.stance_front : 0.0;
+}
+
 Circle footstepCircle3(const FootstepWindow& window, const FootstepBarrierShape& shape) {
-  const double a = 0.5 * footstepCircle2(window, shape).center.x();
   const double c = shape.clearance;
+  if (hasHeights(window)) {
+    // The arc of sagitta c from p = (p0, 0) to q = (x_c2, dh): radius (a^2 + c^2) / (2 c) for the half chord a,
+    // centre on the chord's bisector, below the chord.
+    const Eigen::Vector2d p(footstepCorner(window), 0.0);
+    const Eigen::Vector2d q(footstepCircle2(window, shape).center.x(), window.height);
+    const double a = 0.5 * (q - p).norm();
+    if (!(q.x() - p.x() > 2.0 * c))
+      throw std::invalid_argument("footstep barriers: circle O3 needs the target's near edge more than 2 clearance "
+                                  "beyond the stance stone's corner; got " + std::to_string(q.x() - p.x()) + " m");
+    const Eigen::Vector2d u = (q - p) / (2.0 * a);     // along the chord
+    const Eigen::Vector2d down(u.y(), -u.x());          // its normal away from the apex (x forward: z < 0 side)
+    Circle o;
+    o.radius = (a * a + c * c) / (2.0 * c);
+    o.center = 0.5 * (p + q) + (o.radius - c) * down;
+    return o;
+  }
+  const double a = 0.5 * footstepCircle2(window, shape).center.x();
   if (!(a > c))
     throw std::invalid_argument("footstep barriers: circle O3 needs l_min - clearance-dependent offset > 2 clearance; "
                                 "got l_min " + std::to_string(window.l_min) + ", clearance " + std::to_string(c));
@@ -74,11 +98,20 @@ PositionBarrier footstepG3(const FootstepWindow& window, const FootstepBarrierSh
   const Circle c = footstepCircle3(window, shape);
   PositionBarrier b = circleBarrier(r, c.center, c.radius, 1.0);
   // The exit line l_f - x_c2 (x_c2 = 2 a3: O3's right crossing), where it is the larger (header comment).
-  const double line = r.x() - 2.0 * c.center.x();
+  const double exit = hasHeights(window) ? footstepCircle2(window, shape).center.x() : 2.0 * c.center.x();
+  const double line = r.x() - exit;
   if (shape.exit_line && line > b.g) {
     b.g = line;
     b.dg = Eigen::Vector2d(1.0, 0.0);
     b.d2g.setZero();
+  }
+  if (hasHeights(window)) {
+    const double behind = footstepCorner(window) - r.x();
+    if (behind > b.g) {
+      b.g = behind;
+      b.dg = Eigen::Vector2d(-1.0, 0.0);
+      b.d2g.setZero();
+    }
   }
   return b;
 }

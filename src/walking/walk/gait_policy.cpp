@@ -11,11 +11,14 @@ namespace {
 
 class LibraryGaits final : public GaitPolicy {
  public:
-  explicit LibraryGaits(const GaitLibrary& library) : library_(library) {}
-  Gait stepGait(double, double distance, double& dtheta_plus) override { return library_.gaitFor(distance, dtheta_plus); }
+  explicit LibraryGaits(const WalkSetup& s) : s_(s) {}
+  Gait stepGait(double, double distance, const FootstepWindow& window, double& dtheta_plus) override {
+    if (s_.heights && hasHeights(window)) return s_.heights->gaitFor(distance, window.height, dtheta_plus);
+    return s_.library.gaitFor(distance, dtheta_plus);
+  }
 
  private:
-  const GaitLibrary& library_;
+  const WalkSetup& s_;
 };
 
 class LoadEstimateGaits final : public GaitPolicy {
@@ -25,7 +28,7 @@ class LoadEstimateGaits final : public GaitPolicy {
     std::tie(mass_, position_) = A_.oracle ? true_load : designLoad(s.config, s.description.torso.com);
   }
 
-  Gait stepGait(double t, double distance, double& dtheta_plus) override {
+  Gait stepGait(double t, double distance, const FootstepWindow&, double& dtheta_plus) override {
     distance_ = distance;
     have_previous_ = false;  // no estimator interval across an impact
     update(t);
@@ -84,7 +87,7 @@ class LoadEstimateGaits final : public GaitPolicy {
 std::unique_ptr<GaitPolicy> makeGaitPolicy(GaitPolicyKind kind, const WalkSetup& setup,
                                            std::pair<double, double> true_load) {
   if (kind == GaitPolicyKind::LoadEstimate) return std::make_unique<LoadEstimateGaits>(setup, true_load);
-  return std::make_unique<LibraryGaits>(setup.library);
+  return std::make_unique<LibraryGaits>(setup);
 }
 
 }  // namespace rcbf::walking

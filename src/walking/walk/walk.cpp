@@ -148,9 +148,10 @@ void Walk::beginStep(const Vec10* x_plus) {
   const double distance = res_.terrain.stones[static_cast<std::size_t>(target)].center - monitor_.stanceX();
   gait_ = s_.library.closest(distance);
   res_.gait_per_step.push_back(gait_);
+  const FootstepWindow window = stepWindow(res_.terrain, target, monitor_.stanceX());
   step_barrier_ = std::make_shared<const FootstepStanceBarrier>(s_.config.barriers, s_.config.controller.gamma_b,
-                                                                stepWindow(res_.terrain, target, monitor_.stanceX()));
-  Gait g = policy_->stepGait(now_, distance, dtheta_plus_);
+                                                                window);
+  Gait g = policy_->stepGait(now_, distance, window, dtheta_plus_);
   if (x_plus && s_.config.controller.post_impact_correction) startGaitAt(g, *x_plus);
   res_.step_gaits.push_back(g);
   useGait(g);

@@ -84,11 +84,18 @@ std::string barrierCirclesJson(const WalkResult& r, const ExperimentConfig& conf
                    {"l_min", w.l_min},
                    {"l_max", w.l_max},
                    {"circles",
-                    {circleJson("O1", Eigen::Vector2d(-shape.R1, 0.0), shape.R1 + w.l_max, "inside"),
+                    {circleJson("O1", Eigen::Vector2d(-shape.R1, w.height), shape.R1 + w.l_max, "inside"),
                      circleJson("O2", o2.center, o2.radius, "outside"),
                      circleJson("O3", o3.center, o3.radius, "outside")}},
                    // g3's exit line (barriers.exit_line): g3 = max(O3's value, l_f - exit_line); null without it.
                    {"exit_line", shape.exit_line ? nlohmann::json(2.0 * o3.center.x()) : nlohmann::json(nullptr)}});
+    // Stones at different heights: the target's top above the stance top and g3's "behind the corner" line
+    // (g3 = max(..., corner - l_f)).
+    if (hasHeights(w)) {
+      out.back()["height"] = w.height;
+      out.back()["corner"] = footstepCorner(w);
+      if (shape.exit_line) out.back()["exit_line"] = o2.center.x();
+    }
   }
   return out.dump();
 }

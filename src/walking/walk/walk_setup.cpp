@@ -78,6 +78,9 @@ std::shared_ptr<const WalkSetup> loadWalkSetup(const ExperimentConfig& cfg, cons
   std::vector<GaitFile> gaits;
   for (const auto& f : cfg.gaits.files) gaits.push_back(loadGait(rcbf::resolveDataPath(f)));
   w->library = GaitLibrary(std::move(gaits));
+  if (!cfg.height_gaits.folder.empty())
+    w->heights = StepHeightLibrary::load(rcbf::resolveDataPath(cfg.height_gaits.folder), cfg.height_gaits.min,
+                                         cfg.height_gaits.max);
   for (ControllerKind k : kinds) {
     if (isRobust(k) && !w->bounds) w->bounds = loadBoundsFile(rcbf::resolveDataPath(cfg.bounds));
     if (gaitPolicy(k) == GaitPolicyKind::LoadEstimate && !w->grid)

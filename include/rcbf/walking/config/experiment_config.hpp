@@ -57,7 +57,16 @@ struct GaitChoice {
                                  "gaits/library/rabbit_0.60.yaml"};  // resolved by rcbf::resolveDataPath
 };
 
-// The adaptive controller (issue 15; docs/experiment.md): the robust CBF-CLF-QP of the paper, plus an online
+// Gaits for stones at different heights (docs/gait.md "Stepping stones at different heights"): a library over step
+// length x step height (gait_library.hpp StepHeightLibrary), its gaits with step heights in [min, max] (a hole-free
+// band of the folder's grid). On a terrain with heights each step tracks its blend for the previewed stone's
+// distance and height; empty folder: the step-length library alone (the ablation "height axis off").
+struct HeightGaits {
+  std::string folder;  // e.g. gaits/heights; resolved by rcbf::resolveDataPath
+  double min = -0.20, max = 0.20;  // m
+};
+
+// The adaptive controller (docs/experiment.md): the robust CBF-CLF-QP of the paper, plus an online
 // least-squares estimate of the torso load (load_estimator.hpp) that picks each step's gait from a grid of gait
 // libraries designed for loads (gait_library.hpp GaitGrid). Before the first estimate it tracks the gaits of the
 // design load (the centre of the declared load set).
@@ -99,6 +108,7 @@ struct ExperimentConfig {
   std::string model = "models/rabbit.yaml";
   std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers
   GaitChoice gaits;
+  HeightGaits height_gaits;         // `height_gaits:` (none by default)
   AdaptiveSettings adaptive;
   FailureCriteria failure;
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)

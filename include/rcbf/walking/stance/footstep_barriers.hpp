@@ -32,6 +32,16 @@
 // where l_f >= x_c2, so the forbidden ground (0, x_c2) is unchanged; once the foot is past x_c2 and low, the line
 // (h = gamma_b (l_f - x_c2) + l_f': 22-24 at the last sample before each touch-down of the 15 kg seed-3 walk)
 // replaces the shallow circle. Measured: docs/results.md.
+// Stones at different heights (window.height = dh, the target top above the stance top; window.stance_front finite):
+// the landing is at (l, dh), so O1 is centred at (-R1, dh) (its wall meets the target's top at l_max) and O2 is
+// raised by dh (it passes through (l_min, dh), its apex `clearance` above the target's top). O3 becomes the arc of
+// sagitta `clearance` from the corner the swing foot must pass, p = (p0, 0), to O2's centre abscissa at the target
+// height, q = (x_c2, dh): p0 = 0 (the stance foot; a step up: the arc rises to the target's near corner, so the foot
+// cannot stub the higher stone's face) or, stepping down, p0 = stance_front (the stance stone's front edge: the foot
+// cannot scuff it before it descends); the safe set is "outside O3, or behind p0, or past x_c2":
+//   g3(r) = max( || r - c3 || - rho3,  p0 - l_f,  l_f - x_c2 ).
+// "Behind p0" lets the trailing foot start below the arc (it lifts off a lower stone); on flat ground (stance_front
+// infinite) every formula above is the flat one, operation for operation.
 // Each g has relative degree two; the barrier used by the QP is h = gamma_b g + g_dot (eq. 20).
 #include <Eigen/Dense>
 
@@ -92,6 +102,10 @@ PositionBarrier footstepG3(const FootstepWindow& window, const FootstepBarrierSh
 
 // Circle O3 of a window.
 Circle footstepCircle3(const FootstepWindow& window, const FootstepBarrierShape& shape);
+// The window is on a terrain with heights (stance_front finite).
+bool hasHeights(const FootstepWindow& window);
+// O3's corner p0 (m, relative to the stance foot): the stance stone's front edge for a step down, else 0.
+double footstepCorner(const FootstepWindow& window);
 
 // Swing foot kinematics and the pinned stance dynamics at one state, for n joints and m inputs:
 // r, r_dot = J dq, J (2 x n), Jdot_dq = J'(q,dq) dq, and ddq = Dinv_B u - Dinv_H (D ddq + H = B u).

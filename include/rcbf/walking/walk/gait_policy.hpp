@@ -9,6 +9,7 @@
 // One policy per walk (it keeps the estimator's state).
 #include "rcbf/walking/gait/gait.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
+#include "rcbf/walking/stance/footstep_barriers.hpp"
 #include "rcbf/walking/walk/walk_setup.hpp"
 
 #include <memory>
@@ -27,9 +28,11 @@ struct LoadChoice {
 class GaitPolicy {
  public:
   virtual ~GaitPolicy() = default;
-  // The gait of a step that starts at time t towards a stone `distance` ahead (m): a blend of designed gaits (not
-  // yet started at the post-impact state) and its post-impact phase velocity.
-  virtual Gait stepGait(double t, double distance, double& dtheta_plus) = 0;
+  // The gait of a step that starts at time t towards a stone `distance` ahead (m, to its centre) whose top is
+  // `window.height` above the stance stone's (footstep_barriers.hpp; 0 on flat ground): a blend of designed gaits
+  // (not yet started at the post-impact state) and its post-impact phase velocity. On a terrain with heights
+  // (hasHeights(window)) and with the setup's height library, the library's blend for (distance, height).
+  virtual Gait stepGait(double t, double distance, const FootstepWindow& window, double& dtheta_plus) = 0;
   // At the sample (t, x) of step `steps_done`, before the controller runs, with the torque held since the previous
   // sample of the same step (null at the first sample of a step): a gait to track from x on (started at x, y = y' =
   // 0), or none.

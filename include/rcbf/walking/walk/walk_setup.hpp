@@ -41,6 +41,7 @@ struct WalkSetup {
   Description description;
   Rabbit nominal;  // the controllers' model: no load
   GaitLibrary library;
+  std::optional<StepHeightLibrary> heights;  // config.height_gaits, when it names a folder
   std::optional<GaitGrid> grid;      // when a kind uses GaitPolicyKind::LoadEstimate
   std::optional<BoundsFile> bounds;  // when a kind is robust
   std::map<ControllerKind, ControllerSpec> controllers;
