@@ -41,7 +41,11 @@
 // cannot scuff it before it descends); the safe set is "outside O3, or behind p0, or past x_c2":
 //   g3(r) = max( || r - c3 || - rho3,  p0 - l_f,  l_f - x_c2 ).
 // "Behind p0" lets the trailing foot start below the arc (it lifts off a lower stone); on flat ground (stance_front
-// infinite) every formula above is the flat one, operation for operation.
+// infinite) every formula above is the flat one, operation for operation. Stepping up, the target's near face is
+// reached only under the ramp O3 or through O2 (the pocket of the safe set below O2, right of x_c2, has no other way
+// in), so the barriers keep a foot that starts on the walk's side off it. The stance stone's back corner (the
+// trailing foot of a step up onto it) has no barrier row: the gaits clear it by design (docs/gait.md), the plant
+// detects a stub.
 // Each g has relative degree two; the barrier used by the QP is h = gamma_b g + g_dot (eq. 20).
 #include <Eigen/Dense>
 
