@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <optional>
 #include <set>
@@ -109,13 +110,14 @@ void ExperimentConfig::validate() const {
   }
   check(load_min >= 0, s, "load.min", ">= 0 kg", load_min);
   check(load_max >= load_min && load_max <= kLoadMassMax, s, "load.max", "a value in [load.min, 100] kg", load_max);
-  if (load_position) check(*load_position >= 0 && *load_position <= 0.63, s, "load.position",
-                           "a value in [0, 0.63] m (along the torso from the hip)", *load_position);
+  // The upper limits of the positions are the torso's length: validateFor (the model file's).
+  if (load_position) check(*load_position >= 0, s, "load.position", "a value >= 0 m (along the torso from the hip)",
+                           *load_position);
   if (load_position_max) {
     if (!load_position)
       throw rcbf::InputError(s + ": uncertainty.load_position.min: expected a value with max");
-    check(*load_position_max >= *load_position && *load_position_max <= 0.63, s, "uncertainty.load_position.max",
-          "a value in [min, 0.63] m", *load_position_max);
+    check(*load_position_max >= *load_position, s, "uncertainty.load_position.max", "a value >= min m",
+          *load_position_max);
   }
   check(link_errors.mass >= 0 && link_errors.mass <= 0.5, s, "uncertainty.links.mass",
         "a relative error in [0, 0.5]", link_errors.mass);
@@ -147,9 +149,9 @@ void ExperimentConfig::validate() const {
     check(adaptive.masses[i] >= 0 && adaptive.masses[i] <= kLoadMassMax && (i == 0 || adaptive.masses[i] > adaptive.masses[i - 1]),
           s, "adaptive.masses", "increasing values in [0, 100] kg", adaptive.masses[i]);
   for (std::size_t i = 0; i < adaptive.positions.size(); ++i)
-    check(adaptive.positions[i] >= 0 && adaptive.positions[i] <= 0.63 &&
+    check(adaptive.positions[i] >= 0 &&
               (i == 0 || adaptive.positions[i] > adaptive.positions[i - 1]),
-          s, "adaptive.positions", "increasing values in [0, 0.63] m", adaptive.positions[i]);
+          s, "adaptive.positions", "increasing values >= 0 m", adaptive.positions[i]);
   if (adaptive.masses.empty() || adaptive.positions.empty())
     throw rcbf::InputError(s + ": adaptive.masses, adaptive.positions: expected at least one value each");
   if (model.empty()) throw rcbf::InputError(s + ": model: expected a model file path");
@@ -276,7 +278,8 @@ void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& 
       cfg.load_position_max.reset();
     } else {
       double lo = 0, hi = 0;
-      range(r, n, u, "load_position", 0.0, 0.63, "m (along the torso from the hip)", lo, hi);
+      range(r, n, u, "load_position", 0.0, std::numeric_limits<double>::infinity(), "m (along the torso from the hip)",
+            lo, hi);
       cfg.load_position = lo;
       if (hi > lo)
         cfg.load_position_max = hi;
@@ -409,7 +412,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
       r.number(d, "adaptive.design_load", "mass", m);
       r.number(d, "adaptive.design_load", "position", pos);
       check(m >= 0 && m <= kLoadMassMax, source, "adaptive.design_load.mass", "a value in [0, 100] kg", m);
-      check(pos >= 0 && pos <= 0.63, source, "adaptive.design_load.position", "a value in [0, 0.63] m", pos);
+      check(pos >= 0, source, "adaptive.design_load.position", "a value >= 0 m", pos);
       a.design_load = std::make_pair(m, pos);
     }
   }
@@ -569,6 +572,18 @@ std::string toJson(const ExperimentConfig& c) {
   // command with nlohmann's type_error 316 (exit 3; found by fuzz_config: corpus/config/crash-non-utf8-bounds).
   // Valid UTF-8, all the shipped files, is written as before.
   return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+void ExperimentConfig::validateFor(const Description& model) const {
+  const double L = model.torso.length;
+  std::ostringstream range;
+  range << "a value in [0, " << L << "] m (along the torso of " << this->model << " from the hip)";
+  const std::string& s = source;
+  if (load_position) check(*load_position <= L, s, "load.position", range.str(), *load_position);
+  if (load_position_max) check(*load_position_max <= L, s, "uncertainty.load_position.max", range.str(), *load_position_max);
+  for (double p : adaptive.positions) check(p <= L, s, "adaptive.positions", range.str(), p);
+  if (adaptive.design_load) check(adaptive.design_load->second <= L, s, "adaptive.design_load.position", range.str(),
+                                  adaptive.design_load->second);
 }
 
 std::pair<double, double> designLoad(const ExperimentConfig& c, double torso_com) {

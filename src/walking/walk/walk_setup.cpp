@@ -36,6 +36,7 @@ RabbitControlSettings rabbitControlSettings(const ExperimentConfig& cfg) {
 WalkSetup::WalkSetup(const ExperimentConfig& cfg, Description d)
     : config(cfg), description(std::move(d)), nominal(description, Options{0.0, cfg.load_position, cfg.rotor_inertia}) {
   config.validate();
+  config.validateFor(description);
 }
 
 const ControllerSpec& WalkSetup::controller(ControllerKind kind) const {
@@ -73,7 +74,10 @@ ControllerSpec controllerSpec(const WalkSetup& w, ControllerKind kind) {
 
 std::shared_ptr<const WalkSetup> loadWalkSetup(const ExperimentConfig& cfg, const std::vector<ControllerKind>& kinds,
                                                const std::optional<BoundsFile>& bounds) {
-  auto w = std::make_shared<WalkSetup>(cfg, loadModel(rcbf::resolveDataPath(cfg.model)));
+  Description model = loadModel(rcbf::resolveDataPath(cfg.model));
+  cfg.validate();
+  cfg.validateFor(model);  // before the nominal model is built on it: the config's key is named
+  auto w = std::make_shared<WalkSetup>(cfg, std::move(model));
   w->bounds = bounds;
   std::vector<GaitFile> gaits;
   for (const auto& f : cfg.gaits.files) gaits.push_back(loadGait(rcbf::resolveDataPath(f)));

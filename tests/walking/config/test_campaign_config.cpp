@@ -1,6 +1,7 @@
 // Experiment config: defaults, round trip through YAML, and one-line errors that name the key.
 #include "../../common/data_root.hpp"
 #include "rcbf/walking/config/experiment_config.hpp"
+#include "rcbf/walking/robot/model_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,6 +14,16 @@ namespace {
 std::string errorOf(const std::string& yaml) {
   try {
     parseExperimentConfig(yaml, "test.yaml");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+// The same, then checked against the model file's limits (ExperimentConfig::validateFor).
+std::string modelErrorOf(const std::string& yaml) {
+  try {
+    const ExperimentConfig c = parseExperimentConfig(yaml, "test.yaml");
+    c.validateFor(loadModel(rcbf::resolveDataPath(c.model)));
   } catch (const std::invalid_argument& e) {
     return e.what();
   }
@@ -162,7 +173,13 @@ TEST(ConfigAdaptive, ParsesRoundTripsAndNamesBadValues) {
   EXPECT_EQ(toYaml(c), toYaml(d));
   EXPECT_NE(errorOf("adaptive: {masses: [0, 5, 3]}").find("test.yaml: adaptive.masses: expected increasing values"),
             std::string::npos);
-  EXPECT_NE(errorOf("adaptive: {positions: [0, 0.9]}").find("adaptive.positions: expected increasing values in [0, 0.63]"),
+  // Within the torso of the config's model file (0.63 m for RABBIT), checked against the model.
+  EXPECT_EQ(errorOf("adaptive: {positions: [0, 0.9]}"), "");
+  EXPECT_NE(modelErrorOf("adaptive: {positions: [0, 0.9]}")
+                .find("test.yaml: adaptive.positions: expected a value in [0, 0.63] m (along the torso of "
+                      "models/rabbit.yaml from the hip), got 0.9"),
+            std::string::npos);
+  EXPECT_NE(modelErrorOf("load: {position: 0.7}").find("load.position: expected a value in [0, 0.63] m"),
             std::string::npos);
   EXPECT_NE(errorOf("adaptive: {estimate_after: 0}").find("adaptive.estimate_after: expected a value in (0, 1] s"),
             std::string::npos);
@@ -184,7 +201,7 @@ TEST(ConfigAdaptive, DesignLoadOverridesTheSetsAndNamesBadValues) {
   EXPECT_EQ(*d.adaptive.design_load, (std::pair<double, double>{0.0, 0.1}));
   EXPECT_NE(errorOf("adaptive: {design_load: {mass: -1, position: 0}}").find("adaptive.design_load.mass"),
             std::string::npos);
-  EXPECT_NE(errorOf("adaptive: {design_load: {mass: 1, position: 0.9}}").find("adaptive.design_load.position"),
+  EXPECT_NE(modelErrorOf("adaptive: {design_load: {mass: 1, position: 0.9}}").find("adaptive.design_load.position"),
             std::string::npos);
   EXPECT_NE(errorOf("adaptive: {design_load: 3}").find("adaptive.design_load: expected {mass: KG, position: M}"),
             std::string::npos);

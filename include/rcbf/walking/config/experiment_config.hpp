@@ -4,6 +4,7 @@
 // documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
 // config/experiment.yaml.
 #include "rcbf/walking/plant/plant_config.hpp"
+#include "rcbf/walking/robot/biped.hpp"
 #include "rcbf/walking/plant/terrain.hpp"
 #include "rcbf/walking/stance/footstep_barriers.hpp"
 
@@ -116,6 +117,8 @@ struct ExperimentConfig {
 
   // Throws rcbf::InputError naming `source`, the key and the expected range.
   void validate() const;
+  // The limits the model file sets (the load positions within its torso's length); rcbf::InputError as validate().
+  void validateFor(const Description& model) const;
 };
 
 // Reads a config file (missing keys keep their defaults; an unknown key is an error). A config may name a base
