@@ -18,13 +18,13 @@ using namespace rcbf::walking;
 
 class StandIn : public RunWorker {
  public:
-  RunRecord run(const RunDraw& d, const std::string& controller) override {
+  RunRecord run(const RunDraw& d, ControllerKind controller) override {
     RunRecord r;
     r.run = d.index;
     r.seed = d.seed;
     r.load = d.load;
     r.controller = controller;
-    r.success = controller == "robust" ? d.load < 14.0 : d.load < 6.0;
+    r.success = controller == ControllerKind::Robust ? d.load < 14.0 : d.load < 6.0;
     r.reason = r.success ? "none" : "friction";
     r.sim_time = 1.0 / 3.0;
     return r;
@@ -64,15 +64,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }))
     return 0;
   if (!result.complete) rcbf::fuzz::fail("a resumed campaign is not complete");
-  std::set<std::pair<int, std::string>> want;
+  std::set<std::pair<int, ControllerKind>> want;
   for (int i = 0; i < s.runs; ++i)
-    for (const auto& c : s.controllers) want.insert({i, c});
-  std::set<std::pair<int, std::string>> got;
+    for (ControllerKind c : s.controllers) want.insert({i, c});
+  std::set<std::pair<int, ControllerKind>> got;
   for (const RunRecord& r : result.records) {
     if (!got.insert({r.run, r.controller}).second)
-      rcbf::fuzz::fail("run " + std::to_string(r.run) + " " + r.controller + " is in runs.csv twice");
+      rcbf::fuzz::fail("run " + std::to_string(r.run) + " " + toString(r.controller) + " is in runs.csv twice");
     if (r.run >= 0 && r.run < s.runs && r.seed != drawRun(s.seed, r.run, config()).seed)
-      rcbf::fuzz::fail("run " + std::to_string(r.run) + " " + r.controller + " has another draw's seed");
+      rcbf::fuzz::fail("run " + std::to_string(r.run) + " " + toString(r.controller) + " has another draw's seed");
   }
   if (got != want) rcbf::fuzz::fail("runs.csv does not hold exactly the campaign's (run, controller) pairs");
   const std::vector<RunRecord> reread = readRuns((dir / "runs.csv").string());

@@ -7,6 +7,7 @@
 #include "rcbf/walking/bounds/bounds_estimate.hpp"
 #include "rcbf/walking/batch/campaign.hpp"
 #include "rcbf/walking/config/experiment_config.hpp"
+#include "rcbf/walking/plant/plant_kind.hpp"
 #include "rcbf/walking/plant/terrain.hpp"
 #include "rcbf/walking/walk/walk.hpp"
 #include "rcbf/walking/walk/walk_monitor.hpp"
@@ -240,6 +241,12 @@ void bindWalker(py::module_& m) {
       .value("RobustClf", ControllerKind::RobustClf)
       .value("Adaptive", ControllerKind::Adaptive)
       .def("__str__", [](ControllerKind k) { return std::string(toString(k)); }, py::prepend());
+  py::enum_<PlantKind>(m, "PlantKind")
+      .value("Rigid", PlantKind::Rigid)
+      .value("Mujoco", PlantKind::Mujoco)
+      .def("__str__", [](PlantKind k) { return std::string(toString(k)); }, py::prepend());
+  m.def("plant_kind_from_string", [](const std::string& name) { return plantKindFromString(name); }, py::arg("name"),
+        "'rigid' or 'mujoco'");
   m.def("controller_kind_from_string", &controllerKindFromString, py::arg("name"),
         "'nominal', 'robust', 'clf', 'robust-clf' or 'adaptive'");
   m.def("control_mode", &controlMode, py::arg("kind"), "the QP form of a kind (rcbf.control.Mode)");
@@ -419,7 +426,7 @@ void bindCampaign(py::module_& m) {
       .def_readonly("wall_time", &CampaignResult::wall_time);
   m.def("summarise", &summarise, py::arg("records"));
   m.def("run_campaign", [](const CampaignSettings& s, const ExperimentConfig& c) {
-        return runCampaign(s, c, walkWorkers(c));
+        return runCampaign(s, c, walkWorkers(c, s.controllers));
       }, py::arg("settings"), py::arg("config"), py::call_guard<py::gil_scoped_release>(),
       "the paper's campaign with Walker workers: writes OUT/runs.csv and OUT/summary.json");
   m.def("merge_campaigns", &mergeCampaigns, py::arg("shard_dirs"), py::arg("out_dir"),

@@ -139,8 +139,9 @@ class Files(unittest.TestCase):
         rest = {"plant": "mujoco", "max_slip": "0.0031"}
         line = ",".join(["3", "99", "12.5", "0.45", "robust", "1", "none"] + [rest.get(c, "0") for c in header[7:]])
         rec = walking.parse_run_line(line, "x.csv")
-        self.assertEqual((rec.run, rec.seed, rec.load, rec.controller, rec.success), (3, 99, 12.5, "robust", True))
-        self.assertEqual((rec.plant, rec.max_slip), ("mujoco", 0.0031))
+        self.assertEqual((rec.run, rec.seed, rec.load, rec.controller, rec.success),
+                         (3, 99, 12.5, walking.ControllerKind.Robust, True))
+        self.assertEqual((str(rec.plant), rec.max_slip), ("mujoco", 0.0031))
         again = walking.parse_run_line(walking.format_run_line(rec), "x.csv")
         self.assertEqual(walking.format_run_line(again), walking.format_run_line(rec))
 
@@ -189,14 +190,14 @@ class OneWalk(unittest.TestCase):
         cfg.terrain.stones = 2
         with tempfile.TemporaryDirectory() as out:
             s = walking.CampaignSettings()
-            s.runs, s.seed, s.jobs, s.controllers, s.out_dir, s.progress = 2, 5, 2, ["nominal"], out, False
+            s.runs, s.seed, s.jobs, s.controllers, s.out_dir, s.progress = 2, 5, 2, [walking.ControllerKind.Nominal], out, False
             res = walking.run_campaign(s, cfg)
             self.assertTrue(res.complete)
             self.assertEqual(res.new_records, 2)
             on_disk = walking.read_runs(os.path.join(out, "runs.csv"))
             with open(os.path.join(out, "summary.json")) as f:
                 summary = json.load(f)
-        on_disk = sorted(on_disk, key=lambda r: (r.run, r.controller))  # appended in completion order
+        on_disk = sorted(on_disk, key=lambda r: (r.run, str(r.controller)))  # appended in completion order
         self.assertEqual([walking.format_run_line(r) for r in on_disk],
                          [walking.format_run_line(r) for r in res.records])
         walker = walking.Walker(cfg)

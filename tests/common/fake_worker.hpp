@@ -11,15 +11,16 @@ namespace rcbf::testing {
 
 class FakeWorker : public walking::RunWorker {
  public:
-  walking::RunRecord run(const walking::RunDraw& d, const std::string& controller) override {
+  walking::RunRecord run(const walking::RunDraw& d, walking::ControllerKind controller) override {
     walking::RunRecord r;
     r.run = d.index;
     r.seed = d.seed;
     r.load = d.load;
     r.mean_step = walking::makeTerrain({}, d.seed).meanStepLength();
     r.controller = controller;
-    r.success = controller == "robust" ? d.load < 14.0 : d.load < 6.0;
-    r.reason = r.success ? "none" : (controller == "robust" ? "friction" : "outside_stone");
+    const bool robust = controller == walking::ControllerKind::Robust;
+    r.success = robust ? d.load < 14.0 : d.load < 6.0;
+    r.reason = r.success ? "none" : (robust ? "friction" : "outside_stone");
     r.min_h1 = d.load * 0.1;
     r.sim_time = 1.0 / 3.0;
     return r;

@@ -30,11 +30,8 @@ using rcbf::testing::sortedLines;
 
 
 TEST(CampaignSettings, UnknownControllerIsAnInputError) {
-  CampaignSettings s;
-  s.out_dir = "/tmp/unused";
-  s.controllers = {"robust", "magic"};
   try {
-    s.validate();
+    parseControllerList("robust,magic", "--controllers");
     FAIL() << "no throw";
   } catch (const rcbf::InputError& e) {
     EXPECT_STREQ(e.what(), "--controllers: expected nominal, robust, clf, robust-clf or adaptive, got 'magic'");
@@ -64,7 +61,7 @@ TEST(Campaign, DrawsAreDeterministicAndInTheLoadRange) {
 }
 
 TEST(Campaign, RunLineRoundTripsExactly) {
-  RunRecord r = FakeWorker().run(drawRun(3, 5, ExperimentConfig()), "robust");
+  RunRecord r = FakeWorker().run(drawRun(3, 5, ExperimentConfig()), ControllerKind::Robust);
   r.fail_margin = -0.0123456789012345;
   r.qp_fallbacks = 17;
   const RunRecord s = parseRunLine(formatRunLine(r), "line");
@@ -97,7 +94,7 @@ TEST(Campaign, ResultsDoNotDependOnTheNumberOfJobs) {
   EXPECT_EQ(sa["controllers"], sb["controllers"]);
   // Summary counts agree with the records.
   int robust_ok = 0;
-  for (const auto& r : a.records) robust_ok += r.controller == "robust" && r.success;
+  for (const auto& r : a.records) robust_ok += r.controller == ControllerKind::Robust && r.success;
   EXPECT_EQ(sa["controllers"]["robust"]["successes"].get<int>(), robust_ok);
   EXPECT_EQ(sa["controllers"]["robust"]["success_rate"].get<double>(), robust_ok / 40.0);
   const int nominal_fail = 40 - sa["controllers"]["nominal"]["successes"].get<int>();
@@ -213,11 +210,11 @@ TEST(Campaign, BadSettingsAreRejected) {
   s.jobs = 0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
   s.jobs = 1;
-  s.controllers = {"robust", "magic"};
+  s.controllers = {ControllerKind::Robust, ControllerKind::Robust};
   EXPECT_THROW(s.validate(), std::invalid_argument);
-  s.controllers = {"robust", "robust"};
+  s.controllers = {};
   EXPECT_THROW(s.validate(), std::invalid_argument);
-  s.controllers = {"robust"};
+  s.controllers = {ControllerKind::Robust};
   s.runs = 0;
   EXPECT_THROW(s.validate(), std::invalid_argument);
 }

@@ -37,7 +37,7 @@ std::string inputError(F&& f) {
   return "";
 }
 
-RunRecord sample() { return rcbf::testing::FakeWorker().run(drawRun(3, 5, ExperimentConfig()), "robust"); }
+RunRecord sample() { return rcbf::testing::FakeWorker().run(drawRun(3, 5, ExperimentConfig()), ControllerKind::Robust); }
 
 // The line of `r` with column `col` (0-based) replaced by `value`.
 std::string withColumn(const RunRecord& r, int col, const std::string& value) {
@@ -96,14 +96,14 @@ TEST(Resume, RefusesRecordsThatAreNotThisCampaignsBeforeRewritingAnything) {
   RunRecord foreign_run = full.records[0], foreign_seed = full.records[0], foreign_controller = full.records[0];
   foreign_run.run = 7;
   foreign_seed.seed += 1;
-  foreign_controller.controller = "clf";
+  foreign_controller.controller = ControllerKind::Clf;
   const std::string line0 = formatRunLine(full.records[0]);
   const std::vector<std::pair<std::string, std::string>> cases{
-      {formatRunLine(foreign_run), ": run 7 controller '" + foreign_run.controller +
+      {formatRunLine(foreign_run), ": run 7 controller '" + std::string(toString(foreign_run.controller)) +
                                        "': expected a run of this campaign (0..2); remove it or drop --resume"},
       {formatRunLine(foreign_seed), "is not the draw's (campaign seed 1)"},
       {formatRunLine(foreign_controller), ": run 0 controller 'clf': expected one of the campaign's controllers"},
-      {line0, ": run 0 controller '" + full.records[0].controller + "': expected once, found twice"},
+      {line0, ": run 0 controller '" + std::string(toString(full.records[0].controller)) + "': expected once, found twice"},
   };
   s.resume = true;
   for (const auto& [line, message] : cases) {

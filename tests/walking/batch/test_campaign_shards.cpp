@@ -204,7 +204,7 @@ TEST(CampaignShards, MergeRefusesForeignShardsGapsAndOverlaps) {
   what = inputError([&] { mergeCampaigns({d[0], d[1], r.out_dir}, out); });
   EXPECT_NE(what.find("foreign shard: runs 41, expected 40"), std::string::npos) << what;
   CampaignSettings c = settings("ctrl", 2, 3);
-  c.controllers = {"robust"};
+  c.controllers = {ControllerKind::Robust};
   runCampaign(c, cfg, fake());
   what = inputError([&] { mergeCampaigns({d[0], d[1], c.out_dir}, out); });
   EXPECT_NE(what.find("foreign shard: controllers"), std::string::npos) << what;
@@ -224,7 +224,7 @@ TEST(CampaignShards, MergeRefusesForeignShardsGapsAndOverlaps) {
   // A tampered record: a run outside its shard's slice.
   {
     std::ofstream(fs::path(d[0]) / "runs.csv", std::ios::app)
-        << formatRunLine(FakeWorker().run(drawRun(11, 1, cfg), "robust")) << '\n';
+        << formatRunLine(FakeWorker().run(drawRun(11, 1, cfg), ControllerKind::Robust)) << '\n';
   }
   what = inputError([&] { mergeCampaigns({d[0], d[1], d[2]}, out); });
   EXPECT_NE(what.find("run 1 (robust) is not in shard 0/3"), std::string::npos) << what;

@@ -200,14 +200,14 @@ TEST(UncertaintySet, RunsCsvRepeatsTheRunExactly) {
   CampaignSettings s;
   s.runs = 3;
   s.seed = 4;
-  s.controllers = {"robust"};
+  s.controllers = {ControllerKind::Robust};
   s.progress = false;
   s.out_dir = a.string();
   s.jobs = 1;
-  runCampaign(s, cfg, walkWorkers(cfg));
+  runCampaign(s, cfg, walkWorkers(cfg, s.controllers));
   s.out_dir = b.string();
   s.jobs = 2;
-  runCampaign(s, cfg, walkWorkers(cfg));
+  runCampaign(s, cfg, walkWorkers(cfg, s.controllers));
   EXPECT_EQ(rcbf::testing::sortedLines(a / "runs.csv"), rcbf::testing::sortedLines(b / "runs.csv"));
   const std::vector<RunRecord> runs = readRuns((a / "runs.csv").string());
   ASSERT_EQ(runs.size(), 3u);

@@ -16,13 +16,13 @@ WalkResult walk(PlantKind plant, bool project, int stones) {
   ExperimentConfig cfg = loadExperimentConfig(rcbf::resolveDataPath("config/experiment.yaml"));
   cfg.terrain.stones = stones;
   cfg.controller.project_velocity = project;
+  cfg.plant.kind = plant;
   Walker w(cfg);
   WalkOptions o;
   o.controller = ControllerKind::Robust;
   o.load = 15.0;
   o.seed = 3;
   o.record = true;
-  o.plant = plant;
   return w.walk(o);
 }
 

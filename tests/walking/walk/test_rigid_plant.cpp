@@ -51,7 +51,6 @@ WalkResult recordedWalk(const LinkErrors& errors) {
   o.seed = 3;
   o.link_errors = errors;
   o.record = true;
-  o.plant = PlantKind::Rigid;
   return w.walk(o);
 }
 
@@ -106,7 +105,7 @@ FirstStep replayFirstStep(Plant& plant, const Rabbit& truth, const WalkResult& r
 TEST(RigidPlant, FirstStepOfAWalkContactForcesAndImpact) {
   const WalkResult r = recordedWalk({});
   ASSERT_TRUE(r.success) << (r.failure ? r.failure->detail : "");
-  ASSERT_EQ(r.plant, "rigid");
+  ASSERT_EQ(r.plant, PlantKind::Rigid);
   const Rabbit truth(description(), Options{15.0, config().load_position, config().rotor_inertia});
   RigidPlant plant(setupFor(truth, nullptr));
   EXPECT_STREQ(plant.name(), "rigid");

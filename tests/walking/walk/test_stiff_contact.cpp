@@ -53,15 +53,15 @@ FirstStep firstStep(PlantKind kind, const Contact& c) {
   cfg.plant.mujoco.timestep = c.timestep;
   cfg.plant.mujoco.dampratio = 1.0;
   cfg.plant.mujoco.foot_radius = 0.005;
+  cfg.plant.kind = kind;
   Walker w(cfg);
   WalkOptions o;
   o.controller = ControllerKind::Robust;
   o.load = 15.0;
   o.seed = 3;
   o.record = true;
-  o.plant = kind;
   const WalkResult r = w.walk(o);
-  EXPECT_EQ(r.plant, kind == PlantKind::Rigid ? "rigid" : "mujoco");
+  EXPECT_EQ(r.plant, kind);
   FirstStep s;
   RabbitWorkspace ws(w.nominal());  // kinematics: link lengths only, the same for every load
   for (const WalkSample& p : r.trajectory) {
