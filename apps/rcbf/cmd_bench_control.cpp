@@ -126,7 +126,6 @@ RCBF_COMMAND(900, [](CLI::App& app, std::function<int()>& run) {
         cs.seed = 1;
         cs.jobs = jobs;
         cs.out_dir = dir.string();
-        cs.progress = false;
         const CampaignResult r = runCampaign(cs, cfg, walkWorkers(cfg, cs.controllers));
         j["campaign"]["runs"] = args->runs;
         j["campaign"]["controllers"] = names(cs.controllers);

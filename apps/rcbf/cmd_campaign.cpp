@@ -4,6 +4,7 @@
 #include "command.hpp"
 #include "mpi_campaign.hpp"
 #include "plots.hpp"
+#include "progress.hpp"
 
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/walking/batch/walk_worker.hpp"
@@ -28,6 +29,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
     bool no_plots = false;
   };
   auto args = std::make_shared<Args>();
+  args->s.on_progress = rcbf::cli::drawProgress;  // the bar on stderr unless --no-progress
   auto* sub = app.add_subcommand("campaign", "Run the stepping-stone campaign: random (load, terrain) draws, "
                                              "every chosen controller on each");
   sub->add_option("--runs", args->s.runs, "number of random draws")->capture_default_str();
@@ -45,7 +47,7 @@ RCBF_COMMAND(510, [](CLI::App& app, std::function<int()>& run) {
                   "own --out; join the shards with `rcbf campaign merge`");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/runs.csv");
   sub->add_flag("--no-plots", args->no_plots, "skip the figure and report.html (docs/viewer.md)");
-  sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bar");
+  sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.on_progress = nullptr; }, "no progress bar");
   sub->add_option("--stop-after", args->s.stop_after, "test hook: stop after N new records")->group("");
   auto margs = std::make_shared<MergeArgs>();
   auto* merge = sub->add_subcommand(

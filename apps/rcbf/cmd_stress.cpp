@@ -3,6 +3,7 @@
 #include "command.hpp"
 #include "mpi_campaign.hpp"
 #include "plots.hpp"
+#include "progress.hpp"
 
 #include "rcbf/walking/batch/stress.hpp"
 
@@ -45,6 +46,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
     bool no_plots = false;
   };
   auto args = std::make_shared<Args>();
+  args->s.on_progress = rcbf::cli::drawProgress;  // the bar on stderr unless --no-progress
   auto* sub = app.add_subcommand("stress", "Run the stress suite: each scenario (config/scenarios/<name>.yaml, an "
                                            "uncertainty set) as a campaign with every chosen controller");
   sub->add_option("--runs", args->s.runs, "random draws per scenario")->capture_default_str();
@@ -62,7 +64,7 @@ RCBF_COMMAND(515, [](CLI::App& app, std::function<int()>& run) {
                   "its own --out; join the shards with `rcbf stress merge`");
   sub->add_flag("--resume", args->s.resume, "skip the runs already in DIR/<scenario>/runs.csv");
   sub->add_flag("--no-plots", args->no_plots, "skip the heatmap and report.html (docs/viewer.md)");
-  sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.progress = false; }, "no progress bars");
+  sub->add_flag_function("--no-progress", [args](std::int64_t) { args->s.on_progress = nullptr; }, "no progress bars");
   sub->add_option("--stop-after", args->s.stop_after, "test hook: stop after N new records")->group("");
   auto margs = std::make_shared<MergeArgs>();
   auto* merge = sub->add_subcommand(

@@ -1,6 +1,7 @@
 // rcbf: optimal robust control of constrained hybrid systems with QPs (Nguyen & Sreenath, ACC 2016).
 #include "command.hpp"
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 
 #include <algorithm>
@@ -8,20 +9,41 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 #include <system_error>
 
 namespace {
 
 // The data folder (models/, gaits/, config/, python/plots/): RCBF_DATA_DIR if set, else the source checkout this
 // program was built in, found above its own location (build/rcbf -> the checkout), whatever the current folder.
-// Neither: commands that need a data file say so (exit 2).
-void setDataRootFromExecutable() {
+// Neither, or an RCBF_DATA_DIR that names no folder: commands that need a data file say so (exit 2).
+void setDataRootFromEnvironmentOrExecutable() {
   const char* env = std::getenv("RCBF_DATA_DIR");
-  if (env != nullptr && *env != '\0') return;  // rcbf::dataRoot() reads it
+  if (env != nullptr && *env != '\0') {
+    std::error_code ec;
+    if (std::filesystem::is_directory(env, ec))
+      rcbf::setDataRoot(env);
+    else
+      rcbf::setNoDataRootMessage(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
+    return;
+  }
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return;
   if (const auto root = rcbf::findDataRoot(exe.parent_path())) rcbf::setDataRoot(*root);
+}
+
+// The QP kernel of every solver of this process (qp::setDefaultKernel): RCBF_QP_KERNEL = auto (the default: AVX2 +
+// FMA where the CPU has them), generic or avx2-fma. Anything else, or avx2-fma on a CPU without it: one line, exit 2.
+void setQpKernelFromEnvironment() {
+  const char* env = std::getenv("RCBF_QP_KERNEL");
+  if (env == nullptr || *env == '\0') return;
+  const std::optional<rcbf::qp::Kernel> kernel = rcbf::qp::parseKernel(env);
+  if (!kernel)
+    throw rcbf::InputError(std::string("RCBF_QP_KERNEL: expected auto, generic or avx2-fma, got '") + env + "'");
+  if (!rcbf::qp::kernelAvailable(*kernel))
+    throw rcbf::InputError("RCBF_QP_KERNEL: avx2-fma is not available on this CPU or build (expected auto or generic)");
+  rcbf::qp::setDefaultKernel(*kernel);
 }
 
 // Reports the exception that ended the command on `err` and returns its exit code: bad user input (rcbf::InputError,
@@ -54,7 +76,7 @@ int reportError(const std::exception_ptr& error, std::ostream& err) {
 
 int main(int argc, char** argv) {
   using namespace rcbf::cli;
-  setDataRootFromExecutable();
+  setDataRootFromEnvironmentOrExecutable();
   CLI::App app{"rcbf: robust CBF-CLF-QP control of hybrid systems, and RABBIT walking on stepping stones"};
   app.set_version_flag("--version", std::string(rcbf::kVersion) + " (" + rcbf::kGitDescribe + ")");
   app.require_subcommand(1);
@@ -63,6 +85,7 @@ int main(int argc, char** argv) {
   std::stable_sort(entries.begin(), entries.end(), [](auto& a, auto& b) { return a.order < b.order; });
   for (auto& e : entries) e.setup(app, run);
   try {
+    setQpKernelFromEnvironment();
     app.parse(argc, argv);
     return run ? run() : kExitOk;
   } catch (const CLI::ParseError& e) {

@@ -73,6 +73,7 @@ void bindQp(py::module_& m) {
 
   py::class_<qp::Settings>(m, "Settings")
       .def(py::init<>())
+      .def_readwrite("kernel", &qp::Settings::kernel)
       .def_readwrite("max_iterations", &qp::Settings::max_iterations)
       .def_readwrite("feasibility_tol", &qp::Settings::feasibility_tol)
       .def_readwrite("zero_tol", &qp::Settings::zero_tol)
@@ -105,6 +106,8 @@ void bindQp(py::module_& m) {
       .value("AVX2_FMA", qp::Kernel::Avx2Fma);
   m.def("kernel_available", &qp::kernelAvailable, py::arg("kernel"), "whether this build and CPU can run the kernel");
   m.def("auto_kernel", &qp::autoKernel, "what Kernel.AUTO resolves to in this process");
+  m.def("set_default_kernel", &qp::setDefaultKernel, py::arg("kernel"),
+        "sets what Kernel.AUTO resolves to (AUTO: the best this CPU has; RCBF_QP_KERNEL sets it at import)");
 
   py::class_<qp::Solver>(m, "Solver", "Reusable dual active-set solver (Goldfarb-Idnani) with warm start")
       .def(py::init<qp::Kernel>(), py::arg("kernel") = qp::Kernel::Auto,

@@ -17,6 +17,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -28,6 +29,18 @@ namespace rcbf::python {
 namespace {
 
 using namespace rcbf::walking;
+
+// CampaignSettings.progress = True: one line on stderr at each tenth of the records (the library prints nothing).
+void progressLines(const Progress& p) {
+  if (p.kind == Progress::Kind::Message) {
+    std::fprintf(stderr, "%s\n", p.message.c_str());
+    return;
+  }
+  if (p.done != p.total && (p.total < 10 || p.done % (p.total / 10) != 0)) return;
+  std::fprintf(stderr, "%s%d/%d", p.label.c_str(), p.done, p.total);
+  for (const auto& [name, c] : p.live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
+  std::fprintf(stderr, "  %.0f s, ETA %.0f s\n", p.elapsed_s, p.eta_s);
+}
 
 // What WalkOptions.on_control_step receives: the const part of the walking controller (last_problem(), result(),
 // settings, bounds, dimensions). The controller is only alive during the call, so the view is invalidated when
@@ -403,7 +416,10 @@ void bindCampaign(py::module_& m) {
       .def_readwrite("out_dir", &CampaignSettings::out_dir)
       .def_readwrite("resume", &CampaignSettings::resume)
       .def_readwrite("stop_after", &CampaignSettings::stop_after)
-      .def_readwrite("progress", &CampaignSettings::progress)
+      .def_property(
+          "progress", [](const CampaignSettings& s) { return static_cast<bool>(s.on_progress); },
+          [](CampaignSettings& s, bool on) { s.on_progress = on ? ProgressCallback(progressLines) : nullptr; },
+          "True: a line on stderr at each tenth of the records (the library prints nothing itself)")
       .def_readwrite("shard", &CampaignSettings::shard)
       .def("validate", &CampaignSettings::validate);
   py::class_<ControllerSummary>(m, "ControllerSummary")

@@ -1,6 +1,8 @@
 // The extension module `rcbf`; `import rcbf.qp` etc. work because each submodule is also put in sys.modules.
 #include "bindings.hpp"
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/qp/solver.hpp"
 #include "rcbf/version.hpp"
 
 #include <dlfcn.h>
@@ -8,6 +10,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <system_error>
 
 namespace py = pybind11;
 
@@ -24,7 +28,14 @@ py::module_ submodule(py::module_& parent, const char* name, const char* doc) {
 // install); set_data_root() changes it.
 void setDataRootFromModule() {
   const char* env = std::getenv("RCBF_DATA_DIR");
-  if (env != nullptr && *env != '\0') return;  // rcbf::dataRoot() reads it
+  if (env != nullptr && *env != '\0') {
+    std::error_code ec;
+    if (std::filesystem::is_directory(env, ec))
+      rcbf::setDataRoot(env);
+    else
+      rcbf::setNoDataRootMessage(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
+    return;
+  }
   Dl_info info;
   if (dladdr(reinterpret_cast<void*>(&setDataRootFromModule), &info) == 0 || info.dli_fname == nullptr) return;
   const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();
@@ -38,6 +49,18 @@ void setDataRootFromModule() {
   if (std::getline(file, line) && std::filesystem::is_directory(line)) rcbf::setDataRoot(line);
 }
 
+// The QP kernel of every solver made with Kernel.AUTO (qp::setDefaultKernel): RCBF_QP_KERNEL = auto, generic or
+// avx2-fma, as for the CLI; any other value (or avx2-fma on a CPU without it) fails the import with one line.
+void setQpKernelFromEnvironment() {
+  const char* env = std::getenv("RCBF_QP_KERNEL");
+  if (env == nullptr || *env == '\0') return;
+  const std::optional<rcbf::qp::Kernel> kernel = rcbf::qp::parseKernel(env);
+  if (!kernel || !rcbf::qp::kernelAvailable(*kernel))
+    throw rcbf::InputError(std::string("RCBF_QP_KERNEL: expected auto, generic or avx2-fma (one this CPU has), got '") +
+                           env + "'");
+  rcbf::qp::setDefaultKernel(*kernel);
+}
+
 }  // namespace
 
 PYBIND11_MODULE(rcbf, m) {
@@ -45,6 +68,7 @@ PYBIND11_MODULE(rcbf, m) {
   m.attr("__version__") = rcbf::kVersion;
   m.attr("git_describe") = rcbf::kGitDescribe;
   setDataRootFromModule();
+  setQpKernelFromEnvironment();
   m.def("data_root", [] { return rcbf::dataRoot().string(); },
         "the data folder (models/, gaits/, config/): RCBF_DATA_DIR, or the checkout the module was built in");
   m.def("set_data_root", [](const std::string& p) { rcbf::setDataRoot(p); }, py::arg("path"),

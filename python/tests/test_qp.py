@@ -125,6 +125,15 @@ class RandomKkt(unittest.TestCase):
         self.assertEqual(qp.Solver(qp.Kernel.GENERIC).kernel, qp.Kernel.GENERIC)
         self.assertNotEqual(qp.Solver().kernel, qp.Kernel.AUTO)
         self.assertEqual(qp.Solver().kernel, qp.auto_kernel())
+        best = qp.auto_kernel()
+        qp.set_default_kernel(qp.Kernel.GENERIC)  # what RCBF_QP_KERNEL=generic does at import
+        try:
+            self.assertEqual(qp.auto_kernel(), qp.Kernel.GENERIC)
+            self.assertEqual(qp.Solver().kernel, qp.Kernel.GENERIC)
+        finally:
+            qp.set_default_kernel(qp.Kernel.AUTO)
+        self.assertEqual(qp.auto_kernel(), best)
+        self.assertEqual(qp.Settings().kernel, qp.Kernel.AUTO)
         if not qp.kernel_available(qp.Kernel.AVX2_FMA):
             with self.assertRaises(ValueError):
                 qp.Solver(qp.Kernel.AVX2_FMA)

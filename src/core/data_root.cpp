@@ -1,10 +1,9 @@
-// The data folder: set once (CLI, tests, Python module) or given by RCBF_DATA_DIR; relative data paths resolved
-// against it.
+// The data folder: set once (CLI, tests, Python module); relative data paths resolved against it. The library reads
+// no environment variable (the CLI and the Python module read RCBF_DATA_DIR and set it).
 #include "rcbf/core/data_root.hpp"
 
 #include "rcbf/core/input_error.hpp"
 
-#include <cstdlib>
 #include <stdexcept>
 #include <system_error>
 
@@ -17,6 +16,12 @@ namespace {
 fs::path& storedRoot() {
   static fs::path root;
   return root;
+}
+
+std::string& missingMessage() {
+  static std::string message =
+      "no data folder: set RCBF_DATA_DIR to the folder holding models/, gaits/ and config/ (the source checkout)";
+  return message;
 }
 
 bool isFolder(const fs::path& p) {
@@ -37,16 +42,11 @@ void setDataRoot(const fs::path& root) {
   storedRoot() = root;
 }
 
+void setNoDataRootMessage(const std::string& message) { missingMessage() = message; }
+
 fs::path dataRoot() {
   if (!storedRoot().empty()) return storedRoot();
-  const char* env = std::getenv("RCBF_DATA_DIR");
-  if (env != nullptr && *env != '\0') {
-    if (!isFolder(env))
-      throw rcbf::InputError(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
-    return fs::path(env);
-  }
-  throw rcbf::InputError(
-      "no data folder: set RCBF_DATA_DIR to the folder holding models/, gaits/ and config/ (the source checkout)");
+  throw rcbf::InputError(missingMessage());
 }
 
 std::optional<fs::path> findDataRoot(const fs::path& start) {

@@ -13,8 +13,8 @@
 #include "rcbf/qp/validate.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <new>
 #include <stdexcept>
@@ -123,10 +123,16 @@ bool cpuHasAvx2Fma() {
 #endif
 }
 
+// What Auto resolves to: set by setDefaultKernel, else (Auto) the best this build and CPU have.
+std::atomic<Kernel>& defaultKernel() {
+  static std::atomic<Kernel> kernel{Kernel::Auto};
+  return kernel;
+}
+
 Kernel resolve(Kernel kernel) {
   if (kernel != Kernel::Auto) return kernel;
-  const char* forced = std::getenv("RCBF_QP_KERNEL");
-  if (forced && std::strcmp(forced, "generic") == 0) return Kernel::Generic;
+  const Kernel chosen = defaultKernel().load(std::memory_order_relaxed);
+  if (chosen != Kernel::Auto) return chosen;
   return cpuHasAvx2Fma() ? Kernel::Avx2Fma : Kernel::Generic;
 }
 
@@ -154,6 +160,19 @@ bool kernelAvailable(Kernel kernel) { return kernel != Kernel::Avx2Fma || cpuHas
 
 Kernel autoKernel() { return resolve(Kernel::Auto); }
 
+std::optional<Kernel> parseKernel(const std::string& name) {
+  for (const Kernel k : {Kernel::Auto, Kernel::Generic, Kernel::Avx2Fma})
+    if (name == toString(k)) return k;
+  return std::nullopt;
+}
+
+void setDefaultKernel(Kernel kernel) {
+  if (!kernelAvailable(kernel))
+    throw std::invalid_argument(std::string("qp::setDefaultKernel: kernel ") + toString(kernel) +
+                                " is not available (this build or CPU lacks AVX2 + FMA); use generic or auto");
+  defaultKernel().store(kernel, std::memory_order_relaxed);
+}
+
 Solver::Solver() : impl_(newEngine(Kernel::Auto)) {}
 Solver::Solver(Kernel kernel) : impl_(newEngine(kernel)) {}
 Solver::~Solver() { delete impl_; }
@@ -170,11 +189,17 @@ const Result& Solver::result() const { return impl_->result(); }
 Kernel Solver::kernel() const { return impl_->kernel(); }
 
 const Result& Solver::solve(const Problem& problem, const Settings& settings) {
+  if (settings.kernel != Kernel::Auto && settings.kernel != impl_->kernel()) {
+    detail::SolverEngine* engine = newEngine(settings.kernel);
+    delete impl_;
+    impl_ = engine;
+    impl_->setup(problem.n(), problem.p(), problem.m(), problem.lb.size() > 0 || problem.ub.size() > 0);
+  }
   return impl_->solve(problem, settings);
 }
 
 Result solve(const Problem& problem, const Settings& settings) {
-  Solver solver;
+  Solver solver(settings.kernel);
   solver.setup(problem.n(), problem.p(), problem.m(), problem.lb.size() > 0 || problem.ub.size() > 0);
   return solver.solve(problem, settings);
 }

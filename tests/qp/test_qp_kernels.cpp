@@ -38,6 +38,46 @@ TEST(QpKernels, NamesAndChoice) {
   }
 }
 
+// The process-wide default (what the CLI sets from RCBF_QP_KERNEL) and Settings::kernel, which wins over the
+// kernel a solver was made with; the same solution either way.
+TEST(QpKernels, DefaultKernelAndSettingsKernel) {
+  EXPECT_EQ(parseKernel("generic"), Kernel::Generic);
+  EXPECT_EQ(parseKernel("avx2-fma"), Kernel::Avx2Fma);
+  EXPECT_EQ(parseKernel("auto"), Kernel::Auto);
+  EXPECT_FALSE(parseKernel("sse").has_value());
+  const Kernel best = autoKernel();
+  setDefaultKernel(Kernel::Generic);
+  EXPECT_EQ(autoKernel(), Kernel::Generic);
+  EXPECT_EQ(Solver().kernel(), Kernel::Generic);
+  setDefaultKernel(Kernel::Auto);
+  EXPECT_EQ(autoKernel(), best);
+  EXPECT_EQ(Solver().kernel(), best);
+
+  Lcg rng(7);
+  const Constructed c = randomKkt(rng, 8, 16, 3.0);
+  Solver solver(Kernel::Generic);
+  const Eigen::VectorXd x_generic = solver.solve(c.P).x;
+  EXPECT_EQ(solver.kernel(), Kernel::Generic);
+  Settings s;
+  s.kernel = Kernel::Generic;
+  EXPECT_EQ(qp::solve(c.P, s).x, x_generic);  // the one-shot solve on the settings' kernel: bit for bit
+  if (!kernelAvailable(Kernel::Avx2Fma)) {
+    s.kernel = Kernel::Avx2Fma;
+    EXPECT_THROW(solver.solve(c.P, s), std::invalid_argument);
+    EXPECT_THROW(setDefaultKernel(Kernel::Avx2Fma), std::invalid_argument);
+    return;
+  }
+  s.kernel = Kernel::Avx2Fma;
+  const Result& a = solver.solve(c.P, s);
+  EXPECT_EQ(solver.kernel(), Kernel::Avx2Fma);
+  ASSERT_EQ(a.status, Status::Solved);
+  EXPECT_LT((a.x - x_generic).cwiseAbs().maxCoeff(), 1e-9 * std::max(1.0, x_generic.cwiseAbs().maxCoeff()));
+  EXPECT_EQ(a.x, Solver(Kernel::Avx2Fma).solve(c.P).x);  // switched engine = a fresh one of that kernel
+  s.kernel = Kernel::Auto;  // Auto keeps the one it runs on
+  solver.solve(c.P, s);
+  EXPECT_EQ(solver.kernel(), Kernel::Avx2Fma);
+}
+
 TEST(QpKernels, GenericAndAvx2AgreeOnRandomProblems) {
   if (!kernelAvailable(Kernel::Avx2Fma)) GTEST_SKIP() << "no AVX2 + FMA on this CPU or build";
   Lcg rng(4242);

@@ -2,8 +2,8 @@
 // The data folder: where the data files of the repository live (models/, gaits/, config/, python/plots/), and
 // against which a relative data path (the default model and gait, a config's model, gait and bounds files) is
 // resolved. The one resolver of the library: the CLI sets it from its own location, the test programs to the
-// source folder, the Python module from its own location; the environment variable RCBF_DATA_DIR overrides the
-// CLI's and the Python module's choice.
+// source folder, the Python module from its own location; the CLI and the Python module let the environment
+// variable RCBF_DATA_DIR override their choice (the library itself reads no environment variable).
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -13,8 +13,12 @@ namespace rcbf {
 // Sets the data folder. Throws rcbf::InputError if it is not a folder. Call it before any thread reads it.
 void setDataRoot(const std::filesystem::path& root);
 
-// The data folder: the one setDataRoot set, else $RCBF_DATA_DIR. Throws rcbf::InputError ("no data
-// folder: ...") when neither is set, or when RCBF_DATA_DIR is not a folder.
+// What dataRoot() throws (one rcbf::InputError line) while no folder is set; the default names RCBF_DATA_DIR. The
+// CLI and the Python module set it when RCBF_DATA_DIR names no folder. Call it before any thread reads the root.
+void setNoDataRootMessage(const std::string& message);
+
+// The data folder setDataRoot set. Throws rcbf::InputError (setNoDataRootMessage's line, by default "no data
+// folder: ...") when none is set.
 std::filesystem::path dataRoot();
 
 // The nearest folder at or above `start` that holds models/rabbit.yaml and config/experiment.yaml (the data

@@ -42,7 +42,16 @@ enum class Status {
 
 const char* toString(Status s);
 
+// The instruction set a Solver runs on. Both builds run the same algorithm and agree to round-off (FMA rounds once
+// where the generic build rounds twice). Auto is the process-wide default (qp::setDefaultKernel, solver.hpp):
+// Avx2Fma where the build (GCC, x86-64) and the CPU allow it, unless a program chose another.
+enum class Kernel { Auto, Generic, Avx2Fma };
+
 struct Settings {
+  // Auto: the solver keeps the kernel it was constructed with (Solver(), Solver(Kernel)). Generic or Avx2Fma: the
+  // solver runs on that one, switching its engine at this solve if it ran on the other (the warm start and the
+  // workspace are lost once; std::invalid_argument if the kernel is not available, kernelAvailable).
+  Kernel kernel = Kernel::Auto;
   int max_iterations = 1000;
   double feasibility_tol = 1e-10;  // row i counts as violated when its violation > tol * (||c_i|| + |bound_i|)
   double zero_tol = 1e-13;         // Cholesky pivot threshold, relative to max|H_ii|

@@ -6,19 +6,26 @@
 // never leave; two-sided rows and bounds are one-sided constraints on whichever side is violated.
 #include "rcbf/qp/problem.hpp"
 
+#include <optional>
+#include <string>
+
 namespace rcbf::qp {
 
 namespace detail {
 struct SolverEngine;  // the workspace and algorithm, one build per instruction set (src/qp/solver.cpp)
 }
 
-// The instruction set a Solver runs on. Both builds run the same algorithm and agree to round-off (FMA rounds once
-// where the generic build rounds twice). Auto picks Avx2Fma where the build (GCC, x86-64) and the CPU allow it,
-// unless the environment variable RCBF_QP_KERNEL=generic is set.
-enum class Kernel { Auto, Generic, Avx2Fma };
+// The instruction sets (qp::Kernel, problem.hpp). The library reads no environment variable: a program that lets
+// its user choose (the CLI and the Python module read RCBF_QP_KERNEL) calls setDefaultKernel once, before any
+// solver is made; result files record autoKernel().
 const char* toString(Kernel kernel);  // "auto", "generic", "avx2-fma"
+// "auto", "generic" or "avx2-fma" (toString's names); nothing for any other text.
+std::optional<Kernel> parseKernel(const std::string& name);
 bool kernelAvailable(Kernel kernel);   // Generic and Auto always; Avx2Fma if this build and CPU have it
 Kernel autoKernel();                    // what Auto resolves to in this process (recorded in result files)
+// Sets what Auto resolves to (Auto: back to the best this build and CPU have). Throws std::invalid_argument for a
+// kernel that is not available. Thread-safe; solvers already made keep their kernel.
+void setDefaultKernel(Kernel kernel);
 
 // A reusable solver. setup() allocates the workspace for at most n variables, p equalities, m rows (and bounds
 // if `bounds`); solve() then does no heap allocation as long as the problem fits and its sizes equal the
@@ -27,7 +34,7 @@ Kernel autoKernel();                    // what Auto resolves to in this process
 // solution's active set (skipping rows that became linearly dependent and dropping negative multipliers).
 class Solver {
  public:
-  Solver();  // Kernel::Auto
+  Solver();  // Kernel::Auto: autoKernel()
   // Throws std::invalid_argument for a kernel that is not available (kernelAvailable).
   explicit Solver(Kernel kernel);
   ~Solver();
@@ -36,7 +43,8 @@ class Solver {
 
   // Allocates for the given maximum sizes and forgets the warm-start active set.
   void setup(int n, int p, int m, bool bounds);
-  // Solves `problem`; the returned reference stays valid until the next solve() or setup().
+  // Solves `problem` (on settings.kernel unless Auto: see Settings); the returned reference stays valid until the
+  // next solve() or setup().
   const Result& solve(const Problem& problem, const Settings& settings = {});
   const Result& result() const;
   Kernel kernel() const;  // the one it runs on: Generic or Avx2Fma

@@ -24,13 +24,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <limits>
 #include <mutex>
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
 #include <stdexcept>
 #include <thread>
 
@@ -230,21 +228,17 @@ nlohmann::json summaryJson(const std::string& version, const std::string& qp_ker
   return j;
 }
 
-// On a terminal: one bar redrawn in place. In a log (stderr not a tty): one line at each tenth of the campaign.
-void progressBar(const std::string& label, int done, int total, const std::map<std::string, ControllerSummary>& live,
-                 double elapsed) {
-  static const bool tty = ::isatty(::fileno(stderr)) != 0;
-  if (!tty && done != total && (total < 10 || done % (total / 10) != 0)) return;
-  const int width = 30;
-  const int fill = total ? done * width / total : width;
-  std::string bar(fill, '#');
-  bar.resize(width, '.');
-  std::fprintf(stderr, tty ? "\r%s[%s] %d/%d" : "%s[%s] %d/%d", label.c_str(), bar.c_str(), done, total);
-  for (const auto& [name, c] : live) std::fprintf(stderr, "  %s %d/%d ok", name.c_str(), c.successes, c.runs);
-  const double eta = done ? elapsed / done * (total - done) : 0.0;
-  std::fprintf(stderr, "  %.0f s, ETA %.0f s   ", elapsed, eta);
-  if (done == total || !tty) std::fprintf(stderr, "\n");
-  std::fflush(stderr);
+Progress recordProgress(const std::string& label, int done, int total,
+                        const std::map<std::string, ControllerSummary>& live, double elapsed_s) {
+  Progress p;
+  p.kind = Progress::Kind::Record;
+  p.label = label;
+  p.done = done;
+  p.total = total;
+  p.live = live;
+  p.elapsed_s = elapsed_s;
+  p.eta_s = done ? elapsed_s / done * (total - done) : 0.0;
+  return p;
 }
 
 }  // namespace detail
@@ -488,9 +482,10 @@ CampaignRun::CampaignRun(const CampaignSettings& settings, const ExperimentConfi
     ++c.runs;
     c.successes += r.success ? 1 : 0;
     ++st.new_records;
-    if (st.settings.progress)
-      detail::progressBar("", static_cast<int>(st.records.size()), st.total, st.live,
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - st.t0).count());
+    if (st.settings.on_progress)
+      st.settings.on_progress(detail::recordProgress(
+          "", static_cast<int>(st.records.size()), st.total, st.live,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - st.t0).count()));
     if (st.settings.stop_after >= 0 && st.new_records >= st.settings.stop_after) st.stop = true;
     return !st.stop;
   };

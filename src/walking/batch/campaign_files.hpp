@@ -40,9 +40,8 @@ struct MergePlan {
 MergePlan planMerge(const std::vector<std::string>& shard_dirs, const std::string& out_dir);
 CampaignResult writeMerge(const MergePlan& plan, const std::string& out_dir);
 
-// The progress on stderr after `done` of `total` records: on a terminal one bar redrawn in place, in a log one line
-// at each tenth; `label` before the bar, then each controller's successes / runs so far and the ETA.
-void progressBar(const std::string& label, int done, int total, const std::map<std::string, ControllerSummary>& live,
-                 double elapsed);
+// The Progress of a record: `done` of `total`, the live counts, the elapsed time and the ETA.
+Progress recordProgress(const std::string& label, int done, int total,
+                        const std::map<std::string, ControllerSummary>& live, double elapsed_s);
 
 }  // namespace rcbf::walking::detail

@@ -20,7 +20,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -140,7 +139,6 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vecto
     c.controllers = settings.controllers;
     c.out_dir = (fs::path(settings.out_dir) / r.name).string();
     c.resume = settings.resume;
-    c.progress = false;
     c.shard = settings.shard;
     runs.push_back(std::make_unique<CampaignRun>(c, r.config));
   }
@@ -154,10 +152,16 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vecto
     suite.done += runs[i]->done();
     suite.total += runs[i]->total();
     suite.pending += runs[i]->pending();
-    if (settings.progress)
-      std::cerr << "stress: scenario " << i + 1 << "/" << results.size() << " " << results[i].name << " ("
-                << describeSet(results[i].config) << ", bounds " << results[i].config.bounds << "): "
-                << runs[i]->pending() << " of " << runs[i]->total() << " records to run\n";
+    if (settings.on_progress) {
+      std::ostringstream line;
+      line << "stress: scenario " << i + 1 << "/" << results.size() << " " << results[i].name << " ("
+           << describeSet(results[i].config) << ", bounds " << results[i].config.bounds << "): "
+           << runs[i]->pending() << " of " << runs[i]->total() << " records to run";
+      Progress p;
+      p.kind = Progress::Kind::Message;
+      p.message = line.str();
+      settings.on_progress(p);
+    }
   }
   std::vector<WorkQueue> queues;
   for (std::size_t i = 0; i < runs.size(); ++i) {
@@ -176,9 +180,10 @@ std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vecto
       if (suite.stop || !run.queue().deliver(0, r)) return false;
       ++suite.done;
       ++suite.new_records;
-      if (settings.progress)
-        detail::progressBar(label, suite.done, suite.total, run.live(),
-                            std::chrono::duration<double>(std::chrono::steady_clock::now() - suite.t0).count());
+      if (settings.on_progress)
+        settings.on_progress(detail::recordProgress(
+            label, suite.done, suite.total, run.live(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - suite.t0).count()));
       if (settings.stop_after >= 0 && suite.new_records >= settings.stop_after) suite.stop = true;
       return !suite.stop;
     };

@@ -75,12 +75,38 @@ TEST(Campaign, RunLineRoundTripsExactly) {
   EXPECT_THROW(parseRunLine("1,2,3", "bad"), std::invalid_argument);
 }
 
+// The progress goes to the caller's callback (the library prints nothing): one Record report a record, in order,
+// done 1..total, the live counts ending at the summary's, the ETA 0 at the end.
+TEST(Campaign, ReportsEveryRecordThroughTheProgressCallback) {
+  const ExperimentConfig cfg;
+  CampaignSettings s;
+  s.runs = 12;
+  s.seed = 11;
+  s.jobs = 2;
+  s.out_dir = tempDir("progress").string();
+  std::vector<Progress> reports;
+  s.on_progress = [&reports](const Progress& p) { reports.push_back(p); };
+  const CampaignResult r = runCampaign(s, cfg, fake());
+  ASSERT_EQ(reports.size(), 24u);
+  for (std::size_t k = 0; k < reports.size(); ++k) {
+    EXPECT_EQ(reports[k].kind, Progress::Kind::Record);
+    EXPECT_EQ(reports[k].done, static_cast<int>(k) + 1);
+    EXPECT_EQ(reports[k].total, 24);
+    EXPECT_EQ(reports[k].label, "");
+    EXPECT_GE(reports[k].eta_s, 0.0);
+  }
+  EXPECT_EQ(reports.back().eta_s, 0.0);
+  for (const auto& [name, c] : r.controllers) {
+    EXPECT_EQ(reports.back().live.at(name).runs, c.runs) << name;
+    EXPECT_EQ(reports.back().live.at(name).successes, c.successes) << name;
+  }
+}
+
 TEST(Campaign, ResultsDoNotDependOnTheNumberOfJobs) {
   const ExperimentConfig cfg;
   CampaignSettings s;
   s.runs = 40;
   s.seed = 11;
-  s.progress = false;
   s.out_dir = tempDir("j1").string();
   s.jobs = 1;
   const CampaignResult a = runCampaign(s, cfg, fake());
@@ -113,7 +139,6 @@ TEST(Campaign, JoinedCampaignsEqualEachRunAlone) {
   for (int c = 0; c < 2; ++c) {
     settings[c].runs = 30;
     settings[c].seed = 11 + static_cast<std::uint64_t>(c);
-    settings[c].progress = false;
     settings[c].jobs = 1;
     settings[c].out_dir = tempDir("alone" + std::to_string(c)).string();
     ASSERT_TRUE(runCampaign(settings[c], cfg, fake()).complete);
@@ -171,7 +196,6 @@ TEST(Campaign, ResumeAfterAnInterruptionGivesTheSameResults) {
   s.runs = 30;
   s.seed = 5;
   s.jobs = 2;
-  s.progress = false;
   s.out_dir = tempDir("full").string();
   const CampaignResult full = runCampaign(s, cfg, fake());
 
@@ -199,7 +223,6 @@ TEST(Campaign, ResumeRefusesADifferentCampaign) {
   CampaignSettings s;
   s.runs = 4;
   s.seed = 1;
-  s.progress = false;
   s.out_dir = tempDir("other").string();
   runCampaign(s, cfg, fake());
   s.seed = 2;

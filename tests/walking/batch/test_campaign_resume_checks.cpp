@@ -87,7 +87,6 @@ TEST(Resume, RefusesRecordsThatAreNotThisCampaignsBeforeRewritingAnything) {
   CampaignSettings s;
   s.runs = 3;
   s.seed = 1;
-  s.progress = false;
   s.out_dir = rcbf::testing::tempDir("rcbf_test_resume_checks", "").string();
   const CampaignResult full = runCampaign(s, cfg, rcbf::testing::fakeWorkers());
   ASSERT_EQ(full.records.size(), 6u);

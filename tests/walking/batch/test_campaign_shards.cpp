@@ -38,7 +38,6 @@ CampaignSettings settings(const std::string& dir, int index = 0, int count = 1, 
   s.runs = 40;
   s.seed = seed;
   s.jobs = 2;
-  s.progress = false;
   s.out_dir = tempDir(dir).string();
   s.shard.index = index;
   s.shard.count = count;

@@ -201,7 +201,6 @@ TEST(UncertaintySet, RunsCsvRepeatsTheRunExactly) {
   s.runs = 3;
   s.seed = 4;
   s.controllers = {"robust"};
-  s.progress = false;
   s.out_dir = a.string();
   s.jobs = 1;
   runCampaign(s, cfg, walkWorkers(cfg));

@@ -97,6 +97,11 @@ struct Shard {
 Shard parseShard(const std::string& text);
 std::string toString(const Shard& shard);
 
+struct Progress;  // below: what a campaign or the stress suite reports as it runs
+// Called with every Progress (from the worker that delivered the record, under the campaign's lock: one call at a
+// time, in order). The library prints nothing: the CLI draws the bar (apps/rcbf/progress.hpp).
+using ProgressCallback = std::function<void(const Progress&)>;
+
 struct CampaignSettings {
   int runs = 100;
   std::uint64_t seed = 1;
@@ -106,7 +111,7 @@ struct CampaignSettings {
   bool resume = false;     // skip (run, controller) pairs already in runs.csv (each must be one of this campaign's
                            // pairs, once, with its draw's seed: rcbf::InputError naming the line otherwise)
   int stop_after = -1;     // test hook: stop after this many new records (>= 0), leaving the campaign unfinished
-  bool progress = true;    // progress bar on stderr
+  ProgressCallback on_progress;  // after each record (Progress::Kind::Record); empty: none
   Shard shard;             // run only this slice of the runs (campaign.json and summary.json record it)
   void validate() const;   // rcbf::InputError naming the field (--shard: 0 <= I < K <= runs)
 };
@@ -116,6 +121,20 @@ struct ControllerSummary {
   int successes = 0;
   double success_rate = 0.0;  // successes / runs
   std::map<std::string, int> failures;  // reason -> count
+};
+
+struct Progress {
+  enum class Kind {
+    Record,  // a record was delivered: done of total, the live counts, elapsed and ETA
+    Message  // a line of text (the stress suite's "stress: scenario i/n ..."), in `message`
+  };
+  Kind kind = Kind::Record;
+  std::string label;  // before the bar: "" for a campaign, "stress NAME" padded to one width for the stress suite
+  int done = 0, total = 0;  // records in runs.csv (resumed ones too) of the records of the campaign or suite
+  std::map<std::string, ControllerSummary> live;  // per controller, the runs and successes so far
+  double elapsed_s = 0.0;  // since the campaign (suite) started in this process
+  double eta_s = 0.0;      // elapsed_s / done * (total - done); 0 before the first record
+  std::string message;     // Kind::Message
 };
 
 struct CampaignResult {

@@ -24,7 +24,7 @@ struct StressSettings {
   std::string scenario_dir = "config/scenarios";  // relative: to the working folder, else to the source tree
   std::string out_dir;
   bool resume = false;
-  bool progress = true;
+  ProgressCallback on_progress;  // each scenario opened (Kind::Message), then each record (one bar over the suite)
   Shard shard;  // run only this slice of every scenario's runs (campaign.hpp); join the shards with mergeStress
   int stop_after = -1;  // test hook: stop after this many new records over the suite (>= 0), leaving it unfinished
   void validate() const;  // rcbf::InputError naming the flag
@@ -53,7 +53,7 @@ std::vector<WorkerFactory> scenarioWorkers(const std::vector<ScenarioResult>& sc
 // (campaign.json, runs.csv, --resume: CampaignRun), their items joined in scenario order (joinQueues: no scenario
 // waits for the last runs of the one before) and run by `executor` (default: runOnThreads(settings.jobs,
 // scenarioWorkers(scenarios))), each campaign finished (summary.json), then out_dir/stress.json and out_dir/stress.md
-// (only when every scenario is complete). Progress on stderr: the scenarios, then one bar over the suite.
+// (only when every scenario is complete). Progress through settings.on_progress: the scenarios, then the records.
 std::vector<ScenarioResult> runStress(const StressSettings& settings, std::vector<ScenarioResult> scenarios,
                                       const CampaignExecutor& executor = {});
 // runStress(settings, loadScenarios(settings)).
