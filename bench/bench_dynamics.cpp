@@ -1,4 +1,6 @@
-// Google Benchmark: planar mass matrix and bias forces of RABBIT against MuJoCo's mj_forward on the same robot.
+// Google Benchmark: planar mass matrix and bias forces of RABBIT against MuJoCo's mj_forward on the same robot, on
+// the random states of `rcbf bench dynamics` (rcbf::bench::DynamicsStates, src/bench/bench_dynamics.cpp).
+#include "rcbf/bench/bench.hpp"
 #include "rcbf/reference/mujoco/rabbit.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
@@ -6,29 +8,13 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
-#include <random>
 #include <vector>
 
 namespace {
 
 using namespace rcbf;
 
-struct States {
-  std::vector<Eigen::VectorXd> q, v;
-  States() {
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> U(-1.0, 1.0);
-    for (int k = 0; k < 64; ++k) {
-      Eigen::VectorXd a(7), b(7);
-      for (int i = 0; i < 7; ++i) {
-        a[i] = 1.5 * U(rng);
-        b[i] = 3.0 * U(rng);
-      }
-      q.push_back(a);
-      v.push_back(b);
-    }
-  }
-};
+using States = bench::DynamicsStates;
 
 void BM_OursMassMatrixAndBias(benchmark::State& state) {
   const model::Planar p = walking::makeBiped(walking::loadModel(walking::defaultModelPath()));

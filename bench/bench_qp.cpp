@@ -1,5 +1,7 @@
-// Google Benchmark: rcbf::qp (cold and warm start) and ALGLIB minqp on DAQP-style random problems.
-#include "rcbf/qp/random.hpp"
+// Google Benchmark: rcbf::qp (cold and warm start) and ALGLIB minqp on DAQP-style random problems, the random
+// classes of `rcbf bench qp` (rcbf::bench::randomQpProblems, src/bench/bench_qp.cpp), timed by Google Benchmark's
+// repetitions instead of the best of passes.
+#include "rcbf/bench/bench.hpp"
 #include "rcbf/qp/solver.hpp"
 #include "rcbf/reference/alglib/qp.hpp"
 
@@ -11,12 +13,7 @@ namespace {
 
 using namespace rcbf;
 
-std::vector<qp::Problem> problems(int n, int m, int count) {
-  qp::Lcg rng(1);
-  std::vector<qp::Problem> out;
-  for (int k = 0; k < count; ++k) out.push_back(qp::randomBenchProblem(rng, n, m));
-  return out;
-}
+std::vector<qp::Problem> problems(int n, int m, int count) { return bench::randomQpProblems(n, m, count, 1); }
 
 // Cycles through 512 problems so that every solve sees fresh data. range(2): 0 = the kernel qp::Solver() picks,
 // 1 = the generic build (qp::Kernel::Generic).

@@ -1,5 +1,6 @@
 # Installing rcbf (`cmake --install build --prefix P`, README "Installing"): every `lib` row of cmake/layers.txt but
-# the references (tests and bench only) as the static library rcbf::NAME (rcbf::qp, rcbf::walking_robot, ...) with
+# the references (tests and bench only) and the bench layer as the static library rcbf::NAME (rcbf::qp,
+# rcbf::walking_robot, ...) with
 # the dependencies its row lists, rcbf::version, rcbf::rcbf (all of them), the headers, the package config
 # (`find_package(rcbf CONFIG REQUIRED)`), the program `rcbf` with its data in P/share/rcbf (found from P/bin by
 # rcbf::findDataRoot), and the Python module into the interpreter's site-packages.
@@ -25,7 +26,7 @@ set(rcbf_installed rcbf_version)
 set_target_properties(rcbf_version PROPERTIES EXPORT_NAME version)
 set(rcbf_finds "")
 foreach(name IN LISTS RCBF_ROWS)
-  if(NOT RCBF_ROW_${name}_KIND STREQUAL "lib" OR name MATCHES "^reference_")
+  if(NOT RCBF_ROW_${name}_KIND STREQUAL "lib" OR name MATCHES "^reference_" OR name STREQUAL "bench")
     continue()
   endif()
   list(APPEND rcbf_installed rcbf_${name})
@@ -48,7 +49,7 @@ install(TARGETS ${rcbf_installed} EXPORT rcbfTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT rcbf_dev
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${CMAKE_SOURCE_DIR}/include/rcbf DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT rcbf_dev
-  PATTERN reference EXCLUDE)
+  PATTERN reference EXCLUDE PATTERN bench EXCLUDE)
 install(FILES ${CMAKE_BINARY_DIR}/generated/rcbf/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/rcbf
   COMPONENT rcbf_dev)
 install(EXPORT rcbfTargets NAMESPACE rcbf:: DESTINATION ${RCBF_INSTALL_CMAKEDIR} COMPONENT rcbf_dev)

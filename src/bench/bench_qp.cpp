@@ -1,6 +1,7 @@
 // `rcbf bench qp`: solve times of rcbf::qp and of ALGLIB minqp (dense IPM) on the same problems, as one JSON
 // object. DAQP's method: a fixed LCG, fresh data for every solve, best of several passes.
-#include "command.hpp"
+#include "rcbf/bench/bench.hpp"
+
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/qp/random.hpp"
 #include "rcbf/qp/solver.hpp"
@@ -12,9 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iostream>
 #include <map>
-#include <stdexcept>
 #include <tuple>
 #include <vector>
 
@@ -90,12 +89,16 @@ nlohmann::json clockGhz() {
 
 }  // namespace
 
-namespace rcbf::cli {
+namespace rcbf::bench {
+
+using qp::Problem;
+using qp::Result;
 
 // Solves random n = 6 problems, untimed, for `seconds`: the VM's core clock ramps up over about a second of load
 // (measured: with only the per-class 0.2 s the first class ran at 2.9-3.1 GHz, the later ones at 3.5 GHz, and the
 // first class's p99 was 12 us against 3 us from a separate driver).
-static void spinUp(double seconds) {
+namespace {
+void spinUp(double seconds) {
   qp::Lcg rng(12345);
   std::vector<Problem> problems;
   for (int k = 0; k < 200; ++k) problems.push_back(qp::randomBenchProblem(rng, 6, 12));
@@ -106,11 +109,10 @@ static void spinUp(double seconds) {
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds)
     for (const Problem& P : problems) solver.solve(P, cold);
 }
+}  // namespace
 
-// One size class: ours (cold start, solver set up once for the largest problem) on all problems, ALGLIB on the
-// first `alglib_count`. This is the hook for recorded problems too (e.g. the QPs of a walking run).
-nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>& problems, int passes,
-                             int alglib_count, qp::Kernel kernel) {
+nlohmann::json benchQpProblems(const std::string& name, const std::vector<Problem>& problems, int passes,
+                               int alglib_count, qp::Kernel kernel) {
   int n = 0, p = 0, m = 0;
   bool bounds = false;
   std::map<std::tuple<int, int, int, bool>, int> sizes;  // (n, p, m, bounds) -> how many problems
@@ -171,9 +173,8 @@ nlohmann::json benchProblems(const std::string& name, const std::vector<Problem>
           {"max_solution_diff_rel", max_diff}};
 }
 
-// The main QPs of walking runs (nominal controller with no load, robust controller with 15 kg), recorded with
-// WalkOptions::on_control_step from Controller::lastProblem(): at most max_problems / 2 a run, evenly spaced
-// over the run. A run that fails early still contributes the QPs it solved; `runs` reports how far each got.
+// Recorded with WalkOptions::on_control_step from Controller::lastProblem(). A run that fails early still
+// contributes the QPs it solved; `runs` reports how far each got.
 std::vector<Problem> recordWalkingQps(const std::string& config_path, std::uint64_t seed, int max_problems,
                                       nlohmann::json& runs) {
   using namespace rcbf::walking;
@@ -206,82 +207,48 @@ std::vector<Problem> recordWalkingQps(const std::string& config_path, std::uint6
   return problems;
 }
 
-}  // namespace rcbf::cli
 
-namespace {
-
-void setupBenchQp(CLI::App& app, std::function<int()>& run) {
-  auto& bench = rcbf::cli::group(app, "bench", "Benchmarks (JSON on stdout)");
-  auto* sub = bench.add_subcommand("qp", "QP solve times: rcbf::qp vs ALGLIB minqp on random problems");
-  struct Options {
-    int problems = 2000, alglib = 200, passes = 5;
-    unsigned long seed = 1;
-    int walking = 4000;
-    std::uint64_t terrain_seed = 3;
-    std::string config;
-    std::string kernel = "auto";
-  };
-  auto opt = std::make_shared<Options>();
-  sub->add_option("--problems", opt->problems, "Problems per size class (fresh data each solve)")->check(CLI::PositiveNumber);
-  sub->add_option("--alglib-problems", opt->alglib, "How many of them ALGLIB solves too")->check(CLI::PositiveNumber);
-  sub->add_option("--passes", opt->passes, "Passes; the best is reported")->check(CLI::PositiveNumber);
-  sub->add_option("--seed", opt->seed, "LCG seed");
-  sub->add_option("--walking-problems", opt->walking,
-                  "At most this many QPs recorded from walking runs (0: skip the walking class)")
-      ->check(CLI::NonNegativeNumber);
-  sub->add_option("--terrain-seed", opt->terrain_seed, "Terrain seed of the walking runs");
-  sub->add_option("--config", opt->config, "Experiment config YAML of the walking runs (default: config/experiment.yaml)");
-  sub->add_option("--kernel", opt->kernel,
-                  "Instruction set of our solver: auto (AVX2 + FMA where the CPU has them), generic or avx2-fma");
-  sub->callback([opt, &run] {
-    run = [opt] {
-      rcbf::qp::Kernel kernel = rcbf::qp::Kernel::Auto;
-      if (opt->kernel == "generic")
-        kernel = rcbf::qp::Kernel::Generic;
-      else if (opt->kernel == "avx2-fma")
-        kernel = rcbf::qp::Kernel::Avx2Fma;
-      else if (opt->kernel != "auto")
-        throw rcbf::InputError("--kernel: expected auto, generic or avx2-fma, got '" + opt->kernel + "'");
-      if (!rcbf::qp::kernelAvailable(kernel))
-        throw rcbf::InputError("--kernel: avx2-fma is not available on this CPU or build (expected auto or generic)");
-      nlohmann::json classes = nlohmann::json::array();
-      const nlohmann::json clock_start = clockGhz();
-      rcbf::cli::spinUp(1.0);
-      rcbf::qp::Lcg rng(opt->seed);
-      for (auto [n, m] : {std::pair{6, 12}, std::pair{10, 20}, std::pair{15, 30}}) {
-        std::vector<rcbf::qp::Problem> problems;
-        problems.reserve(opt->problems);
-        for (int k = 0; k < opt->problems; ++k) problems.push_back(rcbf::qp::randomBenchProblem(rng, n, m));
-        classes.push_back(rcbf::cli::benchProblems("random_n" + std::to_string(n) + "_m" + std::to_string(m),
-                                                   problems, opt->passes, opt->alglib, kernel));
-      }
-      nlohmann::json runs = nlohmann::json::array();
-      if (opt->walking > 0) {
-        const std::vector<rcbf::qp::Problem> walking =
-            rcbf::cli::recordWalkingQps(opt->config, opt->terrain_seed, opt->walking, runs);
-        if (!walking.empty()) {
-          nlohmann::json c = rcbf::cli::benchProblems("walking", walking, opt->passes, opt->alglib, kernel);
-          c["runs"] = runs;
-          classes.push_back(c);
-        }
-      }
-      const nlohmann::json out = {
-          {"bench", "qp"},
-          {"version", std::string(rcbf::kVersion) + " (" + rcbf::kGitDescribe + ")"},
-          {"method", "cold start, one solver set up per class, fresh LCG data per solve, 0.2 s of untimed passes, "
-                     "then the best of passes; ALGLIB minqp dense IPM eps 1e-12"},
-          {"seed", opt->seed},
-          {"kernel", rcbf::qp::toString(kernel == rcbf::qp::Kernel::Auto ? rcbf::qp::autoKernel() : kernel)},
-          {"timer_overhead_us", timerOverheadUs()},
-          {"clock_ghz_start", clock_start},
-          {"clock_ghz_end", clockGhz()},
-          {"classes", classes}};
-      std::cout << out.dump(2) << "\n";
-      return rcbf::cli::kExitOk;
-    };
-  });
+std::vector<Problem> randomQpProblems(int n, int m, int count, std::uint64_t seed) {
+  qp::Lcg rng(seed);
+  std::vector<Problem> out;
+  out.reserve(static_cast<std::size_t>(std::max(0, count)));
+  for (int k = 0; k < count; ++k) out.push_back(qp::randomBenchProblem(rng, n, m));
+  return out;
 }
 
-}  // namespace
+nlohmann::json benchQp(const QpBenchSettings& s) {
+  nlohmann::json classes = nlohmann::json::array();
+  const nlohmann::json clock_start = clockGhz();
+  spinUp(1.0);
+  qp::Lcg rng(s.seed);
+  for (auto [n, m] : {std::pair{6, 12}, std::pair{10, 20}, std::pair{15, 30}}) {
+    std::vector<qp::Problem> problems;
+    problems.reserve(s.problems);
+    for (int k = 0; k < s.problems; ++k) problems.push_back(qp::randomBenchProblem(rng, n, m));
+    classes.push_back(benchQpProblems("random_n" + std::to_string(n) + "_m" + std::to_string(m),
+                                     problems, s.passes, s.alglib_problems, s.kernel));
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  if (s.walking_problems > 0) {
+    const std::vector<qp::Problem> walking =
+        recordWalkingQps(s.config, s.terrain_seed, s.walking_problems, runs);
+    if (!walking.empty()) {
+      nlohmann::json c = benchQpProblems("walking", walking, s.passes, s.alglib_problems, s.kernel);
+      c["runs"] = runs;
+      classes.push_back(c);
+    }
+  }
+  return {
+      {"bench", "qp"},
+      {"version", std::string(kVersion) + " (" + kGitDescribe + ")"},
+      {"method", "cold start, one solver set up per class, fresh LCG data per solve, 0.2 s of untimed passes, "
+                 "then the best of passes; ALGLIB minqp dense IPM eps 1e-12"},
+      {"seed", s.seed},
+      {"kernel", qp::toString(s.kernel == qp::Kernel::Auto ? qp::autoKernel() : s.kernel)},
+      {"timer_overhead_us", timerOverheadUs()},
+      {"clock_ghz_start", clock_start},
+      {"clock_ghz_end", clockGhz()},
+      {"classes", classes}};
+}
 
-RCBF_COMMAND(300, setupBenchQp);
+}  // namespace rcbf::bench

@@ -1,0 +1,127 @@
+// `rcbf bench control`: timings of the experiment's control loop, one JSON object.
+//   control_step_us: median time of one control step (nominal model terms incl. dynamics, QP build and solve)
+//                    of (A) nominal and (B) robust over the states of a recorded 15 kg walk;
+//   walk: simulated / wall time of one 10-step walk (robust, 15 kg, seed 3) on one core;
+//   campaign: wall time of an N-run campaign (both controllers) at J = 1 and J = 2.
+#include "rcbf/bench/bench.hpp"
+
+#include "rcbf/core/data_root.hpp"
+#include "rcbf/walking/bounds/bounds_estimate.hpp"
+#include "rcbf/walking/batch/walk_worker.hpp"
+#include "rcbf/walking/walk/walk_output.hpp"
+#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
+#include "rcbf/walking/stance/rabbit_control_model.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace {
+
+using namespace rcbf::walking;
+using Clock = std::chrono::steady_clock;
+
+// Median wall time (us) of model.evaluate + controller.compute over the recorded states (each step: the models of
+// the gaits with that step's footstep barrier, and their data, built outside the timed part).
+double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec, ControllerKind kind) {
+  const RabbitControlSettings rs = rabbitControlSettings(cfg);
+  std::vector<std::unique_ptr<RabbitControlModel>> models;
+  std::vector<std::unique_ptr<rcbf::control::SystemData>> data;
+  auto build = [&](const FootstepWindow& stone) {
+    auto barrier = std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, stone);
+    models.clear();
+    data.clear();
+    for (const auto& g : walker.gaits()) {
+      models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));
+      models.back()->addBarrier(barrier);
+      data.push_back(models.back()->createData());
+    }
+  };
+  build(kNominalStone);
+  const ControllerSpec& spec = walker.setup().controller(kind);
+  rcbf::control::Controller ctrl(spec.dims, spec.settings, spec.bounds);
+  rcbf::control::AffineTerms terms(spec.dims);
+  std::vector<double> times;
+  times.reserve(rec.trajectory.size());
+  int step = -1;
+  for (const auto& smp : rec.trajectory) {
+    if (smp.step != step) {
+      step = smp.step;
+      if (step + 1 <= rec.terrain.steps()) build(stepWindow(rec.terrain, step + 1, smp.stance_x));
+    }
+    const Eigen::VectorXd x = smp.x;
+    const auto g = static_cast<std::size_t>(smp.gait);
+    const auto t0 = Clock::now();
+    models[g]->evaluate(*data[g], x, terms);
+    ctrl.compute(terms);
+    times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+  }
+  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  return times[times.size() / 2];
+}
+
+}  // namespace
+
+namespace rcbf::bench {
+
+nlohmann::json benchControl(const ControlBenchSettings& s) {
+  const ExperimentConfig cfg = loadExperimentConfig(
+      s.config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : s.config);
+  const std::vector<ControllerKind> kinds{ControllerKind::Nominal, ControllerKind::Robust};
+  Walker walker(loadWalkSetup(cfg, kinds));
+  WalkOptions o;
+  o.controller = ControllerKind::Robust;
+  o.load = 15.0;
+  o.seed = 3;
+  o.record = true;
+  const WalkResult rec = walker.walk(o);
+  nlohmann::json j;
+  const ControllerKind nominal = ControllerKind::Nominal, robust = ControllerKind::Robust;
+  j["control_step_us"] = {{toString(nominal), medianControlStep(cfg, walker, rec, nominal)},
+                          {toString(robust), medianControlStep(cfg, walker, rec, robust)},
+                          {"states", rec.trajectory.size()}};
+  // Best of several passes (the machine may be shared): the same walk, no recording.
+  o.record = false;
+  const int passes = 5;
+  WalkResult w = walker.walk(o);
+  for (int p = 1; p < passes; ++p) {
+    const WalkResult again = walker.walk(o);
+    if (again.wall_time < w.wall_time) w = again;
+  }
+  j["walk"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},       {"steps", w.landings.size()},
+               {"sim_time_s", w.sim_time}, {"wall_time_s", w.wall_time}, {"realtime_factor", w.sim_time / w.wall_time},
+               {"passes", passes}};
+  // The same walk on the MuJoCo plant (docs/mujoco.md), best of the same number of passes: the real-time factor
+  // of what was simulated (a walk that fails stops early; `steps` and `success` say how far it got).
+  ExperimentConfig on_mujoco = cfg;
+  on_mujoco.plant.kind = PlantKind::Mujoco;
+  Walker mujoco(loadWalkSetup(on_mujoco, kinds));
+  WalkResult wm = mujoco.walk(o);
+  for (int p = 1; p < passes; ++p) {
+    const WalkResult again = mujoco.walk(o);
+    if (again.wall_time < wm.wall_time) wm = again;
+  }
+  j["walk_mujoco"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},
+                      {"steps", wm.landings.size()}, {"success", wm.success}, {"sim_time_s", wm.sim_time},
+                      {"wall_time_s", wm.wall_time}, {"realtime_factor", wm.sim_time / wm.wall_time},
+                      {"passes", passes}};
+  const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
+  for (int jobs : {1, 2}) {
+    std::filesystem::remove_all(dir);
+    CampaignSettings cs;
+    cs.runs = s.runs;
+    cs.seed = 1;
+    cs.jobs = jobs;
+    cs.out_dir = dir.string();
+    const CampaignResult r = runCampaign(cs, cfg, walkWorkers(cfg, cs.controllers));
+    j["campaign"]["runs"] = s.runs;
+    j["campaign"]["controllers"] = names(cs.controllers);
+    j["campaign"]["wall_time_s_j" + std::to_string(jobs)] = r.wall_time;
+  }
+  std::filesystem::remove_all(dir);
+  return j;
+}
+
+}  // namespace rcbf::bench
