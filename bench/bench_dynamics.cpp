@@ -1,6 +1,7 @@
 // Google Benchmark: planar mass matrix and bias forces of RABBIT against MuJoCo's mj_forward on the same robot, on
 // the random states of `rcbf bench dynamics` (rcbf::bench::DynamicsStates, src/bench/bench_dynamics.cpp).
 #include "rcbf/bench/bench.hpp"
+#include "rcbf/core/data_root.hpp"
 #include "rcbf/reference/mujoco/rabbit.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
@@ -8,6 +9,8 @@
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
 
+#include <filesystem>
+#include <system_error>
 #include <vector>
 
 namespace {
@@ -15,6 +18,16 @@ namespace {
 using namespace rcbf;
 
 using States = bench::DynamicsStates;
+
+// The data folder (the default model): the checkout above this program (build/bench/bench_dynamics), as the CLI finds
+// it; the library reads no environment variable.
+const bool kDataRootSet = [] {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec)
+    if (const auto root = findDataRoot(exe.parent_path())) setDataRoot(*root);
+  return true;
+}();
 
 void BM_OursMassMatrixAndBias(benchmark::State& state) {
   const model::Planar p = walking::makeBiped(walking::loadModel(walking::defaultModelPath()));
