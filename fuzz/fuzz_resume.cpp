@@ -57,7 +57,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   s.jobs = 1;
   s.out_dir = dir.string();
   s.resume = true;
-  s.progress = false;
   CampaignResult result;
   if (!rcbf::fuzz::accepts([&] {
         result = runCampaign(s, config(), [] { return std::make_unique<StandIn>(); });
