@@ -1,5 +1,5 @@
 // Google Benchmark: planar mass matrix and bias forces of RABBIT against MuJoCo's mj_forward on the same robot.
-#include "rcbf/reference/mujoco/rabbit.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 
@@ -44,7 +44,7 @@ void BM_OursMassMatrixAndBias(benchmark::State& state) {
 BENCHMARK(BM_OursMassMatrixAndBias);
 
 void BM_MujocoForward(benchmark::State& state) {
-  reference::MujocoBiped mj(walking::loadModel(walking::defaultModelPath()));
+  walking::MujocoRabbitModel mj(walking::loadModel(walking::defaultModelPath()));
   const States s;
   std::size_t k = 0;
   for (auto _ : state) {

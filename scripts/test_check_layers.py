@@ -83,8 +83,8 @@ class CheckLayersFails(unittest.TestCase):
                                               "may not include"))
 
     def test_a_test_program_including_a_layer_it_does_not_link_fails(self):
-        self.append("tests/qp/test_qp_warm.cpp", '\n#include "rcbf/reference/mujoco/rabbit.hpp"\n')
-        self.expect_failure(r"test_qp_warm\.cpp: includes rcbf/reference/mujoco/rabbit\.hpp of reference_mujoco, "
+        self.append("tests/qp/test_qp_warm.cpp", '\n#include "rcbf/walking/plant/mujoco_model.hpp"\n')
+        self.expect_failure(r"test_qp_warm\.cpp: includes rcbf/walking/plant/mujoco_model\.hpp of walking_plant, "
                             r"which test_qp may not include")
 
     def test_a_private_header_of_another_layer_fails(self):

@@ -5,7 +5,7 @@
 // of `calls` calls; the median over `samples` samples is reported.
 #include "command.hpp"
 
-#include "rcbf/reference/mujoco/rabbit.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/plant/mujoco_plant.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
@@ -67,7 +67,7 @@ RCBF_COMMAND(910, [](CLI::App& app, std::function<int()>& run) {
       o.rotor_inertia = args->rotor;
       const walking::Rabbit rabbit(d, o);
       walking::RabbitWorkspace ws(rabbit);
-      reference::MujocoBiped mj(d, o);
+      walking::MujocoRabbitModel mj(d, o);
       constexpr int kStates = 64;
       std::mt19937 rng(1);
       std::uniform_real_distribution<double> U(-1.0, 1.0);

@@ -104,6 +104,7 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
     std::string config;
     std::string yaml;
     std::string urdf;
+    std::optional<unsigned long long> terrain_seed;
   };
   auto args = std::make_shared<Args>();
   auto* sub = app.add_subcommand("model", "Summary of a model file: total mass, link table, options");
@@ -118,6 +119,9 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
                                         "MuJoCo's viewer (`simulate FILE`)");
   sub->add_option("--config", args->config, "experiment config whose `plant:` section sets the MJCF's options "
                                             "(default: the plant defaults)");
+  sub->add_option("--terrain-seed", args->terrain_seed,
+                  "with --mjcf: the stones of this run seed's terrain (the `terrain:` section of --config) as box "
+                  "geoms, when the terrain has heights (docs/mujoco.md)");
   sub->add_option("--yaml", args->yaml, "also write the model as a YAML model file (docs/model.md)");
   sub->add_option("--urdf", args->urdf, "also write the model as URDF (docs/model.md \"URDF\")");
   sub->callback([&run, args] {
@@ -132,11 +136,17 @@ RCBF_COMMAND(100, [](CLI::App& app, std::function<int()>& run) {
       o.rotor_inertia = args->rotor;
       const rcbf::walking::Rabbit rabbit(d, o);  // validates the options and builds both trees
       if (!args->config.empty() && args->mjcf.empty()) throw rcbf::cli::InputError("--config: needs --mjcf FILE");
+      if (args->terrain_seed && args->mjcf.empty()) throw rcbf::cli::InputError("--terrain-seed: needs --mjcf FILE");
       if (!args->mjcf.empty()) {
+        const rcbf::walking::ExperimentConfig cfg =
+            args->config.empty() ? rcbf::walking::ExperimentConfig{} : rcbf::walking::loadExperimentConfig(args->config);
         const rcbf::walking::MujocoSettings settings =
-            args->config.empty() ? rcbf::walking::MujocoSettings{}
-                                 : rcbf::walking::loadExperimentConfig(args->config).plant.mujoco;
-        const std::string xml = rcbf::walking::mujocoMjcf(d, o, settings);
+            args->config.empty() ? rcbf::walking::MujocoSettings{} : cfg.plant.mujoco;
+        // The stones: of --terrain-seed, else (a config with heights) of seed 0; none on a flat terrain.
+        std::optional<rcbf::walking::Terrain> terrain;
+        if (args->terrain_seed || cfg.terrain.hasHeights())
+          terrain = rcbf::walking::makeTerrain(cfg.terrain, args->terrain_seed.value_or(0));
+        const std::string xml = rcbf::walking::mujocoMjcf(d, o, settings, terrain ? &*terrain : nullptr);
         writeText("--mjcf", args->mjcf, xml);
       }
       if (!args->yaml.empty()) writeText("--yaml", args->yaml, writeModel(d));

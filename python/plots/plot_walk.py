@@ -31,8 +31,11 @@ def points(tr, i):
 
 def fig_stick(tr, summary, out):
     fig, ax = plt.subplots(figsize=(12, 3.6))
+    # The stones as blocks from their tops (summary.json `top`, 0 on flat terrain) down to 4 cm below the lowest.
+    base = min(s.get("top", 0.0) for s in summary["stones"]) - 0.04
     for s in summary["stones"]:
-        ax.add_patch(plt.Rectangle((s["center"] - s["width"] / 2, -0.04), s["width"], 0.04, color="0.35"))
+        top = s.get("top", 0.0)
+        ax.add_patch(plt.Rectangle((s["center"] - s["width"] / 2, base), s["width"], top - base, color="0.35"))
     n = len(tr["t"])
     load = summary.get("load_kg", 0.0)
     pos = load_position(summary)

@@ -57,8 +57,10 @@ def write_video(d, tr, summary):
     ax.set_axis_off()
     ax.set_xlim(x0, x1)
     ax.set_ylim(*Z_VIEW)
+    base = min(s.get("top", 0.0) for s in stones) - 0.05  # blocks from each top down to below the lowest
     for s in stones:
-        ax.add_patch(Rectangle((s["center"] - s["width"] / 2, -0.05), s["width"], 0.05, color="0.4"))
+        top = s.get("top", 0.0)
+        ax.add_patch(Rectangle((s["center"] - s["width"] / 2, base), s["width"], top - base, color="0.4"))
     ok = "success" if summary["success"] else "failure: " + failure["reason"]
     fig.text(0.01, 0.97, f"{summary['controller']} controller, {summary.get('plant', 'rigid')} plant, {load:g} kg, "
              f"seed {summary['seed']}: {ok}", va="top", fontsize=9)

@@ -70,7 +70,7 @@ def page_data(tr, summary):
     head = {
         "meta": meta,
         "limits": limits,
-        "stones": [[s["center"], s["width"]] for s in summary["stones"]],
+        "stones": [[s["center"], s["width"], s.get("top", 0.0)] for s in summary["stones"]],
         "landings": [{"step": l["step"], "t": l["t"], "foot_x": l["foot_x"], "inside": l["inside"]}
                      for l in summary["landings"]],
         "barriers": summary.get("barrier_circles", []),

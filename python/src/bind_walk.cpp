@@ -363,6 +363,7 @@ void bindCampaign(py::module_& m) {
       .def_readonly("link_hash", &RunRecord::link_hash)
       .def_readonly("plant", &RunRecord::plant)
       .def_readonly("max_slip", &RunRecord::max_slip)
+      .def_readonly("max_height_change", &RunRecord::max_height_change)
       .def_readonly("load", &RunRecord::load)
       .def_readonly("mean_step", &RunRecord::mean_step)
       .def_readonly("controller", &RunRecord::controller)

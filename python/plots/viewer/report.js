@@ -57,16 +57,24 @@ function outcomeMap(group, controller, rows) {
   const title = svg("text", {x: P.l, y: 15, "font-size": 12, "font-weight": "bold"});
   title.textContent = `${controller}: ${st} / ${rows.length} succeed`;
   s.appendChild(title);
+  // Stones at different heights: each mark shaded by its run's largest height change (runs.csv max_height_change;
+  // absent or 0 on flat terrain, where the map is as before).
+  const hc = r => (COL.max_height_change === undefined ? 0 : r[COL.max_height_change] || 0);
+  const hcMax = Math.max(0, ...rows.map(hc));
+  if (hcMax > 0) title.textContent += ` (shade: height change up to ${hcMax.toFixed(3)} m)`;
+  const shade = r => (hcMax > 0 ? 0.2 + 0.8 * hc(r) / hcMax : 0.7);
   for (const r of rows) {
     const ok = r[COL.success];
     const m = ok ? svg("circle", {cx: X(r[COL.load]), cy: Y(r[COL.mean_step]), r: 3, fill: "#2e7d32",
-                                   "fill-opacity": 0.7})
+                                   "fill-opacity": shade(r)})
                  : svg("path", {d: `M${X(r[COL.load]) - 4},${Y(r[COL.mean_step]) - 4}l8,8m0,-8l-8,8`,
-                                stroke: reasonColor[r[COL.reason]], "stroke-width": 2});
+                                stroke: reasonColor[r[COL.reason]], "stroke-width": 2,
+                                ...(hcMax > 0 ? {"stroke-opacity": shade(r)} : {})});
     m.setAttribute("class", ok ? "success" : "failure");
     const tip = svg("title");
     tip.textContent = `run ${r[COL.run]}: ${ok ? "success" : r[COL.reason] + " at t = " + r[COL.fail_time] + " s"}` +
-                      `, load ${r[COL.load].toFixed(2)} kg, mean step ${r[COL.mean_step].toFixed(3)} m`;
+                      `, load ${r[COL.load].toFixed(2)} kg, mean step ${r[COL.mean_step].toFixed(3)} m` +
+                      (hcMax > 0 ? `, largest height change ${hc(r).toFixed(3)} m` : "");
     m.appendChild(tip);
     m.style.cursor = "pointer";
     m.addEventListener("click", () => selectRun(r));

@@ -36,16 +36,18 @@ function drawRobotView(i) {
   state.camera = C.hip_x[i];
   c.fillStyle = "#fff";
   c.fillRect(0, 0, cv.width, cv.height);
-  // Ground level and the stones (their tops at z = 0).
+  // Ground level and the stones: blocks from their tops (summary.json `top`, 0 on flat terrain) down to 5 cm below
+  // the lowest top.
   c.strokeStyle = "#eee"; c.lineWidth = 1;
   c.beginPath(); c.moveTo(0, view.ground + 0.5); c.lineTo(cv.width, view.ground + 0.5); c.stroke();
   c.font = "10px sans-serif"; c.textAlign = "center"; c.textBaseline = "top";
-  DATA.stones.forEach(([center, width], k) => {
-    const [a, y] = px(center - width / 2, 0), [b] = px(center + width / 2, 0);
+  const base = Math.min(...DATA.stones.map((s) => s[2] || 0)) - 0.05;
+  DATA.stones.forEach(([center, width, top = 0], k) => {
+    const [a, y] = px(center - width / 2, top), [b, yb] = px(center + width / 2, base);
     c.fillStyle = "#666";
-    c.fillRect(a, y, b - a, 0.05 * view.scale);
+    c.fillRect(a, y, b - a, yb - y);
     c.fillStyle = "#444";
-    c.fillText(String(k), (a + b) / 2, y + 0.05 * view.scale + 2);
+    c.fillText(String(k), (a + b) / 2, yb + 2);
   });
   // The barrier circles of the current step, relative to its stance foot.
   const b = barrierOf(i);

@@ -57,7 +57,8 @@ const std::vector<std::string>& runColumns() {
   static const std::vector<std::string> c{
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
-      "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip"};
+      "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip",
+      "max_height_change"};
   return c;
 }
 
@@ -105,7 +106,8 @@ std::string formatRunLine(const RunRecord& r) {
     << num(r.fail_value) << ',' << num(r.fail_margin) << ',' << r.steps << ',' << num(r.min_landing_margin) << ','
     << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
     << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
-    << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << toString(r.plant) << ',' << num(r.max_slip);
+    << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << toString(r.plant) << ',' << num(r.max_slip)
+    << ',' << num(r.max_height_change);
   return s.str();
 }
 
@@ -168,6 +170,7 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
     r.plant = *k;
   }
   r.max_slip = toDouble(f[i++], source, "max_slip");
+  r.max_height_change = toDouble(f[i++], source, "max_height_change");
   return r;
 }
 

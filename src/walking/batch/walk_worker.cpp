@@ -53,6 +53,7 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   rec.link_hash = linkErrorsHash(d.link_errors);
   rec.plant = r.plant;
   rec.max_slip = r.extremes.max_slip;
+  rec.max_height_change = r.terrain.maxHeightChange();
   return rec;
 }
 

@@ -249,12 +249,38 @@ void range(const Reader& r, const YAML::Node& node, const std::string& path, con
   if (!(max <= hi)) r.fail(p + ".max", "expected a value <= " + show(hi) + " " + unit + ", got " + show(max));
 }
 
+// terrain: stones, step_min, step_max, width; heights: height {min, max} (or height_min / height_max), drift_max,
+// floor; kind: stones | stairs (rise, up). The ranges are checked by walking::validate(TerrainSettings).
 void terrainKeys(const Reader& r, const YAML::Node& n, const std::string& path, TerrainSettings& t) {
-  r.keys(n, path, {"stones", "step_min", "step_max", "width"});
+  r.keys(n, path, {"kind", "stones", "step_min", "step_max", "width", "height", "height_min", "height_max",
+                   "drift_max", "floor", "rise", "up"});
+  if (const YAML::Node k = n["kind"]) {
+    if (!k.IsScalar() || !parseTerrainKind(k.Scalar(), t.kind))
+      r.fail(join(path, "kind"), "expected stones or stairs, got '" + (k.IsScalar() ? k.Scalar() : std::string("?")) + "'");
+  }
   r.integer(n, path, "stones", t.stones);
   r.number(n, path, "step_min", t.step_min);
   r.number(n, path, "step_max", t.step_max);
   r.number(n, path, "width", t.width);
+  if (n["height"] && (n["height_min"] || n["height_max"]))
+    r.fail(join(path, "height"), "expected height: {min, max} or height_min / height_max, not both");
+  if (const YAML::Node h = n["height"]) {
+    if (h.IsScalar()) {
+      r.number(n, path, "height", t.height_min);
+      t.height_max = t.height_min;
+    } else {
+      r.keys(h, join(path, "height"), {"min", "max"});
+      if (!h["min"] || !h["max"]) r.fail(join(path, "height"), "expected a number or a mapping with min and max");
+      r.number(h, join(path, "height"), "min", t.height_min);
+      r.number(h, join(path, "height"), "max", t.height_max);
+    }
+  }
+  r.number(n, path, "height_min", t.height_min);
+  r.number(n, path, "height_max", t.height_max);
+  r.number(n, path, "drift_max", t.drift_max);
+  r.number(n, path, "floor", t.floor);
+  r.number(n, path, "rise", t.stair_rise);
+  r.integer(n, path, "up", t.stair_up);
 }
 
 void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& cfg) {
@@ -452,7 +478,18 @@ std::string toYaml(const ExperimentConfig& c) {
     << c.barriers.inset << YAML::Key << "exit_line" << YAML::Value << c.barriers.exit_line << YAML::EndMap;
   e << YAML::Key << "terrain" << YAML::Value << YAML::BeginMap << YAML::Key << "stones" << YAML::Value
     << c.terrain.stones << YAML::Key << "step_min" << YAML::Value << c.terrain.step_min << YAML::Key << "step_max"
-    << YAML::Value << c.terrain.step_max << YAML::Key << "width" << YAML::Value << c.terrain.width << YAML::EndMap;
+    << YAML::Value << c.terrain.step_max << YAML::Key << "width" << YAML::Value << c.terrain.width;
+  // The keys of stones at different heights only when they are not the flat defaults (flat records unchanged).
+  const TerrainSettings& t = c.terrain;
+  if (t.kind != TerrainKind::Stones)
+    e << YAML::Key << "kind" << YAML::Value << toString(t.kind) << YAML::Key << "rise" << YAML::Value << t.stair_rise
+      << YAML::Key << "up" << YAML::Value << t.stair_up;
+  if (t.height_min != 0.0 || t.height_max != 0.0)
+    e << YAML::Key << "height" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min" << YAML::Value
+      << t.height_min << YAML::Key << "max" << YAML::Value << t.height_max << YAML::EndMap;
+  if (t.drift_max != 0.0) e << YAML::Key << "drift_max" << YAML::Value << t.drift_max;
+  if (t.hasHeights()) e << YAML::Key << "floor" << YAML::Value << t.floor;
+  e << YAML::EndMap;
   e << YAML::Key << "load" << YAML::Value << YAML::BeginMap << YAML::Key << "min" << YAML::Value << c.load_min
     << YAML::Key << "max" << YAML::Value << c.load_max;
   if (c.load_position && !c.load_position_max) e << YAML::Key << "position" << YAML::Value << *c.load_position;
@@ -520,6 +557,15 @@ std::string toJson(const ExperimentConfig& c) {
                   {"step_min", c.terrain.step_min},
                   {"step_max", c.terrain.step_max},
                   {"width", c.terrain.width}};
+  if (c.terrain.kind != TerrainKind::Stones) {
+    j["terrain"]["kind"] = toString(c.terrain.kind);
+    j["terrain"]["rise"] = c.terrain.stair_rise;
+    j["terrain"]["up"] = c.terrain.stair_up;
+  }
+  if (c.terrain.height_min != 0.0 || c.terrain.height_max != 0.0)
+    j["terrain"]["height"] = {{"min", c.terrain.height_min}, {"max", c.terrain.height_max}};
+  if (c.terrain.drift_max != 0.0) j["terrain"]["drift_max"] = c.terrain.drift_max;
+  if (c.terrain.hasHeights()) j["terrain"]["floor"] = c.terrain.floor;
   j["load"] = {{"min", c.load_min}, {"max", c.load_max}};
   j["rotor_inertia"] = c.rotor_inertia;
   j["load"]["position"] = c.load_position ? nlohmann::json(*c.load_position) : nlohmann::json("torso_com");

@@ -1,7 +1,12 @@
-// The MJCF of the MuJoCo plant.
+// The MJCF of the MuJoCo plant, its loader, and the floating-order view of the cross-check.
 #include "rcbf/walking/plant/mujoco_model.hpp"
 
+#include <mujoco/mujoco.h>
+
+#include <cstring>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 
 namespace rcbf::walking {
 namespace {
@@ -58,7 +63,13 @@ void leg(std::ostringstream& s, const walking::Description& d, const walking::Op
 
 }  // namespace
 
-std::string mujocoMjcf(const walking::Description& d, const walking::Options& o, const MujocoSettings& c) {
+namespace mjcf {
+std::string stone(int k) { return "stone_" + std::to_string(k); }
+}  // namespace mjcf
+
+std::string mujocoMjcf(const walking::Description& d, const walking::Options& o, const MujocoSettings& c,
+                       const Terrain* terrain) {
+  const bool stones = terrain && terrain->heights;
   walking::validate(d, o);
   validate(c, d.source.empty() ? "<settings>" : d.source);
   const double armature = o.rotor_inertia ? d.actuators.reflectedInertia() : 0.0;
@@ -76,10 +87,22 @@ std::string mujocoMjcf(const walking::Description& d, const walking::Options& o,
     << "<visual><global offwidth=\"1280\" offheight=\"720\"/></visual>\n"
     << "<worldbody>\n"
     << "<light pos=\"0 -2 3\" dir=\"0 1 -1\" directional=\"true\"/>\n"
-    << "<geom name=\"" << mjcf::kGround << "\" type=\"plane\" size=\"0 0 1\" contype=\"2\" conaffinity=\"1\""
-    << " rgba=\"0.6 0.6 0.55 1\"";
+    << "<geom name=\"" << mjcf::kGround << "\" type=\"plane\" size=\"0 0 1\" contype=\"2\" conaffinity=\"1\"";
+  if (stones) s << " pos=\"0 0 " << terrain->floor << "\"";
+  s << " rgba=\"0.6 0.6 0.55 1\"";
   contactAttributes(s, c);
-  s << "/>\n"
+  s << "/>\n";
+  if (stones)
+    for (std::size_t k = 0; k < terrain->stones.size(); ++k) {
+      const Stone& st = terrain->stones[k];
+      const double half_height = 0.5 * (st.top - terrain->floor);
+      s << "<geom name=\"" << mjcf::stone(static_cast<int>(k)) << "\" type=\"box\" pos=\"" << st.center << " 0 "
+        << st.top - half_height << "\" size=\"" << 0.5 * st.width << " 0.5 " << half_height
+        << "\" contype=\"2\" conaffinity=\"1\" rgba=\"0.45 0.42 0.38 1\"";
+      contactAttributes(s, c);
+      s << "/>\n";
+    }
+  s
     << "<body name=\"" << mjcf::kTorso << "\" pos=\"0 0 " << leg_length << "\">"
     << "<joint name=\"" << mjcf::kSlideX << "\" type=\"slide\" axis=\"1 0 0\"/>"
     << "<joint name=\"" << mjcf::kSlideZ << "\" type=\"slide\" axis=\"0 0 1\"/>"
@@ -104,6 +127,69 @@ std::string mujocoMjcf(const walking::Description& d, const walking::Options& o,
       << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\"-150 150\"/>";
   s << "</actuator>\n</mujoco>\n";
   return s.str();
+}
+
+mjModel* loadMjcf(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* file = "rabbit_plant.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot create the virtual model file");
+  const int f = mj_findFileVFS(vfs.get(), file);
+  std::memcpy(vfs->filedata[f], xml.data(), xml.size());
+  char error[1000] = "";
+  mjModel* m = mj_loadXML(file, vfs.get(), error, sizeof(error));
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
+  return m;
+}
+
+MujocoRabbitModel::MujocoRabbitModel(const walking::Description& d, const walking::Options& o,
+                                     const MujocoSettings& settings)
+    : xml_(mujocoMjcf(d, o, settings, nullptr)) {
+  m_ = loadMjcf(xml_);
+  d_ = mj_makeData(m_);
+  const char* names[7] = {mjcf::kSlideX, mjcf::kSlideZ, mjcf::kPitch, mjcf::kHip[0],
+                          mjcf::kHip[1], mjcf::kKnee[0], mjcf::kKnee[1]};
+  for (int i = 0; i < 7; ++i) {
+    const int j = mj_name2id(m_, mjOBJ_JOINT, names[i]);
+    if (j < 0) throw std::runtime_error(std::string("MuJoCo model: no joint named ") + names[i]);
+    dof_[static_cast<std::size_t>(i)] = m_->jnt_dofadr[j];
+    qpos_[static_cast<std::size_t>(i)] = m_->jnt_qposadr[j];
+  }
+  z0_ = m_->body_pos[3 * mj_name2id(m_, mjOBJ_BODY, mjcf::kTorso) + 2];
+}
+
+MujocoRabbitModel::~MujocoRabbitModel() {
+  if (d_) mj_deleteData(d_);
+  if (m_) mj_deleteModel(m_);
+}
+
+int MujocoRabbitModel::nv() const { return m_->nv; }
+
+void MujocoRabbitModel::forward(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  for (std::size_t i = 0; i < 7; ++i) {
+    d_->qpos[qpos_[i]] = q[static_cast<Eigen::Index>(i)];
+    d_->qvel[dof_[i]] = v[static_cast<Eigen::Index>(i)];
+  }
+  d_->qpos[qpos_[1]] -= z0_;
+  mj_forward(m_, d_);
+}
+
+Eigen::MatrixXd MujocoRabbitModel::massMatrix() const {
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> full(m_->nv, m_->nv);
+  mj_fullM(m_, full.data(), d_->qM);
+  Eigen::MatrixXd M(7, 7);
+  for (std::size_t i = 0; i < 7; ++i)
+    for (std::size_t j = 0; j < 7; ++j)
+      M(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = full(dof_[i], dof_[j]);
+  return M;
+}
+
+Eigen::VectorXd MujocoRabbitModel::biasForces() const {
+  Eigen::VectorXd h(7);
+  for (std::size_t i = 0; i < 7; ++i) h[static_cast<Eigen::Index>(i)] = d_->qfrc_bias[dof_[i]];
+  return h;
 }
 
 }  // namespace rcbf::walking

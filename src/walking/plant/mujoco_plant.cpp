@@ -7,26 +7,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <memory>
 #include <stdexcept>
 
 namespace rcbf::walking {
 namespace {
-
-mjModel* loadFromString(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* file = "rabbit_plant.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot create the virtual model file");
-  const int f = mj_findFileVFS(vfs.get(), file);
-  std::memcpy(vfs->filedata[f], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML(file, vfs.get(), error, sizeof(error));
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo: ") + error);
-  return m;
-}
 
 int find(const mjModel* m, int type, const char* name) {
   const int id = mj_name2id(m, type, name);
@@ -38,10 +22,11 @@ constexpr double kTorqueLimit = 150.0;  // N m, the motors' ctrlrange (mujoco_mo
 
 }  // namespace
 
-MujocoPlant::MujocoPlant(const Rabbit& rabbit, const MujocoSettings& settings, const GuardSettings& guard)
+MujocoPlant::MujocoPlant(const Rabbit& rabbit, const MujocoSettings& settings, const GuardSettings& guard,
+                         const Terrain* terrain)
     : rabbit_(rabbit), settings_(settings), guard_(guard), ws_(rabbit) {
-  mjcf_ = mujocoMjcf(rabbit.description(), rabbit.options(), settings);
-  m_ = loadFromString(mjcf_);
+  mjcf_ = mujocoMjcf(rabbit.description(), rabbit.options(), settings, terrain);
+  m_ = loadMjcf(mjcf_);
   d_ = mj_makeData(m_);
   auto joint = [&](const char* name, int& qpos, int& dof) {
     const int j = find(m_, mjOBJ_JOINT, name);

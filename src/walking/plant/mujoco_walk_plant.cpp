@@ -8,7 +8,9 @@
 namespace rcbf::walking {
 
 MujocoWalkPlant::MujocoWalkPlant(const PlantSetup& setup)
-    : plant_(*setup.truth, setup.config.mujoco, setup.guard),
+    : plant_(*setup.truth, setup.config.mujoco, setup.guard,
+             setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
+      terrain_(setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
       impact_duration_(5.0 * setup.config.mujoco.timeconst) {}
 
 void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
@@ -17,12 +19,14 @@ void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
   // (bisection on the depth over [0, 1 cm]; at the default contact: 0.22 mm unloaded, 0.34 mm with 15 kg).
   const double weight = plant_.rabbit().totalMass() * plant_.rabbit().description().gravity;
   double lo = 0.0, hi = 0.01;
+  const double top = terrain_ ? terrain_->surfaceAt(stance_x) : 0.0;
+  auto ground = [top, this](double depth) { return terrain_ ? top - depth : -depth; };
   for (int i = 0; i < 50; ++i) {
     const double depth = 0.5 * (lo + hi);
-    plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, -depth), t);
+    plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, ground(depth)), t);
     (plant_.measure().feet[0].force_last[1] < weight ? lo : hi) = depth;
   }
-  plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, -hi), t);
+  plant_.reset(x, 1, plant_.groundedFoot(x, stance_x, ground(hi)), t);
   depth_ = hi;
   stance_x_ = stance_x;
   impact_until_ = -1.0;
@@ -48,6 +52,7 @@ PlantStep MujocoWalkPlant::advance(const Vec4& u, double t_stop) {
       td.x_plus = m.x;
       td.x_minus << relabel(m.x.head<kNq>()), relabel(m.x.tail<kNq>());
       td.foot_x = m.stance_foot.x();
+      if (terrain_) td.foot_z = m.stance_foot.y();
       td.step_length = td.foot_x - stance_x_;
       stance_x_ = td.foot_x;
       r.touchdown = td;

@@ -8,10 +8,14 @@
 namespace rcbf::walking {
 namespace {
 
-RabbitSystemSettings systemSettings(const PlantSetup& s) {
+RabbitSystemSettings systemSettings(const PlantSetup& s, const double* stance_x, const double* stance_z) {
   RabbitSystemSettings r;
   r.guard = s.guard;
   r.impact.friction = s.impact_friction;
+  if (s.terrain && s.terrain->heights) {
+    const Terrain* t = s.terrain;
+    r.ground = [t, stance_x, stance_z](double dx) { return t->surfaceAt(*stance_x + dx) - *stance_z; };
+  }
   return r;
 }
 
@@ -28,9 +32,10 @@ hybrid::SimulationSettings simulationSettings(const PlantSetup& s) {
 
 RigidPlant::RigidPlant(const PlantSetup& setup)
     : truth_(*setup.truth),
-      system_(*setup.truth, systemSettings(setup), setup.mirror),
+      system_(*setup.truth, systemSettings(setup, &stance_x_, &stance_z_), setup.mirror),
       ws_(*setup.truth),
       impact_friction_(setup.impact_friction),
+      terrain_(setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
       u_(Eigen::VectorXd::Zero(kNu)) {
   sim_ = std::make_unique<hybrid::Simulator>(system_, simulationSettings(setup));
   if (setup.mirror) mirror_ws_ = std::make_unique<RabbitWorkspace>(*setup.mirror);
@@ -44,6 +49,7 @@ void RigidPlant::reset(double t, const Vec10& x, double stance_x) {
   sim_->start(t, x);
   x_ = x;
   stance_x_ = stance_x;
+  stance_z_ = terrain_ ? terrain_->surfaceAt(stance_x) : 0.0;
 }
 
 PlantStep RigidPlant::advance(const Vec4& u, double t_stop) {
@@ -76,6 +82,23 @@ PlantStep RigidPlant::advance(const Vec4& u, double t_stop) {
   td.step_length = d[0];
   td.foot_x = stance_x_ + td.step_length;
   td.valid = s.reset.valid;
+  double top = 0.0;
+  if (terrain_) {
+    const double z = swingFoot(system_.rabbit(), ws(), td.x_minus).p.y();  // before the impact's relabelling
+    top = terrain_->surfaceAt(td.foot_x);
+    td.foot_z = stance_z_ + z;
+    if (td.foot_z < top - kStubTolerance) {
+      td.stubbed = true;
+      td.valid = false;
+      td.value = td.foot_z;
+      td.limit = top;
+      td.margin = td.foot_z - top;
+      td.reason = "the swing foot struck a stone's face below its top";
+      r.status = PlantStep::Status::Stopped;
+      r.touchdown = td;
+      return r;
+    }
+  }
   if (!td.valid) {
     // Margin: the lift-off velocity if the old stance foot does not lift off, else friction - |F_imp / N_imp|.
     const bool liftoff_ok = d[5] != 0.0;
@@ -87,6 +110,7 @@ PlantStep RigidPlant::advance(const Vec4& u, double t_stop) {
     r.status = PlantStep::Status::Stopped;
   } else {
     stance_x_ = td.foot_x;
+    if (terrain_) stance_z_ = top;
   }
   r.touchdown = td;
   return r;

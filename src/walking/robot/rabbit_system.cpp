@@ -15,7 +15,12 @@ void RabbitSystem::flow(double, const hybrid::ConstVecRef& x, const hybrid::Cons
 }
 
 void RabbitSystem::guards(double, const hybrid::ConstVecRef& x, hybrid::VecRef g) {
-  g[0] = swingFootHeight(rabbit(), ws(), x.head<kNq>());
+  if (!settings_.ground) {
+    g[0] = swingFootHeight(rabbit(), ws(), x.head<kNq>());
+    return;
+  }
+  const Vec2 p = swingFoot(rabbit(), ws(), Vec10(x)).p;
+  g[0] = p.y() - settings_.ground(p.x());
 }
 
 bool RabbitSystem::guardEnabled(int, double, const hybrid::ConstVecRef& x) {

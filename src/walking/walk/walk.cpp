@@ -131,6 +131,7 @@ class Walk {
 PlantSetup Walk::plantSetup() const {
   PlantSetup p;
   p.truth = &truth_.model;
+  p.terrain = &res_.terrain;
   p.mirror = truth_.mirror ? &*truth_.mirror : nullptr;
   p.impact_friction = s_.config.failure.friction;
   p.rtol = 1e-8;
@@ -201,7 +202,7 @@ void Walk::record(double t, const Vec10& x, const Vec4& u, const PlantStep& st) 
   s.footstep = monitor_.footstep(x);
   s.swing = swingFoot(plant_->kinematics(), record_ws_, x).p;
   s.world = points(plant_->kinematics(), record_ws_, x.head<kNq>());
-  const Vec2 shift = Vec2(s.stance_x + s.slip, 0.0) - s.world.stance_foot;
+  const Vec2 shift = Vec2(s.stance_x + s.slip, monitor_.stanceZ()) - s.world.stance_foot;
   for (Vec2* p : {&s.world.stance_foot, &s.world.stance_knee, &s.world.hip, &s.world.swing_knee,
                   &s.world.swing_foot, &s.world.torso_top, &s.world.com})
     *p += shift;

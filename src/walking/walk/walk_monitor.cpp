@@ -23,6 +23,8 @@ const char* toString(FailureReason r) {
     case FailureReason::Simulation: return "simulation";
     case FailureReason::LiftOff: return "lift_off";
     case FailureReason::Slip: return "slip";
+    case FailureReason::Stubbed: return "stubbed";
+    case FailureReason::Missed: return "missed";
   }
   return "unknown";
 }
@@ -40,6 +42,8 @@ WalkMonitor::WalkMonitor(const Rabbit& kinematics, const Terrain& terrain, const
     : kinematics_(kinematics), ws_(kinematics), terrain_(terrain), config_(config),
       mg_(nominal_mass * kinematics.description().gravity) {
   stance_x_ = terrain.stones.front().center;
+  stance_z_ = terrain.stones.front().top;
+  if (config.plant.kind == PlantKind::Mujoco) face_margin_ = config.plant.mujoco.foot_radius;
 }
 
 void WalkMonitor::fail(const Failure& f) {
@@ -130,6 +134,7 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
           fmt("a knee, the hip or the torso top touches the ground (z = %.4g m, limit %.4g m)", lowest, 0.0)});
     return false;
   }
+  if (terrain_.heights && !checkStones(t, step, x)) return false;
   const FootstepValues fv = footstep(x);
   e.min_g1 = std::min(e.min_g1, fv.g1);
   e.min_g2 = std::min(e.min_g2, fv.g2);
@@ -137,6 +142,29 @@ bool WalkMonitor::sample(double t, const Vec10& x, const Vec4& u, const ContactI
   e.min_h2 = std::min(e.min_h2, fv.h2);
   e.min_g3 = std::min(e.min_g3, fv.g3);
   e.min_h3 = std::min(e.min_h3, fv.h3);
+  return true;
+}
+
+// The swing foot against the stones ahead of the stance stone: inside one below its top (a stub), or in the gap
+// ahead of the stance stone below both tops (a miss).
+bool WalkMonitor::checkStones(double t, int step, const Vec10& x) {
+  const Vec2 p = swingFoot(kinematics_, ws_, x).p + Vec2(stance_x_, stance_z_);
+  const int target = std::min(step + 1, terrain_.steps());
+  for (int k = target; k <= terrain_.steps(); ++k) {
+    const Stone& s = terrain_.stones[static_cast<std::size_t>(k)];
+    if (p.x() >= s.lo() - face_margin_ && p.x() <= s.hi() + face_margin_ && p.y() < s.top - kStubDepth) {
+      fail({FailureReason::Stubbed, t, step, p.y(), s.top, p.y() - s.top,
+            fmt("the swing foot is inside stone's faces at x = %.4f m, %.4g m below its top", p.x(), s.top - p.y())});
+      return false;
+    }
+  }
+  const Stone& stance = terrain_.stones[static_cast<std::size_t>(target - 1)];
+  const double lower = std::min(stance.top, terrain_.stones[static_cast<std::size_t>(target)].top);
+  if (p.x() > stance.hi() && terrain_.stoneAt(p.x()) < 0 && p.y() < lower - kMissDepth) {
+    fail({FailureReason::Missed, t, step, p.y(), lower - kMissDepth, p.y() - (lower - kMissDepth),
+          fmt("the swing foot fell into the gap at x = %.4f m, z = %.4g m", p.x(), p.y())});
+    return false;
+  }
   return true;
 }
 
@@ -178,16 +206,30 @@ bool WalkMonitor::impact(const Touchdown& td) {
   l.t = td.t;
   l.step_length = td.step_length;
   l.foot_x = td.foot_x;
+  l.foot_z = td.foot_z;
   l.impact_valid = td.valid;
   if (target <= terrain_.steps()) {
     const Stone& s = terrain_.stones[static_cast<std::size_t>(target)];
     l.stone_lo = s.lo();
     l.stone_hi = s.hi();
+    l.stone_top = s.top;
     l.margin = std::min(l.foot_x - s.lo(), s.hi() - l.foot_x);
     l.inside = s.contains(l.foot_x);
   }
   landings_.push_back(l);
   stance_x_ = l.foot_x;
+  if (terrain_.heights) {
+    stance_z_ = l.stone_top;
+    const bool near_face = l.foot_x >= l.stone_lo - face_margin_ && l.foot_x <= l.stone_hi + face_margin_;
+    if (td.stubbed || (near_face && l.foot_z < l.stone_top - kStubDepth)) {
+      l.inside = false;
+      landings_.back().inside = false;
+      fail({FailureReason::Stubbed, td.t, target - 1, l.foot_z, l.stone_top, l.foot_z - l.stone_top,
+            fmt("the swing foot struck stone's face at x = %.4f m, %.4g m below its top", l.foot_x,
+                l.stone_top - l.foot_z)});
+      return false;
+    }
+  }
   if (!l.inside) {
     fail({FailureReason::OutsideStone, td.t, target - 1, l.foot_x, l.foot_x < l.stone_lo ? l.stone_lo : l.stone_hi,
           l.margin, fmt("foot landed at x = %.4f m, stone centre %.4f m", l.foot_x, 0.5 * (l.stone_lo + l.stone_hi))});

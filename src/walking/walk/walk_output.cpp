@@ -48,11 +48,11 @@ void writeTrajectoryCsv(const WalkResult& r, double nominal_mass, double gravity
 
 void writeImpactsCsv(const WalkResult& r, const std::string& path) {
   hybrid::CsvWriter csv(path, {"step", "t", "foot_x", "stone_lo", "stone_hi", "step_length", "margin", "inside",
-                               "impact_valid", "gait"});
+                               "impact_valid", "gait", "stone_top", "foot_z"});
   for (const auto& l : r.landings) {
     const int g = l.step - 1 < static_cast<int>(r.gait_per_step.size()) ? r.gait_per_step[l.step - 1] : -1;
     csv.add(l.step).add(l.t).add(l.foot_x).add(l.stone_lo).add(l.stone_hi).add(l.step_length).add(l.margin);
-    csv.add(l.inside ? 1.0 : 0.0).add(l.impact_valid ? 1.0 : 0.0).add(g);
+    csv.add(l.inside ? 1.0 : 0.0).add(l.impact_valid ? 1.0 : 0.0).add(g).add(l.stone_top).add(l.foot_z);
     csv.endRow();
   }
 }
@@ -136,9 +136,15 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
                              {"step_length", l.step_length},
                              {"margin", l.margin},
                              {"inside", l.inside},
-                             {"impact_valid", l.impact_valid}});
+                             {"impact_valid", l.impact_valid},
+                             {"stone_top", l.stone_top},
+                             {"foot_z", l.foot_z}});
   j["stones"] = nlohmann::json::array();
-  for (const auto& s : r.terrain.stones) j["stones"].push_back({{"center", s.center}, {"width", s.width}});
+  for (const auto& s : r.terrain.stones)
+    j["stones"].push_back({{"center", s.center}, {"width", s.width}, {"top", s.top}});
+  j["terrain_heights"] = r.terrain.heights;
+  j["floor"] = r.terrain.floor;
+  j["max_height_change"] = r.terrain.maxHeightChange();
   j["gait_per_step"] = r.gait_per_step;
   if (!r.trajectory.empty()) {
     j["barrier_circles"] = nlohmann::json::parse(barrierCirclesJson(r, config));

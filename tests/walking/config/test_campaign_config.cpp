@@ -1,5 +1,6 @@
 // Experiment config: defaults, round trip through YAML, and one-line errors that name the key.
 #include "../../common/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
 #include "rcbf/walking/config/experiment_config.hpp"
 
 #include <gtest/gtest.h>
@@ -218,5 +219,38 @@ TEST(ConfigContactSwitches, DefaultParseRoundTripAndErrors) {
     const std::string msg = errorOf(std::string(k.section) + ": {" + k.key + ": maybe}");
     EXPECT_NE(msg.find(name), std::string::npos) << msg;
     EXPECT_NE(msg.find("expected true or false"), std::string::npos) << msg;
+  }
+}
+
+// Stones at different heights: the keys read in both spellings and in uncertainty.terrain, written back exactly,
+// and absent from a flat config's text.
+TEST(ExperimentConfig, TerrainHeightKeysRoundTrip) {
+  const ExperimentConfig a = parseExperimentConfig("terrain: {height: {min: -0.1, max: 0.08}, drift_max: 0.3}\n", "a");
+  EXPECT_EQ(a.terrain.height_min, -0.1);
+  EXPECT_EQ(a.terrain.height_max, 0.08);
+  EXPECT_EQ(a.terrain.drift_max, 0.3);
+  const ExperimentConfig b =
+      parseExperimentConfig("uncertainty:\n  terrain: {height_min: -0.1, height_max: 0.08, drift_max: 0.3}\n", "b");
+  EXPECT_EQ(toYaml(a), toYaml(b));
+  const ExperimentConfig again = parseExperimentConfig(toYaml(a), "again");
+  EXPECT_EQ(toYaml(again), toYaml(a));
+  EXPECT_EQ(again.terrain.height_min, -0.1);
+  EXPECT_EQ(again.terrain.floor, -2.0);
+  const ExperimentConfig s = parseExperimentConfig("terrain: {kind: stairs, rise: 0.12, up: 4, stones: 8}\n", "s");
+  EXPECT_EQ(s.terrain.kind, TerrainKind::Stairs);
+  const ExperimentConfig s2 = parseExperimentConfig(toYaml(s), "s2");
+  EXPECT_EQ(s2.terrain.kind, TerrainKind::Stairs);
+  EXPECT_EQ(s2.terrain.stair_rise, 0.12);
+  EXPECT_EQ(s2.terrain.stair_up, 4);
+  EXPECT_EQ(toYaml(s2), toYaml(s));
+  EXPECT_NE(toJson(s).find("\"kind\":\"stairs\""), std::string::npos);
+  const std::string flat = toYaml(parseExperimentConfig("", "flat"));
+  for (const char* key : {"height: {", "drift_max", "floor:", "rise:", "stairs"})
+    EXPECT_EQ(flat.find(key), std::string::npos) << key;
+  try {
+    parseExperimentConfig("terrain: {height: {min: 0.1, max: -0.1}}\n", "bad.yaml");
+    FAIL() << "expected rcbf::InputError";
+  } catch (const rcbf::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "bad.yaml: terrain.height.max: expected a value >= height.min (0.1), got -0.1");
   }
 }

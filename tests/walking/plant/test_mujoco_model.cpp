@@ -1,5 +1,6 @@
-// The MuJoCo plant's MJCF (mujoco_model.hpp): it loads, carries the settings, and its dynamics and geometry are
-// our model's (mass matrix and bias against walking::makeBiped, foot sites against our kinematics).
+// The one MJCF of the project (mujoco_model.hpp), run by the MuJoCo plant: it loads, carries the settings, and its
+// dynamics and geometry are our model's (mass matrix and bias against walking::makeBiped with the load, rotor
+// inertia and link errors; foot sites against our kinematics). The dynamics cross-check of the model layer.
 #include "../../common/data_root.hpp"
 #include "rcbf/model/planar.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
@@ -18,43 +19,29 @@ namespace {
 using namespace rcbf;
 using namespace rcbf::walking;
 
-// MuJoCo dof index of each floating-order coordinate [x, z, pitch, hip_1, hip_2, knee_1, knee_2] (by name).
-std::array<int, 7> dofs(const mjModel* m) {
-  const char* names[7] = {"x", "z", "pitch", "hip_1", "hip_2", "knee_1", "knee_2"};
-  std::array<int, 7> d{};
-  for (int i = 0; i < 7; ++i) d[i] = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, names[i])];
-  return d;
-}
-
 // 200 random floating states (hip in a 2 m box, angles +-1.5 rad, rates +-3): MuJoCo's M and bias (qfrc_bias) of
-// the plant's MJCF against model::massMatrix / biasForces of the same description and options.
+// the one MJCF (mujocoMjcf, loaded by MujocoRabbitModel as the plant loads it) against model::massMatrix /
+// biasForces of walking::makeBiped on the same description and options, link errors included.
 void compareDynamics(const walking::Options& options) {
-  const Rabbit rabbit = Rabbit::load(walking::defaultModelPath(), options);
-  model::Workspace ws(rabbit.floating());
-  MujocoPlant plant(rabbit);
-  const mjModel* m = plant.model();
-  const mjData* d = plant.data();
-  ASSERT_EQ(m->nv, 7);
-  const auto dof = dofs(m);
-  EXPECT_NEAR(mj_getTotalmass(m), rabbit.totalMass(), 1e-12);
+  const walking::Description desc = walking::loadModel(walking::defaultModelPath());
+  const model::Planar p = walking::makeBiped(desc, options);
+  model::Workspace ws(p);
+  MujocoRabbitModel mj(desc, options);
+  const mjModel* m = mj.model();
+  ASSERT_EQ(mj.nv(), 7);
+  EXPECT_NEAR(mj_getTotalmass(m), Rabbit(desc, options).totalMass(), 1e-12);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> pos(-1.0, 1.0), ang(-1.5, 1.5), vel(-3.0, 3.0);
   double worst_M = 0.0, worst_joint_M = 0.0, worst_h = 0.0;
-  Eigen::Matrix<double, 7, 7, Eigen::RowMajor> full;
   for (int k = 0; k < 200; ++k) {
-    Vec7 q, v;
+    Eigen::VectorXd q(7), v(7);
     q << pos(rng), 0.8 + pos(rng), ang(rng), ang(rng), ang(rng), ang(rng), ang(rng);
     for (int i = 0; i < 7; ++i) v[i] = vel(rng);
-    plant.setState(q, v, 1);  // runs mj_forward
-    mj_fullM(m, full.data(), d->qM);
-    Mat7 Mmj;
-    Vec7 hmj;
-    for (int i = 0; i < 7; ++i) {
-      hmj[i] = d->qfrc_bias[dof[i]];
-      for (int j = 0; j < 7; ++j) Mmj(i, j) = full(dof[i], dof[j]);
-    }
-    const Mat7 M = model::massMatrix(rabbit.floating(), ws, q);
-    const Vec7 h = model::biasForces(rabbit.floating(), ws, q, v);
+    mj.forward(q, v);
+    const Eigen::MatrixXd Mmj = mj.massMatrix();
+    const Eigen::VectorXd hmj = mj.biasForces();
+    const Eigen::MatrixXd M = model::massMatrix(p, ws, q);
+    const Eigen::VectorXd h = model::biasForces(p, ws, q, v);
     const double scale = std::max(1.0, M.cwiseAbs().maxCoeff());
     worst_M = std::max(worst_M, (M - Mmj).cwiseAbs().maxCoeff() / scale);
     // The joint block (pitch and the four leg joints) with the base held: what a pinned base sees.
@@ -62,8 +49,7 @@ void compareDynamics(const walking::Options& options) {
     worst_h = std::max(worst_h, (h - hmj).cwiseAbs().maxCoeff() / std::max(1.0, h.cwiseAbs().maxCoeff()));
   }
   std::printf("load %.1f kg at %.2f m, rotor %d: worst relative error M %.2e (joint block %.2e), bias %.2e\n",
-              options.load_mass, options.loadPosition(rabbit.description()), options.rotor_inertia, worst_M,
-              worst_joint_M, worst_h);
+              options.load_mass, options.loadPosition(desc), options.rotor_inertia, worst_M, worst_joint_M, worst_h);
   EXPECT_LE(worst_M, 1e-12);
   EXPECT_LE(worst_joint_M, 1e-12);
   EXPECT_LE(worst_h, 1e-12);
@@ -75,13 +61,14 @@ TEST(MujocoModel, MassMatrixAndBiasAreOursWithTheTorsoLoad) {
   walking::Options o;
   o.load_mass = 15.0;
   compareDynamics(o);
-  o.load_position = 0.55;
+  o.load_position = 0.55;  // away from the torso's COM
   compareDynamics(o);
 }
 
 TEST(MujocoModel, MassMatrixAndBiasAreOursWithRotorInertia) {
   walking::Options o;
   o.rotor_inertia = true;
+  compareDynamics(o);
   o.load_mass = 7.5;
   compareDynamics(o);
 }
@@ -95,6 +82,19 @@ TEST(MujocoModel, MassMatrixAndBiasAreOursWithLinkErrors) {
                           {-0.07, 0.04, 0.08}};
   for (int i = 0; i < 5; ++i) o.link_errors.links[static_cast<std::size_t>(i)] = {e[i][0], e[i][1], e[i][2]};
   compareDynamics(o);
+}
+
+// The plant loads the same text (one writer, one loader).
+TEST(MujocoModel, ThePlantRunsTheCrossCheckedModel) {
+  walking::Options o;
+  o.load_mass = 10.0;
+  o.link_errors.links[2] = {0.06, 0.1, 0.05};
+  const Rabbit rabbit = Rabbit::load(walking::defaultModelPath(), o);
+  MujocoPlant plant(rabbit);
+  MujocoRabbitModel mj(rabbit.description(), o);
+  EXPECT_EQ(plant.mjcf(), mj.mjcf());
+  EXPECT_EQ(plant.model()->opt.gravity[2], -9.81);
+  EXPECT_EQ(mj.model()->opt.gravity[2], -9.81);
 }
 
 TEST(MujocoModel, CarriesTheSettings) {
@@ -207,6 +207,48 @@ TEST(MujocoModel, BadSettingsAreRefused) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The MuJoCo stones are the rigid terrain's: one box per stone, x over [lo, hi], from the floor up to its top; the
+// ground plane at the floor. A flat terrain leaves the model text for text as it was.
+TEST(MujocoModel, StonesAreTheTerrainsGeometry) {
+  const Rabbit rabbit = Rabbit::load(walking::defaultModelPath());
+  TerrainSettings ts;
+  ts.height_min = -0.15;
+  ts.height_max = 0.1;
+  const Terrain t = makeTerrain(ts, 21);
+  ASSERT_TRUE(t.heights);
+  MujocoPlant plant(rabbit, {}, {}, &t);
+  const mjModel* m = plant.model();
+  double worst = 0.0;
+  for (std::size_t k = 0; k < t.stones.size(); ++k) {
+    const Stone& s = t.stones[k];
+    const int g = mj_name2id(m, mjOBJ_GEOM, mjcf::stone(static_cast<int>(k)).c_str());
+    ASSERT_GE(g, 0) << k;
+    EXPECT_EQ(m->geom_type[g], mjGEOM_BOX);
+    const double* pos = m->geom_pos + 3 * g;
+    const double* size = m->geom_size + 3 * g;
+    worst = std::max({worst, std::abs(pos[0] - size[0] - s.lo()), std::abs(pos[0] + size[0] - s.hi()),
+                      std::abs(pos[2] + size[2] - s.top), std::abs(pos[2] - size[2] - t.floor)});
+    EXPECT_EQ(m->geom_contype[g], 2);
+    EXPECT_EQ(m->geom_conaffinity[g], 1);
+  }
+  std::printf("stones: worst geometry difference %.2e m over %zu stones\n", worst, t.stones.size());
+  EXPECT_LE(worst, 1e-15);
+  const int ground = mj_name2id(m, mjOBJ_GEOM, mjcf::kGround);
+  EXPECT_EQ(m->geom_pos[3 * ground + 2], -2.0);
+  // Colliding geoms: two feet, the floor and the 11 stones.
+  int colliding = 0;
+  for (int g = 0; g < m->ngeom; ++g) colliding += (m->geom_contype[g] | m->geom_conaffinity[g]) != 0;
+  EXPECT_EQ(colliding, 3 + 11);
+  // A flat terrain (heights false) writes the flat experiment's model.
+  const Terrain flat = makeTerrain({}, 21);
+  EXPECT_EQ(mujocoMjcf(rabbit.description(), rabbit.options(), {}, &flat),
+            mujocoMjcf(rabbit.description(), rabbit.options(), {}));
 }
 
 }  // namespace

@@ -52,7 +52,7 @@ struct EnergyAudit : hybrid::Observer {
 };
 
 TEST(RabbitSim, PassiveStanceConservesEnergy) {
-  RabbitSystem sys(rabbit(), {{}, {}, /*impacts=*/false});
+  RabbitSystem sys(rabbit(), {{}, {}, /*impacts=*/false, {}});
   hybrid::ZeroController zero(kNu);
   EnergyAudit audit;
   hybrid::SimulationSettings st;  // defaults: 1 s at 1 kHz
@@ -68,7 +68,7 @@ TEST(RabbitSim, PassiveStanceConservesEnergy) {
 }
 
 TEST(RabbitSim, TorqueWorkEqualsEnergyChange) {
-  RabbitSystem sys(rabbit(), {{}, {}, /*impacts=*/false});
+  RabbitSystem sys(rabbit(), {{}, {}, /*impacts=*/false, {}});
   // PD about a posture plus a sinusoid, sampled at 1 kHz.
   Vec4 q_ref(0.2, -0.3, 0.1, 0.4);
   hybrid::FunctionController ctrl([&](double t, const Eigen::VectorXd& x) -> Eigen::VectorXd {

@@ -334,4 +334,53 @@ TEST(WalkMonitor, SlipLimitCannotBeLoosened) {
   EXPECT_EQ(ExperimentConfig{}.failure.slip_max, 0.005);
 }
 
+// Stones at different heights: a landing on the top moves the stance foot up to it (stanceZ, recorded), one below
+// the top near the face is a stub, the rigid plant's stub flag is a stub; a flat terrain never checks either.
+Terrain raised(double top1) {
+  Terrain t = terrain();
+  t.heights = true;
+  t.floor = -2.0;
+  t.stones[1].top = top1;
+  return t;
+}
+
+TEST(WalkMonitor, ALandingOnARaisedTopIsRecordedAtItsHeight) {
+  const Terrain t = raised(0.08);
+  WalkMonitor m(nominal(), t, config(), nominal().totalMass());
+  Touchdown td = landing(t.stones[1].center);
+  td.foot_z = 0.08;
+  EXPECT_TRUE(m.impact(td));
+  EXPECT_EQ(m.stanceZ(), 0.08);
+  EXPECT_EQ(m.landings().back().stone_top, 0.08);
+  EXPECT_EQ(m.landings().back().foot_z, 0.08);
+  EXPECT_FALSE(m.failure().has_value());
+}
+
+TEST(WalkMonitor, ALandingBelowTheTopAtTheFaceIsAStub) {
+  const Terrain t = raised(0.08);
+  WalkMonitor m(nominal(), t, config(), nominal().totalMass());
+  Touchdown td = landing(t.stones[1].lo());
+  td.foot_z = 0.03;  // 5 cm below the top, at the face
+  EXPECT_FALSE(m.impact(td));
+  ASSERT_TRUE(m.failure().has_value());
+  EXPECT_EQ(m.failure()->reason, FailureReason::Stubbed);
+  EXPECT_STREQ(toString(m.failure()->reason), "stubbed");
+  EXPECT_NEAR(m.failure()->margin, -0.05, 1e-15);
+  EXPECT_FALSE(m.landings().back().inside);
+  // The rigid plant's flag alone is a stub too.
+  WalkMonitor r(nominal(), t, config(), nominal().totalMass());
+  Touchdown st = landing(t.stones[1].lo() - 1e-9);
+  st.foot_z = 0.07;
+  st.stubbed = true;
+  EXPECT_FALSE(r.impact(st));
+  EXPECT_EQ(r.failure()->reason, FailureReason::Stubbed);
+  // On flat terrain the same landing height is not looked at.
+  WalkMonitor f(nominal(), terrain(), config(), nominal().totalMass());
+  Touchdown ft = landing(terrain().stones[1].center);
+  ft.foot_z = -0.05;
+  EXPECT_TRUE(f.impact(ft));
+  EXPECT_EQ(f.stanceZ(), 0.0);
+  EXPECT_STREQ(toString(FailureReason::Missed), "missed");
+}
+
 }  // namespace

@@ -62,6 +62,7 @@ struct RunRecord {
   std::uint64_t link_hash = 0;
   PlantKind plant = PlantKind::Rigid;  // the plant the run walked on
   double max_slip = 0.0;        // m, the largest |stance-foot slip| (0 on the rigid plant)
+  double max_height_change = 0.0;  // m, the largest |top_k - top_(k-1)| of the run's terrain (0 on flat terrain)
 };
 
 // Column names of runs.csv, in order.

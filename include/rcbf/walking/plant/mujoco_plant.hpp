@@ -12,6 +12,7 @@
 // hinge angles unchanged: every hinge turns about +y exactly as rabbit.hpp's angles do.
 // "Floating order" below is walking::makeBiped's [x_hip, z_hip, q1, hip_1, hip_2, knee_1, knee_2] of MuJoCo's legs.
 #include "rcbf/walking/plant/plant_config.hpp"
+#include "rcbf/walking/plant/terrain.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 
 #include <array>
@@ -81,7 +82,10 @@ class MujocoPlant {
   // Builds the MJCF of rabbit.description() / options() with `settings` and loads it (std::runtime_error with
   // MuJoCo's message if it does not load; std::invalid_argument on bad settings). The plant starts as reset() to
   // the zero state on leg 1 with the stance foot at the origin.
-  explicit MujocoPlant(const Rabbit& rabbit, const MujocoSettings& settings = {}, const GuardSettings& guard = {});
+  // With a terrain that has heights (kept by pointer: must outlive the plant), the model has its stones as boxes
+  // (mujocoMjcf).
+  explicit MujocoPlant(const Rabbit& rabbit, const MujocoSettings& settings = {}, const GuardSettings& guard = {},
+                       const Terrain* terrain = nullptr);
   ~MujocoPlant();
   MujocoPlant(const MujocoPlant&) = delete;
   MujocoPlant& operator=(const MujocoPlant&) = delete;

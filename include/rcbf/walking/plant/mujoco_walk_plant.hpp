@@ -15,8 +15,9 @@
 //               switches at the end of that period (zero-order hold), x_plus is the measured state then, the landing
 //               foot's world x is MuJoCo's (the model foot point), never assumed. Always valid: what the rigid
 //               plant checks at its impact, the contact criteria check at every sample here.
-// reset() puts the stance sphere below x = stance_x, pressed into the ground z = 0 to the depth where it carries the
-// robot's weight (MujocoPlant::groundedFoot).
+// reset() puts the stance sphere below x = stance_x, pressed into the ground z = 0 (on a terrain with heights: the top
+// of the stone there) to the depth where it carries the robot's weight (MujocoPlant::groundedFoot). Touchdown::foot_z
+// is MuJoCo's landing foot point; a landing foot below its stone's top near its face is judged by the monitor.
 #include "rcbf/walking/plant/mujoco_plant.hpp"
 #include "rcbf/walking/plant/plant.hpp"
 
@@ -44,6 +45,7 @@ class MujocoWalkPlant final : public Plant {
   MujocoPlant plant_;
   double stance_x_ = 0.0;
   double depth_ = 0.0;
+  const Terrain* terrain_ = nullptr;  // with heights only
   double impact_duration_ = 0.0;  // s
   double impact_until_ = -1.0;    // s, the end of the current impact (< time(): none)
   Vec2 impulse_ = Vec2::Zero();   // the landing foot's impulse so far in the current impact

@@ -8,6 +8,7 @@
 // A plant is driven by one held input at a time: advance(u, t_stop) holds u from time() to t_stop (zero-order
 // hold) or until a touch-down, and reports the stance foot's ground reaction over that interval.
 #include "rcbf/walking/plant/plant_config.hpp"
+#include "rcbf/walking/plant/terrain.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 
 #include <memory>
@@ -47,7 +48,11 @@ struct Touchdown {
   Vec10 x_minus = Vec10::Zero();  // the state in the old stance's coordinates (rigid: just before the impact)
   Vec10 x_plus = Vec10::Zero();   // the state in the new stance's coordinates the next step starts from
   double foot_x = 0.0;            // world x of the landing foot
+  double foot_z = 0.0;            // world z of the landing foot (the stone top it landed on; 0 on flat terrain)
   double step_length = 0.0;       // m, landing foot x - old stance foot x
+  // The swing foot struck a stone's vertical face below its top (terrain with heights; rigid: the guard's event was
+  // that crossing, the plant stops). The monitor fails the run as FailureReason::Stubbed.
+  bool stubbed = false;
   // Whether the landing is a valid impact (rigid: the impact map's impulse in the friction cone and the old stance
   // foot lifting off; mujoco: always, its contact forces are checked at every sample instead). When not: what
   // failed (value, its limit, the signed margin) and the plant stops.
@@ -75,7 +80,8 @@ class Plant {
  public:
   virtual ~Plant() = default;
   virtual const char* name() const = 0;  // "rigid", "mujoco"
-  // Starts at time t in state x with the stance foot at world x = stance_x (on the ground, at rest).
+  // Starts at time t in state x with the stance foot at world x = stance_x (on the ground, at rest: on a terrain with
+  // heights, on the top of the stone there).
   virtual void reset(double t, const Vec10& x, double stance_x) = 0;
   virtual double time() const = 0;
   // The measured state in the controller's coordinates (leg 1 the stance leg).
@@ -96,6 +102,10 @@ class Plant {
 // integration of the rigid flow, and the `plant:` config section (kind, MuJoCo options).
 struct PlantSetup {
   const Rabbit* truth = nullptr;
+  // The stones (must outlive the plant). nullptr or a flat terrain (Terrain::heights false): flat ground z = 0
+  // everywhere, as the flat experiment. With heights: the rigid guard is the swing foot reaching the top of the stone
+  // under it, and the MuJoCo model has a box per stone above a floor (docs/mujoco.md).
+  const Terrain* terrain = nullptr;
   const Rabbit* mirror = nullptr;
   GuardSettings guard;
   double impact_friction = 0.8;  // |F_imp / N_imp| <= this for a valid rigid impact (failure.friction)

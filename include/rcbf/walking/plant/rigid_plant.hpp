@@ -8,6 +8,9 @@
 //              lift-off velocity; invalid (impulse outside the cone |F| <= impact_friction N, or the old stance
 //              foot not lifting off) stops the plant
 // With a mirror (a plant whose two legs differ) every valid impact switches to the other model.
+// On a terrain with heights (PlantSetup::terrain) the guard is the swing foot reaching the surface under it (the top
+// of the stone there, else the floor), relative to the stance foot's height; an event where the foot is below that
+// top by more than kStubTolerance is the foot crossing a stone's face: a stub (Touchdown::stubbed, the plant stops).
 #include "rcbf/hybrid/simulator.hpp"
 #include "rcbf/walking/plant/plant.hpp"
 #include "rcbf/walking/robot/rabbit_system.hpp"
@@ -18,6 +21,7 @@ namespace rcbf::walking {
 
 class RigidPlant final : public Plant {
  public:
+  static constexpr double kStubTolerance = 1e-6;  // m, a landing's swing foot is on the top to the event tolerance
   // Keeps references to *setup.truth and *setup.mirror (must outlive the plant).
   explicit RigidPlant(const PlantSetup& setup);
   ~RigidPlant() override;
@@ -41,6 +45,8 @@ class RigidPlant final : public Plant {
   std::unique_ptr<RabbitWorkspace> mirror_ws_;
   double impact_friction_;
   double stance_x_ = 0.0;
+  double stance_z_ = 0.0;  // world z of the stance foot (the stance stone's top; 0 on flat terrain)
+  const Terrain* terrain_ = nullptr;  // with heights only
   Vec10 x_ = Vec10::Zero();
   Eigen::VectorXd u_;
 };

@@ -2,8 +2,10 @@
 // RABBIT's pinned-stance phase as a hybrid::HybridSystem (x = [q; dq], u = the four joint torques), and a
 // simulation logger that writes the CSV columns.
 //   flow:  x' = [dq; D^-1 (B u - H)]                      (docs/rabbit.md section 2, pinned stance)
-//   guard: swing-foot height above the stance foot, decreasing, armed only with the foot >= min_step ahead
+//   guard: swing-foot height above the stance foot, decreasing, armed only with the foot >= min_step ahead; with a
+//          ground profile (stones at different heights), its height above the ground under it
 //   reset: rigid impact map + leg relabelling (impactMap); an invalid impact returns valid = false
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +21,12 @@ struct RabbitSystemSettings {
   GuardSettings guard;
   ImpactSettings impact;
   bool impacts = true;  // false: the pinned flow alone, no guard (energy checks, zero-dynamics studies)
+  // The height of the ground under the swing foot relative to the stance foot (m), as a function of the swing foot's
+  // horizontal offset from the stance foot (m): stepping stones at different heights (docs/rabbit.md section 7).
+  // Empty: flat ground at the stance foot's height (the guard is the swing foot's height, as on flat terrain). A
+  // piecewise profile makes the guard jump where the foot passes a stone's face below its top: the event is then
+  // that crossing (a stub, which the plant tells from a landing on a top).
+  std::function<double(double)> ground;
 };
 
 // Names of the reset diagnostics (ResetResult::diagnostics), in this order.
@@ -39,7 +47,7 @@ class RabbitSystem final : public hybrid::HybridSystem {
   void flow(double t, const hybrid::ConstVecRef& x, const hybrid::ConstVecRef& u, hybrid::VecRef xdot) override;
   int guardCount() const override { return settings_.impacts ? 1 : 0; }
   hybrid::GuardDirection guardDirection(int) const override { return hybrid::GuardDirection::Decreasing; }
-  // g = swing-foot height above the stance foot (m).
+  // g = swing-foot height above the stance foot (m); with settings.ground, above the ground under the swing foot.
   void guards(double t, const hybrid::ConstVecRef& x, hybrid::VecRef g) override;
   // The crossing is an impact only with the swing foot at least guard.min_step ahead of the stance foot.
   bool guardEnabled(int i, double t, const hybrid::ConstVecRef& x) override;

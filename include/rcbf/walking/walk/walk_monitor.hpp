@@ -28,9 +28,12 @@ enum class FailureReason {
   Simulation,     // the integrator failed
   LiftOff,        // the stance foot lost contact with the ground inside a step (a plant without a pin)
   Slip,           // the stance foot slipped more than slip_max since it became the stance foot (ditto)
+  // Stones at different heights only (Terrain::heights):
+  Stubbed,        // the swing foot struck a stone's vertical face below its top (a touch-down or a sample inside it)
+  Missed,         // the swing foot fell into the gap ahead of the stance stone, below both stones' tops by kMissDepth
 };
 // "none", "outside_stone", "normal_force", "friction", "hip_height", "torso_angle", "ground_contact",
-// "invalid_impact", "time_limit", "simulation", "lift_off", "slip".
+// "invalid_impact", "time_limit", "simulation", "lift_off", "slip", "stubbed", "missed".
 const char* toString(FailureReason reason);
 
 struct Failure {
@@ -49,6 +52,8 @@ struct Landing {
   double t = 0.0;        // s
   double foot_x = 0.0;   // world x of the landing foot
   double stone_lo = 0.0, stone_hi = 0.0;
+  double stone_top = 0.0;  // world z of the stone's top (0 on flat terrain)
+  double foot_z = 0.0;     // world z of the landing foot (the plant's; 0 on flat terrain)
   double step_length = 0.0;  // m, from the previous stance foot
   double margin = 0.0;   // min(foot_x - lo, hi - foot_x): >= 0 inside
   bool inside = false;
@@ -77,6 +82,11 @@ struct FootstepValues {
 // Not thread-safe (owns a workspace): one per run.
 class WalkMonitor {
  public:
+  // A swing foot this far below the lower of the stance and target stones' tops, over the gap ahead of the stance
+  // stone, has missed the target (FailureReason::Missed); a swing foot this far below a stone's top inside its
+  // faces (widened by the MuJoCo foot's radius) has struck it (Stubbed). Terrain with heights only.
+  static constexpr double kMissDepth = 0.05;   // m
+  static constexpr double kStubDepth = 1e-3;   // m
   // kinematics: the plant's (Plant::kinematics(); link lengths for the hip height, knees, swing foot, barriers).
   // nominal_mass: m of the thresholds N >= normal_min m g (the 32 kg robot, docs/rabbit.md section 7).
   WalkMonitor(const Rabbit& kinematics, const Terrain& terrain, const ExperimentConfig& config, double nominal_mass);
@@ -86,8 +96,10 @@ class WalkMonitor {
   // |slip| <= slip_max (not inside an impact, contact.in_impact), hip height, torso angle, ground contact.
   // Returns false once a failure is recorded.
   bool sample(double t, const Vec10& x, const Vec4& u, const ContactInterval& contact);
-  // A touch-down (Plant::advance): checks the landing against its stone, then the impact's validity, and advances
-  // the stance foot to the landing foot. Returns false once a failure is recorded.
+  // A touch-down (Plant::advance): checks the landing against its stone (on a terrain with heights first a stub: the
+  // plant's Touchdown::stubbed, or the foot below the stone's top by kStubDepth within its widened faces), then the
+  // impact's validity, and advances the stance foot to the landing foot (its z to the stone's top). Returns false
+  // once a failure is recorded.
   bool impact(const Touchdown& touchdown);
   // The end of an impact that takes time (mujoco): the landing foot's impulse |F/N| <= friction and the old stance
   // foot off the ground (as the rigid impact map's validity), and the landing foot, where the impact left it, still
@@ -104,6 +116,7 @@ class WalkMonitor {
   int stepsDone() const { return static_cast<int>(landings_.size()); }
   bool finished() const { return stepsDone() >= terrain_.steps(); }
   double stanceX() const { return stance_x_; }  // world x of the stance foot, m
+  double stanceZ() const { return stance_z_; }  // world z of the stance foot: its stone's top, m (0 on flat terrain)
   const std::optional<Failure>& failure() const { return failure_; }
   const std::vector<Landing>& landings() const { return landings_; }
   const RunExtremes& extremes() const { return extremes_; }
@@ -112,12 +125,15 @@ class WalkMonitor {
 
  private:
   bool checkContact(double t, int step, const ContactInterval& contact);
+  bool checkStones(double t, int step, const Vec10& x);  // Stubbed, Missed (terrain with heights)
   const Rabbit& kinematics_;
   RabbitWorkspace ws_;
   const Terrain& terrain_;
   ExperimentConfig config_;
   double mg_;
   double stance_x_ = 0.0;
+  double stance_z_ = 0.0;
+  double face_margin_ = 0.0;  // m, the faces widened by the MuJoCo foot's radius (0 rigid)
   std::vector<Landing> landings_;
   std::optional<Failure> failure_;
   RunExtremes extremes_;

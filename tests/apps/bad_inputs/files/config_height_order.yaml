@@ -1,0 +1,2 @@
+terrain:
+  height: {min: 0.1, max: -0.1}

@@ -1,0 +1,4 @@
+uncertainty:
+  terrain:
+    kind: stairs
+    rise: 0.3
