@@ -2,7 +2,7 @@
 // the random states of `rcbf bench dynamics` (rcbf::bench::DynamicsStates, src/bench/bench_dynamics.cpp).
 #include "rcbf/bench/bench.hpp"
 #include "rcbf/core/data_root.hpp"
-#include "rcbf/reference/mujoco/rabbit.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 
@@ -43,7 +43,7 @@ void BM_OursMassMatrixAndBias(benchmark::State& state) {
 BENCHMARK(BM_OursMassMatrixAndBias);
 
 void BM_MujocoForward(benchmark::State& state) {
-  reference::MujocoBiped mj(walking::loadModel(walking::defaultModelPath()));
+  walking::MujocoRabbitModel mj(walking::loadModel(walking::defaultModelPath()));
   const States s;
   std::size_t k = 0;
   for (auto _ : state) {

@@ -5,7 +5,7 @@
 // the mean of `calls` calls; the median over `samples` samples is reported.
 #include "rcbf/bench/bench.hpp"
 
-#include "rcbf/reference/mujoco/rabbit.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/version.hpp"
 #include "rcbf/walking/plant/mujoco_plant.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
@@ -63,7 +63,7 @@ nlohmann::json benchDynamics(const DynamicsBenchSettings& s) {
   o.rotor_inertia = s.rotor_inertia;
   const walking::Rabbit rabbit(d, o);
   walking::RabbitWorkspace ws(rabbit);
-  reference::MujocoBiped mj(d, o);
+  walking::MujocoRabbitModel mj(d, o);
   constexpr int kStates = 64;
   const DynamicsStates states(kStates);
   const auto &q = states.q, &v = states.v;
