@@ -22,16 +22,13 @@
 //                                                  a3 = x_c2 / 2, R3 = (a3^2 - c^2) / (2c)  (the usual O2's shape).
 // Inside O2 or O3 covers the ground on (0, l_min); at touchdown (h_f = 0, l_f > 0) the three give
 // l_min <= l_f <= l_max.
-// O3's wall meets the ground at ~3 deg, so at a touchdown inside the window g3 is ~1 mm (clearance 5 mm, l_min
-// 0.45 m, 2 cm past x_c2) and h3 = gamma_b g3 + g3' reaches 0 in the last millimetre of the descent: the QP becomes
-// infeasible 1-3 samples before every touch-down (its slack fallback saturates the torques), and on a plant whose
-// foot lands later than the model's point foot (MuJoCo's sphere) h3 goes negative. With exit_line (default) the
-// barrier is the union of "outside O3" and "beyond O3's right crossing":
+// O3's wall meets the ground at a shallow angle, so at a touchdown inside the window g3 is small and
+// h3 = gamma_b g3 + g3' reaches 0 in the last part of the descent (what that does to the QP, measured:
+// docs/results.md "The footstep barrier's exit line"). With exit_line (default) the barrier is the union of
+// "outside O3" and "beyond O3's right crossing":
 //   g3(r) = max( || r - (a3, -R3) || - sqrt(R3^2 + a3^2),  l_f - x_c2 )
 // a nonsmooth barrier of the max kind (the row of the larger one); on the ground (h_f = 0) both are >= 0 exactly
-// where l_f >= x_c2, so the forbidden ground (0, x_c2) is unchanged; once the foot is past x_c2 and low, the line
-// (h = gamma_b (l_f - x_c2) + l_f': 22-24 at the last sample before each touch-down of the 15 kg seed-3 walk)
-// replaces the shallow circle. Measured: docs/results.md.
+// where l_f >= x_c2, so the forbidden ground (0, x_c2) is unchanged; past x_c2 and low, the line replaces the circle.
 // Stones at different heights (window.height = dh, the target top above the stance top; window.stance_front finite):
 // the landing is at (l, dh), so O1 is centred at (-R1, dh) (its wall meets the target's top at l_max) and O2 is
 // raised by dh (it passes through (l_min, dh), its apex `clearance` above the target's top). O3 becomes the arc of
