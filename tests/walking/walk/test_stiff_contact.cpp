@@ -1,4 +1,4 @@
-// Issue 14's convergence test: with the contact made stiffer (MuJoCo's solref time constant 0.02, 0.01, 0.005,
+// The MuJoCo plant's convergence test: with the contact made stiffer (MuJoCo's solref time constant 0.02, 0.01, 0.005,
 // 0.002 s at timestep 0.5 ms, then 0.001 s at 0.25 ms; damping ratio 1) the MuJoCo walk's first step converges to the
 // rigid plant's under the same controller (robust CBF-CLF-QP, 15 kg load, terrain seed 3, the committed config's gait
 // library): the hip path and joint angle differences shrink at every stiffening, the step time difference never

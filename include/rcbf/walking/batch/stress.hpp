@@ -1,5 +1,5 @@
 #pragma once
-// The stress suite (issue 15): named scenarios, each an experiment config (config/scenarios/<name>.yaml, usually
+// The stress suite: named scenarios, each an experiment config (config/scenarios/<name>.yaml, usually
 // `base: ../experiment.yaml` plus the overrides of its uncertainty set), each run as a campaign (campaign.hpp) into
 // DIR/<name>/ with every chosen controller, summarised in DIR/stress.json and DIR/stress.md with 95 % Wilson
 // intervals. Results depend only on the seed, the runs and the scenario files, never on the worker count, the MPI

@@ -1,7 +1,7 @@
 #pragma once
 // Gait libraries (docs/experiment.md): a step-length library (the paper's experiment: gaits for step lengths
 // 0.30-0.60 m, each step tracking the blend for the distance to the next stone), and a grid of such libraries
-// indexed by the torso load they were designed for (issue 15: the adaptive controller picks the gaits of its load
+// indexed by the torso load they were designed for (the adaptive controller picks the gaits of its load
 // estimate). Blends are linear in the Bezier coefficients, the phase range and the post-impact phase velocity; a
 // blend is not exactly hybrid invariant, which the post-impact correction (startGaitAt) absorbs.
 #include "rcbf/walking/gait/gait.hpp"

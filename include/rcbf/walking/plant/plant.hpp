@@ -1,6 +1,6 @@
 #pragma once
 // The plant a walk runs on: the robot the controller acts on, seen only through what the walk loop, the monitor
-// and the campaign need at a control sample (walk.cpp; issue 13 item 4). Two implementations:
+// and the campaign need at a control sample (walk.cpp). Two implementations:
 //   RigidPlant (rigid_plant.hpp)   the project's pinned-stance model with the rigid impact map (the paper's setting,
 //                                  the default): the same equations the controllers are derived from
 //   MujocoWalkPlant (mujoco_walk_plant.hpp)  MuJoCo 2.2.2's compliant contact (docs/mujoco.md)

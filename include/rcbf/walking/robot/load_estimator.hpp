@@ -1,5 +1,5 @@
 #pragma once
-// Online estimate of RABBIT's unknown torso load from the measured stance motion (issue 15: the adaptive
+// Online estimate of RABBIT's unknown torso load from the measured stance motion (for the adaptive
 // controller). A point load m at distance d from the hip along the torso adds (m, m d, m d^2) to the torso's mass,
 // first moment and second moment about the hip, and the pinned stance dynamics D(q) ddq + H(q, dq) = B u
 // (docs/rabbit.md section 2) are linear in those three numbers. With the controller's model (no load) D0, H0:
