@@ -1,4 +1,4 @@
-// Simulator::start() + step() in a loop the caller owns (what experiment/rigid_plant.hpp does) against run(): the
+// Simulator::start() + step() in a loop the caller owns (what plant/rigid_plant.hpp does) against run(): the
 // same samples, inputs, event times, x_minus, x_plus and end state, bit for bit, on systems with resets, an invalid
 // reset and an integrator failure; and step()'s argument errors.
 #include <gtest/gtest.h>

@@ -93,7 +93,7 @@ struct StepResult {
 
 // The integrator workspace for one system; reuse it across runs (one per thread). Not copyable.
 // Two ways to drive it: run() owns the sample loop (controller, observer, terminal check); start() + step() let the
-// caller own it (a plant that advances one held input at a time, experiment/rigid_plant.hpp). run() is start() and
+// caller own it (a plant that advances one held input at a time, plant/rigid_plant.hpp). run() is start() and
 // step() in a loop, so both give the same numbers.
 class Simulator {
  public:

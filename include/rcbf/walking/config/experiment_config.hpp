@@ -15,8 +15,8 @@
 
 namespace rcbf::walking {
 
-// Tuning shared by all four controllers (nominal, robust, clf, robust-clf): they differ only in robustness
-// and in whether the footstep barriers are used.
+// Tuning shared by the five controller kinds (nominal, robust, clf, robust-clf, adaptive; controller_kind.hpp):
+// they differ in robustness, in whether the footstep barriers are used and in how each step's gait is chosen.
 struct ControllerTuning {
   double eps = 0.1;          // RES-CLF eps in (0, 1), eq. (9)
   double p = 1e2;            // CLF slack weight, eqs. (13, 18)
