@@ -82,9 +82,8 @@ Vec5 preImpactConfiguration(const Rabbit& rabbit, double step_length, double q1,
                             double step_height = 0.0);
 
 // The longest step the optimiser accepts (m): kMaxStepSpanFraction of the legs' full span 2 (femur + tibia), the
-// distance between the feet with both knees straight and the hip on the ground (RABBIT: 1.0 of 1.6 m). Measured with
-// the built-in initial guess: up to 1.0 m it is a valid step (the optimiser then reports feasible or not); from
-// about 1.05 m its impact reverses the phase velocity (the inter-leg angle is too wide), so no step to start from.
+// distance between the feet with both knees straight and the hip on the ground (RABBIT: 1.0 of 1.6 m; why this
+// fraction: docs/gait.md "Gait library").
 inline constexpr double kMaxStepSpanFraction = 0.625;
 double maxStepSpan(const Rabbit& rabbit);
 
