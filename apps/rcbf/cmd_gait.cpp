@@ -50,6 +50,9 @@ struct OptimizeArgs {
   double descent_rate = GaitOptimizerSettings{}.descent_rate;
   double stone_width = GaitOptimizerSettings{}.stone_width;
   double corner_clearance = GaitOptimizerSettings{}.corner_clearance;
+  double friction = GaitOptimizerSettings{}.friction;            // |F/N| design limit (the paper's 0.8 with margin)
+  double normal_min = GaitOptimizerSettings{}.min_normal_fraction;  // N / (m g) design limit (the paper's 0.1)
+  double torso_max = 0.0;  // rad, |q1| design limit; 0: none
   std::string model;
   std::string out;
   std::string init;
@@ -76,6 +79,20 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--corner-clearance", a.corner_clearance,
                   "Swing foot above each stone corner in its path, step height != 0 (m)")
       ->capture_default_str();
+  sub->add_option("--friction", a.friction, "Design limit |F/N| <= this of the gait and its impact (the criterion: 0.8)")
+      ->capture_default_str();
+  sub->add_option("--normal-min", a.normal_min, "Design limit N >= this m g (the criterion: 0.1)")->capture_default_str();
+  sub->add_option("--torso-max", a.torso_max, "Design limit |q1| <= this on the torso's pitch (rad; 0: none)")
+      ->capture_default_str();
+}
+
+// The design-margin flags that differ from the defaults (recorded commands stay as they were otherwise).
+std::string designMarginFlags(const OptimizeArgs& a) {
+  std::string c;
+  if (a.friction != GaitOptimizerSettings{}.friction) c += " --friction " + shortNumber(a.friction);
+  if (a.normal_min != GaitOptimizerSettings{}.min_normal_fraction) c += " --normal-min " + shortNumber(a.normal_min);
+  if (a.torso_max > 0.0) c += " --torso-max " + shortNumber(a.torso_max);
+  return c;
 }
 
 GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
@@ -88,7 +105,19 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
   if (!(a.corner_clearance > 0.0 && a.corner_clearance < 1.0))
     throw rcbf::InputError("--corner-clearance: expected a value in (0, 1) m, got " +
                            shortNumber(a.corner_clearance));
+  if (!(a.friction > 0.0 && a.friction <= 0.8))
+    throw rcbf::InputError("--friction: expected a value in (0, 0.8] (the failure criterion), got " +
+                           shortNumber(a.friction));
+  if (!(a.normal_min >= 0.1 && a.normal_min < 1.0))
+    throw rcbf::InputError("--normal-min: expected a value in [0.1, 1) (the failure criterion 0.1), got " +
+                           shortNumber(a.normal_min));
   GaitOptimizerSettings s;
+  if (!(a.torso_max >= 0.0 && a.torso_max < 0.8))
+    throw rcbf::InputError("--torso-max: expected a value in [0, 0.8) rad (0: none; the fall criterion 0.8), got " +
+                           shortNumber(a.torso_max));
+  if (a.torso_max > 0.0) s.torso_max = a.torso_max;
+  s.friction = a.friction;
+  s.min_normal_fraction = a.normal_min;
   s.step_length = step_length;
   s.step_height = a.step_height;
   s.stone_width = a.stone_width;
@@ -110,6 +139,7 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
   if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
   c += " --degree " + std::to_string(a.degree);
   c += " --clearance-floor " + shortNumber(a.clearance_floor) + " --descent-rate " + shortNumber(a.descent_rate);
+  c += designMarginFlags(a);
   if (!a.model.empty()) c += " --model " + a.model;
   if (a.load > 0.0) c += " --load " + shortNumber(a.load);
   if (a.load_position >= 0.0) c += " --load-position " + shortNumber(a.load_position);
@@ -256,7 +286,8 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       const Rabbit rabbit = loadRabbit(lib);
       checkStepGrid(rabbit, lib_steps);
       std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
-                        " --descent-rate " + shortNumber(lib.descent_rate) + stepGridFlags(lib_steps);
+                        " --descent-rate " + shortNumber(lib.descent_rate) + designMarginFlags(lib) +
+                        stepGridFlags(lib_steps);
       if (lib.max_seconds != OptimizeArgs{}.max_seconds) how += " --max-seconds " + shortNumber(lib.max_seconds);
       if (height_spacing == 0.0) {
         const auto built = buildGaitLibrary(rabbit, jobFor(lib, how + " --out " + lib.out), lib_steps, lib.out, kPrint);

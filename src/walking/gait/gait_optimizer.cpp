@@ -226,6 +226,8 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
     add("normal_force" + at, s.min_normal_fraction - S.lambda(1) / mg);
     add("friction+" + at, (S.lambda(0) - s.friction * S.lambda(1)) / mg);
     add("friction-" + at, (-S.lambda(0) - s.friction * S.lambda(1)) / mg);
+    if (s.torso_max)  // the unactuated torso's pitch |q1| <= torso_max (none by default: flat gaits as they were)
+      add("torso" + at, std::abs(S.q(4)) / *s.torso_max - 1.0);
     if (i > 0 && i < s.samples - 1)  // above the line dh (2 s - 1) from the start height -dh to the end height dh
       add("clearance" + at, (s.clearance_floor * 4.0 * S.s * (1.0 - S.s) + dh * (2.0 * S.s - 1.0) - S.swing_foot(1)) /
                                 s.clearance_mid);

@@ -51,6 +51,8 @@ struct GaitOptimizerSettings {
   double max_seconds = 240.0;
   double tolerance = 1e-6;              // constraint tolerance (scaled rows) and relative objective tolerance
   std::optional<Eigen::VectorXd> initial;  // decision vector to start from (else a built-in guess)
+  // rad, |q1| <= torso_max at the samples (the torso's absolute pitch, unactuated); none: no row.
+  std::optional<double> torso_max;
   // Throws rcbf::InputError naming the field.
   void validate() const;
 };

@@ -1,0 +1,12 @@
+# Terrain scenario "heights-atrias": the discrete terrain of Nguyen et al.'s ATRIAS experiments scaled to RABBIT's
+# 0.8 m legs: steps 0.30-0.65 m, tops changing by U[-0.20, 0.20] m from one stone to the next, the paper's load.
+base: ../experiment.yaml
+terrain:
+  step_min: 0.30
+  step_max: 0.65
+  height: {min: -0.20, max: 0.20}
+  drift_max: 0.6         # m, tops within +-0.6 m of the start stone (reflected): the floor 2 m down stays below them
+# The step-height library designed for the load set's centre (10 kg at the torso COM; |F/N| <= 0.5 design margin)
+# and the bounds fitted over this terrain (docs/results.md "Stones at different heights").
+height_gaits: {folder: gaits/heights_10kg, min: -0.15, max: 0.10}
+bounds: config/bounds_heights.yaml

@@ -1,0 +1,11 @@
+# Terrain scenario "heights": the paper's experiment (5-15 kg at the torso COM, steps 0.35-0.55 m) on stones whose
+# tops change by U[-0.10, 0.10] m from one stone to the next; each step tracks the blend of the step-height library
+# for the previewed stone (docs/gait.md "Stepping stones at different heights"). Run with
+# `rcbf stress --scenario-dir config/terrain`.
+base: ../experiment.yaml
+terrain:
+  height: {min: -0.10, max: 0.10}
+# The step-height library designed for the load set's centre (10 kg at the torso COM; |F/N| <= 0.5 design margin)
+# and the bounds fitted over this terrain (docs/results.md "Stones at different heights").
+height_gaits: {folder: gaits/heights_10kg, min: -0.15, max: 0.10}
+bounds: config/bounds_heights.yaml
