@@ -12,6 +12,8 @@
 #include "rcbf/walking/gait/virtual_constraints.hpp"
 #include "rcbf/walking/plant/terrain.hpp"
 #include "rcbf/walking/config/uncertainty_set.hpp"
+#include "rcbf/core/input_error.hpp"
+#include "rcbf/walking/walk/walk_setup.hpp"
 #include "rcbf/walking/walk/walk.hpp"
 #include "rcbf/walking/batch/walk_worker.hpp"
 #include "rcbf/walking/walk/walk_output.hpp"
@@ -85,8 +87,15 @@ TEST(UncertaintySet, BadValuesNameTheField) {
             "x.yaml: uncertainty.load.max: expected a value >= min (5), got 3");
   EXPECT_EQ(errorOf("uncertainty: {load: {min: -1, max: 3}}\n"),
             "x.yaml: uncertainty.load.min: expected a value in [0, 100] kg, got -1");
-  EXPECT_EQ(errorOf("uncertainty: {load_position: {min: 0.1, max: 0.9}}\n"),
-            "x.yaml: uncertainty.load_position.max: expected a value <= 0.63 m (along the torso from the hip), got 0.9");
+  // Beyond the torso of the config's model file: refused when the model is read (a walk's setup), naming the key.
+  EXPECT_EQ(errorOf("uncertainty: {load_position: {min: 0.1, max: 0.9}}\n"), "");
+  try {
+    loadWalkSetup(parseExperimentConfig("uncertainty: {load_position: {min: 0.1, max: 0.9}}\n", "x.yaml"), {});
+    ADD_FAILURE() << "no throw";
+  } catch (const rcbf::InputError& e) {
+    EXPECT_STREQ(e.what(), "x.yaml: uncertainty.load_position.max: expected a value in [0, 0.63] m (along the torso "
+                           "of models/rabbit.yaml from the hip), got 0.9");
+  }
   EXPECT_EQ(errorOf("uncertainty: {links: {mass: 0.7}}\n"),
             "x.yaml: uncertainty.links.mass: expected a relative error in [0, 0.5] (e.g. 0.1 for +-10 %), got 0.7");
   EXPECT_EQ(errorOf("uncertainty: {links: {mass: ten}}\n"),
