@@ -14,7 +14,7 @@ namespace {
 void setupRobot(CLI::App& app, std::function<int()>& run) {
   struct Args {
     rcbf::walking::RobotInitSettings s;
-    double load_max = 0.0, steps_from = 0.0, steps_to = 0.0;
+    double load_max = 0.0, load_min = 0.0, design_load = 0.0, steps_from = 0.0, steps_to = 0.0;
     int step_count = 0;
     bool quiet = false;
   };
@@ -28,6 +28,12 @@ void setupRobot(CLI::App& app, std::function<int()>& run) {
       ->required();
   auto* load_max = sub->add_option("--load-max", args->load_max,
                                    "largest torso load of the declared set (kg; default 15 kg x mass / 32 kg)");
+  auto* load_min = sub->add_option("--load-min", args->load_min,
+                                   "smallest torso load of the declared set (kg; default min(5 kg x mass / 32 kg, "
+                                   "load max / 3))");
+  auto* design_load = sub->add_option("--design-load", args->design_load,
+                                      "the torso load (kg, at the torso COM) the gait library is designed for; the "
+                                      "controllers keep the unloaded model (default: none, the unloaded robot)");
   sub->add_flag("--adaptive", args->s.adaptive, "also build the adaptive controller's load grid of libraries");
   auto* from = sub->add_option("--steps-from", args->steps_from,
                                "shortest library step (m; default 0.30 m x leg length / 0.8 m)");
@@ -46,8 +52,10 @@ void setupRobot(CLI::App& app, std::function<int()>& run) {
                   "bounds fit: held-out draws for the coverage check (0: none)")
       ->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "no progress lines");
-  sub->callback([&run, args, load_max, from, to, count] {
-    run = [args, load_max, from, to, count] {
+  sub->callback([&run, args, load_max, load_min, design_load, from, to, count] {
+    run = [args, load_max, load_min, design_load, from, to, count] {
+      if (load_min->count()) args->s.load_min = args->load_min;
+      if (design_load->count()) args->s.design_load = args->design_load;
       auto& s = args->s;
       if (load_max->count()) s.load_max = args->load_max;
       if (from->count()) s.steps_from = args->steps_from;

@@ -47,6 +47,11 @@ void RobotInitSettings::validate() const {
   if (out.empty()) throw rcbf::InputError("--out: expected a folder to write");
   if (load_max && !(*load_max > 0.0 && *load_max <= kLoadMassMax))
     throw rcbf::InputError("--load-max: expected a value in (0, " + num(kLoadMassMax) + "] kg, got " + num(*load_max));
+  if (load_min && !(*load_min >= 0.0 && *load_min <= load_max.value_or(kLoadMassMax)))
+    throw rcbf::InputError("--load-min: expected a value in [0, --load-max] kg, got " + num(*load_min));
+  if (design_load && !(*design_load >= 0.0 && *design_load <= kLoadMassMax))
+    throw rcbf::InputError("--design-load: expected a value in [0, " + num(kLoadMassMax) + "] kg, got " +
+                           num(*design_load));
   if (steps_from && !(*steps_from > 0.0))
     throw rcbf::InputError("--steps-from: expected a step length > 0 m, got " + num(*steps_from));
   if (steps_to && !(*steps_to > 0.0))
@@ -103,7 +108,10 @@ RobotPlan planRobot(const Description& d, const RobotInitSettings& settings) {
   p.terrain_min = roundTo(0.35 * s, 0.005);
   p.terrain_max = roundTo(0.55 * s, 0.005);
   p.load_max = settings.load_max.value_or(roundTo(15.0 * p.mass_scale, 0.1));
-  p.load_min = roundTo(std::min(5.0 * p.mass_scale, p.load_max / 3.0), 0.1);
+  p.load_min = settings.load_min.value_or(roundTo(std::min(5.0 * p.mass_scale, p.load_max / 3.0), 0.1));
+  if (!(p.load_min <= p.load_max))
+    throw rcbf::InputError("--load-min: expected at most the load max " + num(p.load_max) + " kg, got " +
+                           num(p.load_min));
   p.barrier_R1 = roundTo(0.5 * s, 0.005);
   p.hip_height_min = std::min(0.5, roundTo(0.5 * s, 0.005));
 
@@ -150,7 +158,9 @@ RobotInitResult initRobot(const RobotInitSettings& settings, std::ostream* log) 
 
   // (a) The library; infeasible gaits aside, with their numbers in feasibility.txt.
   const fs::path gaits_dir = dir / "gaits";
-  r.gaits = buildGaitLibrary(robot, job, p.steps, gaits_dir.string(), progress);
+  const Rabbit designed(robot.description(), Options{settings.design_load.value_or(0.0)});
+  if (settings.design_load) job.command += " --design-load " + num(*settings.design_load);
+  r.gaits = buildGaitLibrary(settings.design_load ? designed : robot, job, p.steps, gaits_dir.string(), progress);
   r.feasibility = feasibilityTable(r.gaits, p.design);
   std::ofstream(gaits_dir / "feasibility.txt") << r.feasibility;
   std::vector<const BuiltGait*> feasible;

@@ -24,6 +24,10 @@ struct RobotInitSettings {
   std::string model;                    // model file (.yaml or .urdf), required
   std::string out;                      // folder to write, required (created)
   std::optional<double> load_max;       // kg, the declared load's upper end; default 15 kg x mass / 32 kg
+  std::optional<double> load_min;       // kg, its lower end; default min(5 kg x mass / 32 kg, load_max / 3)
+  // kg at the torso COM: the load the gait library is designed for (the controllers keep the unloaded model, as the
+  // adaptive grid's gaits are designed for loads); none: the unloaded robot.
+  std::optional<double> design_load;
   bool adaptive = false;                // also build the adaptive controller's load grid (DIR/grid)
   std::optional<double> steps_from;     // m, shortest library step; default 0.30 m x leg / 0.8 m
   std::optional<double> steps_to;       // m, longest library step; default 0.60 m x leg / 0.8 m
