@@ -6,7 +6,8 @@ terrain:
   step_max: 0.65
   height: {min: -0.20, max: 0.20}
   drift_max: 0.6         # m, tops within +-0.6 m of the start stone (reflected): the floor 2 m down stays below them
-# The step-height library designed for the load set's centre (10 kg at the torso COM; |F/N| <= 0.5 design margin)
-# and the bounds fitted over this terrain (docs/results.md "Stones at different heights").
-height_gaits: {folder: gaits/heights_10kg, min: -0.15, max: 0.10}
+# The step-height library designed for the load set's centre (10 kg at the torso COM; design margins |F/N| <= 0.5,
+# torso pitch |q1| <= 0.6 rad), each step the transition from the previous step's gait to the next one's, and the
+# bounds fitted over `heights` (docs/results.md "Stones at different heights").
+height_gaits: {folder: gaits/heights_10kg, min: -0.15, max: 0.10, transition: true}
 bounds: config/bounds_heights.yaml

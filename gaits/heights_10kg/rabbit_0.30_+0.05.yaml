@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.25012690767577622
-  theta_minus: 0.14098321617966253
+  theta_plus: -0.25012600918776257
+  theta_minus: 0.1409843477239075
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.84543144327052033, -0.78067012806276814, -0.39002328411450837, 0.11235421577944926, -0.23123594267290323, -0.25225453915767893]
-    q32: [-0.25225453915767893, -0.46080239715922217, -0.66572747500004226, -1.4953706543485437, -1.4999970000014908, -0.84543144327052033]
-    q41: [0.6293343308059911, 0.47062422337019399, 5.4469595050084208e-15, 0, 2.1719639797560214e-14, 0.22520077029118565]
-    q42: [0.22520077029118565, 0.57536754702445059, 1.7999999999998191, 1.7999999999995966, 1.7999999999999763, 0.6293343308059911]
+    q31: [-0.84543053087690123, -0.78066989959797228, -0.38995501818910627, 0.11227807532801505, -0.23123557246420351, -0.25225487968267368]
+    q32: [-0.25225487968267368, -0.46080217743989538, -0.66568810587020533, -1.4954637114600007, -1.4999970000014993, -0.84543053087690123]
+    q41: [0.62934000134142754, 0.47064409494716958, 1.0048997715900046e-16, 0, 3.6211717286305407e-16, 0.22520941277631271]
+    q42: [0.22520941277631271, 0.57538902639038336, 1.7999999999999998, 1.8, 1.7999999999999992, 0.62934000134142754]
 properties:
-  dtheta_plus: 0.55884065067162303
-  step_length: 0.29999999999999988
+  dtheta_plus: 0.55884634521022158
+  step_length: 0.29999999999999993
   step_height: 0.050000000000000003
-  step_duration: 1.0016877182735342
-  speed: 0.29949453759607531
-  max_abs_torque: 45.402050731787689
-  min_normal_force_mg: 0.52954758454486839
-  max_friction_ratio: 0.50001743907762009
-  swing_clearance_mid: 0.22058131692227123
-  cost_of_transport: 0.52290071433130081
-  torque_cost: 2080.3900352257147
-  zero_dynamics_eigenvalue: 0.56194336817807589
-  impact_friction_ratio: 0.039176452960556003
-  liftoff_velocity: 0.39992082629727704
+  step_duration: 1.0016702693740702
+  speed: 0.29949975473212931
+  max_abs_torque: 45.403744570054982
+  min_normal_force_mg: 0.52955625419760455
+  max_friction_ratio: 0.50001737622117537
+  swing_clearance_mid: 0.2205829496969271
+  cost_of_transport: 0.52291136151036621
+  torque_cost: 2080.3900952382432
+  zero_dynamics_eigenvalue: 0.56193410082821005
+  impact_friction_ratio: 0.039173477600001977
+  liftoff_velocity: 0.39992246276634263
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.3 m, height 0.05 m, degree 5, started from rabbit_0.30.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height 0.05 m, degree 5, started from rabbit_0.30.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:18Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:33Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 2080.39
-  max_constraint_violation: 8.72154e-06
+  max_constraint_violation: 8.69583e-06
   feasible: true
-  evaluations: 2891
-  seconds: 0.67457
+  evaluations: 2943
+  seconds: 0.708662
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: 0.05
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 9.9011e-07
-  constraint.eigenvalue: -0.338057
-  constraint.phase_velocity: -1.00732
-  constraint.torque_q31: -0.908385
-  constraint.torque_q32: -0.928556
-  constraint.torque_q41: -0.920803
+  constraint.periodicity: 9.75832e-07
+  constraint.eigenvalue: -0.338066
+  constraint.phase_velocity: -1.0073
+  constraint.torque_q31: -0.908378
+  constraint.torque_q32: -0.928592
+  constraint.torque_q41: -0.920802
   constraint.torque_q42: -0.936754
-  constraint.normal_force: -0.329548
-  constraint.friction+: 8.72154e-06
-  constraint.friction-: -0.490808
-  constraint.clearance: 7.9539e-07
-  constraint.corner_current_back: -3.77387
-  constraint.corner_target_near: -1.82937
-  constraint.clearance_mid: -3.41163
-  constraint.swing_descent: -20.6944
-  constraint.impact_friction+: -0.538763
-  constraint.impact_friction-: -0.46047
-  constraint.liftoff: -0.463883
+  constraint.normal_force: -0.329557
+  constraint.friction+: 8.69583e-06
+  constraint.friction-: -0.490848
+  constraint.torso: -0.483148
+  constraint.clearance: 7.93754e-07
+  constraint.corner_current_back: -3.77382
+  constraint.corner_target_near: -1.82946
+  constraint.clearance_mid: -3.41166
+  constraint.swing_descent: -20.6946
+  constraint.impact_friction+: -0.53876
+  constraint.impact_friction-: -0.460473
+  constraint.liftoff: -0.463878

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.097229364162644355
-  theta_minus: 0.30984196014349596
+  theta_plus: -0.097242412971063258
+  theta_minus: 0.30983357109350168
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.071360735334114106, 0.10041538796831442, -0.020782414305716305, 0.19529313135277204, 0.047418097056074741, -0.028900406575782939]
-    q32: [-0.028900406575782939, -0.18414699325388903, -0.75072474794239663, -0.57371957652651251, -0.29109099374229269, -0.071360735334114106]
-    q41: [0.11593375462822807, -0.079849550547350365, 5.8403914329919072e-20, 0.041711580522072488, 0.51484748596921348, 0.84515574572384633]
-    q42: [0.84515574572384633, 1.2639284176960093, 1.8, 1.7181819227995156, 0.80530318145055269, 0.11593375462822807]
+    q31: [-0.072206338489743657, 0.10064123152629469, -0.02101178990034281, 0.19409190910460369, 0.045801531623471434, -0.029590653473588455]
+    q32: [-0.029590653473588455, -0.18307806162388524, -0.74988326187034693, -0.57799406731312664, -0.29298110155979978, -0.072206338489743657]
+    q41: [0.11630906055926142, -0.080170186377597666, 3.8862930411211367e-19, 0.042926303246257132, 0.51584784053272181, 0.84522965865608091]
+    q42: [0.84522965865608091, 1.2620189881509865, 1.8, 1.7286076497582397, 0.80633879671129227, 0.11630906055926142]
 properties:
-  dtheta_plus: 0.63921152018253558
-  step_length: 0.29999999999999993
+  dtheta_plus: 0.64150880799620069
+  step_length: 0.30000000000000004
   step_height: -0.10000000000000001
-  step_duration: 0.59677147449648282
-  speed: 0.50270499315189376
-  max_abs_torque: 21.711588194318729
-  min_normal_force_mg: 0.19953988940905443
-  max_friction_ratio: 0.22043162996162052
-  swing_clearance_mid: 0.20951159854916754
-  cost_of_transport: 0.23121274241463116
-  torque_cost: 130.26596289051565
-  zero_dynamics_eigenvalue: 0.35345384493750992
-  impact_friction_ratio: 0.1579022327572325
-  liftoff_velocity: 0.706414323577917
+  step_duration: 0.59578560300672445
+  speed: 0.50353684024253609
+  max_abs_torque: 21.618919579985587
+  min_normal_force_mg: 0.19950690406625407
+  max_friction_ratio: 0.22099121019604057
+  swing_clearance_mid: 0.21041335855911131
+  cost_of_transport: 0.23131137634413909
+  torque_cost: 130.28297789631719
+  zero_dynamics_eigenvalue: 0.35362790789681581
+  impact_friction_ratio: 0.15782015630905483
+  liftoff_velocity: 0.70686975389463302
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.3 m, height -0.1 m, degree 5, started from rabbit_0.30_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height -0.1 m, degree 5, started from rabbit_0.30_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:21Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 130.265
-  max_constraint_violation: 4.03444e-06
+  objective_torque_cost: 130.283
+  max_constraint_violation: 2.00269e-06
   feasible: true
-  evaluations: 2712
-  seconds: 0.84777
+  evaluations: 2632
+  seconds: 0.953613
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: -0.1
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.03444e-06
-  constraint.eigenvalue: -0.546546
-  constraint.phase_velocity: -4.25754
-  constraint.torque_q31: -0.999168
-  constraint.torque_q32: -0.994912
-  constraint.torque_q41: -0.979049
-  constraint.torque_q42: -0.995891
-  constraint.normal_force: 1.84978e-06
-  constraint.friction+: -0.0676394
-  constraint.friction-: -0.132124
-  constraint.clearance: 3.86913e-13
-  constraint.corner_previous_front: -0.278859
-  constraint.corner_current_front: -2.71641
-  constraint.clearance_mid: -3.19023
-  constraint.swing_descent: -8.25564
-  constraint.impact_friction+: -0.649851
-  constraint.impact_friction-: -0.337911
-  constraint.liftoff: -0.489682
+  constraint.periodicity: -2.00269e-06
+  constraint.eigenvalue: -0.546372
+  constraint.phase_velocity: -4.28248
+  constraint.torque_q31: -0.999189
+  constraint.torque_q32: -0.994838
+  constraint.torque_q41: -0.979228
+  constraint.torque_q42: -0.995795
+  constraint.normal_force: 9.26107e-07
+  constraint.friction+: -0.0672235
+  constraint.friction-: -0.132575
+  constraint.torso: -0.861349
+  constraint.clearance: -2.04255e-10
+  constraint.corner_previous_front: -0.279237
+  constraint.corner_current_front: -2.72897
+  constraint.clearance_mid: -3.20827
+  constraint.swing_descent: -8.24866
+  constraint.impact_friction+: -0.649778
+  constraint.impact_friction-: -0.337996
+  constraint.liftoff: -0.488819

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.076144142386398841
-  theta_minus: 0.35456558007644218
+  theta_plus: -0.079135393702895171
+  theta_minus: 0.3512910122005406
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.015359117467012171, 0.16803443013494834, -0.026242981713955948, 0.20191067377877447, 0.034460744240217174, -0.057669816051242981]
-    q32: [-0.057669816051242981, -0.20377071279376507, -0.824662416448256, -0.387554900048801, -0.23051267136722589, -0.015359117467012171]
-    q41: [0.11949326176129835, -0.12454626656728554, 4.1335313705128263e-17, 0.26280114989169628, 0.73538802171316242, 1.0655341038554418]
-    q42: [1.0655341038554418, 1.4457604672995439, 1.8, 1.6084254539814351, 0.89970004135248405, 0.11949326176129835]
+    q31: [-0.011532577918346748, 0.16289620592447121, -0.060343669137491174, 0.19525660667704614, 0.042971291560193518, -0.06051307374837156]
+    q32: [-0.06051307374837156, -0.24119358700445015, -0.92731603365541759, -0.43886638096972197, -0.21329255534414532, -0.011532577918346748]
+    q41: [0.11071852778360311, -0.13009055418776644, 0, 0.24712324104306371, 0.72203431102056614, 1.0695323312505243]
+    q42: [1.0695323312505243, 1.5016141084970795, 1.8, 1.6558782246658754, 0.84980107300717977, 0.11071852778360311]
 properties:
-  dtheta_plus: 0.5709177628317903
+  dtheta_plus: 0.52094991316612949
   step_length: 0.30000000000000004
   step_height: -0.14999999999999999
-  step_duration: 0.61377074307526291
-  speed: 0.48878185117926498
-  max_abs_torque: 18.751216053514529
-  min_normal_force_mg: 0.19955442932517894
-  max_friction_ratio: 0.20516623476625928
-  swing_clearance_mid: 0.20992506547273182
-  cost_of_transport: 0.3488066003924829
-  torque_cost: 238.93314865779911
-  zero_dynamics_eigenvalue: 0.27746427934807616
-  impact_friction_ratio: 0.13133018084344261
-  liftoff_velocity: 0.66240069214373576
+  step_duration: 0.66702304638449705
+  speed: 0.4497595722158434
+  max_abs_torque: 15.139723342735714
+  min_normal_force_mg: 0.19969077980879443
+  max_friction_ratio: 0.20313895567706511
+  swing_clearance_mid: 0.21081668615216523
+  cost_of_transport: 0.33224927270422761
+  torque_cost: 240.06239576246037
+  zero_dynamics_eigenvalue: 0.25600077591996978
+  impact_friction_ratio: 0.12846813040177715
+  liftoff_velocity: 0.66216818506019515
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.3 m, height -0.15 m, degree 5, started from rabbit_0.30_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height -0.15 m, degree 5, started from rabbit_0.30_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:22Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:39Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 238.933
-  max_constraint_violation: 2.56033e-06
+  objective_torque_cost: 240.062
+  max_constraint_violation: 5.30904e-06
   feasible: true
-  evaluations: 4199
-  seconds: 1.14015
+  evaluations: 4620
+  seconds: 1.60945
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: -0.15
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 3.71725e-07
-  constraint.eigenvalue: -0.622536
-  constraint.phase_velocity: -3.51023
-  constraint.torque_q31: -0.996258
-  constraint.torque_q32: -0.994722
-  constraint.torque_q41: -0.991369
-  constraint.torque_q42: -0.984373
-  constraint.normal_force: 2.56033e-06
-  constraint.friction+: -0.0957386
-  constraint.friction-: -0.0789293
-  constraint.clearance: -1.05189e-09
-  constraint.corner_previous_front: -0.190791
-  constraint.corner_current_front: -2.72554
-  constraint.clearance_mid: -3.1985
-  constraint.swing_descent: -9.71106
-  constraint.impact_friction+: -0.625955
-  constraint.impact_friction-: -0.365531
-  constraint.liftoff: -0.408818
+  constraint.periodicity: -1.28899e-06
+  constraint.eigenvalue: -0.643999
+  constraint.phase_velocity: -2.40374
+  constraint.torque_q31: -0.994625
+  constraint.torque_q32: -0.992582
+  constraint.torque_q41: -0.989813
+  constraint.torque_q42: -0.993275
+  constraint.normal_force: 5.30904e-06
+  constraint.friction+: -0.0942792
+  constraint.friction-: -0.0652492
+  constraint.torso: -0.788123
+  constraint.clearance: -8.8213e-07
+  constraint.corner_previous_front: -0.184447
+  constraint.corner_current_front: -3.07696
+  constraint.clearance_mid: -3.21633
+  constraint.swing_descent: -9.87455
+  constraint.impact_friction+: -0.623345
+  constraint.impact_friction-: -0.368503
+  constraint.liftoff: -0.422368

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.27649007902678735
-  theta_minus: 0.17906247602101663
+  theta_plus: -0.27648949493210656
+  theta_minus: 0.17906269570481881
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.86809385408153883, -0.83733002956468017, -0.41041975808097225, 0.23817792449529046, -0.19762541958093183, -0.20114376454328756]
-    q32: [-0.20114376454328756, -0.40271055816922574, -0.52060646108767006, -1.2886704533542801, -1.4999970016858863, -0.86809385408153883]
-    q41: [0.61422439787153782, 0.49728983756397349, 2.1389567496770895e-19, 3.0403720772390955e-15, 0, 0.19142932889064312]
-    q42: [0.19142932889064312, 0.49943326112128389, 1.7999999999999996, 1.7999999999999228, 1.8, 0.61422439787153782]
+    q31: [-0.86809502412045592, -0.83730044687946215, -0.41041871684289, 0.23820541571760859, -0.19764627307831587, -0.20113884242323427]
+    q32: [-0.20113884242323427, -0.40266145767640849, -0.52038070458381869, -1.2887525049002, -1.4999970000014999, -0.86809502412045592]
+    q41: [0.61422016775895216, 0.49728417337709335, 2.1694800768140218e-16, 3.7446759086037958e-15, 7.540604933813002e-17, 0.19141218563835971]
+    q42: [0.19141218563835971, 0.49938836120329716, 1.8, 1.7999999999999987, 1.8, 0.61422016775895216]
 properties:
-  dtheta_plus: 0.62271358495218387
-  step_length: 0.35000000000000003
+  dtheta_plus: 0.62275646044154875
+  step_length: 0.34999999999999998
   step_height: 0.050000000000000003
-  step_duration: 1.0966618027855686
-  speed: 0.31915035164987499
-  max_abs_torque: 46.675042684460884
-  min_normal_force_mg: 0.64544669605056582
-  max_friction_ratio: 0.45675684445712034
-  swing_clearance_mid: 0.21524572851557999
-  cost_of_transport: 0.42311228979347754
-  torque_cost: 1861.1623252837069
-  zero_dynamics_eigenvalue: 0.55930536986783952
-  impact_friction_ratio: 0.09417733597761023
-  liftoff_velocity: 0.37085548647827765
+  step_duration: 1.096659664300635
+  speed: 0.31915097399264974
+  max_abs_torque: 46.676461037957715
+  min_normal_force_mg: 0.64543145447139505
+  max_friction_ratio: 0.4570401364504374
+  swing_clearance_mid: 0.21524384236376465
+  cost_of_transport: 0.42314107528688932
+  torque_cost: 1861.1619680736869
+  zero_dynamics_eigenvalue: 0.55930863063936953
+  impact_friction_ratio: 0.094196979765467148
+  liftoff_velocity: 0.37086768644077284
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.35 m, height 0.05 m, degree 5, started from rabbit_0.35.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height 0.05 m, degree 5, started from rabbit_0.35.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:24Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:39Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1861.16
-  max_constraint_violation: 8.56913e-07
+  max_constraint_violation: 9.52803e-07
   feasible: true
-  evaluations: 1637
-  seconds: 0.52653
+  evaluations: 1345
+  seconds: 0.453978
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.05
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 8.56913e-07
-  constraint.eigenvalue: -0.340695
-  constraint.phase_velocity: -0.963669
-  constraint.torque_q31: -0.903662
-  constraint.torque_q32: -0.93544
-  constraint.torque_q41: -0.912853
-  constraint.torque_q42: -0.953503
-  constraint.normal_force: -0.445447
-  constraint.friction+: -0.0279115
-  constraint.friction-: -0.440542
-  constraint.clearance: 7.48538e-07
-  constraint.corner_current_back: -4.01536
-  constraint.corner_target_near: -0.825863
-  constraint.clearance_mid: -3.30491
-  constraint.swing_descent: -17.2153
-  constraint.impact_friction+: -0.59156
-  constraint.impact_friction-: -0.404035
-  constraint.liftoff: -0.392804
+  constraint.periodicity: 9.52803e-07
+  constraint.eigenvalue: -0.340691
+  constraint.phase_velocity: -0.96351
+  constraint.torque_q31: -0.90366
+  constraint.torque_q32: -0.935514
+  constraint.torque_q41: -0.912808
+  constraint.torque_q42: -0.953455
+  constraint.normal_force: -0.445432
+  constraint.friction+: -0.0277281
+  constraint.friction-: -0.440457
+  constraint.torso: -0.461156
+  constraint.clearance: 7.55627e-07
+  constraint.corner_current_back: -4.01545
+  constraint.corner_target_near: -0.825794
+  constraint.clearance_mid: -3.30488
+  constraint.swing_descent: -17.2147
+  constraint.impact_friction+: -0.591578
+  constraint.impact_friction-: -0.404015
+  constraint.liftoff: -0.392797

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11348060060418411
-  theta_minus: 0.35815196636886704
+  theta_plus: -0.11348060005198567
+  theta_minus: 0.35815196690430823
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.08857000419877073, 0.094571301492116788, 0.0057395927805809367, 0.22423422639516916, 0.10556124621701553, 0.053607742600250807]
-    q32: [0.053607742600250807, -0.093795506337121554, -0.65274475022022072, -0.6211448759146293, -0.3260346569056965, -0.08857000419877073]
-    q41: [0.11752774923149988, -0.074124047559680981, 6.496577269317973e-17, 3.5135780302500533e-17, 0.45626723527124341, 0.7764373895795591]
-    q42: [0.7764373895795591, 1.2009772765957754, 1.8, 1.8, 0.85650632331320742, 0.11752774923149988]
+    q31: [-0.088570003928684124, 0.094571300913662906, 0.0057395996802665945, 0.22423422926145384, 0.10556124741610477, 0.053607743661563248]
+    q32: [0.053607743661563248, -0.093795505000164162, -0.65274473209518502, -0.6211448716779242, -0.32603465635348627, -0.088570003928684124]
+    q41: [0.11752774957115145, -0.074124048045442065, 0, 0, 0.4562672350835203, 0.77643738830324449]
+    q42: [0.77643738830324449, 1.2009772723513159, 1.8, 1.8, 0.85650632632145196, 0.11752774957115145]
 properties:
-  dtheta_plus: 0.7433399479004531
-  step_length: 0.35000000000000003
+  dtheta_plus: 0.74333995241117701
+  step_length: 0.34999999999999998
   step_height: -0.10000000000000001
-  step_duration: 0.60705624333038588
-  speed: 0.57655283813548575
-  max_abs_torque: 20.027298577735962
-  min_normal_force_mg: 0.2000006814773749
-  max_friction_ratio: 0.2635772145659126
-  swing_clearance_mid: 0.21923164116572702
-  cost_of_transport: 0.19691230133213661
-  torque_cost: 109.44795988228528
-  zero_dynamics_eigenvalue: 0.35406877716232649
-  impact_friction_ratio: 0.18506075915679399
-  liftoff_velocity: 0.72393336059361213
+  step_duration: 0.60705623610648463
+  speed: 0.57655284499639992
+  max_abs_torque: 20.027298646786168
+  min_normal_force_mg: 0.20000068147787639
+  max_friction_ratio: 0.26357721878896412
+  swing_clearance_mid: 0.21923164173318718
+  cost_of_transport: 0.19691230113617231
+  torque_cost: 109.44795988060318
+  zero_dynamics_eigenvalue: 0.35406878028998356
+  impact_friction_ratio: 0.18506075938588912
+  liftoff_velocity: 0.72393336113688633
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:26Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:42Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 109.447
   max_constraint_violation: 9.01973e-06
   feasible: true
   evaluations: 850
-  seconds: 0.15038
+  seconds: 0.311704
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.1
@@ -69,6 +69,7 @@ provenance:
   constraint.normal_force: 3.47386e-06
   constraint.friction+: -0.0609696
   constraint.friction-: -0.139027
+  constraint.torso: -0.860543
   constraint.clearance: -4.1602e-07
   constraint.corner_previous_front: -0.249973
   constraint.corner_current_front: -3.02711

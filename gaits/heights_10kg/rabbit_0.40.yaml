@@ -7,40 +7,40 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.23768804086053288
-  theta_minus: 0.26989566946744231
+  theta_plus: -0.23768706683273005
+  theta_minus: 0.26989758582789536
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.45141733776325288, -0.26388746475876079, -0.10183634545244832, 0.071910673483972301, 0.028610213279291107, 0.16457373250186463]
-    q32: [0.16457373250186463, 0.20179485750472928, 0.23352530352512715, -0.75820205988352396, -0.83012495850498547, -0.45141733776325288]
-    q41: [0.26209207576537835, 0.098923559449035636, 2.2326200302847255e-18, 0, 1.7671224862092841e-18, 0.045277355891093746]
-    q42: [0.045277355891093746, 0.15102574590477291, 0.3446137151474542, 1.8, 1.1509082455313051, 0.26209207576537835]
+    q31: [-0.45142755409101015, -0.26387927638705777, -0.10189391796629196, 0.072088556063843623, 0.028644960303427738, 0.1645170211766252]
+    q32: [0.1645170211766252, 0.2015969099064007, 0.23401145751689451, -0.75776615355866461, -0.83019927154688233, -0.45142755409101015]
+    q41: [0.26212582761440795, 0.098819802981017613, 3.6086973337119826e-18, 2.1174656458784775e-17, 4.9795472678601023e-17, 0.045405982400388116]
+    q42: [0.045405982400388116, 0.15132308682487111, 0.34252516338272254, 1.7999999999999998, 1.1513157332681547, 0.26212582761440795]
 properties:
-  dtheta_plus: 0.92375644761983777
-  step_length: 0.40000000000000002
-  step_duration: 0.90266811470683128
-  speed: 0.44313075147216441
-  max_abs_torque: 20.026659260062473
-  min_normal_force_mg: 0.8983024972508199
-  max_friction_ratio: 0.36451950201162542
-  swing_clearance_mid: 0.095490077576820265
-  cost_of_transport: 0.14365607445417275
-  torque_cost: 193.84112937260514
-  zero_dynamics_eigenvalue: 0.67492140047169813
-  impact_friction_ratio: 0.36260004629960207
-  liftoff_velocity: 0.42256726907133291
+  dtheta_plus: 0.92360882363862906
+  step_length: 0.39999999999999997
+  step_duration: 0.90274253277614902
+  speed: 0.44309422174881291
+  max_abs_torque: 20.007858610414651
+  min_normal_force_mg: 0.89811939030146515
+  max_friction_ratio: 0.36450888754658728
+  swing_clearance_mid: 0.095390730158337989
+  cost_of_transport: 0.14370682324745135
+  torque_cost: 193.84129692525568
+  zero_dynamics_eigenvalue: 0.67488904775203118
+  impact_friction_ratio: 0.36264562744943918
+  liftoff_velocity: 0.42259731594983341
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.4 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.4 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:15Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:30Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 193.84
-  max_constraint_violation: 2.93458e-06
+  max_constraint_violation: 3.68679e-06
   feasible: true
-  evaluations: 734
-  seconds: 0.133874
+  evaluations: 716
+  seconds: 0.129096
   nlopt_status: 3
   settings.step_length: 0.4
   settings.speed: free
@@ -55,19 +55,20 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.93458e-06
-  constraint.eigenvalue: -0.225079
-  constraint.phase_velocity: -2.35751
-  constraint.torque_q31: -0.982175
-  constraint.torque_q32: -0.986166
-  constraint.torque_q41: -0.994746
-  constraint.torque_q42: -0.99327
-  constraint.normal_force: -0.698301
-  constraint.friction+: -0.121702
-  constraint.friction-: -0.340247
-  constraint.clearance: -4.05399e-07
-  constraint.clearance_mid: -0.909802
-  constraint.swing_descent: -3.36029
-  constraint.impact_friction+: -0.810935
-  constraint.impact_friction-: -0.129171
-  constraint.liftoff: -0.329982
+  constraint.periodicity: -3.68679e-06
+  constraint.eigenvalue: -0.225111
+  constraint.phase_velocity: -2.35718
+  constraint.torque_q31: -0.982208
+  constraint.torque_q32: -0.986121
+  constraint.torque_q41: -0.994755
+  constraint.torque_q42: -0.993254
+  constraint.normal_force: -0.698117
+  constraint.friction+: -0.121686
+  constraint.friction-: -0.340298
+  constraint.torso: -0.842367
+  constraint.clearance: -4.44787e-07
+  constraint.clearance_mid: -0.907815
+  constraint.swing_descent: -3.36122
+  constraint.impact_friction+: -0.810966
+  constraint.impact_friction-: -0.129126
+  constraint.liftoff: -0.330038

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30443169568732636
-  theta_minus: 0.21574225062177016
+  theta_plus: -0.30441291639291235
+  theta_minus: 0.21576354066113973
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.91109273734186735, -0.92797177807172693, -0.44066860789076762, 0.31410313500715759, -0.18159111837762867, -0.16427046428804803]
-    q32: [-0.16427046428804803, -0.35892272715651241, -0.39110816105656754, -1.0414664069006259, -1.5, -0.91109273734186735]
-    q41: [0.59730600678231227, 0.53424397452388028, 0, 1.9575202424476337e-14, 1.7081008492468476e-14, 0.14400935329286665]
-    q42: [0.14400935329286665, 0.39635692781889797, 1.8, 1.8, 1.8, 0.59730600678231227]
+    q31: [-0.91088357952106247, -0.92767033488585038, -0.44038478890793809, 0.3150978044778035, -0.18139590885750875, -0.16403346358499177]
+    q32: [-0.16403346358499177, -0.35859641135048625, -0.39098908881088645, -1.0409368890760577, -1.4999984999999987, -0.91088357952106247]
+    q41: [0.59738341940307782, 0.53435004609036896, 2.53517299926391e-17, 0, 3.9264891251583612e-16, 0.1440361016390406]
+    q42: [0.1440361016390406, 0.3964180091824866, 1.8, 1.8, 1.8, 0.59738341940307782]
 properties:
-  dtheta_plus: 0.68036564770400665
-  step_length: 0.40000000000000008
+  dtheta_plus: 0.68043397619525625
+  step_length: 0.40000000000000002
   step_height: 0.050000000000000003
-  step_duration: 1.1756954945052411
-  speed: 0.34022414976450088
-  max_abs_torque: 48.632531870353965
-  min_normal_force_mg: 0.75993640511623495
-  max_friction_ratio: 0.40643866280419993
-  swing_clearance_mid: 0.21479790233954071
-  cost_of_transport: 0.35461889731724977
-  torque_cost: 1740.6447321312526
-  zero_dynamics_eigenvalue: 0.55688177175521048
-  impact_friction_ratio: 0.16703186029441935
-  liftoff_velocity: 0.3424240183317161
+  step_duration: 1.1760654689371945
+  speed: 0.34011711980752085
+  max_abs_torque: 48.633970648958815
+  min_normal_force_mg: 0.75909913224967696
+  max_friction_ratio: 0.40686270275808101
+  swing_clearance_mid: 0.21478676971631921
+  cost_of_transport: 0.35471026698597308
+  torque_cost: 1740.6517991732114
+  zero_dynamics_eigenvalue: 0.55681526470225295
+  impact_friction_ratio: 0.16681225667694405
+  liftoff_velocity: 0.34245550902595179
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:26Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:43Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1740.64
-  max_constraint_violation: 2.63899e-06
+  max_constraint_violation: 8.64463e-06
   feasible: true
-  evaluations: 1533
-  seconds: 0.381593
+  evaluations: 1481
+  seconds: 0.548659
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.05
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.63899e-06
-  constraint.eigenvalue: -0.343118
-  constraint.phase_velocity: -0.908612
-  constraint.torque_q31: -0.896098
-  constraint.torque_q32: -0.938124
-  constraint.torque_q41: -0.912211
-  constraint.torque_q42: -0.968544
-  constraint.normal_force: -0.559935
-  constraint.friction+: -0.0710999
-  constraint.friction-: -0.404194
-  constraint.clearance: 1.14826e-08
-  constraint.corner_current_back: -4.2156
-  constraint.corner_target_near: -0.30007
-  constraint.clearance_mid: -3.29596
-  constraint.swing_descent: -14.1275
-  constraint.impact_friction+: -0.657917
-  constraint.impact_friction-: -0.328418
-  constraint.liftoff: -0.334561
+  constraint.periodicity: -8.64463e-06
+  constraint.eigenvalue: -0.343185
+  constraint.phase_velocity: -0.906405
+  constraint.torque_q31: -0.896092
+  constraint.torque_q32: -0.937811
+  constraint.torque_q41: -0.912145
+  constraint.torque_q42: -0.96852
+  constraint.normal_force: -0.559095
+  constraint.friction+: -0.0706978
+  constraint.friction-: -0.404178
+  constraint.torso: -0.40349
+  constraint.clearance: -2.67873e-07
+  constraint.corner_current_back: -4.21522
+  constraint.corner_target_near: -0.301073
+  constraint.clearance_mid: -3.29574
+  constraint.swing_descent: -14.1329
+  constraint.impact_friction+: -0.657724
+  constraint.impact_friction-: -0.328647
+  constraint.liftoff: -0.334558

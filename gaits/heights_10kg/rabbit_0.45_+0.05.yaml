@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33327465101584192
-  theta_minus: 0.25227762463263881
+  theta_plus: -0.33327677641554554
+  theta_minus: 0.25227525765925995
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.97102908488693496, -1.0559448479404971, -0.47847492897693772, 0.3673563649498553, -0.17808147448410527, -0.14144228679378126]
-    q32: [-0.14144228679378126, -0.33334148184336088, -0.31037309959530174, -0.77990816989025458, -1.5, -0.97102908488693496]
-    q41: [0.58615155776791406, 0.61036878660087324, 0, 3.0264021337275161e-16, 0, 0.098082512878567993]
-    q42: [0.098082512878567993, 0.29986484235357541, 1.7999999999999996, 1.7999999999999534, 1.7999999999999965, 0.58615155776791406]
+    q31: [-0.97099393520456956, -1.0559232572100761, -0.47855592971516148, 0.36756169659763877, -0.17803485674619213, -0.14141394506595625]
+    q32: [-0.14141394506595625, -0.33335581042474927, -0.31067438031836464, -0.77994300039411202, -1.5, -0.97099393520456956]
+    q41: [0.5861431858840519, 0.61032092909377955, 0, 3.3237776932259474e-15, 5.0757665858737738e-16, 0.098087273756436263]
+    q42: [0.098087273756436263, 0.29988262890607192, 1.8, 1.8, 1.8, 0.5861431858840519]
 properties:
-  dtheta_plus: 0.73190507516247372
-  step_length: 0.45000000000000007
+  dtheta_plus: 0.73186357203423691
+  step_length: 0.4499999999999999
   step_height: 0.050000000000000003
-  step_duration: 1.2360876010575481
-  speed: 0.36405186785709825
-  max_abs_torque: 51.129324352656027
-  min_normal_force_mg: 0.80470985690317254
-  max_friction_ratio: 0.40199728510855492
-  swing_clearance_mid: 0.22252069204012098
-  cost_of_transport: 0.31398817387079048
-  torque_cost: 1724.2953385586534
-  zero_dynamics_eigenvalue: 0.54305723447435816
-  impact_friction_ratio: 0.25220299827592607
-  liftoff_velocity: 0.31408779594289365
+  step_duration: 1.2361956396420015
+  speed: 0.36402005117112252
+  max_abs_torque: 51.129334378561076
+  min_normal_force_mg: 0.80469627852357961
+  max_friction_ratio: 0.40206873839845969
+  swing_clearance_mid: 0.22249994508261867
+  cost_of_transport: 0.31397383917833982
+  torque_cost: 1724.2952502159644
+  zero_dynamics_eigenvalue: 0.54305639246908999
+  impact_friction_ratio: 0.25215697170498896
+  liftoff_velocity: 0.31409653965447176
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:30Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:48Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1724.29
-  max_constraint_violation: 2.56724e-06
+  max_constraint_violation: 2.56853e-06
   feasible: true
-  evaluations: 615
-  seconds: 0.19472
+  evaluations: 1260
+  seconds: 0.349274
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.05
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.56724e-06
-  constraint.eigenvalue: -0.356943
-  constraint.phase_velocity: -0.94247
-  constraint.torque_q31: -0.884728
-  constraint.torque_q32: -0.939323
-  constraint.torque_q41: -0.915003
-  constraint.torque_q42: -0.977487
-  constraint.normal_force: -0.604709
-  constraint.friction+: -0.0788632
-  constraint.friction-: -0.382632
-  constraint.clearance: -2.39544e-09
-  constraint.corner_current_back: -4.31889
-  constraint.corner_target_near: -0.0450288
-  constraint.clearance_mid: -3.45041
-  constraint.swing_descent: -11.4768
-  constraint.impact_friction+: -0.729364
-  constraint.impact_friction-: -0.240273
-  constraint.liftoff: -0.282951
+  constraint.periodicity: -2.56853e-06
+  constraint.eigenvalue: -0.356944
+  constraint.phase_velocity: -0.942051
+  constraint.torque_q31: -0.884725
+  constraint.torque_q32: -0.939349
+  constraint.torque_q41: -0.915047
+  constraint.torque_q42: -0.977479
+  constraint.normal_force: -0.604695
+  constraint.friction+: -0.0788044
+  constraint.friction-: -0.38266
+  constraint.torso: -0.321507
+  constraint.clearance: -2.78027e-10
+  constraint.corner_current_back: -4.31878
+  constraint.corner_target_near: -0.0451656
+  constraint.clearance_mid: -3.45
+  constraint.swing_descent: -11.4777
+  constraint.impact_friction+: -0.729328
+  constraint.impact_friction-: -0.240321
+  constraint.liftoff: -0.282969

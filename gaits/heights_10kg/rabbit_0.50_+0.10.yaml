@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.38683647965515711
-  theta_minus: 0.28989202864028146
+  theta_plus: -0.37637339742003856
+  theta_minus: 0.30262309019047312
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2873994336555539, -1.9930154788233296, -1.3355327874655591, 0.71409058047007834, 0.17693598740508798, -0.18750513625986898]
-    q32: [-0.18750513625986898, -0.84701494530310972, 0.4997560558191122, -0.57697808448337162, -1.5, -1.2873994336555539]
-    q41: [0.90520364757649641, 1.1311850201019524, 0, 3.8050308177439273e-22, 3.5255404265586472e-21, 0.058872069376003776]
-    q42: [0.058872069376003776, 0.17934085873847153, 1.8, 1.5960122219141668, 1.8, 0.90520364757649641]
+    q31: [-1.1836484494885742, -1.838167891368939, -0.53909550469917034, 0.28124102939540702, 0.26902845667064074, -0.083643398744950859]
+    q32: [-0.083643398744950859, -0.71132058912220664, 1.1699002816485258, -1.5, -1.5, -1.1836484494885742]
+    q41: [0.94400252825491415, 1.1797984193964428, 0, 0, 1.8942436027464334e-21, 0.10198540198869084]
+    q42: [0.10198540198869084, 0.27292668420945304, 1.8, 1.6997172662255489, 1.8, 0.94400252825491415]
 properties:
-  dtheta_plus: 0.54454060918633274
-  step_length: 0.50000000000000011
+  dtheta_plus: 0.55567219415007818
+  step_length: 0.49999999999999989
   step_height: 0.10000000000000001
-  step_duration: 1.5561647227564048
-  speed: 0.32130274686754218
-  max_abs_torque: 89.52924965416652
-  min_normal_force_mg: 0.91197927791052202
-  max_friction_ratio: 0.37930812813214559
-  swing_clearance_mid: 0.30251405878299514
-  cost_of_transport: 0.58792689098473427
-  torque_cost: 5805.1284558333709
-  zero_dynamics_eigenvalue: 0.48236610171176447
-  impact_friction_ratio: 0.011087638840606324
-  liftoff_velocity: 0.12433501387714418
+  step_duration: 1.4282856453925303
+  speed: 0.3500700308883849
+  max_abs_torque: 94.144015770499465
+  min_normal_force_mg: 0.99199632689929718
+  max_friction_ratio: 0.35978864148550749
+  swing_clearance_mid: 0.25741164251852322
+  cost_of_transport: 0.60983818387329214
+  torque_cost: 6017.5909524837671
+  zero_dynamics_eigenvalue: 0.48800394230887761
+  impact_friction_ratio: 0.096669765157175111
+  liftoff_velocity: 0.12281570987533441
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:34Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:51Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 5805.13
-  max_constraint_violation: 1.85854e-06
+  objective_torque_cost: 6017.59
+  max_constraint_violation: 1.81952e-06
   feasible: true
-  evaluations: 6489
-  seconds: 1.57402
+  evaluations: 3235
+  seconds: 0.846233
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.1
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.85854e-06
-  constraint.eigenvalue: -0.417634
-  constraint.phase_velocity: -1.03717
-  constraint.torque_q31: -0.821299
-  constraint.torque_q32: -0.832682
-  constraint.torque_q41: -0.643755
-  constraint.torque_q42: -0.976323
-  constraint.normal_force: -0.711979
-  constraint.friction+: -0.34548
-  constraint.friction-: -0.193248
-  constraint.clearance: -1.29979e-12
-  constraint.corner_current_back: -4.15756
-  constraint.corner_target_near: -1.11129
-  constraint.clearance_mid: -5.05028
-  constraint.swing_descent: -16.7686
-  constraint.impact_friction+: -0.488882
-  constraint.impact_friction-: -0.511056
-  constraint.liftoff: -0.170636
+  constraint.periodicity: -1.81952e-06
+  constraint.eigenvalue: -0.411996
+  constraint.phase_velocity: -0.54467
+  constraint.torque_q31: -0.796196
+  constraint.torque_q32: -0.838531
+  constraint.torque_q41: -0.606083
+  constraint.torque_q42: -0.976452
+  constraint.normal_force: -0.791996
+  constraint.friction+: -0.356121
+  constraint.friction-: -0.231894
+  constraint.torso: -4.0723e-13
+  constraint.clearance: 9.02056e-14
+  constraint.corner_current_back: -4.26529
+  constraint.corner_target_near: -2.27756
+  constraint.clearance_mid: -4.14823
+  constraint.swing_descent: -18.4724
+  constraint.impact_friction+: -0.401459
+  constraint.impact_friction-: -0.593901
+  constraint.liftoff: -0.165597

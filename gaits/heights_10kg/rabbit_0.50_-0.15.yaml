@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.13621256314916624
-  theta_minus: 0.54839786617734176
+  theta_plus: -0.13621256347020821
+  theta_minus: 0.54839786591699813
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.098481009034109057, 0.11713436065095625, 0.044848599451891916, 0.33683016008231897, 0.26794027535752402, 0.29829461087950015]
-    q32: [0.29829461087950015, 0.19502940196022067, -0.48856059493259246, -0.53466825714742694, -0.39899630735570402, -0.098481009034109057]
-    q41: [0.12693038189134956, -0.063482041144333895, 1.2661872012030909e-17, 0.027876778271677397, 0.44679609789965552, 0.70260000071714712]
-    q42: [0.70260000071714712, 1.0696192145030337, 1.8, 1.8, 1.109565877211238, 0.12693038189134956]
+    q31: [-0.098481010537627131, 0.11713435922883451, 0.044848597772519247, 0.33683015516408377, 0.26794027292133255, 0.29829460892818155]
+    q32: [0.29829460892818155, 0.19502939997207508, -0.48856059828449017, -0.53466826234471876, -0.39899630964851457, -0.098481010537627131]
+    q41: [0.12693038207864549, -0.063482041149397983, 0, 0.027876781904164549, 0.44679609927342223, 0.70260000192144079]
+    q42: [0.70260000192144079, 1.0696192157562268, 1.8, 1.8, 1.1095658770232184, 0.12693038207864549]
 properties:
-  dtheta_plus: 1.0196987857556601
+  dtheta_plus: 1.0196987839148253
   step_length: 0.5
   step_height: -0.14999999999999999
-  step_duration: 0.60946222172314346
-  speed: 0.82039539478975587
-  max_abs_torque: 26.941500283543682
-  min_normal_force_mg: 0.19387849144747515
-  max_friction_ratio: 0.38204712696765858
-  swing_clearance_mid: 0.2350214509836257
-  cost_of_transport: 0.2061570425569644
-  torque_cost: 141.77607485103289
-  zero_dynamics_eigenvalue: 0.30802658314975345
-  impact_friction_ratio: 0.22765805979718057
-  liftoff_velocity: 0.74942188131896481
+  step_duration: 0.6094622230073905
+  speed: 0.82039539306103448
+  max_abs_torque: 26.941500273677015
+  min_normal_force_mg: 0.1938784915007962
+  max_friction_ratio: 0.38204712584976697
+  swing_clearance_mid: 0.23502145072441277
+  cost_of_transport: 0.20615704256804068
+  torque_cost: 141.77607485287581
+  zero_dynamics_eigenvalue: 0.308026582432532
+  impact_friction_ratio: 0.22765805971087713
+  liftoff_velocity: 0.74942188073588456
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:36Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:54Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 141.776
   max_constraint_violation: 6.26999e-06
   feasible: true
   evaluations: 749
-  seconds: 0.187399
+  seconds: 0.169435
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.15
@@ -69,7 +69,8 @@ provenance:
   constraint.normal_force: 3.91393e-06
   constraint.friction+: -0.0493317
   constraint.friction-: -0.129162
-  constraint.clearance: -4.64712e-08
+  constraint.torso: -0.831339
+  constraint.clearance: -4.64717e-08
   constraint.corner_previous_front: -0.0922049
   constraint.corner_current_front: -3.57857
   constraint.clearance_mid: -3.70043

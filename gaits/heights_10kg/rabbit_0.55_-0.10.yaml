@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.19285808506593674
-  theta_minus: 0.52639886180494544
+  theta_plus: -0.19287241679636813
+  theta_minus: 0.52638790951288184
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.20889423506272359, 0.025449357074600776, 0.12341675811746657, 0.14463954119852318, 0.33630854025341239, 0.42368082784740896]
-    q32: [0.42368082784740896, 0.30538034795250235, -0.16742351527709656, -0.83926890545299671, -0.57673991600461039, -0.20889423506272359]
-    q41: [0.13921301011770867, -0.040954541712006381, 1.4118239285716271e-17, 1.8564950500564534e-17, 0.084632945116548106, 0.31257677803920786]
-    q42: [0.31257677803920786, 0.75969559321561708, 1.7999999999999994, 1.8, 1.1620644299001468, 0.13921301011770867]
+    q31: [-0.20893361220049589, 0.025419949021532828, 0.1233041083557293, 0.14461373380553544, 0.33618696723271224, 0.42358341166803365]
+    q32: [0.42358341166803365, 0.30531068000786649, -0.16767050305923095, -0.83930693386628152, -0.57679442138627313, -0.20893361220049589]
+    q41: [0.13921025243640253, -0.040960185202950944, 2.4353658365395148e-16, 0, 0.084770536498993451, 0.31269685731784341]
+    q42: [0.31269685731784341, 0.75977174893398147, 1.8, 1.8, 1.1620123126640127, 0.13921025243640253]
 properties:
-  dtheta_plus: 1.1945706568180536
-  step_length: 0.54999999999999982
+  dtheta_plus: 1.1944542902771531
+  step_length: 0.55000000000000016
   step_height: -0.10000000000000001
-  step_duration: 0.63342571929783265
-  speed: 0.86829439229226091
-  max_abs_torque: 22.941473040345279
-  min_normal_force_mg: 0.20000036868980173
-  max_friction_ratio: 0.50004673770999619
-  swing_clearance_mid: 0.22988173740001958
-  cost_of_transport: 0.15082328972974013
-  torque_cost: 85.483154833799389
-  zero_dynamics_eigenvalue: 0.38391041006461579
-  impact_friction_ratio: 0.30282783651269368
-  liftoff_velocity: 0.76915320606573079
+  step_duration: 0.63352440068565608
+  speed: 0.86815914178639619
+  max_abs_torque: 22.938216763552138
+  min_normal_force_mg: 0.200000022838452
+  max_friction_ratio: 0.50004657201874503
+  swing_clearance_mid: 0.22987119266940981
+  cost_of_transport: 0.15082369266352114
+  torque_cost: 85.483186759056579
+  zero_dynamics_eigenvalue: 0.38386530184241174
+  impact_friction_ratio: 0.30282297464950292
+  liftoff_velocity: 0.76912987595303728
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:39Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:57Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 85.4832
-  max_constraint_violation: 9.36613e-06
+  max_constraint_violation: 9.33125e-06
   feasible: true
-  evaluations: 664
-  seconds: 0.173694
+  evaluations: 545
+  seconds: 0.174263
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.1
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 6.86435e-07
-  constraint.eigenvalue: -0.51609
-  constraint.phase_velocity: -16.0579
-  constraint.torque_q31: -0.997028
-  constraint.torque_q32: -0.996632
-  constraint.torque_q41: -0.999279
-  constraint.torque_q42: -0.976608
-  constraint.normal_force: -6.60816e-07
-  constraint.friction+: 9.36613e-06
+  constraint.periodicity: 6.22941e-07
+  constraint.eigenvalue: -0.516135
+  constraint.phase_velocity: -16.0502
+  constraint.torque_q31: -0.997026
+  constraint.torque_q32: -0.996634
+  constraint.torque_q41: -0.999278
+  constraint.torque_q42: -0.976615
+  constraint.normal_force: -2.87883e-07
+  constraint.friction+: 9.33125e-06
   constraint.friction-: -0.20001
-  constraint.clearance: 8.39845e-07
-  constraint.corner_previous_front: -0.273531
-  constraint.corner_current_front: -3.43495
-  constraint.clearance_mid: -3.59763
-  constraint.swing_descent: -3.62683
-  constraint.impact_friction+: -0.768369
-  constraint.impact_friction-: -0.188709
-  constraint.liftoff: -0.33698
+  constraint.torso: -0.91076
+  constraint.clearance: 8.17502e-07
+  constraint.corner_previous_front: -0.273403
+  constraint.corner_current_front: -3.43496
+  constraint.clearance_mid: -3.59742
+  constraint.swing_descent: -3.62695
+  constraint.impact_friction+: -0.768365
+  constraint.impact_friction-: -0.188714
+  constraint.liftoff: -0.336974

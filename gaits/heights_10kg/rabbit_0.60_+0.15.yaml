@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.48106539338319965
-  theta_minus: 0.37190005603399989
+  theta_plus: -0.47056809066526895
+  theta_minus: 0.38660496758860213
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.6583264353019969, -2.4014520134298669, -1.4844190371643171, 0.39685546760455609, -0.24375010528551341, -0.29179776471715047]
-    q32: [-0.29179776471715047, -0.42487360433364307, 0.90653766417353565, -0.87792334110342973, -1.4999998708031019, -1.6583264353019969]
-    q41: [1.1573728144382114, 1.5115045165733063, 4.2737062915602125e-08, 8.726755462434442e-23, 0.91464104571038718, 0.13024637210291737]
-    q42: [0.13024637210291737, -0.74032013782420292, 1.799999897319889, 0.82655717665106376, 1.792855279065166, 1.1573728144382114]
+    q31: [-1.4018638647197896, -2.0350612519776865, -0.52564805375247936, 0.19648514933755898, -0.13917297971589185, -0.02605241205008213]
+    q32: [-0.02605241205008213, 0.018284981094608924, 1.4048279344842667, -1.5, -1.4861386656142359, -1.4018638647197896]
+    q41: [1.2, 1.4312063746868366, 0, 1.9889839070245818e-18, 1.3960198596084854, 0.16272321116832669]
+    q42: [0.16272321116832669, -1.0176366007056068, 1.8, 1.7779770036238365, 1.7999530378208157, 1.2]
 properties:
-  dtheta_plus: 0.79715529084775627
-  step_length: 0.59999999999999987
+  dtheta_plus: 0.83330223260079761
+  step_length: 0.6000000000000002
   step_height: 0.14999999999999999
-  step_duration: 1.3594971043969528
-  speed: 0.44133966748399106
-  max_abs_torque: 149.99997929196027
-  min_normal_force_mg: 0.58133220159392318
-  max_friction_ratio: 0.48759609189509567
-  swing_clearance_mid: 0.25258332011113011
-  cost_of_transport: 0.69609034227045608
-  torque_cost: 9386.5066497429907
-  zero_dynamics_eigenvalue: 0.41268483633084713
-  impact_friction_ratio: 0.15961557868240289
-  liftoff_velocity: 0.055588601639721777
+  step_duration: 1.3364750566915715
+  speed: 0.4489421609448464
+  max_abs_torque: 148.63422332671223
+  min_normal_force_mg: 0.38258173481185348
+  max_friction_ratio: 0.50000007097607291
+  swing_clearance_mid: 0.22647106592463478
+  cost_of_transport: 0.8386967856630233
+  torque_cost: 11042.918950460977
+  zero_dynamics_eigenvalue: 0.51763488578430483
+  impact_friction_ratio: 0.14727077416815018
+  liftoff_velocity: 0.059711462358398887
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.6 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.6 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:42Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:59Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 9386.51
-  max_constraint_violation: 2.52751e-07
+  objective_torque_cost: 11042.9
+  max_constraint_violation: 2.34261e-06
   feasible: true
-  evaluations: 2006
-  seconds: 0.522484
+  evaluations: 1343
+  seconds: 0.227904
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.15
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.52751e-07
-  constraint.eigenvalue: -0.487315
-  constraint.phase_velocity: -3.37063
-  constraint.torque_q31: -0.67595
-  constraint.torque_q32: -0.634493
-  constraint.torque_q41: -7.94585e-07
-  constraint.torque_q42: -0.931112
-  constraint.normal_force: -0.381332
-  constraint.friction+: -0.259724
-  constraint.friction-: -0.0253353
-  constraint.clearance: 1.42932e-07
-  constraint.corner_current_back: -2.40083
-  constraint.corner_target_near: -0.291025
-  constraint.clearance_mid: -4.05167
-  constraint.swing_descent: -10.4587
-  constraint.impact_friction+: -0.65137
-  constraint.impact_friction-: -0.33613
-  constraint.liftoff: -0.0616779
+  constraint.periodicity: -2.30146e-06
+  constraint.eigenvalue: -0.382365
+  constraint.phase_velocity: -1.6665
+  constraint.torque_q31: -0.668183
+  constraint.torque_q32: -0.723667
+  constraint.torque_q41: -0.0181221
+  constraint.torque_q42: -0.937597
+  constraint.normal_force: -0.18258
+  constraint.friction+: -0.33479
+  constraint.friction-: 2.34261e-06
+  constraint.torso: -1.01696e-12
+  constraint.clearance: -1.69864e-13
+  constraint.corner_current_back: -3.56328
+  constraint.corner_target_near: -1.44129
+  constraint.clearance_mid: -3.52942
+  constraint.swing_descent: -14.905
+  constraint.impact_friction+: -0.348965
+  constraint.impact_friction-: -0.640364
+  constraint.liftoff: -0.0741034

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.17469731020598273
-  theta_minus: 0.62738887367983387
+  theta_plus: -0.17469731037822259
+  theta_minus: 0.62738887370373475
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17537442564629635, 0.058603108964420947, 0.13772782107166512, 0.24511425829255876, 0.38576002180406249, 0.5036588468787434]
-    q32: [0.5036588468787434, 0.397550528861774, -0.1581688275113616, -0.74287764736200412, -0.54826490778487658, -0.17537442564629635]
-    q41: [0.13208486009330858, -0.036963905754305082, 0, 5.2925093468841444e-17, 0.18837163853402869, 0.37819068281486229]
-    q42: [0.37819068281486229, 0.78576377236604844, 1.8, 1.8, 1.2391867007721558, 0.13208486009330858]
+    q31: [-0.17537444112000433, 0.05860309799873753, 0.13772780531230361, 0.2451142659057782, 0.38575998206010159, 0.50365883322198624]
+    q32: [0.50365883322198624, 0.39755056853569981, -0.15816881030614577, -0.74287760723231666, -0.54826493731993076, -0.17537444112000433]
+    q41: [0.13208486612047821, -0.036963876839544607, 1.1568111602131231e-16, 1.5500345592729073e-17, 0.18837167269014271, 0.37819068560041175]
+    q42: [0.37819068560041175, 0.78576370135509199, 1.8, 1.7999999999999998, 1.2391867147994056, 0.13208486612047821]
 properties:
-  dtheta_plus: 1.2443289926993784
-  step_length: 0.60000000000000009
+  dtheta_plus: 1.2443290460482654
+  step_length: 0.59999999999999987
   step_height: -0.14999999999999999
-  step_duration: 0.61451861108116923
-  speed: 0.9763740091522608
-  max_abs_torque: 33.304599163916308
-  min_normal_force_mg: 0.19820582243854817
-  max_friction_ratio: 0.48203765191094278
-  swing_clearance_mid: 0.23970259614063094
-  cost_of_transport: 0.17665082590164319
-  torque_cost: 106.90843906538606
-  zero_dynamics_eigenvalue: 0.32295157446456108
-  impact_friction_ratio: 0.27939923919621962
-  liftoff_velocity: 0.78787877337221612
+  step_duration: 0.61451859766339434
+  speed: 0.97637403047100768
+  max_abs_torque: 33.304599908315268
+  min_normal_force_mg: 0.19820582143274126
+  max_friction_ratio: 0.48203769980190631
+  swing_clearance_mid: 0.23970259922463119
+  cost_of_transport: 0.17665082635728951
+  torque_cost: 106.90843907282724
+  zero_dynamics_eigenvalue: 0.32295158000417251
+  impact_friction_ratio: 0.27939924072522815
+  liftoff_velocity: 0.78787877239489157
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:42Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:59Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 106.908
-  max_constraint_violation: 6.9577e-06
+  max_constraint_violation: 6.95767e-06
   feasible: true
   evaluations: 511
-  seconds: 0.0807225
+  seconds: 0.0855121
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.15
@@ -59,17 +59,18 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -6.6312e-06
+  constraint.periodicity: -6.63118e-06
   constraint.eigenvalue: -0.577048
   constraint.phase_velocity: -21.2186
   constraint.torque_q31: -0.996526
   constraint.torque_q32: -0.993977
   constraint.torque_q41: -0.998913
   constraint.torque_q42: -0.950702
-  constraint.normal_force: 6.9577e-06
-  constraint.friction+: -0.00427327
+  constraint.normal_force: 6.95767e-06
+  constraint.friction+: -0.00427326
   constraint.friction-: -0.166302
-  constraint.clearance: -3.43532e-07
+  constraint.torso: -0.891058
+  constraint.clearance: -3.43531e-07
   constraint.corner_previous_front: -0.138163
   constraint.corner_current_front: -3.6432
   constraint.clearance_mid: -3.79405

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.50849341883146104
-  theta_minus: 0.42292049180115626
+  theta_plus: -0.50847834597353692
+  theta_minus: 0.42458982424397396
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.646946599163053, -2.5143715169965182, -1.2213145588514744, 0.49190105368577058, -0.17265512189635218, -0.17986338021128251]
-    q32: [-0.17986338021128251, -0.26997058061301249, 0.77471284121366157, -0.73761178605500799, -1.4197875689853681, -1.646946599163053]
-    q41: [1.1926672469495829, 1.654370062938668, 0, 0, 1.0290528608528506, 0.12132863031127661]
-    q42: [0.12132863031127661, -0.94895362069631384, 1.8, 1.465757523559466, 1.8, 1.1926672469495829]
+    q31: [-1.4001452466712365, -2.0327933571472592, -0.9908355704983185, 0.97653744942170884, -0.17803169329988508, 0.05467107164482593]
+    q32: [0.05467107164482593, 0.22681939621881173, 0.8061863456771885, -1.5, -1.5, -1.4001452466712365]
+    q41: [1.2, 1.5450796064145087, 0.059381476390782596, 0, 1.3960468657218679, 0.15650370380289647]
+    q42: [0.15650370380289647, -1.1381554723364293, 1.8, 1.7375181908329989, 1.8, 1.2]
 properties:
-  dtheta_plus: 0.81737210208934052
-  step_length: 0.65000000000000013
+  dtheta_plus: 0.92590918772080677
+  step_length: 0.65000000000000002
   step_height: 0.14999999999999999
-  step_duration: 1.3601976177466868
-  speed: 0.47787173828226137
-  max_abs_torque: 134.71709978647243
-  min_normal_force_mg: 0.43707473677857267
-  max_friction_ratio: 0.45546063777139939
-  swing_clearance_mid: 0.28074374657355594
-  cost_of_transport: 0.71449427537899335
-  torque_cost: 9336.4381338993771
-  zero_dynamics_eigenvalue: 0.39145945300674428
-  impact_friction_ratio: 0.21015378710507288
-  liftoff_velocity: 0.046205503429667755
+  step_duration: 1.3925480067303506
+  speed: 0.4667702634727654
+  max_abs_torque: 150.00000325847435
+  min_normal_force_mg: 0.28064356026328724
+  max_friction_ratio: 0.50000013155888945
+  swing_clearance_mid: 0.14530709779329209
+  cost_of_transport: 0.81724545875097043
+  torque_cost: 10741.4888361622
+  zero_dynamics_eigenvalue: 0.48347312875885667
+  impact_friction_ratio: 0.038038100363193258
+  liftoff_velocity: 0.056465400968941371
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.65_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.65_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:44Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:28:01Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 9336.44
-  max_constraint_violation: 1.47894e-06
+  objective_torque_cost: 10741.5
+  max_constraint_violation: 4.916e-06
   feasible: true
-  evaluations: 2363
-  seconds: 0.709216
+  evaluations: 1513
+  seconds: 0.411808
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.15
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.47894e-06
-  constraint.eigenvalue: -0.508541
-  constraint.phase_velocity: -3.68714
-  constraint.torque_q31: -0.647334
-  constraint.torque_q32: -0.794273
-  constraint.torque_q41: -0.193389
-  constraint.torque_q42: -0.957059
-  constraint.normal_force: -0.237074
-  constraint.friction+: -0.295163
-  constraint.friction-: -0.087911
-  constraint.clearance: -6.55032e-14
-  constraint.corner_current_back: -3.44942
-  constraint.corner_target_near: -0.114633
-  constraint.clearance_mid: -4.61487
-  constraint.swing_descent: -9.61307
-  constraint.impact_friction+: -0.694973
-  constraint.impact_friction-: -0.28365
-  constraint.liftoff: -0.0471217
+  constraint.periodicity: -2.21172e-06
+  constraint.eigenvalue: -0.416527
+  constraint.phase_velocity: -2.33252
+  constraint.torque_q31: -0.644278
+  constraint.torque_q32: -0.78574
+  constraint.torque_q41: 4.916e-06
+  constraint.torque_q42: -0.940103
+  constraint.normal_force: -0.0806417
+  constraint.friction+: -0.280644
+  constraint.friction-: 2.04102e-06
+  constraint.torso: -5.07586e-11
+  constraint.clearance: 7.81708e-12
+  constraint.corner_current_back: -2.81142
+  constraint.corner_target_near: -1.9204
+  constraint.clearance_mid: -1.90614
+  constraint.swing_descent: -13.1703
+  constraint.impact_friction+: -0.461628
+  constraint.impact_friction-: -0.537649
+  constraint.liftoff: -0.0576659

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.35410635711715932
-  theta_minus: 0.092095678754204158
+  theta_plus: -0.37602852137684328
+  theta_minus: 0.075145909542290584
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2927440760654911, -2.2727264038334063, -1.1105738330138106, 0.18946581830257098, 0.18625349867468291, -0.50912979626977095]
-    q32: [-0.50912979626977095, -1.6624586680125419, 1.4999999999996474, -1.4999837659428192, -1.4999999999996312, -1.2927440760654911]
-    q41: [1.2000012, 1.5885478449865846, 7.8563894807207941e-07, 2.2372729717611059e-05, 3.2164593395022632e-12, 0.52517671215128647]
-    q42: [0.52517671215128647, 1.3110412426858753, 1.7999999733885588, 0.60759802935693163, 1.7999999810433078, 1.2000012]
+    q31: [-1.168785536400117, -2.2558252660628595, -1.0219764955910819, -0.83775548691579527, 0.25991477740967084, -0.40890531081882975]
+    q32: [-0.40890531081882975, -1.6900853884876459, 1.4999999999868325, -0.19181164114869248, -1.4999999999871143, -1.168785536400117]
+    q41: [1.2, 1.7323441036503251, 1.7229349306537642e-11, 1.8, 3.7307412481239923e-16, 0.58258841067569311]
+    q42: [0.58258841067569311, 1.5904643716539584, 1.7999999999905854, 0.044939835354874627, 1.8, 1.2]
 properties:
-  dtheta_plus: 0.27211481952824368
-  step_length: 0.29999999999999999
+  dtheta_plus: 0.29317986689060921
+  step_length: 0.29999999999999993
   step_height: 0.14999999999999999
-  step_duration: 79573.445301441185
-  speed: 3.7701019336731746e-06
-  max_abs_torque: 619041602.89717662
-  min_normal_force_mg: -1207781.3773841523
-  max_friction_ratio: 125.36912208078954
-  swing_clearance_mid: 0.21872370282299186
-  cost_of_transport: 125471.93345979814
-  torque_cost: 37174837516055.406
-  zero_dynamics_eigenvalue: 84933.188861250237
-  impact_friction_ratio: 0.32043959787014803
-  liftoff_velocity: 0.083889339822815268
+  step_duration: 103018.80736463417
+  speed: 2.9120896239669379e-06
+  max_abs_torque: 993387153.07929409
+  min_normal_force_mg: -2050998.5770392327
+  max_friction_ratio: 72.637973593086883
+  swing_clearance_mid: 0.24320599384383212
+  cost_of_transport: 127509.00207740827
+  torque_cost: 39297420335373.508
+  zero_dynamics_eigenvalue: 45183.848587110391
+  impact_friction_ratio: 0.32315057825670573
+  liftoff_velocity: 0.10787628923250353
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:19Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:36Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3.88839e+16
-  max_constraint_violation: 2.52857e+10
+  objective_torque_cost: 1.19936e+16
+  max_constraint_violation: 1.85979e+11
   feasible: false
-  evaluations: 869
-  seconds: 0.195826
+  evaluations: 1152
+  seconds: 0.300906
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: 0.15
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -65983.8
-  constraint.eigenvalue: 84932.3
-  constraint.phase_velocity: 7.83798e+09
-  constraint.torque_q31: 2.52857e+10
-  constraint.torque_q32: 9.02732e+09
-  constraint.torque_q41: 3.904e+09
-  constraint.torque_q42: 5.45348e+08
-  constraint.normal_force: 177403
-  constraint.friction+: 57200.8
-  constraint.friction-: 146505
-  constraint.clearance: 0.0761823
-  constraint.corner_current_back: -2.80153
-  constraint.corner_target_near: -1.42215
-  constraint.clearance_mid: -3.37447
-  constraint.swing_descent: -31.0519
-  constraint.impact_friction+: -0.170996
-  constraint.impact_friction-: -0.781307
-  constraint.liftoff: -0.195345
+  constraint.periodicity: -7961.85
+  constraint.eigenvalue: 45182.9
+  constraint.phase_velocity: 3.61642e+07
+  constraint.torque_q31: 1.85979e+11
+  constraint.torque_q32: 1.05947e+11
+  constraint.torque_q41: 3.11244e+10
+  constraint.torque_q42: 7.72551e+09
+  constraint.normal_force: 185611
+  constraint.friction+: 195557
+  constraint.friction-: 161150
+  constraint.torso: 0.138444
+  constraint.clearance: 0.693774
+  constraint.corner_current_back: -1.18435
+  constraint.corner_target_near: -0.416221
+  constraint.clearance_mid: -3.86412
+  constraint.swing_descent: -34.3478
+  constraint.impact_friction+: -0.168281
+  constraint.impact_friction-: -0.783269
+  constraint.liftoff: -0.200344

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.5652029612847812
-  theta_minus: -0.083886778644881144
+  theta_plus: -0.81530173955157459
+  theta_minus: -0.36070346753491378
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.4326270832970103, -2.6951370874031042, -0.86926473034335416, -0.32350887990739075, 0.21849035002084069, -0.63281109799709467]
-    q32: [-0.63281109799709467, -2.0698042009707258, 0.14644555428355158, -1.0107369372669937, -1.5, -1.4326270832970103]
-    q41: [1.1003682658032659, 1.4093266846977481, 0, 0.65410915579092188, 0, 0.46336866048323494]
-    q42: [0.46336866048323494, 1.1489685110400067, 1.8, 1.7999872808850208, 1.8, 1.1003682658032659]
+    q31: [-0.41530373955157451, -0.076896949948228155, 1.5, -1.5, 1.5, 0.039296532465086242]
+    q32: [0.039296532465086242, -1.5517448117794639, -1.5, -1.5, -1.1601104936879667, -0.41530373955157451]
+    q41: [3.9999999999999998e-06, -5.7382698428401895, 0, 0, 1.8, 0]
+    q42: [0, -1.8960210829647686, 1.8, 1.8, 1.7818784078998526, 3.9999999999999998e-06]
 properties:
-  dtheta_plus: 0.33766470560636025
-  step_length: 0.30000000000000004
+  dtheta_plus: 0.22747490169412016
+  step_length: 0.29999999999999993
   step_height: 0.20000000000000001
-  step_duration: 95461.538668022476
-  speed: 3.1426269069816855e-06
-  max_abs_torque: 1629024389.0546868
-  min_normal_force_mg: -6772971.1345049664
-  max_friction_ratio: 31.568910891123949
-  swing_clearance_mid: 0.19937640311817453
-  cost_of_transport: 144196.44449828495
-  torque_cost: 50423839079762.281
-  zero_dynamics_eigenvalue: 31885.745995241356
-  impact_friction_ratio: 0.05692476435277119
-  liftoff_velocity: 0.12683586546974066
+  step_duration: 259879.15669120685
+  speed: 1.1543826900918622e-06
+  max_abs_torque: 33898682.995975547
+  min_normal_force_mg: -85.050148024917988
+  max_friction_ratio: 261.2094521544073
+  swing_clearance_mid: 0.45912704165463175
+  cost_of_transport: 51233.012633723418
+  torque_cost: 7724100664779.7949
+  zero_dynamics_eigenvalue: 274396.90185351216
+  impact_friction_ratio: 0.49473938623534031
+  liftoff_velocity: 0.074128922885255411
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.3 m, height 0.2 m, degree 5, started from rabbit_0.30_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height 0.2 m, degree 5, started from rabbit_0.30_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:20Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:36Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 6.8897e+18
-  max_constraint_violation: 3.63094e+10
+  objective_torque_cost: 5.79965e+17
+  max_constraint_violation: 6.59704e+10
   feasible: false
-  evaluations: 773
-  seconds: 0.28594
+  evaluations: 998
+  seconds: 0.262634
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: 0.2
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -58838.9
-  constraint.eigenvalue: 31884.8
-  constraint.phase_velocity: 3.63094e+10
-  constraint.torque_q31: 1.62101e+10
-  constraint.torque_q32: 5.44332e+09
-  constraint.torque_q41: 2.75324e+09
-  constraint.torque_q42: 1.80712e+08
-  constraint.normal_force: 165733
-  constraint.friction+: 72374.8
-  constraint.friction-: 93358.1
-  constraint.clearance: 0.253704
-  constraint.corner_current_back: -4.70334
-  constraint.corner_target_near: -1.69519
-  constraint.clearance_mid: -2.98753
-  constraint.swing_descent: -32.0346
-  constraint.impact_friction+: -0.442359
-  constraint.impact_friction-: -0.556025
-  constraint.liftoff: -0.240404
+  constraint.periodicity: -80568.3
+  constraint.eigenvalue: 274396
+  constraint.phase_velocity: 2.0272e+08
+  constraint.torque_q31: 6.59704e+10
+  constraint.torque_q32: 7.65177e+08
+  constraint.torque_q41: 6.1616e+10
+  constraint.torque_q42: 2.31734e+09
+  constraint.normal_force: 281571
+  constraint.friction+: 497153
+  constraint.friction-: 17653.7
+  constraint.torso: 1.02231
+  constraint.clearance: 5.21864
+  constraint.corner_current_back: 6.77452
+  constraint.corner_target_near: 11.5779
+  constraint.clearance_mid: -8.18254
+  constraint.swing_descent: -143.845
+  constraint.impact_friction+: -0.00471512
+  constraint.impact_friction-: -0.89159
+  constraint.liftoff: -0.307253

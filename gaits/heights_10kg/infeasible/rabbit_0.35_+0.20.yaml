@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.58854132219762945
-  theta_minus: -0.061567187124138611
+  theta_plus: -0.50144671086419679
+  theta_minus: 0.041841271120254347
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3943855058210666, -2.733937900174765, -0.54828240230974878, -0.45951378784131119, 0.55556965596383168, -0.44479103462279712]
-    q32: [-0.44479103462279712, -1.9195447226592326, 1.3404011829775075, -1.4784182051655645, -1.4995295605975894, -1.3943855058210666]
-    q41: [0.9072863593445839, 0.81766387482056546, 1.3722380120484685e-06, 0.25005584707155537, 0, 0.062045687095026669]
-    q42: [0.062045687095026669, 0.18146294174265135, 1.6539999372659349, 1.8, 1.8, 0.9072863593445839]
+    q31: [-1.1462826211628299, -2.2202757679964131, -0.58432759974182624, 0.38974804515374906, 0.60393106158197984, -0.22895342342481612]
+    q32: [-0.22895342342481612, -1.4334960458648698, 1.4999999992224295, -1.4436519851948924, -1.5, -1.1462826211628299]
+    q41: [1.2000012, 1.5023708549467498, 0, 0, 2.3951309581493607e-09, 0.4519187684928746]
+    q42: [0.4519187684928746, 1.0402475599184402, 1.8, 1.8, 1.7999999985725792, 1.2000012]
 properties:
-  dtheta_plus: 0.38179177849742379
-  step_length: 0.34999999999999981
+  dtheta_plus: 0
+  step_length: 0.34999999999999987
   step_height: 0.20000000000000001
-  step_duration: 56211.081648920888
-  speed: 6.2265302451570763e-06
-  max_abs_torque: 1129915956.3421361
-  min_normal_force_mg: -3550665.2527528382
-  max_friction_ratio: 75.699705422405472
-  swing_clearance_mid: 0.18158954248570675
-  cost_of_transport: 1747167.2590495313
-  torque_cost: 1435873159192543
-  zero_dynamics_eigenvalue: 99422.791496554346
-  impact_friction_ratio: 0.064037502634846963
-  liftoff_velocity: 0.19178840702088065
+  step_duration: 543287.9819844506
+  speed: 6.4422555183636875e-07
+  max_abs_torque: 7464.9065497201145
+  min_normal_force_mg: -28.422153299777023
+  max_friction_ratio: 92.655928155886443
+  swing_clearance_mid: 0.24577631010032644
+  cost_of_transport: 23.273374663810177
+  torque_cost: 4334385782906.9556
+  zero_dynamics_eigenvalue: 0.48624868663825654
+  impact_friction_ratio: 0.27952020894388069
+  liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:25Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:42Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 4.94255e+19
-  max_constraint_violation: 3.4328e+12
+  objective_torque_cost: 4.33362e+12
+  max_constraint_violation: 391566
   feasible: false
-  evaluations: 272
-  seconds: 0.0365983
+  evaluations: 733
+  seconds: 0.24118
   nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.35
   settings.step_height: 0.2
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -148039
-  constraint.eigenvalue: 99421.9
-  constraint.phase_velocity: 1.49917e+11
-  constraint.torque_q31: 3.4328e+12
-  constraint.torque_q32: 1.26263e+12
-  constraint.torque_q41: 7.22466e+11
-  constraint.torque_q42: 3.62865e+10
-  constraint.normal_force: 1.48512e+06
-  constraint.friction+: 517185
-  constraint.friction-: 1.34023e+06
-  constraint.clearance: 0.377692
-  constraint.corner_current_back: -4.38609
-  constraint.corner_target_near: -2.79185
-  constraint.clearance_mid: -2.63179
-  constraint.swing_descent: -38.7139
-  constraint.impact_friction+: -0.435071
-  constraint.impact_friction-: -0.562885
-  constraint.liftoff: -0.398138
+  constraint.periodicity: -1.49062
+  constraint.eigenvalue: -0.413751
+  constraint.phase_velocity: 391566
+  constraint.torque_q31: 2332.38
+  constraint.torque_q32: 780.438
+  constraint.torque_q41: 364.321
+  constraint.torque_q42: 14.9062
+  constraint.normal_force: 26.6495
+  constraint.friction+: 0.113173
+  constraint.friction-: 34.661
+  constraint.torso: -0.193655
+  constraint.clearance: 0.200952
+  constraint.corner_current_back: -4.93404
+  constraint.corner_target_near: -3.44439
+  constraint.clearance_mid: -3.91553
+  constraint.swing_descent: -36.4575
+  constraint.impact_friction+: -0.212341
+  constraint.impact_friction-: -0.750743
+  constraint.liftoff: -0.207806

@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.53007254465184828
-  theta_minus: 0.20336684462200127
+  theta_plus: -0.5102264712838519
+  theta_minus: 0.22487123764949929
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.6724867511102777, -3.2374333508587769, -0.95651032139992243, -0.39855181027819858, 0.68582938905950708, -0.47020683335007218]
-    q32: [-0.47020683335007218, -1.9181395482941486, 1.4999995909360406, -0.45706259828690915, -1.4999984217388067, -1.6724867511102777]
-    q41: [1.1508306530232371, 1.3355751719295674, 5.3433599350853002e-07, 3.170974760256084e-07, 0.3005036253380633, 0.21314959605052514]
-    q42: [0.21314959605052514, 0.12267484335941811, 1.7999998825097787, 1.7807216614586125, 1.8, 1.1508306530232371]
+    q31: [-1.1081583729759223, -2.4665168314223846, -0.57982089445196594, -0.065477212881515881, 1.2869224038314764, 0.12967755994283037]
+    q32: [0.12967755994283037, -1.2323596459202404, 1.5, -1.4999999999977236, -1.4999999999984914, -1.1081583729759223]
+    q41: [1.2000012, 1.4355160357883063, 7.5672974648852137e-13, 3.239760890116905e-12, 3.589281649674092e-13, 0.19452475202919656]
+    q42: [0.19452475202919656, 0.41313373995321057, 1.8, 0.13396841657453459, 1.2028440361598178, 1.2000012]
 properties:
-  dtheta_plus: 0.17301799131816931
-  step_length: 0.5
+  dtheta_plus: 0
+  step_length: 0.49999999999999983
   step_height: 0.20000000000000001
-  step_duration: 702879.76110887947
-  speed: 7.1135922196875949e-07
-  max_abs_torque: 300.82384212376627
-  min_normal_force_mg: 0.35962469750089798
-  max_friction_ratio: 3.1785899204819823
-  swing_clearance_mid: 0.47524156342994056
-  cost_of_transport: 2.1377240951539727
-  torque_cost: 21033052473.864456
-  zero_dynamics_eigenvalue: 0.38729532888749707
-  impact_friction_ratio: 0.23615522778503029
-  liftoff_velocity: 0.037235990004264086
+  step_duration: 735097.70893335179
+  speed: 6.801816873099964e-07
+  max_abs_torque: 213.28561121714881
+  min_normal_force_mg: 0.71234025236062704
+  max_friction_ratio: 1.1903924451938628
+  swing_clearance_mid: 0.070824448966580633
+  cost_of_transport: 2.4387503810184774
+  torque_cost: 22812683551.959579
+  zero_dynamics_eigenvalue: 0.52046311214115604
+  impact_friction_ratio: 0.50000529943265482
+  liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_m10f (step 0.5 m, height 0.2 m, degree 5, started from rabbit_0.50_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.5 m, height 0.2 m, degree 5, started from rabbit_0.50_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 1920049-dirty
-  date: 2026-12-22T08:05:36Z
+  git: e2a947f-dirty
+  date: 2026-12-22T08:27:53Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.94826e+10
-  max_constraint_violation: 2980.28
+  objective_torque_cost: 26773
+  max_constraint_violation: 1.15174
   feasible: false
-  evaluations: 2603
-  seconds: 0.875174
-  nlopt_status: 3
+  evaluations: 764
+  seconds: 0.324192
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.5
   settings.step_height: 0.2
   settings.stone_width: 0.05
@@ -59,21 +59,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.498831
-  constraint.eigenvalue: -0.512705
-  constraint.phase_velocity: 2980.28
-  constraint.torque_q31: 2.26498
-  constraint.torque_q32: 0.255059
-  constraint.torque_q41: -0.102345
-  constraint.torque_q42: -0.957677
-  constraint.normal_force: -0.159625
-  constraint.friction+: -0.405108
-  constraint.friction-: 0.93344
-  constraint.clearance: 0.125593
-  constraint.corner_current_back: -4.61971
-  constraint.corner_target_near: -1.91331
-  constraint.clearance_mid: -8.50483
-  constraint.swing_descent: -28.3177
-  constraint.impact_friction+: -0.256782
-  constraint.impact_friction-: -0.716448
-  constraint.liftoff: -0.188917
+  constraint.periodicity: -0.656206
+  constraint.eigenvalue: -0.379537
+  constraint.phase_velocity: 0.39974
+  constraint.torque_q31: 1.15174
+  constraint.torque_q32: -0.00897779
+  constraint.torque_q41: -0.541268
+  constraint.torque_q42: -0.934235
+  constraint.normal_force: -0.653448
+  constraint.friction+: 0.217837
+  constraint.friction-: 0.0241733
+  constraint.torso: 0.0556477
+  constraint.clearance: 0.127007
+  constraint.corner_current_back: -1.14743
+  constraint.corner_target_near: -1.1915
+  constraint.clearance_mid: -0.416489
+  constraint.swing_descent: -36.3508
+  constraint.impact_friction+: 4.73995e-06
+  constraint.impact_friction-: -0.89443
+  constraint.liftoff: -0.2011

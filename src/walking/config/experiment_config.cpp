@@ -406,7 +406,8 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   }
   if (const auto n = root["height_gaits"]) {
     if (!n.IsMap()) r.fail("height_gaits", "expected {folder: DIR, min: M, max: M}");
-    r.keys(n, "height_gaits", {"folder", "min", "max"});
+    r.keys(n, "height_gaits", {"folder", "min", "max", "transition"});
+    r.boolean(n, "height_gaits", "transition", cfg.height_gaits.transition);
     r.text(n, "height_gaits", "folder", cfg.height_gaits.folder);
     r.number(n, "height_gaits", "min", cfg.height_gaits.min);
     r.number(n, "height_gaits", "max", cfg.height_gaits.max);
@@ -524,7 +525,8 @@ std::string toYaml(const ExperimentConfig& c) {
   if (!c.height_gaits.folder.empty())
     e << YAML::Key << "height_gaits" << YAML::Value << YAML::BeginMap << YAML::Key << "folder" << YAML::Value
       << c.height_gaits.folder << YAML::Key << "min" << YAML::Value << c.height_gaits.min << YAML::Key << "max"
-      << YAML::Value << c.height_gaits.max << YAML::EndMap;
+      << YAML::Value << c.height_gaits.max << YAML::Key << "transition" << YAML::Value << c.height_gaits.transition
+      << YAML::EndMap;
   e << YAML::Key << "adaptive" << YAML::Value << YAML::BeginMap << YAML::Key << "grid" << YAML::Value
     << c.adaptive.grid << YAML::Key << "masses" << YAML::Value << YAML::Flow << c.adaptive.masses << YAML::Key
     << "positions" << YAML::Value << YAML::Flow << c.adaptive.positions << YAML::Key << "estimate_after"
@@ -595,7 +597,10 @@ std::string toJson(const ExperimentConfig& c) {
   j["gaits"] = c.gaits.files;
   // Only when set, so that the records of configs without it stay as they were.
   if (!c.height_gaits.folder.empty())
-    j["height_gaits"] = {{"folder", c.height_gaits.folder}, {"min", c.height_gaits.min}, {"max", c.height_gaits.max}};
+    j["height_gaits"] = {{"folder", c.height_gaits.folder},
+                         {"min", c.height_gaits.min},
+                         {"max", c.height_gaits.max},
+                         {"transition", c.height_gaits.transition}};
   j["adaptive"] = {{"grid", c.adaptive.grid},
                    {"masses", c.adaptive.masses},
                    {"positions", c.adaptive.positions},

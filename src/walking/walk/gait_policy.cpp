@@ -13,12 +13,33 @@ class LibraryGaits final : public GaitPolicy {
  public:
   explicit LibraryGaits(const WalkSetup& s) : s_(s) {}
   Gait stepGait(double, double distance, const FootstepWindow& window, double& dtheta_plus) override {
-    if (s_.heights && hasHeights(window)) return s_.heights->gaitFor(distance, window.height, dtheta_plus);
-    return s_.library.gaitFor(distance, dtheta_plus);
+    if (!(s_.heights && hasHeights(window))) return s_.library.gaitFor(distance, dtheta_plus);
+    Gait next = s_.heights->gaitFor(distance, window.height, dtheta_plus);
+    const bool transition = s_.config.height_gaits.transition && have_previous_;
+    const double from_distance = previous_distance_, from_height = previous_height_;
+    previous_distance_ = distance;
+    previous_height_ = window.height;
+    have_previous_ = true;
+    if (!transition) return next;
+    // The transition from the previous step's staircase (whose orbit the post-impact state is near) to the next
+    // one's: coefficient k of degree M weighted (1 - k/M) from the previous gait, k/M from the next; the phase
+    // starts as the previous gait's and ends as the next's, with the previous post-impact phase velocity.
+    double dtp_from = 0.0;
+    const Gait from = s_.heights->gaitFor(from_distance, from_height, dtp_from);
+    const int M = next.degree();
+    for (int k = 0; k <= M; ++k) {
+      const double w = static_cast<double>(k) / M;
+      next.alpha.col(k) = (1.0 - w) * from.alpha.col(k) + w * next.alpha.col(k);
+    }
+    next.phase.theta_plus = from.phase.theta_plus;
+    dtheta_plus = dtp_from;
+    return next;
   }
 
  private:
   const WalkSetup& s_;
+  bool have_previous_ = false;
+  double previous_distance_ = 0.0, previous_height_ = 0.0;
 };
 
 class LoadEstimateGaits final : public GaitPolicy {

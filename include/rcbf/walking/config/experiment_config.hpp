@@ -65,6 +65,9 @@ struct GaitChoice {
 struct HeightGaits {
   std::string folder;  // e.g. gaits/heights; resolved by rcbf::resolveDataPath
   double min = -0.20, max = 0.20;  // m
+  // Each step's gait the transition from the previous step's (length, height) gait to the next one's (Bezier
+  // coefficient k weighted k/M towards the next), instead of the next one's alone.
+  bool transition = false;
 };
 
 // The adaptive controller (docs/experiment.md): the robust CBF-CLF-QP of the paper, plus an online
