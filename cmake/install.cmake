@@ -81,7 +81,9 @@ endif()
 # The installed tree as a dependency: install rcbf_dev and rcbf_bin into build/install-test, build
 # examples/consumer against it and run it, and run the installed rcbf on its own data (cmake/test_install.cmake).
 if(RCBF_BUILD_TESTS)
+  # A sanitizer build installs instrumented libraries: the consumer is built with the same sanitizers (their runtime).
   add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR}
-    -DSOURCE=${CMAKE_SOURCE_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test -P ${CMAKE_SOURCE_DIR}/cmake/test_install.cmake)
+    -DSOURCE=${CMAKE_SOURCE_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test "-DSANITIZE=${RCBF_SANITIZE}"
+    -P ${CMAKE_SOURCE_DIR}/cmake/test_install.cmake)
   set_tests_properties(install_consumer PROPERTIES LABELS install TIMEOUT 900)
 endif()
