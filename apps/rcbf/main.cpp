@@ -19,14 +19,7 @@ namespace {
 // Neither, or an RCBF_DATA_DIR that names no folder: commands that need a data file say so (exit 2).
 void setDataRootFromEnvironmentOrExecutable() {
   const char* env = std::getenv("RCBF_DATA_DIR");
-  if (env != nullptr && *env != '\0') {
-    std::error_code ec;
-    if (std::filesystem::is_directory(env, ec))
-      rcbf::setDataRoot(env);
-    else
-      rcbf::setNoDataRootMessage(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
-    return;
-  }
+  if (rcbf::setDataRootFromSetting(env ? env : "", "RCBF_DATA_DIR")) return;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) return;

@@ -28,14 +28,7 @@ py::module_ submodule(py::module_& parent, const char* name, const char* doc) {
 // install); set_data_root() changes it.
 void setDataRootFromModule() {
   const char* env = std::getenv("RCBF_DATA_DIR");
-  if (env != nullptr && *env != '\0') {
-    std::error_code ec;
-    if (std::filesystem::is_directory(env, ec))
-      rcbf::setDataRoot(env);
-    else
-      rcbf::setNoDataRootMessage(std::string("RCBF_DATA_DIR: expected an existing folder, got ") + env);
-    return;
-  }
+  if (rcbf::setDataRootFromSetting(env ? env : "", "RCBF_DATA_DIR")) return;
   Dl_info info;
   if (dladdr(reinterpret_cast<void*>(&setDataRootFromModule), &info) == 0 || info.dli_fname == nullptr) return;
   const std::filesystem::path dir = std::filesystem::path(info.dli_fname).parent_path();

@@ -44,6 +44,16 @@ void setDataRoot(const fs::path& root) {
 
 void setNoDataRootMessage(const std::string& message) { missingMessage() = message; }
 
+bool setDataRootFromSetting(const std::string& value, const std::string& source) {
+  if (value.empty()) return false;
+  std::error_code ec;
+  if (fs::is_directory(value, ec))
+    setDataRoot(value);
+  else
+    setNoDataRootMessage(source + ": expected an existing folder, got " + value);
+  return true;
+}
+
 fs::path dataRoot() {
   if (!storedRoot().empty()) return storedRoot();
   throw rcbf::InputError(missingMessage());

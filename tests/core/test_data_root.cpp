@@ -76,3 +76,13 @@ TEST(DataRoot, SettingAFolderThatDoesNotExistIsRejected) {
 }
 
 }  // namespace
+
+TEST(DataRoot, ASettingSetsAnExistingFolderAndDefersTheErrorOfAnyOther) {
+  const FakeCheckout c;
+  EXPECT_FALSE(rcbf::setDataRootFromSetting("", "RCBF_DATA_DIR"));  // no value: nothing changes
+  EXPECT_TRUE(rcbf::setDataRootFromSetting(c.root.string(), "RCBF_DATA_DIR"));
+  EXPECT_EQ(rcbf::dataRoot(), c.root);
+  EXPECT_TRUE(rcbf::setDataRootFromSetting("/nonexistent/rcbf_data", "RCBF_DATA_DIR"));
+  rcbf::setDataRoot(c.root);  // the deferred message applies only while no folder is set
+  EXPECT_EQ(rcbf::dataRoot(), c.root);
+}

@@ -16,6 +16,11 @@ void setDataRoot(const std::filesystem::path& root);
 // What dataRoot() throws (one rcbf::InputError line) while no folder is set; the default names RCBF_DATA_DIR. The
 // CLI and the Python module set it when RCBF_DATA_DIR names no folder. Call it before any thread reads the root.
 void setNoDataRootMessage(const std::string& message);
+// A data folder named by the caller's setting `source` (e.g. the environment variable RCBF_DATA_DIR, read by the CLI
+// or the Python module): empty, returns false and changes nothing; an existing folder, sets it; anything else keeps
+// none and makes "SOURCE: expected an existing folder, got VALUE" the message of the first dataRoot(). Returns true
+// when a value was given.
+bool setDataRootFromSetting(const std::string& value, const std::string& source);
 
 // The data folder setDataRoot set. Throws rcbf::InputError (setNoDataRootMessage's line, by default "no data
 // folder: ...") when none is set.
