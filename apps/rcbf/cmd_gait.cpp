@@ -44,6 +44,7 @@ struct OptimizeArgs {
   double step_length = 0.45;
   double step_height = 0.0;  // m, the staircase's rise (optimize only; the library's heights: --height-*)
   double speed = 0.0;  // 0: free
+  double speed_min = 0.0, speed_max = 0.0;  // m/s, the band of every gait's speed; 0: none
   int degree = 5;
   double max_seconds = 240.0;
   double clearance_floor = GaitOptimizerSettings{}.clearance_floor;
@@ -53,6 +54,7 @@ struct OptimizeArgs {
   double friction = GaitOptimizerSettings{}.friction;            // |F/N| design limit (the paper's 0.8 with margin)
   double normal_min = GaitOptimizerSettings{}.min_normal_fraction;  // N / (m g) design limit (the paper's 0.1)
   double torso_max = 0.0;  // rad, |q1| design limit; 0: none
+  double torque_max = GaitOptimizerSettings{}.torque_limit;  // N m, |u_i| design limit (the motors' 150)
   std::string model;
   std::string out;
   std::string init;
@@ -62,6 +64,10 @@ struct OptimizeArgs {
 
 void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--speed", a.speed, "Walking speed (m/s), an equality constraint; default: free")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--speed-min", a.speed_min, "Walking speed >= this (m/s), an inequality row; default: none")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--speed-max", a.speed_max, "Walking speed <= this (m/s), an inequality row; default: none")
       ->check(CLI::PositiveNumber);
   sub->add_option("--degree", a.degree, "Bezier degree of the virtual constraints")->check(CLI::Range(4, 12));
   sub->add_option("--model", a.model, "Model file (default: models/rabbit.yaml)");
@@ -84,6 +90,18 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--normal-min", a.normal_min, "Design limit N >= this m g (the criterion: 0.1)")->capture_default_str();
   sub->add_option("--torso-max", a.torso_max, "Design limit |q1| <= this on the torso's pitch (rad; 0: none)")
       ->capture_default_str();
+  sub->add_option("--torque-max", a.torque_max,
+                  "Design limit |u_i| <= this on every joint torque (N m; the motors' limit: 150)")
+      ->capture_default_str();
+}
+
+// The speed flags that are set (none: the speed is free).
+std::string speedFlags(const OptimizeArgs& a) {
+  std::string c;
+  if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
+  if (a.speed_min > 0.0) c += " --speed-min " + shortNumber(a.speed_min);
+  if (a.speed_max > 0.0) c += " --speed-max " + shortNumber(a.speed_max);
+  return c;
 }
 
 // The design-margin flags that differ from the defaults (recorded commands stay as they were otherwise).
@@ -92,6 +110,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.friction != GaitOptimizerSettings{}.friction) c += " --friction " + shortNumber(a.friction);
   if (a.normal_min != GaitOptimizerSettings{}.min_normal_fraction) c += " --normal-min " + shortNumber(a.normal_min);
   if (a.torso_max > 0.0) c += " --torso-max " + shortNumber(a.torso_max);
+  if (a.torque_max != GaitOptimizerSettings{}.torque_limit) c += " --torque-max " + shortNumber(a.torque_max);
   return c;
 }
 
@@ -116,6 +135,10 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
     throw rcbf::InputError("--torso-max: expected a value in [0, 0.8) rad (0: none; the fall criterion 0.8), got " +
                            shortNumber(a.torso_max));
   if (a.torso_max > 0.0) s.torso_max = a.torso_max;
+  if (!(a.torque_max > 0.0 && a.torque_max <= 150.0))
+    throw rcbf::InputError("--torque-max: expected a value in (0, 150] N m (the motors' limit), got " +
+                           shortNumber(a.torque_max));
+  s.torque_limit = a.torque_max;
   s.friction = a.friction;
   s.min_normal_fraction = a.normal_min;
   s.step_length = step_length;
@@ -123,6 +146,11 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
   s.stone_width = a.stone_width;
   s.corner_clearance = a.corner_clearance;
   if (a.speed > 0.0) s.speed = a.speed;
+  if (a.speed_min > 0.0) s.speed_min = a.speed_min;
+  if (a.speed_max > 0.0) s.speed_max = a.speed_max;
+  if (s.speed_min && s.speed_max && !(*s.speed_min < *s.speed_max))
+    throw rcbf::InputError("--speed-min, --speed-max: expected min < max, got " + shortNumber(a.speed_min) + ", " +
+                           shortNumber(a.speed_max));
   s.degree = a.degree;
   s.max_seconds = a.max_seconds;
   s.clearance_floor = a.clearance_floor;
@@ -136,7 +164,7 @@ std::string command(const OptimizeArgs& a, double step_length, const std::string
   if (a.stone_width != GaitOptimizerSettings{}.stone_width) c += " --stone-width " + shortNumber(a.stone_width);
   if (a.corner_clearance != GaitOptimizerSettings{}.corner_clearance)
     c += " --corner-clearance " + shortNumber(a.corner_clearance);
-  if (a.speed > 0.0) c += " --speed " + shortNumber(a.speed);
+  c += speedFlags(a);
   c += " --degree " + std::to_string(a.degree);
   c += " --clearance-floor " + shortNumber(a.clearance_floor) + " --descent-rate " + shortNumber(a.descent_rate);
   c += designMarginFlags(a);
@@ -286,8 +314,8 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
       const Rabbit rabbit = loadRabbit(lib);
       checkStepGrid(rabbit, lib_steps);
       std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
-                        " --descent-rate " + shortNumber(lib.descent_rate) + designMarginFlags(lib) +
-                        stepGridFlags(lib_steps);
+                        " --descent-rate " + shortNumber(lib.descent_rate) + speedFlags(lib) +
+                        designMarginFlags(lib) + stepGridFlags(lib_steps);
       if (lib.max_seconds != OptimizeArgs{}.max_seconds) how += " --max-seconds " + shortNumber(lib.max_seconds);
       if (height_spacing == 0.0) {
         const auto built = buildGaitLibrary(rabbit, jobFor(lib, how + " --out " + lib.out), lib_steps, lib.out, kPrint);

@@ -6,3 +6,7 @@ terrain: {kind: stairs, rise: 0.10, up: 5}
 # bounds fitted over `heights` (docs/results.md "Stones at different heights").
 height_gaits: {folder: gaits/heights_10kg, min: -0.15, max: 0.10, transition: true}
 bounds: config/bounds_heights.yaml
+# The robust CLF's slack weights (eqs. 42, 59) 1 instead of 100: after a change of rise the post-impact state is
+# farther from the step's gait than on flat ground, and a CLF that gives way sooner leaves the contact rows their
+# room (docs/results.md "Stones at different heights").
+controller: {p1: 1, p2: 1}

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.27648949493210656
-  theta_minus: 0.17906269570481881
+  theta_plus: -0.27649188893753263
+  theta_minus: 0.17906091806710117
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.86809502412045592, -0.83730044687946215, -0.41041871684289, 0.23820541571760859, -0.19764627307831587, -0.20113884242323427]
-    q32: [-0.20113884242323427, -0.40266145767640849, -0.52038070458381869, -1.2887525049002, -1.4999970000014999, -0.86809502412045592]
-    q41: [0.61422016775895216, 0.49728417337709335, 2.1694800768140218e-16, 3.7446759086037958e-15, 7.540604933813002e-17, 0.19141218563835971]
-    q42: [0.19141218563835971, 0.49938836120329716, 1.8, 1.7999999999999987, 1.8, 0.61422016775895216]
+    q31: [-0.86814019283659705, -0.83736609473943224, -0.41051298961527666, 0.23812797973841734, -0.19769307692125984, -0.20119777196200728]
+    q32: [-0.20119777196200728, -0.40273789887346001, -0.52051459340255635, -1.2886667570085433, -1.4999970022995877, -0.86814019283659705]
+    q41: [0.6142243747395999, 0.49733705729355626, 7.8609797093069887e-20, 5.8477416080499993e-15, 2.4432572264703347e-16, 0.19144514699968795]
+    q42: [0.19144514699968795, 0.49946939511969402, 1.8, 1.7999999999999998, 1.8, 0.6142243747395999]
 properties:
-  dtheta_plus: 0.62275646044154875
+  dtheta_plus: 0.62275772091946691
   step_length: 0.34999999999999998
   step_height: 0.050000000000000003
-  step_duration: 1.096659664300635
-  speed: 0.31915097399264974
-  max_abs_torque: 46.676461037957715
-  min_normal_force_mg: 0.64543145447139505
-  max_friction_ratio: 0.4570401364504374
-  swing_clearance_mid: 0.21524384236376465
-  cost_of_transport: 0.42314107528688932
-  torque_cost: 1861.1619680736869
-  zero_dynamics_eigenvalue: 0.55930863063936953
-  impact_friction_ratio: 0.094196979765467148
-  liftoff_velocity: 0.37086768644077284
+  step_duration: 1.0965990929413265
+  speed: 0.31916860250287177
+  max_abs_torque: 46.673586403448034
+  min_normal_force_mg: 0.64533702338443588
+  max_friction_ratio: 0.45714770111937364
+  swing_clearance_mid: 0.21524754889605946
+  cost_of_transport: 0.4231253457917728
+  torque_cost: 1861.1620944207777
+  zero_dynamics_eigenvalue: 0.55929329340800349
+  impact_friction_ratio: 0.094238707013336878
+  liftoff_velocity: 0.37085886175965971
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height 0.05 m, degree 5, started from rabbit_0.35.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.35 m, height 0.05 m, degree 5, started from rabbit_0.35.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:39Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:04Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1861.16
-  max_constraint_violation: 9.52803e-07
+  max_constraint_violation: 8.81728e-07
   feasible: true
-  evaluations: 1345
-  seconds: 0.453978
+  evaluations: 1260
+  seconds: 0.232835
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 9.52803e-07
-  constraint.eigenvalue: -0.340691
-  constraint.phase_velocity: -0.96351
-  constraint.torque_q31: -0.90366
-  constraint.torque_q32: -0.935514
-  constraint.torque_q41: -0.912808
-  constraint.torque_q42: -0.953455
-  constraint.normal_force: -0.445432
-  constraint.friction+: -0.0277281
-  constraint.friction-: -0.440457
-  constraint.torso: -0.461156
-  constraint.clearance: 7.55627e-07
-  constraint.corner_current_back: -4.01545
-  constraint.corner_target_near: -0.825794
-  constraint.clearance_mid: -3.30488
-  constraint.swing_descent: -17.2147
-  constraint.impact_friction+: -0.591578
-  constraint.impact_friction-: -0.404015
-  constraint.liftoff: -0.392797
+  constraint.periodicity: 8.81728e-07
+  constraint.eigenvalue: -0.340707
+  constraint.phase_velocity: -0.964083
+  constraint.torque_q31: -0.903671
+  constraint.torque_q32: -0.935533
+  constraint.torque_q41: -0.912797
+  constraint.torque_q42: -0.953447
+  constraint.normal_force: -0.445338
+  constraint.friction+: -0.0276546
+  constraint.friction-: -0.440466
+  constraint.torso: -0.461081
+  constraint.clearance: 7.49663e-07
+  constraint.corner_current_back: -4.01569
+  constraint.corner_target_near: -0.825112
+  constraint.clearance_mid: -3.30495
+  constraint.swing_descent: -17.2139
+  constraint.impact_friction+: -0.591617
+  constraint.impact_friction-: -0.403971
+  constraint.liftoff: -0.39278
+  constraint.speed_min: -0.0638899

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.28153239373414352
-  theta_minus: 0.1927510791312208
+  theta_plus: -0.28631145677037539
+  theta_minus: 0.19072093475104138
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.98283549564463524, -1.747833905494494, -0.47096076867445552, -0.038842097413359165, 0.52854286721297472, -0.11649230510503429]
-    q32: [-0.11649230510503429, -1.0297949893102465, 1.2987695123509899, -1.5, -1.4999987876419079, -0.98283549564463524]
-    q41: [0.95656735136167703, 0.92596265524056742, 5.8118810014164189e-22, 5.2962399007836119e-17, 0, 0.17244791601320369]
-    q42: [0.17244791601320369, 0.39319203810865766, 1.8, 1.8, 1.8, 0.95656735136167703]
+    q31: [-1.0625832855920119, -1.7562506424130195, -0.42591427167845758, -0.19601856244161492, 0.32892620812652534, -0.23364084910956426]
+    q32: [-0.23364084910956426, -1.081635033679204, 1.3679186392111702, -1.5, -1.4999985, -1.0625832855920119]
+    q41: [0.9730104262503807, 1.0371741049564138, 3.3881317890172014e-21, 0, 1.6601845766184287e-18, 0.26919033632831896]
+    q42: [0.26919033632831896, 0.61461804185440438, 1.8, 1.8, 1.8, 0.9730104262503807]
 properties:
-  dtheta_plus: 0.28458594081635363
-  step_length: 0.35000000000000009
+  dtheta_plus: 0.31038159290316192
+  step_length: 0.3500000000000002
   step_height: 0.10000000000000001
-  step_duration: 1.4306325277729213
-  speed: 0.24464703074020572
-  max_abs_torque: 74.744941461669995
-  min_normal_force_mg: 1.1368354253972401
-  max_friction_ratio: 0.24326766977855785
-  swing_clearance_mid: 0.28547413557560691
-  cost_of_transport: 0.87957406412078265
-  torque_cost: 7949.0890661837266
-  zero_dynamics_eigenvalue: 0.62664567750265088
-  impact_friction_ratio: 0.42394203885614345
-  liftoff_velocity: 0.12786848152183306
+  step_duration: 1.1666344300652778
+  speed: 0.30000828964084003
+  max_abs_torque: 82.353177348380513
+  min_normal_force_mg: 1.0743642142216165
+  max_friction_ratio: 0.25564797192235134
+  swing_clearance_mid: 0.31969569218935712
+  cost_of_transport: 0.94514750786787882
+  torque_cost: 8935.6480814357437
+  zero_dynamics_eigenvalue: 0.5769786714841576
+  impact_friction_ratio: 0.35024083460805
+  liftoff_velocity: 0.12371449969879865
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:41Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:05Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7949.09
-  max_constraint_violation: 2.52846e-06
+  objective_torque_cost: 8935.39
+  max_constraint_violation: 6.87819e-06
   feasible: true
-  evaluations: 4647
-  seconds: 1.40148
+  evaluations: 4184
+  seconds: 1.004
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.52846e-06
-  constraint.eigenvalue: -0.273354
-  constraint.phase_velocity: -0.395766
-  constraint.torque_q31: -0.883159
-  constraint.torque_q32: -0.943934
-  constraint.torque_q41: -0.751697
-  constraint.torque_q42: -0.99129
-  constraint.normal_force: -0.936835
-  constraint.friction+: -0.532712
-  constraint.friction-: -0.357903
-  constraint.torso: -8.42751e-08
-  constraint.clearance: 1.40246e-07
-  constraint.corner_current_back: -4.58538
-  constraint.corner_target_near: -3.23141
-  constraint.clearance_mid: -4.70948
-  constraint.swing_descent: -32.4498
-  constraint.impact_friction+: -0.0700251
-  constraint.impact_friction-: -0.850656
-  constraint.liftoff: -0.366739
+  constraint.periodicity: 3.31963e-06
+  constraint.eigenvalue: -0.323021
+  constraint.phase_velocity: -1.4084
+  constraint.torque_q31: -0.830661
+  constraint.torque_q32: -0.924383
+  constraint.torque_q41: -0.698577
+  constraint.torque_q42: -0.987903
+  constraint.normal_force: -0.874365
+  constraint.friction+: -0.444862
+  constraint.friction-: -0.361697
+  constraint.torso: 2.0848e-06
+  constraint.clearance: 1.92691e-07
+  constraint.corner_current_back: -4.69395
+  constraint.corner_target_near: -2.67392
+  constraint.clearance_mid: -5.39391
+  constraint.swing_descent: -28.9974
+  constraint.impact_friction+: -0.141341
+  constraint.impact_friction-: -0.802447
+  constraint.liftoff: -0.305835
+  constraint.speed_min: 6.87819e-06

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11348060005198567
-  theta_minus: 0.35815196690430823
+  theta_plus: -0.11348059416259274
+  theta_minus: 0.35815197254129166
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.088570003928684124, 0.094571300913662906, 0.0057395996802665945, 0.22423422926145384, 0.10556124741610477, 0.053607743661563248]
-    q32: [0.053607743661563248, -0.093795505000164162, -0.65274473209518502, -0.6211448716779242, -0.32603465635348627, -0.088570003928684124]
-    q41: [0.11752774957115145, -0.074124048045442065, 0, 0, 0.4562672350835203, 0.77643738830324449]
-    q42: [0.77643738830324449, 1.2009772723513159, 1.8, 1.8, 0.85650632632145196, 0.11752774957115145]
+    q31: [-0.088569992380488988, 0.094571289359085292, 0.0057395697859669607, 0.22423423334497905, 0.10556127408897405, 0.053607761372054891]
+    q32: [0.053607761372054891, -0.093795501719281749, -0.6527447504551771, -0.62114484402874659, -0.32603462832880836, -0.088569992380488988]
+    q41: [0.11752774808166888, -0.074124014674584016, 0, 0, 0.45626721256876207, 0.77643737398434998]
+    q42: [0.77643737398434998, 1.2009772760222037, 1.8, 1.8, 0.85650632419909212, 0.11752774808166888]
 properties:
-  dtheta_plus: 0.74333995241117701
-  step_length: 0.34999999999999998
+  dtheta_plus: 0.74333996009656089
+  step_length: 0.35000000000000003
   step_height: -0.10000000000000001
-  step_duration: 0.60705623610648463
-  speed: 0.57655284499639992
-  max_abs_torque: 20.027298646786168
-  min_normal_force_mg: 0.20000068147787639
-  max_friction_ratio: 0.26357721878896412
-  swing_clearance_mid: 0.21923164173318718
-  cost_of_transport: 0.19691230113617231
-  torque_cost: 109.44795988060318
-  zero_dynamics_eigenvalue: 0.35406878028998356
-  impact_friction_ratio: 0.18506075938588912
-  liftoff_velocity: 0.72393336113688633
+  step_duration: 0.6070562088616368
+  speed: 0.5765528708722486
+  max_abs_torque: 20.027297543872969
+  min_normal_force_mg: 0.20000068146727956
+  max_friction_ratio: 0.26357714100487251
+  swing_clearance_mid: 0.21923164378857637
+  cost_of_transport: 0.19691230612484398
+  torque_cost: 109.4479598498679
+  zero_dynamics_eigenvalue: 0.35406878670843278
+  impact_friction_ratio: 0.185060760645957
+  liftoff_velocity: 0.72393337249327061
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:42Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:06Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 109.447
   max_constraint_violation: 9.01973e-06
   feasible: true
   evaluations: 850
-  seconds: 0.311704
+  seconds: 0.202947
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -66,11 +67,11 @@ provenance:
   constraint.torque_q32: -0.995194
   constraint.torque_q41: -0.982174
   constraint.torque_q42: -0.995455
-  constraint.normal_force: 3.47386e-06
-  constraint.friction+: -0.0609696
+  constraint.normal_force: 3.47388e-06
+  constraint.friction+: -0.0609697
   constraint.friction-: -0.139027
   constraint.torso: -0.860543
-  constraint.clearance: -4.1602e-07
+  constraint.clearance: -4.16018e-07
   constraint.corner_previous_front: -0.249973
   constraint.corner_current_front: -3.02711
   constraint.clearance_mid: -3.38463
@@ -78,3 +79,4 @@ provenance:
   constraint.impact_friction+: -0.673623
   constraint.impact_friction-: -0.309681
   constraint.liftoff: -0.441267
+  constraint.speed_min: -0.921858

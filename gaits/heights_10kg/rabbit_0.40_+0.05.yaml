@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30441291639291235
-  theta_minus: 0.21576354066113973
+  theta_plus: -0.30443574596757822
+  theta_minus: 0.21573873204176156
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.91088357952106247, -0.92767033488585038, -0.44038478890793809, 0.3150978044778035, -0.18139590885750875, -0.16403346358499177]
-    q32: [-0.16403346358499177, -0.35859641135048625, -0.39098908881088645, -1.0409368890760577, -1.4999984999999987, -0.91088357952106247]
-    q41: [0.59738341940307782, 0.53435004609036896, 2.53517299926391e-17, 0, 3.9264891251583612e-16, 0.1440361016390406]
-    q42: [0.1440361016390406, 0.3964180091824866, 1.8, 1.8, 1.8, 0.59738341940307782]
+    q31: [-0.91111091217998763, -0.92800284723627735, -0.44052641431090711, 0.31405508819064792, -0.1816148226061256, -0.16431222471231136]
+    q32: [-0.16431222471231136, -0.35899417954093238, -0.39116954142676053, -1.0413468126678969, -1.5, -0.91111091217998763]
+    q41: [0.59730394889610505, 0.5342715238236615, 1.360402675926187e-19, 4.424112292636883e-14, 2.1149260728131613e-16, 0.14405552997943205]
+    q42: [0.14405552997943205, 0.39646943619165192, 1.7999999999999743, 1.8, 1.7999999999999867, 0.59730394889610505]
 properties:
-  dtheta_plus: 0.68043397619525625
+  dtheta_plus: 0.6803548974422452
   step_length: 0.40000000000000002
   step_height: 0.050000000000000003
-  step_duration: 1.1760654689371945
-  speed: 0.34011711980752085
-  max_abs_torque: 48.633970648958815
-  min_normal_force_mg: 0.75909913224967696
-  max_friction_ratio: 0.40686270275808101
-  swing_clearance_mid: 0.21478676971631921
-  cost_of_transport: 0.35471026698597308
-  torque_cost: 1740.6517991732114
-  zero_dynamics_eigenvalue: 0.55681526470225295
-  impact_friction_ratio: 0.16681225667694405
-  liftoff_velocity: 0.34245550902595179
+  step_duration: 1.1756790144572928
+  speed: 0.34022891884707551
+  max_abs_torque: 48.636997942541441
+  min_normal_force_mg: 0.7598199977362623
+  max_friction_ratio: 0.40642690756432531
+  swing_clearance_mid: 0.21480196304464172
+  cost_of_transport: 0.35461726828062423
+  torque_cost: 1740.6451638105484
+  zero_dynamics_eigenvalue: 0.55686394403021178
+  impact_friction_ratio: 0.16705662953275471
+  liftoff_velocity: 0.34242580962473335
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:43Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:07Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1740.64
-  max_constraint_violation: 8.64463e-06
+  max_constraint_violation: 2.8931e-06
   feasible: true
-  evaluations: 1481
-  seconds: 0.548659
+  evaluations: 1430
+  seconds: 0.339278
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.64463e-06
-  constraint.eigenvalue: -0.343185
-  constraint.phase_velocity: -0.906405
-  constraint.torque_q31: -0.896092
-  constraint.torque_q32: -0.937811
-  constraint.torque_q41: -0.912145
-  constraint.torque_q42: -0.96852
-  constraint.normal_force: -0.559095
-  constraint.friction+: -0.0706978
-  constraint.friction-: -0.404178
-  constraint.torso: -0.40349
-  constraint.clearance: -2.67873e-07
-  constraint.corner_current_back: -4.21522
-  constraint.corner_target_near: -0.301073
-  constraint.clearance_mid: -3.29574
-  constraint.swing_descent: -14.1329
-  constraint.impact_friction+: -0.657724
-  constraint.impact_friction-: -0.328647
-  constraint.liftoff: -0.334558
+  constraint.periodicity: -2.8931e-06
+  constraint.eigenvalue: -0.343136
+  constraint.phase_velocity: -0.908506
+  constraint.torque_q31: -0.896075
+  constraint.torque_q32: -0.938084
+  constraint.torque_q41: -0.912246
+  constraint.torque_q42: -0.968552
+  constraint.normal_force: -0.559819
+  constraint.friction+: -0.0710978
+  constraint.friction-: -0.404295
+  constraint.torso: -0.403024
+  constraint.clearance: -2.00033e-08
+  constraint.corner_current_back: -4.21568
+  constraint.corner_target_near: -0.299919
+  constraint.clearance_mid: -3.29604
+  constraint.swing_descent: -14.1272
+  constraint.impact_friction+: -0.657939
+  constraint.impact_friction-: -0.328393
+  constraint.liftoff: -0.334559
+  constraint.speed_min: -0.13412

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.27281568034813825
-  theta_minus: 0.29966477469225095
+  theta_plus: -0.25895639769602674
+  theta_minus: 0.31599853721214433
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.54352818212802811, -0.43662131560513917, -0.23898897639119954, 0.22890132587989287, -0.0025350133456859491, 0.14578615704717593]
-    q32: [0.14578615704717593, 0.15584940965487629, 0.2458547789792222, -0.15043838063312936, -0.88609680442571359, -0.54352818212802811]
-    q41: [0.2517571474909987, 0.18238574704867289, 0, 0, 0, 0.018089379221369033]
-    q42: [0.018089379221369033, 0.10843585198092097, 0.19918947134468748, 0.99100454529854498, 1.1341514723228634, 0.2517571474909987]
+    q31: [-0.54186869783909319, -0.34515438576295188, -0.1428490149284492, 0.090690525510600181, 0.045098663277492464, 0.20294447826453355]
+    q32: [0.20294447826453355, 0.19581520562676388, -0.29762596153013382, -0.81926199015991119, -1.1107654784114931, -0.54186869783909319]
+    q41: [0.36737309311284544, 0.13309048226700188, 1.0137925587449907e-20, 3.2630620803991836e-18, 0, 0.027656610721934129]
+    q42: [0.027656610721934129, 0.14820660312997819, 1.7999968987869122, 1.8, 1.769579927359423, 0.36737309311284544]
 properties:
-  dtheta_plus: 0.9005465632819567
-  step_length: 0.45000000000000007
-  step_duration: 1.0197721251279601
-  speed: 0.44127505440838999
-  max_abs_torque: 38.334212793893698
-  min_normal_force_mg: 0.68478848825913585
-  max_friction_ratio: 0.43645468346953187
-  swing_clearance_mid: 0.060308660714360918
-  cost_of_transport: 0.13147186732099733
-  torque_cost: 316.64849819553342
-  zero_dynamics_eigenvalue: 0.64927802924818101
-  impact_friction_ratio: 0.41525111495524031
-  liftoff_velocity: 0.40254221510630572
+  dtheta_plus: 0.92590344532024205
+  step_length: 0.45000000000000012
+  step_duration: 0.96118033036648709
+  speed: 0.46817437455094429
+  max_abs_torque: 42.937313529504891
+  min_normal_force_mg: 0.84301943205328456
+  max_friction_ratio: 0.3873274586695255
+  swing_clearance_mid: 0.22452058749315856
+  cost_of_transport: 0.26432341724612129
+  torque_cost: 339.40829482579346
+  zero_dynamics_eigenvalue: 0.56918621164487049
+  impact_friction_ratio: 0.34239127534548797
+  liftoff_velocity: 0.50209353918079636
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.45 m, degree 5, built-in initial guess)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.45 m, degree 5, built-in initial guess)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:30Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:09:58Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 316.647
-  max_constraint_violation: 3.0303e-06
+  objective_torque_cost: 339.407
+  max_constraint_violation: 3.60128e-06
   feasible: true
-  evaluations: 6232
-  seconds: 1.91665
+  evaluations: 4950
+  seconds: 1.12133
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -55,20 +56,21 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.0303e-06
-  constraint.eigenvalue: -0.250722
-  constraint.phase_velocity: -2.35028
-  constraint.torque_q31: -0.973546
-  constraint.torque_q32: -0.934687
-  constraint.torque_q41: -0.991996
-  constraint.torque_q42: -0.980101
-  constraint.normal_force: -0.484786
-  constraint.friction+: -0.0435142
-  constraint.friction-: -0.334148
-  constraint.torso: -0.73172
-  constraint.clearance: 1.32549e-06
-  constraint.clearance_mid: -0.206173
-  constraint.swing_descent: -2.45122
-  constraint.impact_friction+: -0.845271
-  constraint.impact_friction-: -0.078269
-  constraint.liftoff: -0.302819
+  constraint.periodicity: -3.60128e-06
+  constraint.eigenvalue: -0.330814
+  constraint.phase_velocity: -2.69544
+  constraint.torque_q31: -0.979872
+  constraint.torque_q32: -0.985958
+  constraint.torque_q41: -0.996818
+  constraint.torque_q42: -0.918061
+  constraint.normal_force: -0.643018
+  constraint.friction+: -0.0949846
+  constraint.friction-: -0.359137
+  constraint.torso: -0.812152
+  constraint.clearance: -0.0790428
+  constraint.clearance_mid: -3.49041
+  constraint.swing_descent: -6.80224
+  constraint.impact_friction+: -0.79697
+  constraint.impact_friction-: -0.149111
+  constraint.liftoff: -0.349287
+  constraint.speed_min: -0.560603

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30494236187120688
-  theta_minus: 0.3338318604543794
+  theta_plus: -0.30044743479816755
+  theta_minus: 0.33935728923469316
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.64603018218203601, -0.5977711906593014, -0.27890147777458213, 0.21487311778131216, -0.039043379250373454, 0.11881504666649695]
-    q32: [0.11881504666649695, 0.079887593114521371, 0.21159847999614981, -0.26945372468797524, -1.027970954240387, -0.64603018218203601]
-    q41: [0.277158476849653, 0.27027870468836734, 0, 0, 0, 0.025016463803759652]
-    q42: [0.025016463803759652, 0.15147748591156115, 0.3151990533363625, 1.1372217120613695, 1.242351874516946, 0.277158476849653]
+    q31: [-0.64502416365545145, -0.55557099797012233, -0.24189572115092309, 0.1815629430175893, -0.021502764841034732, 0.14437243333943273]
+    q32: [0.14437243333943273, 0.10389029167291909, -0.25858710326170803, -0.62845590281076125, -1.1186887845986284, -0.64502416365545145]
+    q41: [0.32120651228422659, 0.23928156419383492, 1.0852609636695723e-21, 3.1763735522036263e-21, 3.2822526706104138e-21, 0.022022766360179559]
+    q42: [0.022022766360179559, 0.15182249192263134, 1.7364081385544552, 1.756481610667054, 1.4750974072026077, 0.32120651228422659]
 properties:
-  dtheta_plus: 0.91346759868151484
+  dtheta_plus: 0.92617646146893151
   step_length: 0.5
-  step_duration: 1.0714702230962019
-  speed: 0.46664852575665794
-  max_abs_torque: 42.043609118371123
-  min_normal_force_mg: 0.60641135844144367
-  max_friction_ratio: 0.49997647062809364
-  swing_clearance_mid: 0.075474450979188035
-  cost_of_transport: 0.14998653762419212
-  torque_cost: 448.14821490391512
-  zero_dynamics_eigenvalue: 0.58629196257544114
-  impact_friction_ratio: 0.41743874475896736
-  liftoff_velocity: 0.42515062384198099
+  step_duration: 1.0547437610584625
+  speed: 0.47404878650169702
+  max_abs_torque: 36.722122541212606
+  min_normal_force_mg: 0.64273025637208303
+  max_friction_ratio: 0.4999884807253514
+  swing_clearance_mid: 0.21377509209471152
+  cost_of_transport: 0.19190973498948508
+  torque_cost: 454.92844519153613
+  zero_dynamics_eigenvalue: 0.5581961620123389
+  impact_friction_ratio: 0.38573672618856231
+  liftoff_velocity: 0.45682272867204854
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:31Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:00Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 448.146
-  max_constraint_violation: 3.38555e-06
+  objective_torque_cost: 454.927
+  max_constraint_violation: 1.80981e-06
   feasible: true
-  evaluations: 1836
-  seconds: 0.528678
+  evaluations: 3281
+  seconds: 0.744091
   nlopt_status: 3
   settings.step_length: 0.5
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -55,20 +56,21 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.38555e-06
-  constraint.eigenvalue: -0.313708
-  constraint.phase_velocity: -2.50181
-  constraint.torque_q31: -0.965551
-  constraint.torque_q32: -0.921436
-  constraint.torque_q41: -0.991089
-  constraint.torque_q42: -0.980261
-  constraint.normal_force: -0.406409
-  constraint.friction+: -1.35008e-05
-  constraint.friction-: -0.348202
-  constraint.torso: -0.615837
-  constraint.clearance: -0.049072
-  constraint.clearance_mid: -0.509489
-  constraint.swing_descent: -2.94454
-  constraint.impact_friction+: -0.846634
-  constraint.impact_friction-: -0.0761895
-  constraint.liftoff: -0.289681
+  constraint.periodicity: -1.80981e-06
+  constraint.eigenvalue: -0.341804
+  constraint.phase_velocity: -2.70596
+  constraint.torque_q31: -0.963744
+  constraint.torque_q32: -0.940066
+  constraint.torque_q41: -0.990748
+  constraint.torque_q42: -0.974521
+  constraint.normal_force: -0.442729
+  constraint.friction+: -7.03655e-06
+  constraint.friction-: -0.364033
+  constraint.torso: -0.649746
+  constraint.clearance: -0.0937572
+  constraint.clearance_mid: -3.2755
+  constraint.swing_descent: -4.39981
+  constraint.impact_friction+: -0.826388
+  constraint.impact_friction-: -0.106607
+  constraint.liftoff: -0.301429
+  constraint.speed_min: -0.580176

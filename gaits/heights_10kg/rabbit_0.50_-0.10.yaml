@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.1689540359757879
-  theta_minus: 0.48933941183639507
+  theta_plus: -0.16895403986137691
+  theta_minus: 0.48933940862022368
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17872134384865199, 0.051271466483215455, 0.10625018402752338, 0.15150844847000552, 0.25947123855677401, 0.3121752643275626]
-    q32: [0.3121752643275626, 0.20075675846006802, -0.27252712711285998, -0.82019178002663096, -0.51370606634709692, -0.17872134384865199]
-    q41: [0.13339358170020718, -0.051820232231676033, 0, 0, 0.2120260167080536, 0.46818726097214403]
-    q42: [0.46818726097214403, 0.89622789525459345, 1.8, 1.8, 1.0719425273415313, 0.13339358170020718]
+    q31: [-0.17872134181836377, 0.051271483626382952, 0.10625014209233617, 0.15150843471501108, 0.25947122815655915, 0.31217525563416831]
+    q32: [0.31217525563416831, 0.20075675243319768, -0.27252726369302044, -0.82019180696471639, -0.51370606956323184, -0.17872134181836377]
+    q41: [0.13339357867671284, -0.051820245798770814, 3.2849128834603844e-18, 2.6129133390557748e-17, 0.21202602962352096, 0.46818728073484983]
+    q42: [0.46818728073484983, 0.89622792807190077, 1.8, 1.8, 1.0719425110015364, 0.13339357867671284]
 properties:
-  dtheta_plus: 1.1024786689041257
+  dtheta_plus: 1.1024786314584836
   step_length: 0.49999999999999994
   step_height: -0.10000000000000001
-  step_duration: 0.61583068853146572
-  speed: 0.81191147065489666
-  max_abs_torque: 20.627000157321476
-  min_normal_force_mg: 0.19235711287040821
-  max_friction_ratio: 0.46245737538085052
-  swing_clearance_mid: 0.22627474837458561
-  cost_of_transport: 0.15432515489356155
-  torque_cost: 82.250075969408371
-  zero_dynamics_eigenvalue: 0.37124174691363915
-  impact_friction_ratio: 0.26848305460644456
-  liftoff_velocity: 0.77899507650838318
+  step_duration: 0.61583073188229454
+  speed: 0.81191141350114748
+  max_abs_torque: 20.626998764473026
+  min_normal_force_mg: 0.19235711292857097
+  max_friction_ratio: 0.46245734737274707
+  swing_clearance_mid: 0.22627474183627072
+  cost_of_transport: 0.15432515516567932
+  torque_cost: 82.250075979306558
+  zero_dynamics_eigenvalue: 0.37124172800216032
+  impact_friction_ratio: 0.26848305287522373
+  liftoff_velocity: 0.77899507171971893
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:54Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:14Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 82.2499
-  max_constraint_violation: 6.06258e-06
+  max_constraint_violation: 6.06261e-06
   feasible: true
   evaluations: 494
-  seconds: 0.131817
+  seconds: 0.118568
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,18 +60,18 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.1258e-06
+  constraint.periodicity: -4.12579e-06
   constraint.eigenvalue: -0.528758
   constraint.phase_velocity: -13.9883
   constraint.torque_q31: -0.997945
   constraint.torque_q32: -0.991972
   constraint.torque_q41: -0.998962
   constraint.torque_q42: -0.98109
-  constraint.normal_force: 6.06258e-06
+  constraint.normal_force: 6.06261e-06
   constraint.friction+: -0.0075084
   constraint.friction-: -0.172046
   constraint.torso: -0.904689
-  constraint.clearance: 9.08403e-08
+  constraint.clearance: 9.08361e-08
   constraint.corner_previous_front: -0.250466
   constraint.corner_current_front: -3.37465
   constraint.clearance_mid: -3.52549
@@ -78,3 +79,4 @@ provenance:
   constraint.impact_friction+: -0.742198
   constraint.impact_friction-: -0.223598
   constraint.liftoff: -0.356783
+  constraint.speed_min: -1.70638

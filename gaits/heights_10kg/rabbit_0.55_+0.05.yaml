@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.3938339766100466
-  theta_minus: 0.3256757354824486
+  theta_plus: -0.3938684672515953
+  theta_minus: 0.32563214376876293
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0991767579852612, -1.4042113125681004, -0.60440540455321179, 0.51333358348967761, -0.15319450825118441, -0.11130869404244864]
-    q32: [-0.11130869404244864, -0.34596537301732722, -0.29787729486964926, -0.69526420783727994, -1.5, -1.0991767579852612]
-    q41: [0.58141484636633378, 0.88554061905335191, 5.2248886369798269e-15, 3.7344157985137044e-16, 8.3917248150378058e-20, 0.044698142665699235]
-    q42: [0.044698142665699235, 0.19600531159653631, 1.7999999999999856, 1.7999999999999843, 1.5813259227002341, 0.58141484636633378]
+    q31: [-1.0995434373549131, -1.4043665476977909, -0.60557600467576411, 0.51253114937184552, -0.15385273113664039, -0.11180164965503164]
+    q32: [-0.11180164965503164, -0.34603069373681883, -0.29787561361245557, -0.69551612334428736, -1.499999999999998, -1.0995434373549131]
+    q41: [0.58121652739709218, 0.88570737555399437, 2.3509590541676007e-15, 4.7982794224455537e-15, 2.3072443613861641e-16, 0.044734174038045776]
+    q42: [0.044734174038045776, 0.19602324809011937, 1.7999999999999876, 1.7999999999999972, 1.5794592125903146, 0.58121652739709218]
 properties:
-  dtheta_plus: 0.79818819914119266
-  step_length: 0.55000000000000004
+  dtheta_plus: 0.79857550340162331
+  step_length: 0.54999999999999982
   step_height: 0.050000000000000003
-  step_duration: 1.2995897491322634
-  speed: 0.42321047882013169
-  max_abs_torque: 61.34222732454046
-  min_normal_force_mg: 0.78730599473168084
-  max_friction_ratio: 0.49999994648143237
-  swing_clearance_mid: 0.21308557360792565
-  cost_of_transport: 0.30144432828718465
-  torque_cost: 2123.8788441456641
-  zero_dynamics_eigenvalue: 0.48331546668981135
-  impact_friction_ratio: 0.30668835402644706
-  liftoff_velocity: 0.25894908376102893
+  step_duration: 1.2990317026979221
+  speed: 0.42339228431278497
+  max_abs_torque: 61.327752220072426
+  min_normal_force_mg: 0.78736757967076398
+  max_friction_ratio: 0.49999954376852951
+  swing_clearance_mid: 0.2130844519472806
+  cost_of_transport: 0.30138120886062048
+  torque_cost: 2123.8838188660156
+  zero_dynamics_eigenvalue: 0.48336747666235663
+  impact_friction_ratio: 0.30661427201762154
+  liftoff_velocity: 0.25896084451151274
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:55Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:15Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 2123.87
-  max_constraint_violation: 2.67316e-06
+  max_constraint_violation: 8.70313e-06
   feasible: true
-  evaluations: 801
-  seconds: 0.292341
+  evaluations: 699
+  seconds: 0.161496
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.67316e-06
-  constraint.eigenvalue: -0.416685
-  constraint.phase_velocity: -1.60777
-  constraint.torque_q31: -0.832759
-  constraint.torque_q32: -0.968398
-  constraint.torque_q41: -0.928233
-  constraint.torque_q42: -0.991545
-  constraint.normal_force: -0.587305
-  constraint.friction+: 3.98516e-07
-  constraint.friction-: -0.326844
-  constraint.torso: -0.133932
-  constraint.clearance: 8.42876e-09
-  constraint.corner_current_back: -3.94055
-  constraint.corner_target_near: -7.41998e-08
-  constraint.clearance_mid: -3.26171
-  constraint.swing_descent: -8.5442
-  constraint.impact_friction+: -0.771233
-  constraint.impact_friction-: -0.184815
-  constraint.liftoff: -0.201748
+  constraint.periodicity: -8.70313e-06
+  constraint.eigenvalue: -0.416633
+  constraint.phase_velocity: -1.61386
+  constraint.torque_q31: -0.832833
+  constraint.torque_q32: -0.96822
+  constraint.torque_q41: -0.928081
+  constraint.torque_q42: -0.991509
+  constraint.normal_force: -0.587365
+  constraint.friction+: 1.07527e-06
+  constraint.friction-: -0.326385
+  constraint.torso: -0.133281
+  constraint.clearance: -5.13103e-07
+  constraint.corner_current_back: -3.9383
+  constraint.corner_target_near: -1.42109e-06
+  constraint.clearance_mid: -3.26169
+  constraint.swing_descent: -8.53492
+  constraint.impact_friction+: -0.771178
+  constraint.impact_friction-: -0.18489
+  constraint.liftoff: -0.201693
+  constraint.speed_min: -0.411413

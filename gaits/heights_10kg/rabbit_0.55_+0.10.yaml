@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40237160214270656
-  theta_minus: 0.34844387506795149
+  theta_plus: -0.40380700517282547
+  theta_minus: 0.3467454650857294
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1928581594118581, -1.8405735223567481, -0.86956108243510344, 0.75749340520935216, 0.27832491896892875, -0.0019356873755396187]
-    q32: [-0.0019356873755396187, -0.54899234229330363, 0.78698243054472816, -1.3401552848944285, -1.5, -1.1928581594118581]
-    q41: [0.97032094203824093, 1.3237116632626393, 0, 0, 6.9244943438039053e-20, 0.090106952386919958]
-    q42: [0.090106952386919958, 0.25400628871784814, 1.8, 0.81026905774761171, 1.8, 0.97032094203824093]
+    q31: [-1.1928823847519898, -1.867162750851854, -0.7812990739014255, 0.6357379594770346, 0.29215166934365577, -0.005605512535132029]
+    q32: [-0.005605512535132029, -0.58374720224014776, 0.86605264558736805, -1.4119089350957081, -1.5, -1.1928823847519898]
+    q41: [0.96548403071552225, 1.3152817659551392, 8.4703294725430034e-20, 0, 1.1753598582690122e-16, 0.0920352267989165]
+    q42: [0.0920352267989165, 0.26015679328222596, 1.8, 0.11209528066808255, 1.8, 0.96548403071552225]
 properties:
-  dtheta_plus: 0.64838245298444197
+  dtheta_plus: 0.63316919838021601
   step_length: 0.54999999999999993
   step_height: 0.10000000000000001
-  step_duration: 1.4078787810085462
-  speed: 0.39065863298685605
-  max_abs_torque: 107.09436801215308
-  min_normal_force_mg: 0.91427147862346581
-  max_friction_ratio: 0.40748932434231999
-  swing_clearance_mid: 0.1436138302322823
-  cost_of_transport: 0.55186393095955566
-  torque_cost: 5837.4423537692273
-  zero_dynamics_eigenvalue: 0.44703999002551142
-  impact_friction_ratio: 0.03846136582052017
-  liftoff_velocity: 0.11365341742199067
+  step_duration: 1.3796395740575604
+  speed: 0.3986548446000529
+  max_abs_torque: 102.30692734825755
+  min_normal_force_mg: 0.92690095229115965
+  max_friction_ratio: 0.39791708219774824
+  swing_clearance_mid: 0.088457247833878871
+  cost_of_transport: 0.56407889073350426
+  torque_cost: 5905.8937594608451
+  zero_dynamics_eigenvalue: 0.44856843683606967
+  impact_friction_ratio: 0.044937285424150313
+  liftoff_velocity: 0.11465385070490033
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height 0.1 m, degree 5, started from rabbit_0.55_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.55 m, height 0.1 m, degree 5, started from rabbit_0.55_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:56Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:16Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 5837.44
-  max_constraint_violation: 3.41668e-06
+  objective_torque_cost: 5905.89
+  max_constraint_violation: 3.52759e-06
   feasible: true
-  evaluations: 5102
-  seconds: 1.58565
+  evaluations: 7509
+  seconds: 1.82437
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.41668e-06
-  constraint.eigenvalue: -0.45296
-  constraint.phase_velocity: -1.68599
-  constraint.torque_q31: -0.817331
-  constraint.torque_q32: -0.811277
-  constraint.torque_q41: -0.490255
-  constraint.torque_q42: -0.973292
-  constraint.normal_force: -0.714271
-  constraint.friction+: -0.152033
-  constraint.friction-: -0.160861
-  constraint.torso: 1.35254e-08
-  constraint.clearance: -2.11301e-09
-  constraint.corner_current_back: -2.44285
-  constraint.corner_target_near: -2.95937
-  constraint.clearance_mid: -1.87228
-  constraint.swing_descent: -16.4384
-  constraint.impact_friction+: -0.461198
-  constraint.impact_friction-: -0.538064
-  constraint.liftoff: -0.126368
+  constraint.periodicity: -3.52759e-06
+  constraint.eigenvalue: -0.451432
+  constraint.phase_velocity: -1.70242
+  constraint.torque_q31: -0.803983
+  constraint.torque_q32: -0.828287
+  constraint.torque_q41: -0.53481
+  constraint.torque_q42: -0.975586
+  constraint.normal_force: -0.7269
+  constraint.friction+: -0.13936
+  constraint.friction-: -0.174362
+  constraint.torso: 1.07617e-08
+  constraint.clearance: -1.10502e-09
+  constraint.corner_current_back: -1.37525
+  constraint.corner_target_near: -2.571
+  constraint.clearance_mid: -0.769145
+  constraint.swing_descent: -16.725
+  constraint.impact_friction+: -0.454604
+  constraint.impact_friction-: -0.544388
+  constraint.liftoff: -0.129918
+  constraint.speed_min: -0.328932

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.25765448694340759
-  theta_minus: 0.44866987388536722
+  theta_plus: -0.25765405318623646
+  theta_minus: 0.44867015618071637
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.35247439624524241, -0.13804004072319001, 0.0043967575641680754, 0.096685680992033798, 0.22566396951195192, 0.41890483329159395]
-    q32: [0.41890483329159395, 0.43393736534714805, -0.022789761783863945, -0.83059603210728283, -0.76279227501278879, -0.35247439624524241]
-    q41: [0.17478198861795385, 0.018790165157176991, 0, 0, 0, 0.044672251201830729]
-    q42: [0.044672251201830729, 0.22453617154312772, 1.6569063348649229, 1.7999999999999998, 1.2197527408623419, 0.17478198861795385]
+    q31: [-0.35247194539533261, -0.13802175824275428, 0.0044193150221677286, 0.096697313388962786, 0.22566375528681556, 0.41892131416389311]
+    q32: [0.41892131416389311, 0.43397822588551793, -0.022711891661170491, -0.83057842473236676, -0.76279748206094988, -0.35247194539533261]
+    q41: [0.17478034698100517, 0.018763502959268957, 1.5583685693805016e-17, 5.4280359419338125e-17, 3.2069514415995065e-17, 0.044642246596459476]
+    q42: [0.044642246596459476, 0.22446420406718287, 1.6568922716110548, 1.7999999999999998, 1.2197643663683719, 0.17478034698100517]
 properties:
-  dtheta_plus: 1.1620143412499049
+  dtheta_plus: 1.1620259725947124
   step_length: 0.54999999999999993
   step_height: -0.050000000000000003
-  step_duration: 0.80506199706665738
-  speed: 0.68317719877971228
-  max_abs_torque: 20.197191614644485
-  min_normal_force_mg: 0.65578311869091832
-  max_friction_ratio: 0.5000111025855688
-  swing_clearance_mid: 0.20866755255499062
-  cost_of_transport: 0.14144958967031973
-  torque_cost: 113.52052155944004
-  zero_dynamics_eigenvalue: 0.49645536778184141
-  impact_friction_ratio: 0.3885374616248129
-  liftoff_velocity: 0.60451716085892482
+  step_duration: 0.80506123088277148
+  speed: 0.68317784896548805
+  max_abs_torque: 20.198265615467033
+  min_normal_force_mg: 0.65578546816928196
+  max_friction_ratio: 0.5000111172209557
+  swing_clearance_mid: 0.20866831731892815
+  cost_of_transport: 0.14145197855613673
+  torque_cost: 113.52052212122575
+  zero_dynamics_eigenvalue: 0.49645899162511509
+  impact_friction_ratio: 0.38853845146436933
+  liftoff_velocity: 0.60451911225157251
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height -0.05 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.55 m, height -0.05 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:57Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:18Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 113.521
-  max_constraint_violation: 7.25112e-06
+  max_constraint_violation: 7.26347e-06
   feasible: true
-  evaluations: 682
-  seconds: 0.194731
+  evaluations: 698
+  seconds: 0.162352
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 7.08513e-07
-  constraint.eigenvalue: -0.403545
+  constraint.periodicity: 6.43423e-07
+  constraint.eigenvalue: -0.403541
   constraint.phase_velocity: -7.94049
   constraint.torque_q31: -0.993919
   constraint.torque_q32: -0.996188
   constraint.torque_q41: -0.999072
-  constraint.torque_q42: -0.98187
-  constraint.normal_force: -0.455783
-  constraint.friction+: 7.25112e-06
-  constraint.friction-: -0.314066
-  constraint.torso: -0.908117
-  constraint.clearance: 1.16385e-06
-  constraint.corner_previous_front: -0.774315
-  constraint.corner_current_front: -2.99071
-  constraint.clearance_mid: -3.17335
-  constraint.swing_descent: -2.3113
-  constraint.impact_friction+: -0.828219
-  constraint.impact_friction-: -0.103896
+  constraint.torque_q42: -0.981868
+  constraint.normal_force: -0.455786
+  constraint.friction+: 7.26347e-06
+  constraint.friction-: -0.314059
+  constraint.torso: -0.908127
+  constraint.clearance: 1.15353e-06
+  constraint.corner_previous_front: -0.774467
+  constraint.corner_current_front: -2.99067
+  constraint.clearance_mid: -3.17337
+  constraint.swing_descent: -2.31127
+  constraint.impact_friction+: -0.82822
+  constraint.impact_friction-: -0.103895
   constraint.liftoff: -0.310625
+  constraint.speed_min: -1.27726

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.19287241679636813
-  theta_minus: 0.52638790951288184
+  theta_plus: -0.1928695150124298
+  theta_minus: 0.52639014170238552
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.20893361220049589, 0.025419949021532828, 0.1233041083557293, 0.14461373380553544, 0.33618696723271224, 0.42358341166803365]
-    q32: [0.42358341166803365, 0.30531068000786649, -0.16767050305923095, -0.83930693386628152, -0.57679442138627313, -0.20893361220049589]
-    q41: [0.13921025243640253, -0.040960185202950944, 2.4353658365395148e-16, 0, 0.084770536498993451, 0.31269685731784341]
-    q42: [0.31269685731784341, 0.75977174893398147, 1.8, 1.8, 1.1620123126640127, 0.13921025243640253]
+    q31: [-0.20892333732215065, 0.02542891213534873, 0.12332357952072993, 0.14462805941835644, 0.33621328248650151, 0.42360566029440749]
+    q32: [0.42360566029440749, 0.3053307110439975, -0.1676208432340423, -0.83927623894831216, -0.57678097070811751, -0.20892333732215065]
+    q41: [0.13921144216781228, -0.040959265813622275, 3.2429318130120931e-18, 0, 0.084745458394337239, 0.31267276036432667]
+    q42: [0.31267276036432667, 0.75975018624284396, 1.8, 1.8, 1.1620343745716841, 0.13921144216781228]
 properties:
-  dtheta_plus: 1.1944542902771531
-  step_length: 0.55000000000000016
+  dtheta_plus: 1.1944794016468556
+  step_length: 0.54999999999999993
   step_height: -0.10000000000000001
-  step_duration: 0.63352440068565608
-  speed: 0.86815914178639619
-  max_abs_torque: 22.938216763552138
-  min_normal_force_mg: 0.200000022838452
-  max_friction_ratio: 0.50004657201874503
-  swing_clearance_mid: 0.22987119266940981
-  cost_of_transport: 0.15082369266352114
-  torque_cost: 85.483186759056579
-  zero_dynamics_eigenvalue: 0.38386530184241174
-  impact_friction_ratio: 0.30282297464950292
-  liftoff_velocity: 0.76912987595303728
+  step_duration: 0.63350498054480642
+  speed: 0.86818575526747521
+  max_abs_torque: 22.939415983739657
+  min_normal_force_mg: 0.20000002096410013
+  max_friction_ratio: 0.50004657361971117
+  swing_clearance_mid: 0.22987488674317988
+  cost_of_transport: 0.15082507890702457
+  torque_cost: 85.48317464604267
+  zero_dynamics_eigenvalue: 0.38387599121735155
+  impact_friction_ratio: 0.30282672298881058
+  liftoff_velocity: 0.7691330750756955
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:57Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:18Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 85.4832
-  max_constraint_violation: 9.33125e-06
+  max_constraint_violation: 9.3316e-06
   feasible: true
-  evaluations: 545
-  seconds: 0.174263
+  evaluations: 647
+  seconds: 0.161157
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 6.22941e-07
-  constraint.eigenvalue: -0.516135
-  constraint.phase_velocity: -16.0502
-  constraint.torque_q31: -0.997026
-  constraint.torque_q32: -0.996634
+  constraint.periodicity: 6.24018e-07
+  constraint.eigenvalue: -0.516124
+  constraint.phase_velocity: -16.0518
+  constraint.torque_q31: -0.997027
+  constraint.torque_q32: -0.996635
   constraint.torque_q41: -0.999278
-  constraint.torque_q42: -0.976615
-  constraint.normal_force: -2.87883e-07
-  constraint.friction+: 9.33125e-06
+  constraint.torque_q42: -0.976613
+  constraint.normal_force: -2.86481e-07
+  constraint.friction+: 9.3316e-06
   constraint.friction-: -0.20001
-  constraint.torso: -0.91076
-  constraint.clearance: 8.17502e-07
-  constraint.corner_previous_front: -0.273403
+  constraint.torso: -0.910747
+  constraint.clearance: 8.17767e-07
+  constraint.corner_previous_front: -0.273432
   constraint.corner_current_front: -3.43496
-  constraint.clearance_mid: -3.59742
-  constraint.swing_descent: -3.62695
-  constraint.impact_friction+: -0.768365
-  constraint.impact_friction-: -0.188714
-  constraint.liftoff: -0.336974
+  constraint.clearance_mid: -3.5975
+  constraint.swing_descent: -3.62689
+  constraint.impact_friction+: -0.768368
+  constraint.impact_friction-: -0.18871
+  constraint.liftoff: -0.336975
+  constraint.speed_min: -1.89395

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12525447655124047
-  theta_minus: 0.6502223312553953
+  theta_plus: -0.12525447686725935
+  theta_minus: 0.65022233101195392
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.077065414518051628, 0.15580466451405306, 0.057665683641231265, 0.35568873120052724, 0.3277429709559237, 0.3868558126516235]
-    q32: [0.3868558126516235, 0.30945158530933936, -0.4878009768343205, -0.43890136296834753, -0.40050131934510308, -0.077065414518051628]
-    q41: [0.13097927829961764, -0.081656657778798103, 0, 0.18424691278863248, 0.53300254816202242, 0.75409043957353894]
-    q42: [0.75409043957353894, 1.0587153198411212, 1.8, 1.8, 1.2461269161972881, 0.13097927829961764]
+    q31: [-0.077065415416727887, 0.15580466367880452, 0.057665684917191602, 0.35568872951280073, 0.32774296966196681, 0.38685581120382312]
+    q32: [0.38685581120382312, 0.30945158251545329, -0.48780097342792561, -0.43890136384672168, -0.40050132039966502, -0.077065415416727887]
+    q41: [0.1309792782489832, -0.081656660122221808, 9.6695544179264565e-18, 0.18424691412579999, 0.53300254925118973, 0.75409044076630782]
+    q42: [0.75409044076630782, 1.0587153214933676, 1.8, 1.8, 1.2461269173021718, 0.1309792782489832]
 properties:
-  dtheta_plus: 1.0801699622352183
-  step_length: 0.54999999999999993
+  dtheta_plus: 1.0801699593325427
+  step_length: 0.55000000000000016
   step_height: -0.20000000000000001
-  step_duration: 0.60407269888622095
-  speed: 0.91048643816229513
-  max_abs_torque: 38.573629296640576
-  min_normal_force_mg: 0.198822274288038
-  max_friction_ratio: 0.33694493046906149
-  swing_clearance_mid: 0.24196966503027095
-  cost_of_transport: 0.25128883622297771
-  torque_cost: 201.94008401448721
-  zero_dynamics_eigenvalue: 0.26921652061553086
-  impact_friction_ratio: 0.21682376653612076
-  liftoff_velocity: 0.71929325732136651
+  step_duration: 0.60407269976093059
+  speed: 0.91048643684389252
+  max_abs_torque: 38.573629384076987
+  min_normal_force_mg: 0.19882227425252991
+  max_friction_ratio: 0.33694493016507227
+  swing_clearance_mid: 0.24196966531247041
+  cost_of_transport: 0.25128883645875394
+  torque_cost: 201.94008401497433
+  zero_dynamics_eigenvalue: 0.26921652038008814
+  impact_friction_ratio: 0.21682376691749722
+  liftoff_velocity: 0.71929325655618903
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.55 m, height -0.2 m, degree 5, started from rabbit_0.55_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.55 m, height -0.2 m, degree 5, started from rabbit_0.55_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:57Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:18Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 201.94
   max_constraint_violation: 6.46679e-06
   feasible: true
   evaluations: 648
-  seconds: 0.125433
+  seconds: 0.155799
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -70,7 +71,7 @@ provenance:
   constraint.friction+: -0.0699449
   constraint.friction-: -0.111622
   constraint.torso: -0.810535
-  constraint.clearance: -4.31449e-08
+  constraint.clearance: -4.31451e-08
   constraint.corner_previous_front: -0.0142655
   constraint.corner_current_front: -3.84802
   constraint.clearance_mid: -3.83939
@@ -78,3 +79,4 @@ provenance:
   constraint.impact_friction+: -0.700546
   constraint.impact_friction-: -0.276746
   constraint.liftoff: -0.259163
+  constraint.speed_min: -2.03497

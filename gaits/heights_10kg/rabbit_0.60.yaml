@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37052356885034354
-  theta_minus: 0.40364401739043371
+  theta_plus: -0.3775505809316454
+  theta_minus: 0.39405302914535018
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.90337776332015651, -1.0724158128072574, -0.42807857298764485, 0.30817883664504275, -0.14256191105064558, 0.027787770034149561]
-    q32: [0.027787770034149561, -0.17882101100914161, 0.1779609599285924, -0.036041512636756125, -1.33770506173347, -0.90337776332015651]
-    q41: [0.3282370867783605, 0.48734590410401313, 0, 0, 0.00023262660703947562, 0.014241192551302871]
-    q42: [0.014241192551302871, 0.19707708474583827, 0.44181098523700696, 1.3109375137100017, 1.5479106994606131, 0.3282370867783605]
+    q31: [-0.87022188901792719, -1.0808366980721364, -0.26218002944724889, 0.19581391621751654, -0.18895201331044126, 0.00077341803583580448]
+    q32: [0.00077341803583580448, -0.13815493456640746, 0.10362823762288705, -0.22088707739767827, -1.1632008640528479, -0.87022188901792719]
+    q41: [0.23395203193529801, 0.52834970732941411, 2.0328790734103208e-20, 4.3706900078321897e-19, 0.052420451482458975, 0.035168637981763153]
+    q42: [0.035168637981763153, 0.14011182880088038, 1.6213128184456582, 1.0997774827757316, 0.98608031659252027, 0.23395203193529801]
 properties:
-  dtheta_plus: 0.88237346375272852
+  dtheta_plus: 0.91144444388370116
   step_length: 0.60000000000000009
-  step_duration: 1.1815654941035252
-  speed: 0.50780088196061512
-  max_abs_torque: 79.398099164654468
-  min_normal_force_mg: 0.41353020896979503
-  max_friction_ratio: 0.49999998251588273
-  swing_clearance_mid: 0.1318379481270347
-  cost_of_transport: 0.20785722646216204
-  torque_cost: 968.75309927757144
-  zero_dynamics_eigenvalue: 0.47158651800304791
-  impact_friction_ratio: 0.47869393272756988
-  liftoff_velocity: 0.4308843352749635
+  step_duration: 1.2070700520616717
+  speed: 0.49707139943966139
+  max_abs_torque: 62.675370327442522
+  min_normal_force_mg: 0.52190183417432745
+  max_friction_ratio: 0.50000009836938353
+  swing_clearance_mid: 0.1744865313666
+  cost_of_transport: 0.15649892249321162
+  torque_cost: 983.39294772270534
+  zero_dynamics_eigenvalue: 0.5056465036327632
+  impact_friction_ratio: 0.47188928273432923
+  liftoff_velocity: 0.43364585759284457
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:32Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:00Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 968.75
-  max_constraint_violation: 2.47772e-06
+  objective_torque_cost: 983.387
+  max_constraint_violation: 4.60698e-06
   feasible: true
-  evaluations: 1785
-  seconds: 0.459846
+  evaluations: 2244
+  seconds: 0.364008
   nlopt_status: 3
   settings.step_length: 0.6
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -55,20 +56,21 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.47772e-06
-  constraint.eigenvalue: -0.428413
-  constraint.phase_velocity: -3.10926
-  constraint.torque_q31: -0.916896
-  constraint.torque_q32: -0.719818
-  constraint.torque_q41: -0.996921
-  constraint.torque_q42: -0.984698
-  constraint.normal_force: -0.213529
-  constraint.friction+: 9.82528e-08
-  constraint.friction-: -0.351315
-  constraint.torso: -0.251615
-  constraint.clearance: -0.124285
-  constraint.clearance_mid: -1.63676
-  constraint.swing_descent: -3.28796
-  constraint.impact_friction+: -0.882764
-  constraint.impact_friction-: -0.0192177
-  constraint.liftoff: -0.253066
+  constraint.periodicity: -4.60698e-06
+  constraint.eigenvalue: -0.394353
+  constraint.phase_velocity: -2.28138
+  constraint.torque_q31: -0.901899
+  constraint.torque_q32: -0.825411
+  constraint.torque_q41: -0.995435
+  constraint.torque_q42: -0.992272
+  constraint.normal_force: -0.321899
+  constraint.friction+: 3.42203e-07
+  constraint.friction-: -0.328711
+  constraint.torso: -0.283902
+  constraint.clearance: -0.000145184
+  constraint.clearance_mid: -2.48973
+  constraint.swing_descent: -2.09355
+  constraint.impact_friction+: -0.878943
+  constraint.impact_friction-: -0.0254223
+  constraint.liftoff: -0.254692
+  constraint.speed_min: -0.656953

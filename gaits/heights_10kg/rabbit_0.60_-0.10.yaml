@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.22622189485128866
-  theta_minus: 0.55610087261074348
+  theta_plus: -0.22622184222941999
+  theta_minus: 0.55610091378643267
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.26590864440252004, -0.038301782379467714, 0.092680130127789251, 0.15684790328898288, 0.36603945733358861, 0.51413659392613464]
-    q32: [0.51413659392613464, 0.41582410675053982, -0.10007090998041858, -0.79721232549143606, -0.67459600683745846, -0.26590864440252004]
-    q41: [0.14895230303963874, -0.019315767691172936, 1.1990995448025901e-17, 0, 3.8766484361248461e-15, 0.15350736130639364]
-    q42: [0.15350736130639364, 0.55045688285780092, 1.7999999999999552, 1.8, 1.2633425089018457, 0.14895230303963874]
+    q31: [-0.26590807534953897, -0.038301261515901935, 0.092680728441884519, 0.15684827843119656, 0.36604008755474449, 0.51413765675126166]
+    q32: [0.51413765675126166, 0.41582644196159546, -0.10007000714191676, -0.79721182855400874, -0.67459540015509534, -0.26590807534953897]
+    q41: [0.14895244924560905, -0.019314800956416828, 0, 0, 2.8174016674453561e-16, 0.15350649707571307]
+    q42: [0.15350649707571307, 0.55045426031995914, 1.8, 1.8, 1.2633430616609438, 0.14895244924560905]
 properties:
-  dtheta_plus: 1.237453710741786
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.2374549864500477
+  step_length: 0.60000000000000009
   step_height: -0.10000000000000001
-  step_duration: 0.68813973410604612
-  speed: 0.87191593547414115
-  max_abs_torque: 23.354318395801446
-  min_normal_force_mg: 0.32234512451700009
-  max_friction_ratio: 0.50002701712895947
-  swing_clearance_mid: 0.23482379324667857
-  cost_of_transport: 0.15695907341103718
-  torque_cost: 101.78825641052963
-  zero_dynamics_eigenvalue: 0.39179271948174266
-  impact_friction_ratio: 0.34287483022174825
-  liftoff_velocity: 0.71862444393417535
+  step_duration: 0.68813940764852366
+  speed: 0.87191634911636695
+  max_abs_torque: 23.354378942326214
+  min_normal_force_mg: 0.32234885220223042
+  max_friction_ratio: 0.50002701683798423
+  swing_clearance_mid: 0.2348237599370156
+  cost_of_transport: 0.15695915926146409
+  torque_cost: 101.78825622607229
+  zero_dynamics_eigenvalue: 0.39179307978611766
+  impact_friction_ratio: 0.34287493615459497
+  liftoff_velocity: 0.71862430003741384
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:59Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:22Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 101.788
-  max_constraint_violation: 8.74246e-06
+  max_constraint_violation: 8.74247e-06
   feasible: true
   evaluations: 613
-  seconds: 0.0997412
+  seconds: 0.145304
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 7.10298e-07
+  constraint.periodicity: 7.10451e-07
   constraint.eigenvalue: -0.508207
   constraint.phase_velocity: -15.5751
   constraint.torque_q31: -0.994998
   constraint.torque_q32: -0.994437
   constraint.torque_q41: -0.999161
   constraint.torque_q42: -0.975759
-  constraint.normal_force: -0.122345
-  constraint.friction+: 8.74246e-06
-  constraint.friction-: -0.322354
-  constraint.torso: -0.942018
-  constraint.clearance: 9.7242e-07
-  constraint.corner_previous_front: -0.332453
+  constraint.normal_force: -0.122349
+  constraint.friction+: 8.74247e-06
+  constraint.friction-: -0.322358
+  constraint.torso: -0.942017
+  constraint.clearance: 9.72439e-07
+  constraint.corner_previous_front: -0.332454
   constraint.corner_current_front: -3.45647
   constraint.clearance_mid: -3.69648
   constraint.swing_descent: -3.05146
   constraint.impact_friction+: -0.79731
   constraint.impact_friction-: -0.148631
   constraint.liftoff: -0.305743
+  constraint.speed_min: -1.90639

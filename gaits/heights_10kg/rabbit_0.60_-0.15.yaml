@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.17469731037822259
-  theta_minus: 0.62738887370373475
+  theta_plus: -0.17469731070467637
+  theta_minus: 0.62738887347348615
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17537444112000433, 0.05860309799873753, 0.13772780531230361, 0.2451142659057782, 0.38575998206010159, 0.50365883322198624]
-    q32: [0.50365883322198624, 0.39755056853569981, -0.15816881030614577, -0.74287760723231666, -0.54826493731993076, -0.17537444112000433]
-    q41: [0.13208486612047821, -0.036963876839544607, 1.1568111602131231e-16, 1.5500345592729073e-17, 0.18837167269014271, 0.37819068560041175]
-    q42: [0.37819068560041175, 0.78576370135509199, 1.8, 1.7999999999999998, 1.2391867147994056, 0.13208486612047821]
+    q31: [-0.17537444286466236, 0.058603096875043031, 0.13772780442352153, 0.24511426319720964, 0.38575997832620051, 0.50365883033288894]
+    q32: [0.50365883033288894, 0.39755056634047148, -0.15816881155023507, -0.74287761212496106, -0.54826494001785842, -0.17537444286466236]
+    q41: [0.1320848661337311, -0.036963877588296667, 0, 3.8397485806695129e-16, 0.18837167561106691, 0.3781906880949536]
+    q42: [0.3781906880949536, 0.78576370280880725, 1.8, 1.8, 1.2391867132861187, 0.1320848661337311]
 properties:
-  dtheta_plus: 1.2443290460482654
-  step_length: 0.59999999999999987
+  dtheta_plus: 1.2443290439767736
+  step_length: 0.59999999999999998
   step_height: -0.14999999999999999
-  step_duration: 0.61451859766339434
-  speed: 0.97637403047100768
-  max_abs_torque: 33.304599908315268
-  min_normal_force_mg: 0.19820582143274126
-  max_friction_ratio: 0.48203769980190631
-  swing_clearance_mid: 0.23970259922463119
-  cost_of_transport: 0.17665082635728951
-  torque_cost: 106.90843907282724
-  zero_dynamics_eigenvalue: 0.32295158000417251
-  impact_friction_ratio: 0.27939924072522815
-  liftoff_velocity: 0.78787877239489157
+  step_duration: 0.6145185990960168
+  speed: 0.97637402819479457
+  max_abs_torque: 33.304599872992618
+  min_normal_force_mg: 0.19820582077008841
+  max_friction_ratio: 0.48203770156823789
+  swing_clearance_mid: 0.23970259896907681
+  cost_of_transport: 0.17665082634080478
+  torque_cost: 106.90843907412804
+  zero_dynamics_eigenvalue: 0.32295157901807608
+  impact_friction_ratio: 0.27939924045629833
+  liftoff_velocity: 0.78787877189336941
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:59Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:22Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 106.908
   max_constraint_violation: 6.95767e-06
   feasible: true
   evaluations: 511
-  seconds: 0.0855121
+  seconds: 0.12128
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -78,3 +79,4 @@ provenance:
   constraint.impact_friction+: -0.75065
   constraint.impact_friction-: -0.212464
   constraint.liftoff: -0.297465
+  constraint.speed_min: -2.2546

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40467160535431956
-  theta_minus: 0.43887840644520076
+  theta_plus: -0.41392898846234194
+  theta_minus: 0.43051250909959571
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0480753307743003, -1.3547250642106627, -0.53271510114175613, 0.23538110131562504, -0.26116165301701166, -0.047566300930949268]
-    q32: [-0.047566300930949268, -0.25713396789726212, 0.005604987338451343, -0.18466642606246589, -1.4959151636029187, -1.0480753307743003]
-    q41: [0.3515360580181553, 0.69267235465795629, 1.6940658945086007e-21, 0, 0.076388691053201813, 0.037618021930493892]
-    q42: [0.037618021930493892, 0.13745288637703146, 0.37050657445545526, 1.2799138267633967, 1.5558638382318144, 0.3515360580181553]
+    q31: [-0.99977792691212697, -1.0305834186975646, -0.43097592940592477, 0.0059782031587893069, -0.55296677519884119, -0.097728435928536028]
+    q32: [-0.097728435928536028, 0.21148047572178036, 0.095396180637650652, -0.65443413092469049, -1.5, -0.99977792691212697]
+    q41: [0.31475922160515335, 0.55298683695172557, 0, 0, 0.54653536662751268, 0.19954323476184688]
+    q42: [0.19954323476184688, -0.31673003911013542, 1.4974326637912869, 1.2593292463329304, 1.3513293189740954, 0.31475922160515335]
 properties:
-  dtheta_plus: 0.90436021501689934
-  step_length: 0.6499999999999998
-  step_duration: 1.1546236480744545
-  speed: 0.56295399897966181
-  max_abs_torque: 86.17251724380337
-  min_normal_force_mg: 0.36224001994818211
-  max_friction_ratio: 0.50000000222686458
-  swing_clearance_mid: 0.10813870402972475
-  cost_of_transport: 0.23839079135290703
-  torque_cost: 1391.8244231498345
-  zero_dynamics_eigenvalue: 0.41457642287902463
-  impact_friction_ratio: 0.48568403352144224
-  liftoff_velocity: 0.43096387340663356
+  dtheta_plus: 1.2284699722637347
+  step_length: 0.64999999999999991
+  step_duration: 1.0749181195196555
+  speed: 0.60469722130134229
+  max_abs_torque: 71.269481265528611
+  min_normal_force_mg: 0.58049223267191141
+  max_friction_ratio: 0.49997235910928273
+  swing_clearance_mid: 0.16763719806234645
+  cost_of_transport: 0.2528602911996668
+  torque_cost: 1231.6761560778907
+  zero_dynamics_eigenvalue: 0.51137445850820618
+  impact_friction_ratio: 0.49999796029782712
+  liftoff_velocity: 0.47309805561640766
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:33Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:01Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1391.82
-  max_constraint_violation: 1.3816e-06
+  objective_torque_cost: 1231.67
+  max_constraint_violation: 5.35209e-06
   feasible: true
-  evaluations: 2244
-  seconds: 0.599277
+  evaluations: 4318
+  seconds: 0.789908
   nlopt_status: 3
   settings.step_length: 0.65
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -55,20 +56,21 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.3816e-06
-  constraint.eigenvalue: -0.485424
-  constraint.phase_velocity: -4.58544
-  constraint.torque_q31: -0.855352
-  constraint.torque_q32: -0.669968
-  constraint.torque_q41: -0.994265
-  constraint.torque_q42: -0.988067
-  constraint.normal_force: -0.162239
-  constraint.friction+: -3.24513e-09
-  constraint.friction-: -0.362239
-  constraint.torso: -0.0476866
-  constraint.clearance: -0.140205
-  constraint.clearance_mid: -1.16277
-  constraint.swing_descent: -3.6674
-  constraint.impact_friction+: -0.886641
-  constraint.impact_friction-: -0.0128775
-  constraint.liftoff: -0.229834
+  constraint.periodicity: -5.35209e-06
+  constraint.eigenvalue: -0.388626
+  constraint.phase_velocity: -4.43126
+  constraint.torque_q31: -0.77425
+  constraint.torque_q32: -0.80726
+  constraint.torque_q41: -0.980041
+  constraint.torque_q42: -0.968613
+  constraint.normal_force: -0.380489
+  constraint.friction+: -1.60356e-05
+  constraint.friction-: -0.256229
+  constraint.torso: -0.255949
+  constraint.clearance: -0.0879999
+  constraint.clearance_mid: -2.35274
+  constraint.swing_descent: -2.63763
+  constraint.impact_friction+: -0.894426
+  constraint.impact_friction-: -1.82437e-06
+  constraint.liftoff: -0.217794
+  constraint.speed_min: -1.01571

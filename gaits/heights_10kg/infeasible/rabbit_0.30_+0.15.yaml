@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37602852137684328
-  theta_minus: 0.075145909542290584
+  theta_plus: -0.35673775642121519
+  theta_minus: 0.089641296109840479
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.168785536400117, -2.2558252660628595, -1.0219764955910819, -0.83775548691579527, 0.25991477740967084, -0.40890531081882975]
-    q32: [-0.40890531081882975, -1.6900853884876459, 1.4999999999868325, -0.19181164114869248, -1.4999999999871143, -1.168785536400117]
-    q41: [1.2, 1.7323441036503251, 1.7229349306537642e-11, 1.8, 3.7307412481239923e-16, 0.58258841067569311]
-    q42: [0.58258841067569311, 1.5904643716539584, 1.7999999999905854, 0.044939835354874627, 1.8, 1.2]
+    q31: [-0.94450215482437183, -1.5326487357124976, 0.078722196335679576, 0.17448769201870742, 0.33272347125350449, -0.16270754052971981]
+    q32: [-0.16270754052971981, -0.91507908953211414, 1.1459292226671416, -1.4417653315135477, -1.4999999999990319, -0.94450215482437183]
+    q41: [1.1966328148212371, 1.5560515823521102, 0, 0, 0, 0.52580169129404442]
+    q42: [0.52580169129404442, 1.2560143561799055, 1.8, 1.8, 1.7999999999997489, 1.1966328148212371]
 properties:
-  dtheta_plus: 0.29317986689060921
-  step_length: 0.29999999999999993
+  dtheta_plus: 0
+  step_length: 0.3000000000000001
   step_height: 0.14999999999999999
-  step_duration: 103018.80736463417
-  speed: 2.9120896239669379e-06
-  max_abs_torque: 993387153.07929409
-  min_normal_force_mg: -2050998.5770392327
-  max_friction_ratio: 72.637973593086883
-  swing_clearance_mid: 0.24320599384383212
-  cost_of_transport: 127509.00207740827
-  torque_cost: 39297420335373.508
-  zero_dynamics_eigenvalue: 45183.848587110391
-  impact_friction_ratio: 0.32315057825670573
-  liftoff_velocity: 0.10787628923250353
+  step_duration: 446379.05253105564
+  speed: 6.7207454807509899e-07
+  max_abs_torque: 81.019768199543975
+  min_normal_force_mg: 0.45423250645973995
+  max_friction_ratio: 0.37943550325859388
+  swing_clearance_mid: 0.25236971550733517
+  cost_of_transport: 1.1763299395749329
+  torque_cost: 3129069765.9179802
+  zero_dynamics_eigenvalue: 0.44733605649671249
+  impact_friction_ratio: 0.38103276136128089
+  liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:36Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:02Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.19936e+16
-  max_constraint_violation: 1.85979e+11
+  objective_torque_cost: 2.1322e+09
+  max_constraint_violation: 35.3302
   feasible: false
-  evaluations: 1152
-  seconds: 0.300906
-  nlopt_status: 3
+  evaluations: 1159
+  seconds: 0.21331
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.3
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -7961.85
-  constraint.eigenvalue: 45182.9
-  constraint.phase_velocity: 3.61642e+07
-  constraint.torque_q31: 1.85979e+11
-  constraint.torque_q32: 1.05947e+11
-  constraint.torque_q41: 3.11244e+10
-  constraint.torque_q42: 7.72551e+09
-  constraint.normal_force: 185611
-  constraint.friction+: 195557
-  constraint.friction-: 161150
-  constraint.torso: 0.138444
-  constraint.clearance: 0.693774
-  constraint.corner_current_back: -1.18435
-  constraint.corner_target_near: -0.416221
-  constraint.clearance_mid: -3.86412
-  constraint.swing_descent: -34.3478
-  constraint.impact_friction+: -0.168281
-  constraint.impact_friction-: -0.783269
-  constraint.liftoff: -0.200344
+  constraint.periodicity: -1.13413
+  constraint.eigenvalue: -0.452664
+  constraint.phase_velocity: 35.3302
+  constraint.torque_q31: -0.899062
+  constraint.torque_q32: -0.943813
+  constraint.torque_q41: -0.394019
+  constraint.torque_q42: -0.990772
+  constraint.normal_force: -0.266714
+  constraint.friction+: -0.306189
+  constraint.friction-: -0.0727136
+  constraint.torso: -0.628937
+  constraint.clearance: 0.12579
+  constraint.corner_current_back: -4.94148
+  constraint.corner_target_near: -3.10723
+  constraint.clearance_mid: -4.04739
+  constraint.swing_descent: -34.9417
+  constraint.impact_friction+: -0.11117
+  constraint.impact_friction-: -0.823292
+  constraint.liftoff: -0.211651
+  constraint.speed_min: 0.999997

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.39252650650756216
-  theta_minus: 0.25414363524829564
+  theta_plus: -0.40851457821676074
+  theta_minus: 0.22721288608854878
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1542007249202269, -2.2856395824286735, -0.34548108735406469, -0.66785383429827583, 0.74481736506182172, -0.099685209408890474]
-    q32: [-0.099685209408890474, -1.30707383695826, 1.4999999997450446, -1.5, -1.5, -1.1542007249202269]
-    q41: [1.1999999998875068, 1.5221957631526855, 4.8367269391003109e-12, 1.6598525151789818, 9.1282745251497488e-12, 0.38430925237654956]
-    q42: [0.38430925237654956, 0.8811395122064436, 1.7999999999949134, 6.4873768509943197e-10, 1.7999999999990473, 1.1999999998875068]
+    q31: [-1.1544480197330629, -1.9716018224847915, -0.80746215119127229, 0.12260482382674265, 0.5579974704917362, -0.069132635164497747]
+    q32: [-0.069132635164497747, -0.92468728837358583, 1.3285201338335653, -1.3943779017500915, -1.499999999997673, -1.1544480197330629]
+    q41: [1.1025216336097763, 1.2977742588688816, 0.0070272562667204937, 0.50713799680117921, 4.981884913785204e-13, 0.2033457930832647]
+    q42: [0.2033457930832647, 0.45793349112371329, 1.7993692126274687, 1.3470032062420567, 1.7999999999998124, 1.1025216336097763]
 properties:
-  dtheta_plus: 0.28604205841236835
+  dtheta_plus: 0.19287194765738555
   step_length: 0.44999999999999996
   step_height: 0.14999999999999999
-  step_duration: 513025.67826677451
-  speed: 8.7714907667058124e-07
-  max_abs_torque: 127.36076326781497
-  min_normal_force_mg: 0.92416381142377957
-  max_friction_ratio: 0.66433436488742015
-  swing_clearance_mid: 0.047212620411349826
-  cost_of_transport: 1.3736852537586526
-  torque_cost: 9284374616.2719574
-  zero_dynamics_eigenvalue: 0.46535540701515743
-  impact_friction_ratio: 0.40688066688489299
-  liftoff_velocity: 0.066222621781878863
+  step_duration: 600762.79136495618
+  speed: 7.4904772144357119e-07
+  max_abs_torque: 70.566410687339527
+  min_normal_force_mg: 1.009057502836725
+  max_friction_ratio: 0.35601606744452174
+  swing_clearance_mid: 0.21922153285976131
+  cost_of_transport: 0.96467032249161477
+  torque_cost: 4008512181.268074
+  zero_dynamics_eigenvalue: 0.50550430271729352
+  impact_friction_ratio: 0.29429325574369997
+  liftoff_velocity: 0.042747207817483833
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out /tmp/heights_t6 (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_10kg (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: e2a947f-dirty
-  date: 2026-12-22T08:27:49Z
+  git: ac423fa-dirty
+  date: 2026-12-22T10:10:11Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.10983e+09
-  max_constraint_violation: 4.01528
+  objective_torque_cost: 14421.6
+  max_constraint_violation: 0.424915
   feasible: false
-  evaluations: 2117
-  seconds: 0.779395
+  evaluations: 1902
+  seconds: 0.508087
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
   settings.min_normal_fraction: 0.2
@@ -59,22 +60,23 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.239691
-  constraint.eigenvalue: -0.434645
-  constraint.phase_velocity: 4.01528
-  constraint.torque_q31: -0.455135
-  constraint.torque_q32: -0.683618
-  constraint.torque_q41: -0.523998
-  constraint.torque_q42: -0.961544
-  constraint.normal_force: -0.64385
-  constraint.friction+: -0.304948
-  constraint.friction-: 0.0438428
-  constraint.torso: 0.000867156
-  constraint.clearance: 0.52774
-  constraint.corner_current_back: -0.527649
-  constraint.corner_target_near: -0.531853
-  constraint.clearance_mid: 0.0557476
-  constraint.swing_descent: -29.0116
-  constraint.impact_friction+: -0.086253
-  constraint.impact_friction-: -0.84001
-  constraint.liftoff: -0.171521
+  constraint.periodicity: -0.424915
+  constraint.eigenvalue: -0.394496
+  constraint.phase_velocity: -0.917789
+  constraint.torque_q31: -0.299046
+  constraint.torque_q32: -0.777565
+  constraint.torque_q41: -0.386217
+  constraint.torque_q42: -0.968136
+  constraint.normal_force: -0.741538
+  constraint.friction+: -0.198703
+  constraint.friction-: -0.0938485
+  constraint.torso: -0.000209672
+  constraint.clearance: 0.0694059
+  constraint.corner_current_back: -3.53757
+  constraint.corner_target_near: -2.90773
+  constraint.clearance_mid: -3.38443
+  constraint.swing_descent: -25.7999
+  constraint.impact_friction+: -0.197339
+  constraint.impact_friction-: -0.761981
+  constraint.liftoff: -0.182968
+  constraint.speed_min: -0.0901942

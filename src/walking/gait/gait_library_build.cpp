@@ -231,6 +231,15 @@ std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLi
         const std::string out = (fs::path(dir) / name).string();
         const std::string aside = (fs::path(dir) / "infeasible" / name).string();
         built.push_back(buildOne(rabbit, job, L, dh, out, init, from, progress, next));
+        if (!built.back().feasible && k > 0) {  // a second start: the same height one step length shorter
+          const std::string shorter = libraryFileName(steps.length(k - 1), dh);
+          if (const fs::path from_path = fs::path(dir) / shorter; fs::exists(from_path)) {
+            const auto p = parametersOf(from_path.string());
+            const double seconds = built.back().seconds;
+            built.back() = buildOne(rabbit, job, L, dh, out, p, shorter, progress, next);
+            built.back().seconds += seconds;
+          }
+        }
         if (built.back().feasible) {
           init = next;
           from = name;

@@ -69,6 +69,11 @@ void GaitOptimizerSettings::validate() const {
   positive(stone_width, "stone_width");
   positive(corner_clearance, "corner_clearance");
   if (speed) positive(*speed, "speed");
+  if (speed_min) positive(*speed_min, "speed_min");
+  if (speed_max) positive(*speed_max, "speed_max");
+  if (speed_min && speed_max && !(*speed_min < *speed_max))
+    throw rcbf::InputError("gait optimizer: speed_min must be < speed_max, got " + fmt(*speed_min) + ", " +
+                           fmt(*speed_max));
   if (degree < 4 || degree > kMaxBezierDegree)
     throw rcbf::InputError("gait optimizer: degree must be in 4.." + std::to_string(kMaxBezierDegree) +
                            ", got " + std::to_string(degree));
@@ -253,6 +258,8 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
   add("impact_friction-", (-I(0) - s.friction * I(1)) / I.norm());
   add("liftoff", s.min_liftoff - zd.unit_impact.liftoff_velocity);
   if (s.speed) add("speed", (o.properties.speed - *s.speed) / *s.speed, true);
+  if (s.speed_min) add("speed_min", (*s.speed_min - o.properties.speed) / *s.speed_min);
+  if (s.speed_max) add("speed_max", (o.properties.speed - *s.speed_max) / *s.speed_max);
   return e;
 }
 
@@ -471,6 +478,8 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
     p.emplace_back("settings.corner_clearance", fmt(s.corner_clearance));
   }
   p.emplace_back("settings.speed", s.speed ? fmt(*s.speed) : "free");
+  if (s.speed_min) p.emplace_back("settings.speed_min", fmt(*s.speed_min));
+  if (s.speed_max) p.emplace_back("settings.speed_max", fmt(*s.speed_max));
   p.emplace_back("settings.degree", std::to_string(s.degree));
   p.emplace_back("settings.torque_limit", fmt(s.torque_limit));
   p.emplace_back("settings.min_normal_fraction", fmt(s.min_normal_fraction));

@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 namespace {
 
@@ -154,6 +155,49 @@ TEST(StepHeightLibrary, BlendIsTheGaitAtANodeAndBilinearBetween) {
   // Outside the grid: clamped to the nearest edge.
   const Gait far = lib.gaitFor(2.0, 1.0, dp);
   EXPECT_EQ((far.alpha - lib.gait(7, 5).gait.alpha).cwiseAbs().maxCoeff(), 0.0);
+}
+
+}  // namespace
+
+namespace {
+
+// The speed band's rows (gait_optimizer.hpp speed_min, speed_max) are (v_min - v) / v_min and (v - v_max) / v_max of
+// the orbit's speed v, absent when unset; a band above a gait's own speed moves the optimum into it.
+TEST(SpeedBand, RowsAreTheRelativeDistanceToTheBandAndTheOptimumMeetsIt) {
+  RabbitWorkspace ws(rabbit());
+  const GaitFile flat = loadGait(rcbf::resolveDataPath("gaits/library/rabbit_0.45.yaml"));
+  GaitOptimizerSettings s;
+  s.step_length = 0.45;
+  s.clearance_floor = 0.06;
+  s.descent_rate = 0.1;
+  const Eigen::VectorXd p = gaitParameters(flat.gait, flat.properties.dtheta_plus);
+  auto row = [](const GaitEvaluation& e, const std::string& name) -> std::optional<double> {
+    for (const auto& r : e.rows)
+      if (r.name == name) return r.value;
+    return std::nullopt;
+  };
+  const GaitEvaluation free = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  EXPECT_FALSE(row(free, "speed_min"));
+  EXPECT_FALSE(row(free, "speed_max"));
+  const Gait g = gaitFromParameters(rabbit(), ws, s, p);
+  const ZeroDynamics zd = integrateZeroDynamics(rabbit(), ws, g, {s.steps, s.samples});
+  const double v = evaluateStep(rabbit(), ws, g, zd, p(p.size() - 1) * p(p.size() - 1), s.samples).properties.speed;
+  ASSERT_GT(v, 0.3);
+  s.speed_min = v + 0.05;
+  s.speed_max = v + 0.15;
+  const GaitEvaluation band = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  ASSERT_TRUE(row(band, "speed_min") && row(band, "speed_max"));
+  EXPECT_DOUBLE_EQ(*row(band, "speed_min"), (*s.speed_min - v) / *s.speed_min);
+  EXPECT_DOUBLE_EQ(*row(band, "speed_max"), (v - *s.speed_max) / *s.speed_max);
+  EXPECT_GT(*row(band, "speed_min"), 0.0);  // the gait is below the band: the row is violated
+  s.initial = p;
+  s.max_seconds = 30.0;
+  const GaitOptimizerResult r = optimizeGait(rabbit(), s);
+  ASSERT_TRUE(r.feasible) << r.max_violation;
+  EXPECT_GE(r.orbit.properties.speed, *s.speed_min * (1.0 - 1e-5));
+  EXPECT_LE(r.orbit.properties.speed, *s.speed_max * (1.0 + 1e-5));
+  s.speed_max = s.speed_min;
+  EXPECT_THROW(s.validate(), rcbf::InputError);
 }
 
 }  // namespace

@@ -98,8 +98,10 @@ std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLi
 
 // The library over step length x step height into `dir`: first the flat gaits (height 0, as buildGaitLibrary),
 // then for each step length the heights outwards from 0, up and down, each from the neighbouring height's solution
-// of the same step length. A gait the optimiser cannot make feasible is moved to DIR/infeasible/ (its file keeps
-// the failing numbers) and the next height starts from the last feasible one. Returns the gaits in the order built.
+// of the same step length. A gait the optimiser cannot make feasible from there starts once more from the same
+// height one step length shorter (when that one is a library gait); if it is still infeasible, it is moved to
+// DIR/infeasible/ (its file keeps the failing numbers) and the next height starts from the last feasible one.
+// Returns the gaits in the order built.
 std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
                                               const HeightGrid& heights, const std::string& dir,
                                               const GaitBuildProgress& progress = {});

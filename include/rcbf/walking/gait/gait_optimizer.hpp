@@ -9,7 +9,7 @@
 //              theta' >= min_phase_velocity, |u_i| <= torque_limit, N >= min_normal_fraction m g,
 //              |F| <= friction N, swing foot h(s) >= clearance_floor 4 s (1 - s) and h(1/2) >= clearance_mid,
 //              swing foot descending at impact, impulse in the friction cone, old stance foot lifting off,
-//              optionally speed = target (equality);
+//              optionally speed = target (equality) and speed_min <= speed <= speed_max;
 // with a step height dh != 0 (a staircase of constant rise dh, docs/gait.md "Stepping stones at different heights"):
 // the swing foot lands at (L, dh), the clearance floor is measured from the line dh (2 s - 1) between the start
 // height -dh and the end height dh, and the foot passes each stone corner that sticks up into its path at least
@@ -33,6 +33,9 @@ struct GaitOptimizerSettings {
   double stone_width = 0.05;            // m, width of the stones (centred at 0 and L) for the corner rows
   double corner_clearance = 0.02;       // m, swing foot above a stone corner it passes (dh != 0 only)
   std::optional<double> speed;          // m/s, equality constraint when set
+  // m/s, speed_min <= speed <= speed_max (inequality rows) when set: a band shared by a library's gaits keeps the
+  // phase velocity of one gait's landing in reach of the next one's (docs/gait.md).
+  std::optional<double> speed_min, speed_max;
   int degree = 5;                       // Bezier degree M (>= 4)
   double torque_limit = 150.0;          // N m
   double min_normal_fraction = 0.2;     // N >= fraction m g (paper 0.1, with margin)
