@@ -143,6 +143,12 @@ void ExperimentConfig::validate() const {
   if (gaits.files.empty()) throw rcbf::InputError(s + ": gaits: expected at least one gait file");
   check(height_gaits.min <= height_gaits.max && height_gaits.min >= -1.0 && height_gaits.max <= 1.0, s,
         "height_gaits.max", "a value in [height_gaits.min, 1] m", height_gaits.max);
+  for (std::size_t i = 0; i < height_gaits.masses.size(); ++i)
+    check(height_gaits.masses[i] >= 0 && height_gaits.masses[i] <= kLoadMassMax &&
+              (i == 0 || height_gaits.masses[i] > height_gaits.masses[i - 1]),
+          s, "height_gaits.masses", "increasing values in [0, 100] kg", height_gaits.masses[i]);
+  if (height_gaits.grid.empty() != height_gaits.masses.empty())
+    throw rcbf::InputError(s + ": height_gaits.grid, height_gaits.masses: expected both or neither");
   check(adaptive.estimate_after > 0 && adaptive.estimate_after <= 1.0, s, "adaptive.estimate_after",
         "a value in (0, 1] s", adaptive.estimate_after);
   for (std::size_t i = 0; i < adaptive.masses.size(); ++i)
@@ -406,8 +412,18 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   }
   if (const auto n = root["height_gaits"]) {
     if (!n.IsMap()) r.fail("height_gaits", "expected {folder: DIR, min: M, max: M}");
-    r.keys(n, "height_gaits", {"folder", "min", "max", "transition"});
+    r.keys(n, "height_gaits", {"folder", "min", "max", "transition", "grid", "masses"});
     r.boolean(n, "height_gaits", "transition", cfg.height_gaits.transition);
+    r.text(n, "height_gaits", "grid", cfg.height_gaits.grid);
+    if (const auto m = n["masses"]) {
+      if (!m.IsSequence()) r.fail("height_gaits.masses", "expected a list of numbers");
+      cfg.height_gaits.masses.clear();
+      for (const auto& x : m) {
+        const std::optional<double> d = yaml::number(x);
+        if (!d) r.fail("height_gaits.masses", "expected a list of numbers");
+        cfg.height_gaits.masses.push_back(*d);
+      }
+    }
     r.text(n, "height_gaits", "folder", cfg.height_gaits.folder);
     r.number(n, "height_gaits", "min", cfg.height_gaits.min);
     r.number(n, "height_gaits", "max", cfg.height_gaits.max);
@@ -522,11 +538,15 @@ std::string toYaml(const ExperimentConfig& c) {
   e << YAML::Key << "gaits" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : c.gaits.files) e << g;
   e << YAML::EndSeq;
-  if (!c.height_gaits.folder.empty())
+  if (!c.height_gaits.folder.empty()) {
     e << YAML::Key << "height_gaits" << YAML::Value << YAML::BeginMap << YAML::Key << "folder" << YAML::Value
       << c.height_gaits.folder << YAML::Key << "min" << YAML::Value << c.height_gaits.min << YAML::Key << "max"
-      << YAML::Value << c.height_gaits.max << YAML::Key << "transition" << YAML::Value << c.height_gaits.transition
-      << YAML::EndMap;
+      << YAML::Value << c.height_gaits.max << YAML::Key << "transition" << YAML::Value << c.height_gaits.transition;
+    if (!c.height_gaits.grid.empty())
+      e << YAML::Key << "grid" << YAML::Value << c.height_gaits.grid << YAML::Key << "masses" << YAML::Value
+        << YAML::Flow << c.height_gaits.masses;
+    e << YAML::EndMap;
+  }
   e << YAML::Key << "adaptive" << YAML::Value << YAML::BeginMap << YAML::Key << "grid" << YAML::Value
     << c.adaptive.grid << YAML::Key << "masses" << YAML::Value << YAML::Flow << c.adaptive.masses << YAML::Key
     << "positions" << YAML::Value << YAML::Flow << c.adaptive.positions << YAML::Key << "estimate_after"
@@ -601,6 +621,10 @@ std::string toJson(const ExperimentConfig& c) {
                          {"min", c.height_gaits.min},
                          {"max", c.height_gaits.max},
                          {"transition", c.height_gaits.transition}};
+  if (!c.height_gaits.grid.empty()) {
+    j["height_gaits"]["grid"] = c.height_gaits.grid;
+    j["height_gaits"]["masses"] = c.height_gaits.masses;
+  }
   j["adaptive"] = {{"grid", c.adaptive.grid},
                    {"masses", c.adaptive.masses},
                    {"positions", c.adaptive.positions},

@@ -263,4 +263,44 @@ Gait GaitGrid::gaitFor(double distance, double mass, double position, double& dt
   return g;
 }
 
+
+StepHeightGrid::StepHeightGrid(std::vector<double> masses, std::vector<StepHeightLibrary> libraries)
+    : masses_(std::move(masses)), libraries_(std::move(libraries)) {
+  checkAxis(masses_, "masses");
+  if (libraries_.size() != masses_.size())
+    throw rcbf::InputError("step-height grid: expected one library per mass");
+}
+
+std::string StepHeightGrid::cellName(double mass) {
+  std::ostringstream s;
+  s << 'm' << mass;
+  return s.str();
+}
+
+StepHeightGrid StepHeightGrid::load(const std::string& folder, std::vector<double> masses, double min_height,
+                                    double max_height) {
+  std::vector<StepHeightLibrary> libraries;
+  for (double m : masses)
+    libraries.push_back(
+        StepHeightLibrary::load((std::filesystem::path(folder) / cellName(m)).string(), min_height, max_height));
+  return StepHeightGrid(std::move(masses), std::move(libraries));
+}
+
+Gait StepHeightGrid::gaitFor(double distance, double height, double mass, double& dtheta_plus) const {
+  const auto [i, t] = bracket(masses_, mass);
+  double dp0 = 0.0;
+  Gait g = library(i).gaitFor(distance, height, dp0);
+  dtheta_plus = dp0;
+  const int i1 = std::min(i + 1, static_cast<int>(masses_.size()) - 1);
+  if (t == 0.0 || i1 == i) return g;
+  double dp1 = 0.0;
+  const Gait g1 = library(i1).gaitFor(distance, height, dp1);
+  if (g1.degree() != g.degree()) throw rcbf::InputError("step-height grid: libraries of different gait degrees");
+  g.alpha = (1.0 - t) * g.alpha + t * g1.alpha;
+  g.phase.theta_plus = (1.0 - t) * g.phase.theta_plus + t * g1.phase.theta_plus;
+  g.phase.theta_minus = (1.0 - t) * g.phase.theta_minus + t * g1.phase.theta_minus;
+  dtheta_plus = (1.0 - t) * dp0 + t * dp1;
+  return g;
+}
+
 }  // namespace rcbf::walking

@@ -89,6 +89,9 @@ std::shared_ptr<const WalkSetup> loadWalkSetup(const ExperimentConfig& cfg, cons
     if (isRobust(k) && !w->bounds) w->bounds = loadBoundsFile(rcbf::resolveDataPath(cfg.bounds));
     if (gaitPolicy(k) == GaitPolicyKind::LoadEstimate && !w->grid)
       w->grid = GaitGrid::load(rcbf::resolveDataPath(cfg.adaptive.grid), cfg.adaptive.masses, cfg.adaptive.positions);
+    if (gaitPolicy(k) == GaitPolicyKind::LoadEstimate && !cfg.height_gaits.grid.empty() && !w->height_grid)
+      w->height_grid = StepHeightGrid::load(rcbf::resolveDataPath(cfg.height_gaits.grid), cfg.height_gaits.masses,
+                                            cfg.height_gaits.min, cfg.height_gaits.max);
   }
   for (ControllerKind k : kinds) w->controllers.emplace(k, controllerSpec(*w, k));
   return w;

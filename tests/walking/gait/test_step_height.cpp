@@ -201,3 +201,32 @@ TEST(SpeedBand, RowsAreTheRelativeDistanceToTheBandAndTheOptimumMeetsIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// The committed grid of step-height libraries by design load (gaits/heights_grid): a node mass gives that
+// library's blend exactly, a mass between two nodes their linear blend, a mass outside the axis the end library.
+TEST(StepHeightGrid, BlendIsTheLibraryAtANodeMassAndLinearBetween) {
+  const StepHeightGrid grid =
+      StepHeightGrid::load(rcbf::resolveDataPath("gaits/heights_grid"), {0, 5, 10, 15, 20}, -0.15, 0.10);
+  ASSERT_EQ(grid.masses().size(), 5u);
+  EXPECT_EQ(StepHeightGrid::cellName(7.5), "m7.5");
+  EXPECT_EQ(StepHeightGrid::cellName(0), "m0");
+  double dp = 0.0, d5 = 0.0, d10 = 0.0, d20 = 0.0;
+  const Gait at5 = grid.library(1).gaitFor(0.47, 0.03, d5), at10 = grid.library(2).gaitFor(0.47, 0.03, d10);
+  EXPECT_EQ(grid.gaitFor(0.47, 0.03, 5.0, dp).alpha, at5.alpha);
+  EXPECT_EQ(dp, d5);
+  const Gait mid = grid.gaitFor(0.47, 0.03, 6.0, dp);
+  EXPECT_LT((mid.alpha - (0.8 * at5.alpha + 0.2 * at10.alpha)).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_NEAR(mid.phase.theta_minus, 0.8 * at5.phase.theta_minus + 0.2 * at10.phase.theta_minus, 1e-15);
+  EXPECT_NEAR(dp, 0.8 * d5 + 0.2 * d10, 1e-15);
+  const Gait heavy = grid.library(4).gaitFor(0.47, 0.03, d20);
+  EXPECT_EQ(grid.gaitFor(0.47, 0.03, 30.0, dp).alpha, heavy.alpha);
+  // The libraries differ: a load changes the gait.
+  EXPECT_GT((at5.alpha - heavy.alpha).cwiseAbs().maxCoeff(), 1e-3);
+  EXPECT_THROW(StepHeightGrid::load(rcbf::resolveDataPath("gaits/heights_grid"), {0, 7.5}, -0.15, 0.10),
+               rcbf::InputError);
+  EXPECT_THROW(StepHeightGrid({5, 0}, {grid.library(0), grid.library(1)}), rcbf::InputError);
+}
+
+}  // namespace

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace rcbf::walking;
 
 namespace {
@@ -69,4 +71,66 @@ TEST(GaitPolicyHeights, TransitionStartsAsThePreviousStepsGaitAndEndsAsTheNextOn
   EXPECT_EQ(g.phase.theta_minus, next.phase.theta_minus);
   EXPECT_EQ(dtp, dp);
   EXPECT_NE(dp, dn);  // a real transition: the two gaits differ
+}
+
+namespace {
+
+std::shared_ptr<const WalkSetup> adaptiveSetup(bool oracle) {
+  ExperimentConfig c = loadExperimentConfig(rcbf::resolveDataPath("config/terrain/heights.yaml"));
+  c.adaptive.oracle = oracle;
+  return loadWalkSetup(c, {ControllerKind::Adaptive});
+}
+
+}  // namespace
+
+// The adaptive controller on a terrain with heights: the step-height grid's blend for its load (here the true load
+// through the oracle ablation, and the design load before any sample), with the transition from the previous
+// step's (distance, height, load) gait; on flat ground its flat grid as before.
+TEST(GaitPolicyHeights, AdaptiveTracksTheStepHeightGridsBlendForItsLoad) {
+  const auto s = adaptiveSetup(true);
+  ASSERT_TRUE(s->height_grid.has_value());
+  ASSERT_TRUE(s->grid.has_value());
+  const double position = s->config.load_position.value_or(s->description.torso.com);
+  const auto policy = makeGaitPolicy(GaitPolicyKind::LoadEstimate, *s, {12.5, position});
+  double dtp = 0.0, d0 = 0.0, d1 = 0.0;
+  const Gait first = policy->stepGait(0.0, 0.45, window(0.425, 0.05), dtp);
+  const Gait want = s->height_grid->gaitFor(0.45, 0.05, 12.5, d0);
+  EXPECT_EQ(first.alpha, want.alpha);
+  EXPECT_EQ(dtp, d0);
+  // 12.5 kg is halfway between the grid's 10 and 15 kg libraries.
+  const auto& m = s->height_grid->masses();
+  const auto at = [&](double mass) { return static_cast<int>(std::find(m.begin(), m.end(), mass) - m.begin()); };
+  ASSERT_LT(at(15.0), static_cast<int>(m.size()));
+  double da = 0.0, db = 0.0;
+  const Gait a = s->height_grid->library(at(10.0)).gaitFor(0.45, 0.05, da);
+  const Gait b = s->height_grid->library(at(15.0)).gaitFor(0.45, 0.05, db);
+  EXPECT_LT((first.alpha - 0.5 * (a.alpha + b.alpha)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_NEAR(dtp, 0.5 * (da + db), 1e-15);
+  // The next step: the transition from the first step's gait.
+  const Gait second = policy->stepGait(0.8, 0.40, window(0.375, -0.05), dtp);
+  const Gait next = s->height_grid->gaitFor(0.40, -0.05, 12.5, d1);
+  const int M = second.degree();
+  EXPECT_EQ(second.alpha.col(0), want.alpha.col(0));
+  EXPECT_EQ(second.alpha.col(M), next.alpha.col(M));
+  EXPECT_EQ(second.phase.theta_plus, want.phase.theta_plus);
+  EXPECT_EQ(second.phase.theta_minus, next.phase.theta_minus);
+  EXPECT_EQ(dtp, d0);
+  // Flat ground: the flat grid's blend, as without height gaits.
+  double df = 0.0, dg = 0.0;
+  const Gait flat = policy->stepGait(1.6, 0.45, FootstepWindow{0.425, 0.475}, df);
+  EXPECT_EQ(flat.alpha, s->grid->gaitFor(0.45, 12.5, position, dg).alpha);
+}
+
+// Before any sample the adaptive controller tracks the design load's gaits (designLoad: the declared set's lightest,
+// 5 kg).
+TEST(GaitPolicyHeights, AdaptiveStartsOnTheDesignLoadsStepHeightGaits) {
+  const auto s = adaptiveSetup(false);
+  const auto policy = makeGaitPolicy(GaitPolicyKind::LoadEstimate, *s, {15.0, 0.24});
+  double dtp = 0.0, want_dtp = 0.0;
+  const Gait g = policy->stepGait(0.0, 0.50, window(0.475, -0.08), dtp);
+  const Gait want = s->height_grid->gaitFor(0.50, -0.08, designLoad(s->config, s->description.torso.com).first,
+                                            want_dtp);
+  EXPECT_EQ(g.alpha, want.alpha);
+  EXPECT_EQ(dtp, want_dtp);
+  EXPECT_EQ(designLoad(s->config, s->description.torso.com).first, 5.0);
 }

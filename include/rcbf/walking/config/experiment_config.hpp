@@ -68,12 +68,17 @@ struct HeightGaits {
   // Each step's gait the transition from the previous step's (length, height) gait to the next one's (Bezier
   // coefficient k weighted k/M towards the next), instead of the next one's alone.
   bool transition = false;
+  // The adaptive controller's gaits on a terrain with heights: one library like `folder`'s per design load at the
+  // config's load position, in grid/<StepHeightGrid::cellName(mass)> (masses in kg, increasing); the estimate's
+  // blend (with the transition when `transition`). Empty: the adaptive controller uses its flat grid.
+  std::string grid;
+  std::vector<double> masses;
 };
 
 // The adaptive controller (docs/experiment.md): the robust CBF-CLF-QP of the paper, plus an online
 // least-squares estimate of the torso load (load_estimator.hpp) that picks each step's gait from a grid of gait
 // libraries designed for loads (gait_library.hpp GaitGrid). Before the first estimate it tracks the gaits of the
-// design load (the centre of the declared load set).
+// design load (designLoad below: the declared set's lightest load).
 struct AdaptiveSettings {
   std::string grid = "gaits/grid";            // folder of the gait grid (relative paths: to the data root)
   std::vector<double> masses{0.0, 5.0, 10.0, 15.0, 20.0};  // kg, the grid's design load masses

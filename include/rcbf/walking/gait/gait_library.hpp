@@ -67,6 +67,29 @@ class StepHeightLibrary {
   std::vector<GaitFile> gaits_;  // gaits_[i * heights_.size() + j]
 };
 
+// Step-height libraries (StepHeightLibrary) for several design loads at one load position: masses (kg,
+// increasing), each a folder FOLDER/<cellName(mass)>; the adaptive controller's gaits on a terrain with heights.
+// gaitFor blends the two libraries around the mass (clamped to the masses) linearly, each one's bilinear blend for
+// (distance, height): a node's gait itself at a node mass.
+class StepHeightGrid {
+ public:
+  // Throws rcbf::InputError on an empty or non-increasing mass axis or a library count that does not match it.
+  StepHeightGrid(std::vector<double> masses, std::vector<StepHeightLibrary> libraries);
+  // Reads each mass's library (StepHeightLibrary::load with [min_height, max_height]); throws rcbf::InputError
+  // naming a missing folder, a bad file or a grid with holes.
+  static StepHeightGrid load(const std::string& folder, std::vector<double> masses, double min_height,
+                             double max_height);
+  // "m<mass>" (shortest round-trip number), e.g. m0, m7.5, m15.
+  static std::string cellName(double mass);
+  const std::vector<double>& masses() const { return masses_; }
+  const StepHeightLibrary& library(int i) const { return libraries_.at(static_cast<std::size_t>(i)); }
+  Gait gaitFor(double distance, double height, double mass, double& dtheta_plus) const;
+
+ private:
+  std::vector<double> masses_;
+  std::vector<StepHeightLibrary> libraries_;
+};
+
 // Step-length libraries on a grid of design loads: masses (kg, increasing) x positions along the torso (m from the
 // hip, increasing). Cell (i, j) is the library of the model with masses[i] at positions[j]; a cell of mass 0 is
 // the unloaded model's library whatever the position. Stored as folders FOLDER/<cellName(m, d)>/rabbit_<L>.yaml.

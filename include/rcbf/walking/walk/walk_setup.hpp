@@ -43,6 +43,8 @@ struct WalkSetup {
   GaitLibrary library;
   std::optional<StepHeightLibrary> heights;  // config.height_gaits, when it names a folder
   std::optional<GaitGrid> grid;      // when a kind uses GaitPolicyKind::LoadEstimate
+  // config.height_gaits.grid, when it names a folder and a kind uses GaitPolicyKind::LoadEstimate.
+  std::optional<StepHeightGrid> height_grid;
   std::optional<BoundsFile> bounds;  // when a kind is robust
   std::map<ControllerKind, ControllerSpec> controllers;
 

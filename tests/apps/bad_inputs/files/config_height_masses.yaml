@@ -1,0 +1,1 @@
+height_gaits: {folder: gaits/heights_grid/m10, grid: gaits/heights_grid, masses: [10, 5]}
