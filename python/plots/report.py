@@ -25,7 +25,8 @@ DATA_ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__fi
 # seed stays text: a 64-bit run seed does not fit a double (nor a JavaScript number).
 NUMERIC = ("run", "load", "mean_step", "fail_time", "fail_step", "fail_value", "fail_margin", "steps",
            "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio", "max_abs_u",
-           "qp_fallbacks", "sim_time", "load_position", "link_error_max", "max_slip", "max_height_change")
+           "qp_fallbacks", "sim_time", "load_position", "link_error_max", "max_slip", "max_height_change",
+           "contact_timeconst", "contact_dampratio", "contact_friction", "foot_radius")
 INTEGER = ("run", "fail_step", "steps", "qp_fallbacks")
 TABLE = ["scenario", "run", "controller", "success", "reason", "fail_time", "fail_step", "steps", "load",
          "load_position", "mean_step", "link_error_max", "min_landing_margin", "min_normal_ratio",

@@ -48,6 +48,7 @@ RunDraw drawOfSeed(std::uint64_t run_seed, const ExperimentConfig& config) {
   d.load = t.load;
   d.load_position = t.load_position;
   d.link_errors = t.link_errors;
+  d.contact = t.contact;
   return d;
 }
 
@@ -56,7 +57,7 @@ const std::vector<std::string>& runColumns() {
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
       "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip",
-      "max_height_change"};
+      "max_height_change", "contact_timeconst", "contact_dampratio", "contact_friction", "foot_radius"};
   return c;
 }
 
@@ -105,7 +106,8 @@ std::string formatRunLine(const RunRecord& r) {
     << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
     << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
     << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << toString(r.plant) << ',' << num(r.max_slip)
-    << ',' << num(r.max_height_change);
+    << ',' << num(r.max_height_change) << ',' << num(r.contact.timeconst) << ',' << num(r.contact.dampratio) << ','
+    << num(r.contact.friction) << ',' << num(r.contact.foot_radius);
   return s.str();
 }
 
@@ -169,6 +171,10 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   }
   r.max_slip = toDouble(f[i++], source, "max_slip");
   r.max_height_change = toDouble(f[i++], source, "max_height_change");
+  r.contact.timeconst = toDouble(f[i++], source, "contact_timeconst");
+  r.contact.dampratio = toDouble(f[i++], source, "contact_dampratio");
+  r.contact.friction = toDouble(f[i++], source, "contact_friction");
+  r.contact.foot_radius = toDouble(f[i++], source, "foot_radius");
   return r;
 }
 

@@ -88,6 +88,22 @@ std::string describeSet(const ExperimentConfig& c) {
     s << "; links: mass +-" << 100 * c.link_errors.mass << " %, inertia +-" << 100 * c.link_errors.inertia
       << " %, COM +-" << 100 * c.link_errors.com << " %";
   s << "; steps " << c.terrain.step_min << "-" << c.terrain.step_max << " m";
+  if (c.plant.kind == PlantKind::Mujoco) {  // the contact, drawn (U[min, max]) or the plant's
+    const MujocoSettings& m = c.plant.mujoco;
+    auto part = [&](const char* what, const std::optional<ContactRange>& r, double fixed, const char* unit) {
+      s << ", " << what << " ";
+      if (r && r->max > r->min)
+        s << "U[" << r->min << ", " << r->max << "]";
+      else
+        s << (r ? r->min : fixed);
+      s << unit;
+    };
+    s << "; MuJoCo contact:";
+    part("time constant", c.contact.timeconst, m.timeconst, " s");
+    part("damping ratio", c.contact.dampratio, m.dampratio, "");
+    part("friction", c.contact.friction, m.friction, "");
+    if (c.contact.foot_radius) part("foot radius", c.contact.foot_radius, m.foot_radius, " m");
+  }
   return s.str();
 }
 

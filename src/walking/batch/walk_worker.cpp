@@ -18,6 +18,7 @@ WalkOptions walkOptions(const RunDraw& d, ControllerKind controller) {
   o.load = d.load;
   o.load_position = d.load_position;
   o.link_errors = d.link_errors;
+  o.contact = d.contact;
   o.seed = d.seed;
   return o;
 }
@@ -54,6 +55,7 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   rec.plant = r.plant;
   rec.max_slip = r.extremes.max_slip;
   rec.max_height_change = r.terrain.maxHeightChange();
+  rec.contact = r.contact;
   return rec;
 }
 

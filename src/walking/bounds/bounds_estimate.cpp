@@ -89,7 +89,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   const bool beyond = config.load_position_max.has_value() || config.link_errors.any();
   std::vector<TruthDraw> fit;
   if (!beyond) {
-    for (double l : loads) fit.push_back({l, config.load_position, {}});
+    for (double l : loads) fit.push_back({l, config.load_position, {}, {}});
   } else {
     std::vector<std::optional<double>> positions{config.load_position};
     if (config.load_position_max) {
@@ -101,7 +101,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
     std::uint64_t k = 0;
     for (double l : loads)
       for (const auto& p : positions) {
-        TruthDraw t{l, p, {}};
+        TruthDraw t{l, p, {}, {}};
         if (config.link_errors.any()) t.link_errors = drawTruth(deriveSeed(settings.seed, 5000 + k), config).link_errors;
         ++k;
         fit.push_back(t);

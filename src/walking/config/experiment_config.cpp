@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <fstream>
@@ -125,6 +126,28 @@ void ExperimentConfig::validate() const {
         "a relative error in [0, 0.5]", link_errors.inertia);
   check(link_errors.com >= 0 && link_errors.com <= 0.5, s, "uncertainty.links.com", "a relative error in [0, 0.5]",
         link_errors.com);
+  {
+    const ContactSet& k = contact;
+    const double ts = plant.mujoco.timestep;
+    std::ostringstream two;
+    two << "a time constant >= 2 MuJoCo timesteps (" << 2 * ts << " s; plant.timestep " << ts << " s)";
+    auto both = [&](const std::optional<ContactRange>& r, const char* key, bool (*ok_min)(double, double),
+                    const std::string& expected_min, double hi, const std::string& expected_max) {
+      if (!r) return;
+      const std::string p = std::string("uncertainty.contact.") + key;
+      check(ok_min(r->min, ts), s, p + ".min", expected_min, r->min);
+      check(r->max >= r->min, s, p + ".max", "a value >= min", r->max);
+      check(r->max <= hi, s, p + ".max", expected_max, r->max);
+    };
+    both(k.timeconst, "time_constant", [](double v, double t) { return v >= 2 * t; }, two.str(), 1.0,
+         "a time constant <= 1 s");
+    both(k.dampratio, "damping_ratio", [](double v, double) { return v > 0; }, "a damping ratio > 0", 10.0,
+         "a damping ratio <= 10");
+    both(k.friction, "friction", [](double v, double) { return v > 0; }, "a friction coefficient > 0", 3.0,
+         "a friction coefficient <= 3");
+    both(k.foot_radius, "foot_radius", [](double v, double) { return v > 0; }, "a foot radius > 0 m", 0.05,
+         "a foot radius <= 0.05 m");
+  }
   check(failure.normal_min >= 0.1, s, "failure.normal_min",
         ">= 0.1 (paper: N >= 0.1 m g; criteria may be tightened, never loosened)", failure.normal_min);
   check(failure.friction > 0 && failure.friction <= 0.8, s, "failure.friction",
@@ -290,7 +313,7 @@ void terrainKeys(const Reader& r, const YAML::Node& n, const std::string& path, 
 void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& cfg) {
   const YAML::Node n = root["uncertainty"];
   const std::string u = "uncertainty";
-  r.keys(n, u, {"load", "load_position", "links", "terrain"});
+  r.keys(n, u, {"load", "load_position", "links", "terrain", "contact"});
   if (n["load"]) {
     if (root["load"]) r.fail("uncertainty.load", "expected the load in one place (this file also has load:)");
     range(r, n, u, "load", 0.0, kLoadMassMax, "kg", cfg.load_min, cfg.load_max);
@@ -324,6 +347,19 @@ void uncertaintyKeys(const Reader& r, const YAML::Node& root, ExperimentConfig& 
         o << "expected a relative error in [0, 0.5] (e.g. 0.1 for +-10 %), got " << *out;
         r.fail(join(lp, key), o.str());
       }
+    }
+  }
+  if (const auto c = n["contact"]) {
+    // Each a number (fixed) or {min, max}; the ranges against the plant's timestep and limits: validate().
+    const std::string cp = "uncertainty.contact";
+    r.keys(c, cp, {"time_constant", "damping_ratio", "friction", "foot_radius"});
+    const double inf = std::numeric_limits<double>::infinity();
+    for (auto [key, out] : {std::pair{"time_constant", &cfg.contact.timeconst}, {"damping_ratio", &cfg.contact.dampratio},
+                            {"friction", &cfg.contact.friction}, {"foot_radius", &cfg.contact.foot_radius}}) {
+      if (!c[key]) continue;
+      ContactRange v;
+      range(r, c, cp, key, -inf, inf, "", v.min, v.max);
+      *out = v;
     }
   }
   if (const auto t = n["terrain"]) {
@@ -463,6 +499,14 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
 
 }  // namespace
 
+namespace {
+// The contact set's ranges with their config keys, in the draw's order.
+std::array<std::pair<const char*, const std::optional<ContactRange>*>, 4> contactRanges(const ContactSet& c) {
+  return {{{"time_constant", &c.timeconst}, {"damping_ratio", &c.dampratio}, {"friction", &c.friction},
+           {"foot_radius", &c.foot_radius}}};
+}
+}  // namespace
+
 ExperimentConfig parseExperimentConfig(const std::string& yaml_text, const std::string& source) {
   return yaml::guarded(source, [&] { return parseConfig(yaml_text, source); });
 }
@@ -507,7 +551,7 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::Key << "max" << YAML::Value << c.load_max;
   if (c.load_position && !c.load_position_max) e << YAML::Key << "position" << YAML::Value << *c.load_position;
   e << YAML::EndMap;
-  if (c.load_position_max || c.link_errors.any()) {
+  if (c.load_position_max || c.link_errors.any() || c.contact.any()) {
     e << YAML::Key << "uncertainty" << YAML::Value << YAML::BeginMap;
     if (c.load_position_max)
       e << YAML::Key << "load_position" << YAML::Value << YAML::BeginMap << YAML::Key << "min" << YAML::Value
@@ -516,6 +560,14 @@ std::string toYaml(const ExperimentConfig& c) {
       e << YAML::Key << "links" << YAML::Value << YAML::BeginMap << YAML::Key << "mass" << YAML::Value
         << c.link_errors.mass << YAML::Key << "inertia" << YAML::Value << c.link_errors.inertia << YAML::Key << "com"
         << YAML::Value << c.link_errors.com << YAML::EndMap;
+    if (c.contact.any()) {
+      e << YAML::Key << "contact" << YAML::Value << YAML::BeginMap;
+      for (auto [key, v] : contactRanges(c.contact))
+        if (*v)
+          e << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "min" << YAML::Value
+            << (*v)->min << YAML::Key << "max" << YAML::Value << (*v)->max << YAML::EndMap;
+      e << YAML::EndMap;
+    }
     e << YAML::EndMap;
   }
   e << YAML::Key << "model" << YAML::Value << c.model << YAML::Key << "rotor_inertia" << YAML::Value << c.rotor_inertia << YAML::Key << "bounds" << YAML::Value << c.bounds;
@@ -592,6 +644,9 @@ std::string toJson(const ExperimentConfig& c) {
   if (c.link_errors.any())
     j["uncertainty"]["links"] = {
         {"mass", c.link_errors.mass}, {"inertia", c.link_errors.inertia}, {"com", c.link_errors.com}};
+  if (c.contact.any())
+    for (auto [key, v] : contactRanges(c.contact))
+      if (*v) j["uncertainty"]["contact"][key] = {{"min", (*v)->min}, {"max", (*v)->max}};
   j["model"] = c.model;
   j["bounds"] = c.bounds;
   j["gaits"] = c.gaits.files;

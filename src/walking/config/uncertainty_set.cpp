@@ -28,6 +28,17 @@ TruthDraw drawTruth(std::uint64_t run_seed, const ExperimentConfig& config) {
       e.com = -E.com + 2.0 * E.com * uniform01(rng);
     }
   }
+  if (config.contact.any()) {
+    std::mt19937_64 rng(deriveSeed(run_seed, 21));
+    ContactParameters c = contactOf(config.plant.mujoco);
+    const ContactSet& k = config.contact;
+    for (auto [range, out] : {std::pair{&k.timeconst, &c.timeconst}, {&k.dampratio, &c.dampratio},
+                              {&k.friction, &c.friction}, {&k.foot_radius, &c.foot_radius}}) {
+      const double u = uniform01(rng);
+      if (*range) *out = (*range)->min + ((*range)->max - (*range)->min) * u;
+    }
+    d.contact = c;
+  }
   return d;
 }
 

@@ -63,6 +63,17 @@ const char* toString(MujocoIntegrator i) {
 }
 const char* toString(MujocoCone c) { return c == MujocoCone::kElliptic ? "elliptic" : "pyramidal"; }
 
+ContactParameters contactOf(const MujocoSettings& s) {
+  return {s.timeconst, s.dampratio, s.friction, s.foot_radius};
+}
+
+void applyContact(MujocoSettings& s, const ContactParameters& c) {
+  s.timeconst = c.timeconst;
+  s.dampratio = c.dampratio;
+  s.friction = c.friction;
+  s.foot_radius = c.foot_radius;
+}
+
 void validate(const MujocoSettings& s, const std::string& src) {
   check(s.timestep > 0 && s.timestep <= 0.001, src, "timestep", "a value in (0, 0.001] s", s.timestep);
   check(s.solver_iterations >= 1 && s.solver_iterations <= 10000, src, "solver_iterations",

@@ -77,6 +77,13 @@ struct Truth {
   std::optional<Rabbit> mirror;
 };
 
+// The config a walk's plant and monitor see: the config with the draw's contact in its `plant:` section.
+ExperimentConfig withContact(const ExperimentConfig& c, const WalkOptions& o) {
+  ExperimentConfig out = c;
+  if (o.contact) applyContact(out.plant.mujoco, *o.contact);
+  return out;
+}
+
 enum class End { Monitor, Simulation, InvalidImpact, TimeLimit };
 
 // One walk's data: the plant, the monitor, the feedback and the step being tracked.
@@ -84,11 +91,13 @@ class Walk {
  public:
   Walk(const WalkSetup& s, const WalkOptions& o, WalkResult& res)
       : s_(s), o_(o), res_(res), truth_(s, o), plant_(makePlant(plantSetup())),
-        monitor_(plant_->kinematics(), res.terrain, s.config, s.nominal.totalMass()),
+        monitor_(plant_->kinematics(), res.terrain, withContact(s.config, o),
+                 s.nominal.totalMass()),
         barriers_(usesFootstepBarriers(o.controller)), feedback_(s.controller(o.controller), o.on_control_step),
         record_ws_(plant_->kinematics()), estimate_ws_(s.nominal) {
     res_.plant = s.config.plant.kind;
     res_.load_position = truth_.options.loadPosition(s.description);
+    res_.contact = o.contact ? *o.contact : contactOf(s.config.plant.mujoco);
     if (o.model_load) oracle_.emplace(s.description, Options{*o.model_load, res_.load_position, s.config.rotor_inertia});
     policy_ = makeGaitPolicy(gaitPolicy(o.controller), s, {o.load, res_.load_position});
   }
@@ -138,6 +147,7 @@ PlantSetup Walk::plantSetup() const {
   p.atol = 1e-9;
   p.max_events = res_.terrain.steps() + 1;
   p.config = s_.config.plant;
+  if (o_.contact) applyContact(p.config.mujoco, *o_.contact);
   return p;
 }
 

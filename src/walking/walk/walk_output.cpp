@@ -124,6 +124,13 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   }
   j["model_options"]["link_hash"] = hexHash(linkErrorsHash(r.options.link_errors));
   j["model_options"]["load_position_m"] = r.load_position;
+  // The MuJoCo plant's contact of the walk (drawn: from uncertainty.contact; else the config's plant: values; the
+  // rigid plant ignores it).
+  j["contact"] = {{"time_constant", r.contact.timeconst},
+                  {"damping_ratio", r.contact.dampratio},
+                  {"friction", r.contact.friction},
+                  {"foot_radius", r.contact.foot_radius},
+                  {"drawn", r.options.contact.has_value()}};
   j["success"] = r.success;
   if (r.failure) {
     const Failure& f = *r.failure;

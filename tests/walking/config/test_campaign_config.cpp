@@ -271,3 +271,56 @@ TEST(ExperimentConfig, TerrainHeightKeysRoundTrip) {
     EXPECT_EQ(std::string(e.what()), "bad.yaml: terrain.height.max: expected a value >= height.min (0.1), got -0.1");
   }
 }
+
+// uncertainty.contact: ranges or fixed numbers, written back only when declared, and one-line errors naming the field
+// with the expected value (a time constant below two MuJoCo timesteps, a damping ratio or friction <= 0, min > max).
+TEST(ConfigContactSet, ParsesRoundTripsAndNamesBadValues) {
+  const ExperimentConfig c = parseExperimentConfig(
+      "plant: {kind: mujoco}\nuncertainty:\n  contact:\n    time_constant: {min: 0.002, max: 0.02}\n"
+      "    damping_ratio: {min: 0.5, max: 2}\n    friction: 0.7\n",
+      "test.yaml");
+  ASSERT_TRUE(c.contact.timeconst && c.contact.dampratio && c.contact.friction);
+  EXPECT_FALSE(c.contact.foot_radius);
+  EXPECT_EQ(c.contact.timeconst->min, 0.002);
+  EXPECT_EQ(c.contact.timeconst->max, 0.02);
+  EXPECT_EQ(c.contact.dampratio->min, 0.5);
+  EXPECT_EQ(c.contact.dampratio->max, 2.0);
+  EXPECT_EQ(c.contact.friction->min, 0.7);  // a number fixes it
+  EXPECT_EQ(c.contact.friction->max, 0.7);
+  ExperimentConfig back = parseExperimentConfig(toYaml(c), "back.yaml");
+  back.source = c.source;
+  EXPECT_EQ(toJson(back), toJson(c));
+  EXPECT_NE(toJson(c).find("\"contact\":{\"damping_ratio\":{\"max\":2.0,\"min\":0.5}"), std::string::npos);
+  // Not declared: nothing new in the records (the campaign identity of every existing config stays as it was).
+  EXPECT_FALSE(ExperimentConfig{}.contact.any());
+  EXPECT_EQ(toJson(ExperimentConfig{}).find("\"contact\""), std::string::npos);
+  EXPECT_EQ(toYaml(ExperimentConfig{}).find("uncertainty"), std::string::npos);
+
+  EXPECT_EQ(errorOf("uncertainty: {contact: {time_constant: {min: 0.0009, max: 0.02}}}\n"),
+            "test.yaml: uncertainty.contact.time_constant.min: expected a time constant >= 2 MuJoCo timesteps "
+            "(0.001 s; plant.timestep 0.0005 s), got 0.0009");
+  // The limit follows the plant's timestep.
+  EXPECT_EQ(errorOf("plant: {timestep: 0.00025}\nuncertainty: {contact: {time_constant: {min: 0.0006, max: 0.02}}}\n"),
+            "");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {time_constant: {min: 0.01, max: 0.005}}}\n"),
+            "test.yaml: uncertainty.contact.time_constant.max: expected a value >= min (0.01), got 0.005");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {time_constant: {min: 0.01, max: 2}}}\n"),
+            "test.yaml: uncertainty.contact.time_constant.max: expected a time constant <= 1 s, got 2");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {damping_ratio: {min: -0.5, max: 2}}}\n"),
+            "test.yaml: uncertainty.contact.damping_ratio.min: expected a damping ratio > 0, got -0.5");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {damping_ratio: 0}}\n"),
+            "test.yaml: uncertainty.contact.damping_ratio.min: expected a damping ratio > 0, got 0");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {friction: {min: 0, max: 1}}}\n"),
+            "test.yaml: uncertainty.contact.friction.min: expected a friction coefficient > 0, got 0");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {friction: {min: 1.2, max: 0.6}}}\n"),
+            "test.yaml: uncertainty.contact.friction.max: expected a value >= min (1.2), got 0.6");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {foot_radius: {min: 0.01, max: 0.08}}}\n"),
+            "test.yaml: uncertainty.contact.foot_radius.max: expected a foot radius <= 0.05 m, got 0.08");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {stiffness: 3}}\n"),
+            "test.yaml: uncertainty.contact.stiffness: unknown key (expected one of: damping_ratio, foot_radius, "
+            "friction, time_constant)");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {friction: high}}\n"),
+            "test.yaml: uncertainty.contact.friction: expected a number, got 'high'");
+  EXPECT_EQ(errorOf("uncertainty: {contact: {friction: {min: 0.6}}}\n"),
+            "test.yaml: uncertainty.contact.friction: expected a number or a mapping with min and max");
+}

@@ -3,6 +3,8 @@
 // inertia and link errors; foot sites against our kinematics). The dynamics cross-check of the model layer.
 #include "../../common/data_root.hpp"
 #include "rcbf/model/planar.hpp"
+#include "rcbf/walking/config/experiment_config.hpp"
+#include "rcbf/walking/config/uncertainty_set.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/plant/mujoco_model.hpp"
 #include "rcbf/walking/plant/mujoco_plant.hpp"
@@ -252,3 +254,34 @@ TEST(MujocoModel, StonesAreTheTerrainsGeometry) {
 }
 
 }  // namespace
+
+// A run's drawn contact (uncertainty.contact, uncertainty_set.hpp) reaches MuJoCo: the mjModel the plant loads
+// carries the drawn friction, solref and foot radius on the feet and the ground, bit for bit, the rest as configured.
+TEST(MujocoModel, CarriesADrawnContact) {
+  const ExperimentConfig c = parseExperimentConfig(
+      "plant: {kind: mujoco}\nuncertainty:\n  contact:\n    time_constant: {min: 0.002, max: 0.02}\n"
+      "    damping_ratio: {min: 0.5, max: 2}\n    friction: {min: 0.6, max: 1.2}\n"
+      "    foot_radius: {min: 0.01, max: 0.03}\n",
+      "contact.yaml");
+  const Rabbit rabbit = Rabbit::load(walking::defaultModelPath());
+  for (std::uint64_t seed : {1ull, 2ull, 77ull}) {
+    const TruthDraw d = drawTruth(seed, c);
+    ASSERT_TRUE(d.contact);
+    MujocoSettings s = c.plant.mujoco;
+    applyContact(s, *d.contact);
+    MujocoPlant plant(rabbit, s);
+    const mjModel* m = plant.model();
+    for (const char* g : {"foot_1_sphere", "foot_2_sphere", "ground"}) {
+      const int id = mj_name2id(m, mjOBJ_GEOM, g);
+      ASSERT_GE(id, 0) << g;
+      EXPECT_EQ(m->geom_friction[3 * id], d.contact->friction) << g;
+      EXPECT_EQ(m->geom_solref[2 * id], d.contact->timeconst) << g;
+      EXPECT_EQ(m->geom_solref[2 * id + 1], d.contact->dampratio) << g;
+      for (int i = 0; i < 5; ++i) EXPECT_EQ(m->geom_solimp[5 * id + i], c.plant.mujoco.solimp[i]) << g;
+    }
+    for (const char* g : {"foot_1_sphere", "foot_2_sphere"})
+      EXPECT_EQ(m->geom_size[3 * mj_name2id(m, mjOBJ_GEOM, g)], d.contact->foot_radius) << g;
+    EXPECT_EQ(m->opt.timestep, c.plant.mujoco.timestep);
+    EXPECT_GT(std::abs(d.contact->timeconst - 0.005), 0.0);
+  }
+}

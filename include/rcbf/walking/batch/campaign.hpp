@@ -29,6 +29,7 @@ struct RunDraw {
   double load = 0.0;  // kg
   std::optional<double> load_position;  // m from the hip; none = the torso COM
   walking::LinkErrors link_errors;        // relative per-link errors of the true plant
+  std::optional<ContactParameters> contact;  // the MuJoCo plant's drawn contact; none = the config's `plant:`
 };
 RunDraw drawRun(std::uint64_t campaign_seed, int index, const ExperimentConfig& config);
 // The draw of a run seed (index 0): what `rcbf walk --draw --seed <seed>` walks.
@@ -63,6 +64,9 @@ struct RunRecord {
   PlantKind plant = PlantKind::Rigid;  // the plant the run walked on
   double max_slip = 0.0;        // m, the largest |stance-foot slip| (0 on the rigid plant)
   double max_height_change = 0.0;  // m, the largest |top_k - top_(k-1)| of the run's terrain (0 on flat terrain)
+  // The MuJoCo contact of the run (the last four columns): drawn when the set declares `uncertainty.contact`, else
+  // the config's `plant:` values; written on the rigid plant too, which has no contact parameters and ignores them.
+  ContactParameters contact;
 };
 
 // Column names of runs.csv, in order.

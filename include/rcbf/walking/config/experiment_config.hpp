@@ -97,6 +97,20 @@ struct LinkErrorSet {
   bool any() const { return mass != 0.0 || inertia != 0.0 || com != 0.0; }
 };
 
+// The contact of the MuJoCo plant as part of the declared set (`uncertainty.contact`): each declared parameter is
+// drawn per run ~ U[min, max] (uncertainty_set.hpp) and replaces the `plant:` value for that run; an undeclared one
+// keeps the `plant:` value. The rigid plant has no contact parameters and ignores it.
+struct ContactRange {
+  double min = 0.0, max = 0.0;
+};
+struct ContactSet {
+  std::optional<ContactRange> timeconst;    // s, solref[0]; min >= 2 plant.timestep, max <= 1
+  std::optional<ContactRange> dampratio;    // solref[1]; in (0, 10]
+  std::optional<ContactRange> friction;     // Coulomb mu; in (0, 3]
+  std::optional<ContactRange> foot_radius;  // m; in (0, 0.05]
+  bool any() const { return timeconst || dampratio || friction || foot_radius; }
+};
+
 struct ExperimentConfig {
   std::string source = "<defaults>";  // file the config was read from
   ControllerTuning controller;
@@ -108,6 +122,7 @@ struct ExperimentConfig {
   // With a value: the load position ~ U[load_position (default: torso COM), load_position_max] per run.
   std::optional<double> load_position_max;
   LinkErrorSet link_errors;         // per-link parameter errors of the true plant (default none)
+  ContactSet contact;               // the MuJoCo plant's contact drawn per run (default none: `plant:`'s values)
   bool rotor_inertia = false;       // model option (docs/rabbit.md section 1)
   std::string model = "models/rabbit.yaml";
   std::string bounds = "config/bounds_15kg.yaml";  // uncertainty bounds loaded by the robust controllers

@@ -18,6 +18,9 @@ struct TruthDraw {
   double load = 0.0;                    // kg
   std::optional<double> load_position;  // m from the hip; none = the torso COM (the paper's set)
   walking::LinkErrors link_errors;        // relative errors, walking::LinkErrors order
+  // The MuJoCo plant's contact of this run (config.contact declared: the drawn parameters, the undeclared ones the
+  // config's `plant:` values); none = the config's `plant:` contact (the set declares no contact).
+  std::optional<ContactParameters> contact;
 };
 
 // The draw of a run seed. Independent streams of mt19937_64 (so that adding a dimension to the set does not move
@@ -25,7 +28,10 @@ struct TruthDraw {
 // draw, unchanged); load position = min + (max - min) U from deriveSeed(seed, 2) when the config declares a
 // range, else the config's fixed position; link errors e = -E + 2 E U for the 15 numbers (links torso, femur_1,
 // femur_2, tibia_1, tibia_2; for each mass, inertia, com; E the config's half-width) from deriveSeed(seed, 3),
-// drawn only when the config declares link errors (all zero otherwise).
+// drawn only when the config declares link errors (all zero otherwise); the contact (config.contact) from
+// deriveSeed(seed, 21), drawn only when the config declares one: four U in the order time constant, damping ratio,
+// friction, foot radius, each parameter min + (max - min) U of its own U when declared (so declaring one more does not
+// move the others), the config's `plant:` value when not.
 TruthDraw drawTruth(std::uint64_t run_seed, const ExperimentConfig& config);
 
 // The true plant's model options of a draw (with the config's rotor-inertia option).

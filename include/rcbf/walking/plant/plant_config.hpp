@@ -37,6 +37,18 @@ struct MujocoSettings {
   double touchdown_force = 15.0;                      // N, swing-foot normal force that makes a touch-down
 };
 
+// The contact parameters of the MuJoCo plant that a run may draw (the experiment config's `uncertainty.contact`,
+// docs/experiment.md): solref's time constant and damping ratio, the friction coefficient and the foot sphere's
+// radius. contactOf reads them from the settings, applyContact writes them in (the rest of the settings unchanged).
+struct ContactParameters {
+  double timeconst = 0.005;   // s
+  double dampratio = 1.0;
+  double friction = 0.9;
+  double foot_radius = 0.02;  // m
+};
+ContactParameters contactOf(const MujocoSettings& s);
+void applyContact(MujocoSettings& s, const ContactParameters& c);
+
 struct PlantConfig {
   PlantKind kind = PlantKind::Rigid;
   MujocoSettings mujoco;

@@ -31,6 +31,9 @@ struct WalkOptions {
   // load.position, else the torso COM) and per-link parameter errors (default none).
   std::optional<double> load_position;
   walking::LinkErrors link_errors;
+  // The MuJoCo plant's contact of the draw (uncertainty_set.hpp), replacing the config's `plant:` time constant,
+  // damping ratio, friction and foot radius for this walk; none = the config's. The rigid plant ignores it.
+  std::optional<ContactParameters> contact;
   std::uint64_t seed = 3;      // terrain seed (makeTerrain)
   bool record = false;         // keep the trajectory (one sample per control step)
   // Oracle ablation: the controller's model carries this load (kg, at the true load's position) instead of
@@ -66,6 +69,7 @@ struct WalkResult {
   WalkOptions options;
   PlantKind plant = PlantKind::Rigid;  // the plant the walk ran on (the config's plant.kind)
   double load_position = 0.0;  // m from the hip, the load position of the true plant
+  ContactParameters contact;   // the MuJoCo contact of the walk: options.contact, else the config's `plant:` values
   Terrain terrain;
   bool success = false;
   std::optional<Failure> failure;

@@ -1,0 +1,1 @@
+uncertainty: {contact: {damping_ratio: {min: -1, max: 2}}}

@@ -1,0 +1,1 @@
+uncertainty: {contact: {friction: {min: 0, max: 1.2}}}
