@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -53,6 +54,7 @@ struct OptimizeArgs {
   double friction = GaitOptimizerSettings{}.friction;            // |F/N| design limit (the paper's 0.8 with margin)
   double normal_min = GaitOptimizerSettings{}.min_normal_fraction;  // N / (m g) design limit (the paper's 0.1)
   double torso_max = 0.0;  // rad, |q1| design limit; 0: none
+  double touchdown_forward = std::numeric_limits<double>::quiet_NaN();  // m/rad; NaN: none
   std::string model;
   std::string out;
   std::string init;
@@ -84,6 +86,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--normal-min", a.normal_min, "Design limit N >= this m g (the criterion: 0.1)")->capture_default_str();
   sub->add_option("--torso-max", a.torso_max, "Design limit |q1| <= this on the torso's pitch (rad; 0: none)")
       ->capture_default_str();
+  sub->add_option("--touchdown-forward", a.touchdown_forward,
+                  "Swing foot dl/dtheta <= this at impact (m/rad): its forward speed at touch-down over the phase "
+                  "rate (default: none)");
 }
 
 // The design-margin flags that differ from the defaults (recorded commands stay as they were otherwise).
@@ -92,6 +97,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.friction != GaitOptimizerSettings{}.friction) c += " --friction " + shortNumber(a.friction);
   if (a.normal_min != GaitOptimizerSettings{}.min_normal_fraction) c += " --normal-min " + shortNumber(a.normal_min);
   if (a.torso_max > 0.0) c += " --torso-max " + shortNumber(a.torso_max);
+  if (!std::isnan(a.touchdown_forward)) c += " --touchdown-forward " + shortNumber(a.touchdown_forward);
   return c;
 }
 
@@ -116,6 +122,12 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
     throw rcbf::InputError("--torso-max: expected a value in [0, 0.8) rad (0: none; the fall criterion 0.8), got " +
                            shortNumber(a.torso_max));
   if (a.torso_max > 0.0) s.torso_max = a.torso_max;
+  if (!std::isnan(a.touchdown_forward)) {
+    if (!(std::abs(a.touchdown_forward) < 10.0))
+      throw rcbf::InputError("--touchdown-forward: expected a value in (-10, 10) m/rad, got " +
+                             shortNumber(a.touchdown_forward));
+    s.touchdown_forward = a.touchdown_forward;
+  }
   s.friction = a.friction;
   s.min_normal_fraction = a.normal_min;
   s.step_length = step_length;

@@ -248,6 +248,8 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
   add("clearance_mid", (s.clearance_mid - o.properties.min_clearance_mid) / s.clearance_mid);
   const SwingFoot end = swingFoot(rabbit, ws, surfaceState(g, g.phase.theta_minus, 1.0));
   add("swing_descent", (end.v(1) + s.descent_rate) / s.descent_rate);
+  if (s.touchdown_forward)  // scaled by the descent rate (a forward rate may be 0)
+    add("touchdown_forward", (end.v(0) - *s.touchdown_forward) / s.descent_rate);
   const Vec2 I = zd.unit_impact.impulse;
   add("impact_friction+", (I(0) - s.friction * I(1)) / I.norm());
   add("impact_friction-", (-I(0) - s.friction * I(1)) / I.norm());

@@ -40,6 +40,10 @@ struct GaitOptimizerSettings {
   double clearance_mid = 0.05;          // m, swing foot height at s = 1/2
   double clearance_floor = 0.02;        // m, h(s) >= clearance_floor 4 s (1 - s) at the samples
   double descent_rate = 0.05;           // m/rad, swing foot dh/dtheta <= -descent_rate at impact
+  // m/rad, swing foot dl/dtheta <= touchdown_forward at impact: its forward velocity over the ground at touch-down
+  // is at most touchdown_forward times the phase rate (a foot that lands slowly, or retracts, skids less on a soft
+  // contact); none: no row.
+  std::optional<double> touchdown_forward;
   double min_liftoff = 0.0;             // m/s per rad/s of theta-', old stance foot vertical velocity after impact
   double max_eigenvalue = 0.9;          // restricted Poincare map eigenvalue (stability margin)
   double min_phase_velocity = 0.2;      // rad/s
