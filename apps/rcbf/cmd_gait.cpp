@@ -18,6 +18,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -55,6 +56,7 @@ struct OptimizeArgs {
   double normal_min = GaitOptimizerSettings{}.min_normal_fraction;  // N / (m g) design limit (the paper's 0.1)
   double torso_max = 0.0;  // rad, |q1| design limit; 0: none
   double torque_max = GaitOptimizerSettings{}.torque_limit;  // N m, |u_i| design limit (the motors' 150)
+  double touchdown_forward = std::numeric_limits<double>::quiet_NaN();  // m/rad; NaN: none
   std::string model;
   std::string out;
   std::string init;
@@ -93,6 +95,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--torque-max", a.torque_max,
                   "Design limit |u_i| <= this on every joint torque (N m; the motors' limit: 150)")
       ->capture_default_str();
+  sub->add_option("--touchdown-forward", a.touchdown_forward,
+                  "Swing foot dl/dtheta <= this at impact (m/rad): its forward speed at touch-down over the phase "
+                  "rate (default: none)");
 }
 
 // The speed flags that are set (none: the speed is free).
@@ -111,6 +116,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.normal_min != GaitOptimizerSettings{}.min_normal_fraction) c += " --normal-min " + shortNumber(a.normal_min);
   if (a.torso_max > 0.0) c += " --torso-max " + shortNumber(a.torso_max);
   if (a.torque_max != GaitOptimizerSettings{}.torque_limit) c += " --torque-max " + shortNumber(a.torque_max);
+  if (!std::isnan(a.touchdown_forward)) c += " --touchdown-forward " + shortNumber(a.touchdown_forward);
   return c;
 }
 
@@ -139,6 +145,12 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
     throw rcbf::InputError("--torque-max: expected a value in (0, 150] N m (the motors' limit), got " +
                            shortNumber(a.torque_max));
   s.torque_limit = a.torque_max;
+  if (!std::isnan(a.touchdown_forward)) {
+    if (!(std::abs(a.touchdown_forward) < 10.0))
+      throw rcbf::InputError("--touchdown-forward: expected a value in (-10, 10) m/rad, got " +
+                             shortNumber(a.touchdown_forward));
+    s.touchdown_forward = a.touchdown_forward;
+  }
   s.friction = a.friction;
   s.min_normal_fraction = a.normal_min;
   s.step_length = step_length;
