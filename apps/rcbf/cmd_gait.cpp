@@ -57,6 +57,7 @@ struct OptimizeArgs {
   double torso_max = 0.0;  // rad, |q1| design limit; 0: none
   double torque_max = GaitOptimizerSettings{}.torque_limit;  // N m, |u_i| design limit (the motors' 150)
   double touchdown_forward = std::numeric_limits<double>::quiet_NaN();  // m/rad; NaN: none
+  double reach_r1 = 0.0;  // m, the footstep barrier's O1 offset the swing foot stays inside; 0: none
   std::string model;
   std::string out;
   std::string init;
@@ -95,6 +96,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--torque-max", a.torque_max,
                   "Design limit |u_i| <= this on every joint torque (N m; the motors' limit: 150)")
       ->capture_default_str();
+  sub->add_option("--reach-r1", a.reach_r1,
+                  "The swing foot inside the footstep barrier's circle O1 (offset R1 m, through the target stone's "
+                  "far edge less 5 mm) at every sample (default: none)");
   sub->add_option("--touchdown-forward", a.touchdown_forward,
                   "Swing foot dl/dtheta <= this at impact (m/rad): its forward speed at touch-down over the phase "
                   "rate (default: none)");
@@ -116,6 +120,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.normal_min != GaitOptimizerSettings{}.min_normal_fraction) c += " --normal-min " + shortNumber(a.normal_min);
   if (a.torso_max > 0.0) c += " --torso-max " + shortNumber(a.torso_max);
   if (a.torque_max != GaitOptimizerSettings{}.torque_limit) c += " --torque-max " + shortNumber(a.torque_max);
+  if (a.reach_r1 > 0.0) c += " --reach-r1 " + shortNumber(a.reach_r1);
   if (!std::isnan(a.touchdown_forward)) c += " --touchdown-forward " + shortNumber(a.touchdown_forward);
   return c;
 }
@@ -145,6 +150,9 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
     throw rcbf::InputError("--torque-max: expected a value in (0, 150] N m (the motors' limit), got " +
                            shortNumber(a.torque_max));
   s.torque_limit = a.torque_max;
+  if (!(a.reach_r1 >= 0.0 && a.reach_r1 <= 10.0))
+    throw rcbf::InputError("--reach-r1: expected a value in (0, 10] m (0: none), got " + shortNumber(a.reach_r1));
+  if (a.reach_r1 > 0.0) s.reach_R1 = a.reach_r1;
   if (!std::isnan(a.touchdown_forward)) {
     if (!(std::abs(a.touchdown_forward) < 10.0))
       throw rcbf::InputError("--touchdown-forward: expected a value in (-10, 10) m/rad, got " +
@@ -309,6 +317,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   static OptimizeArgs lib;
   static StepGrid lib_steps;
   static double height_min = -0.20, height_max = 0.20, height_spacing = 0.0;
+  static std::string fallback;
   auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart); with "
                                            "--height-spacing, also for step heights (stones at different heights)");
   addDesignOptions(l, lib);
@@ -320,6 +329,9 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   l->add_option("--height-spacing", height_spacing,
                 "Spacing of the step heights (m); 0: the flat library only")
       ->capture_default_str();
+  l->add_option("--fallback", fallback,
+                "A step-height library folder (e.g. a neighbouring design load's) whose gait of the same step length "
+                "and height is one more start for a gait that stays infeasible (default: none)");
   l->add_option("--out", lib.out, "Output folder")->required();
   l->callback([&run] {
     run = [] {
@@ -352,7 +364,13 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
                         heights.height(k));
       how += " --height-min " + shortNumber(height_min) + " --height-max " + shortNumber(height_max) +
              " --height-spacing " + shortNumber(height_spacing) + " --out " + lib.out;
-      const GaitLibraryJob job = jobFor(lib, how);
+      if (!fallback.empty()) {
+        if (!fs::is_directory(rcbf::resolveDataPath(fallback)))
+          throw rcbf::InputError("--fallback: expected a step-height library folder, got " + fallback);
+        how += " --fallback " + fallback;
+      }
+      GaitLibraryJob job = jobFor(lib, how);
+      if (!fallback.empty()) job.fallback_folder = rcbf::resolveDataPath(fallback);
       int done = 0;
       const int total = lib_steps.count * heights.count;
       const auto t0 = std::chrono::steady_clock::now();

@@ -4,7 +4,7 @@ terrain: {kind: stairs, rise: 0.10, up: 5}
 # The step-height library designed for the load set's centre (10 kg at the torso COM; design margins |F/N| <= 0.5,
 # torso pitch |q1| <= 0.6 rad, speed >= 0.3 m/s), each step the transition from the previous step's gait to the next
 # one's, and the bounds fitted over `heights` (docs/results.md "Stones at different heights").
-height_gaits: {folder: gaits/heights_grid/m10, min: -0.15, max: 0.10, transition: true,
+height_gaits: {folder: gaits/heights_grid/m10, min: -0.20, max: 0.10, transition: true,
                grid: gaits/heights_grid, masses: [0, 5, 10, 15, 20]}
 # The adaptive controller: the step-height libraries of its load estimate (height_gaits.grid) and its estimated
 # model in the rows.

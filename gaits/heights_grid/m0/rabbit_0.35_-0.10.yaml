@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.1144212274273534
-  theta_minus: 0.35754100620178703
+  theta_plus: -0.11438670616761439
+  theta_minus: 0.35757433823638551
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.068104506643750215, 0.11805420586687888, 0.10726533458611882, 0.28470351361185681, 0.13962390820033133, 0.081281341143319183]
-    q32: [0.081281341143319183, -0.051163674752982516, -0.48513081150153048, -0.55596712715413166, -0.27568021667091813, -0.068104506643750215]
-    q41: [0.13632907256643742, -0.060124579213495261, 3.0388101076136076e-17, 5.4612555153339421e-17, 0.46714437749430698, 0.78148184425057943]
-    q42: [0.78148184425057943, 1.1768380433464694, 1.7999999999999998, 1.8, 0.81962828654281761, 0.13632907256643742]
+    q31: [-0.067963243426456321, 0.1182336155949307, 0.10734454180352927, 0.28489191956237098, 0.13979672995930315, 0.081466438526567347]
+    q32: [0.081466438526567347, -0.050893164586412937, -0.48500956317703747, -0.55568218965061511, -0.27554282642512051, -0.067963243426456321]
+    q41: [0.13633837512492017, -0.060114260166211297, 0, 2.0855641256828443e-16, 0.46709050431037274, 0.78140110002687269]
+    q42: [0.78140110002687269, 1.1766675147887193, 1.7999999999999998, 1.8, 0.81971150723049313, 0.13633837512492017]
 properties:
-  dtheta_plus: 0.76421214675057469
+  dtheta_plus: 0.76443103008824398
   step_length: 0.34999999999999998
   step_height: -0.10000000000000001
-  step_duration: 0.60076944809220334
-  speed: 0.58258621691142254
-  max_abs_torque: 16.343428311446377
-  min_normal_force_mg: 0.19998182773564802
-  max_friction_ratio: 0.31879271998925385
-  swing_clearance_mid: 0.22001186542454979
-  cost_of_transport: 0.159745906369471
-  torque_cost: 81.113440638805145
-  zero_dynamics_eigenvalue: 0.34380624415421568
-  impact_friction_ratio: 0.21137257929579437
-  liftoff_velocity: 0.71975884379871669
+  step_duration: 0.60060940904719118
+  speed: 0.58274145347679651
+  max_abs_torque: 16.330411472910914
+  min_normal_force_mg: 0.19998645172698573
+  max_friction_ratio: 0.31880101124996429
+  swing_clearance_mid: 0.22001769281710118
+  cost_of_transport: 0.15977064620125564
+  torque_cost: 81.113386071967113
+  zero_dynamics_eigenvalue: 0.34386379770608916
+  impact_friction_ratio: 0.21137614538465233
+  liftoff_velocity: 0.71981365851168078
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:47Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:44Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 81.1127
-  max_constraint_violation: 8.37251e-06
+  max_constraint_violation: 8.37035e-06
   feasible: true
-  evaluations: 833
-  seconds: 0.197317
+  evaluations: 884
+  seconds: 0.138388
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.37251e-06
-  constraint.eigenvalue: -0.556194
-  constraint.phase_velocity: -6.96166
-  constraint.torque_q31: -0.99826
-  constraint.torque_q32: -0.997418
-  constraint.torque_q41: -0.988129
-  constraint.torque_q42: -0.996538
-  constraint.normal_force: 2.42417e-06
-  constraint.friction+: -0.0580314
-  constraint.friction-: -0.141966
-  constraint.torso: -0.809198
-  constraint.clearance: -4.21835e-07
-  constraint.corner_previous_front: -0.30303
-  constraint.corner_current_front: -2.84892
-  constraint.clearance_mid: -3.40024
-  constraint.swing_descent: -6.9635
-  constraint.impact_friction+: -0.695995
-  constraint.impact_friction-: -0.282388
-  constraint.liftoff: -0.439839
-  constraint.speed_min: -0.941968
+  constraint.periodicity: -8.37035e-06
+  constraint.eigenvalue: -0.556136
+  constraint.phase_velocity: -6.96685
+  constraint.torque_q31: -0.998261
+  constraint.torque_q32: -0.997414
+  constraint.torque_q41: -0.988148
+  constraint.torque_q42: -0.996535
+  constraint.normal_force: 2.40283e-06
+  constraint.friction+: -0.058027
+  constraint.friction-: -0.141971
+  constraint.torso: -0.809012
+  constraint.reach: -0.4
+  constraint.clearance: -4.20187e-07
+  constraint.corner_previous_front: -0.303
+  constraint.corner_current_front: -2.84867
+  constraint.clearance_mid: -3.40035
+  constraint.swing_descent: -6.96331
+  constraint.impact_friction+: -0.695998
+  constraint.impact_friction-: -0.282384
+  constraint.liftoff: -0.439832
+  constraint.speed_min: -0.942486

@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.32320238749706021
-  theta_minus: 0.26389273106609951
+  theta_plus: -0.32320196040902349
+  theta_minus: 0.26389266372382547
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.026964277556303, -1.0949341927987564, -0.65658876857111625, 0.45825264864403986, -0.17520062009443449, -0.17603660932860049]
-    q32: [-0.17603660932860049, -0.37098982423855309, -0.72814283426404625, -0.68791844574885941, -1.5, -1.026964277556303]
-    q41: [0.62958038978221709, 0.61380096682171759, 1.7448853302450169e-15, 1.1102082015485796e-16, 6.2682555679186361e-17, 0.10191529045313137]
-    q42: [0.10191529045313137, 0.29451627680557474, 1.7999999999999996, 1.7999999999999992, 1.8, 0.62958038978221709]
+    q31: [-1.0269769785999325, -1.0949427175640054, -0.65666282287946132, 0.45835720361065757, -0.17521519529671528, -0.17603578828374633]
+    q32: [-0.17603578828374633, -0.37096607345291199, -0.72807155346667563, -0.68768642748261388, -1.4999999999999998, -1.0269769785999325]
+    q41: [0.62957566287303068, 0.61379058998422109, 0, 5.8783027748264376e-18, 7.9305153752578378e-17, 0.10188253050635623]
+    q42: [0.10188253050635623, 0.29444055566474342, 1.7999999999999974, 1.7999999999999998, 1.8, 0.62957566287303068]
 properties:
-  dtheta_plus: 0.78363864940567185
-  step_length: 0.45000000000000001
+  dtheta_plus: 0.7836489553557916
+  step_length: 0.45000000000000018
   step_height: 0.050000000000000003
-  step_duration: 1.1373499037246411
-  speed: 0.39565660358902849
-  max_abs_torque: 38.176990414345845
-  min_normal_force_mg: 0.51808125476973255
-  max_friction_ratio: 0.49999988954608093
-  swing_clearance_mid: 0.2151024880141712
-  cost_of_transport: 0.25702060542255833
-  torque_cost: 988.78755465431243
-  zero_dynamics_eigenvalue: 0.4892797003884779
-  impact_friction_ratio: 0.24256363757683061
-  liftoff_velocity: 0.358585039389407
+  step_duration: 1.1373653164066979
+  speed: 0.39565124196128526
+  max_abs_torque: 38.175851341313859
+  min_normal_force_mg: 0.51806826025708363
+  max_friction_ratio: 0.49999992509271785
+  swing_clearance_mid: 0.21510810524981946
+  cost_of_transport: 0.25702231720868529
+  torque_cost: 988.78743916285316
+  zero_dynamics_eigenvalue: 0.4892913791619547
+  impact_friction_ratio: 0.2425823636017484
+  liftoff_velocity: 0.35858046078089933
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:50Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:46Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 988.785
-  max_constraint_violation: 2.84265e-06
+  max_constraint_violation: 2.7059e-06
   feasible: true
-  evaluations: 495
-  seconds: 0.117045
+  evaluations: 715
+  seconds: 0.11082
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.84265e-06
-  constraint.eigenvalue: -0.41072
-  constraint.phase_velocity: -2.01145
-  constraint.torque_q31: -0.935395
-  constraint.torque_q32: -0.942208
-  constraint.torque_q41: -0.947968
-  constraint.torque_q42: -0.979065
-  constraint.normal_force: -0.31808
-  constraint.friction+: 4.60767e-07
-  constraint.friction-: -0.311196
-  constraint.torso: -0.217798
-  constraint.clearance: -1.47096e-08
-  constraint.corner_current_back: -4.23999
-  constraint.corner_target_near: -0.0651763
-  constraint.clearance_mid: -3.30205
-  constraint.swing_descent: -12.0371
-  constraint.impact_friction+: -0.721638
-  constraint.impact_friction-: -0.250182
-  constraint.liftoff: -0.318467
-  constraint.speed_min: -0.31888
+  constraint.periodicity: -2.7059e-06
+  constraint.eigenvalue: -0.410709
+  constraint.phase_velocity: -2.01142
+  constraint.torque_q31: -0.935398
+  constraint.torque_q32: -0.942171
+  constraint.torque_q41: -0.947951
+  constraint.torque_q42: -0.979066
+  constraint.normal_force: -0.318067
+  constraint.friction+: 4.54284e-07
+  constraint.friction-: -0.311144
+  constraint.torso: -0.217764
+  constraint.reach: -0.4
+  constraint.clearance: -2.5757e-10
+  constraint.corner_current_back: -4.24011
+  constraint.corner_target_near: -0.0651184
+  constraint.clearance_mid: -3.30216
+  constraint.swing_descent: -12.0367
+  constraint.impact_friction+: -0.721653
+  constraint.impact_friction-: -0.250162
+  constraint.liftoff: -0.318464
+  constraint.speed_min: -0.318861

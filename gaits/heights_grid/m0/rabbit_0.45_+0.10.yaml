@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.3537563204250781
-  theta_minus: 0.25627580589659343
+  theta_plus: -0.34828369437373913
+  theta_minus: 0.26997773716097595
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.97110943337781397, -2.0048119566713671, -0.19142301521847407, 0.24902698396092207, 0.82715298286762973, 0.020509956469926927]
-    q32: [0.020509956469926927, -1.2118830910163514, -0.11197607587350952, -1.5, -1.4999815009181416, -0.97110943337781397]
-    q41: [0.92704238228890556, 0.85235886535331651, 1.4459117107426924e-21, 0.30817554393991115, 1.3185258964095261e-21, 0.16386785523676686]
-    q42: [0.16386785523676686, 0.40530991064531213, 1.8, 1.3357383359388555, 1.8, 0.92704238228890556]
+    q31: [-1.182894219349917, -1.8061435107144392, -0.77037977385812062, 0.69861237844088486, 0.1867940451446215, -0.23380159017209751]
+    q32: [-0.23380159017209751, -0.96072021696496757, 0.24030553984705919, -1.5, -1.5, -1.182894219349917]
+    q41: [0.9991220747605285, 1.2690901217150881, 0, 7.9018115462577577e-18, 1.1138483256394049e-19, 0.33745967947431976]
+    q42: [0.33745967947431976, 0.82064859136269264, 1.8, 1.7998320603349824, 1.8, 0.9991220747605285]
 properties:
-  dtheta_plus: 0.37707704751249993
-  step_length: 0.44999999999999996
+  dtheta_plus: 0.53379816907673228
+  step_length: 0.45000000000000023
   step_height: 0.10000000000000001
-  step_duration: 1.3480364211464455
-  speed: 0.3338188738382119
-  max_abs_torque: 69.797930768099079
-  min_normal_force_mg: 0.81675391927951979
-  max_friction_ratio: 0.19096449270271437
-  swing_clearance_mid: 0.19106115948069058
-  cost_of_transport: 0.65238941145069884
-  torque_cost: 4394.9622868550787
-  zero_dynamics_eigenvalue: 0.54109406013819494
-  impact_friction_ratio: 0.35733295787142538
-  liftoff_velocity: 0.20666186014049881
+  step_duration: 1.3098509946989287
+  speed: 0.34355052736623176
+  max_abs_torque: 82.589338787962646
+  min_normal_force_mg: 0.56093559332481424
+  max_friction_ratio: 0.3475951527419765
+  swing_clearance_mid: 0.23396590667748041
+  cost_of_transport: 0.579265113338991
+  torque_cost: 4063.1122416976564
+  zero_dynamics_eigenvalue: 0.40932996526849885
+  impact_friction_ratio: 0.13782813250734199
+  liftoff_velocity: 0.16801041327113564
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:51Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 4394.96
-  max_constraint_violation: 2.29787e-06
+  objective_torque_cost: 4063.11
+  max_constraint_violation: 4.79966e-06
   feasible: true
-  evaluations: 4432
-  seconds: 1.20519
+  evaluations: 4684
+  seconds: 0.892724
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.29787e-06
-  constraint.eigenvalue: -0.358906
-  constraint.phase_velocity: -2.5547
-  constraint.torque_q31: -0.783477
-  constraint.torque_q32: -0.950003
-  constraint.torque_q41: -0.922607
-  constraint.torque_q42: -0.988225
-  constraint.normal_force: -0.616754
-  constraint.friction+: -0.406263
-  constraint.friction-: -0.307103
-  constraint.torso: -5.57332e-14
-  constraint.clearance: -2.89491e-13
-  constraint.corner_current_back: -2.4333
-  constraint.corner_target_near: -4.47908
-  constraint.clearance_mid: -2.82122
-  constraint.swing_descent: -32.5312
-  constraint.impact_friction+: -0.134347
-  constraint.impact_friction-: -0.807338
-  constraint.liftoff: -0.417166
-  constraint.speed_min: -0.112958
+  constraint.periodicity: -4.79966e-06
+  constraint.eigenvalue: -0.49067
+  constraint.phase_velocity: -1.43804
+  constraint.torque_q31: -0.881297
+  constraint.torque_q32: -0.899447
+  constraint.torque_q41: -0.696842
+  constraint.torque_q42: -0.984308
+  constraint.normal_force: -0.360935
+  constraint.friction+: -0.172639
+  constraint.friction-: -0.203399
+  constraint.torso: 1.65073e-07
+  constraint.reach: -2.33425e-08
+  constraint.clearance: -5.79263e-08
+  constraint.corner_current_back: -4.44129
+  constraint.corner_target_near: -3.36597
+  constraint.clearance_mid: -3.67932
+  constraint.swing_descent: -20.1988
+  constraint.impact_friction+: -0.35878
+  constraint.impact_friction-: -0.631855
+  constraint.liftoff: -0.215396
+  constraint.speed_min: -0.145257

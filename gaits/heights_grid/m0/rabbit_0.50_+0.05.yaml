@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.35087375706577129
-  theta_minus: 0.30364620072118503
+  theta_plus: -0.35087682416302246
+  theta_minus: 0.303642843729728
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0942510262958605, -1.282250733717891, -0.74805448796904916, 0.58864173834535005, -0.13740014444063817, -0.15405860156533718]
-    q32: [-0.15405860156533718, -0.39746888905902644, -0.75627366034721755, -0.51426085161257806, -1.4999999999981022, -1.0942510262958605]
-    q41: [0.64160437985201058, 0.7346925908802574, 1.4934884925987825e-20, 8.025434738798555e-13, 2.1118845731641821e-15, 0.070259445964876738]
-    q42: [0.070259445964876738, 0.23562093036573042, 1.799999999999071, 1.7999999999997331, 1.7999999999991672, 0.64160437985201058]
+    q31: [-1.0942520346412152, -1.2822669747903364, -0.74812216837818046, 0.58871918674097057, -0.13739744418894614, -0.15407699271769476]
+    q32: [-0.15407699271769476, -0.39752585764235504, -0.75648618242033427, -0.51415624495778811, -1.4999999999999991, -1.0942520346412152]
+    q41: [0.64159348398238436, 0.73467060862033851, 1.9940495706286342e-16, 2.0041840906772426e-22, 3.7435265769750047e-16, 0.07028273592084415]
+    q42: [0.07028273592084415, 0.23567739424312856, 1.799999999999994, 1.8, 1.8, 0.64159348398238436]
 properties:
-  dtheta_plus: 0.80031464723073364
-  step_length: 0.49999999999999978
+  dtheta_plus: 0.80029259050810453
+  step_length: 0.49999999999999989
   step_height: 0.050000000000000003
-  step_duration: 1.1887428940195697
-  speed: 0.42061239862332128
-  max_abs_torque: 41.365797316183532
-  min_normal_force_mg: 0.52817082525519965
-  max_friction_ratio: 0.49999994099040307
-  swing_clearance_mid: 0.21733747905084269
-  cost_of_transport: 0.24573075563495292
-  torque_cost: 1090.8047669854386
-  zero_dynamics_eigenvalue: 0.4658789220358982
-  impact_friction_ratio: 0.28945985774657723
-  liftoff_velocity: 0.31813166516962621
+  step_duration: 1.1887653460887653
+  speed: 0.42060445456715462
+  max_abs_torque: 41.365840362221391
+  min_normal_force_mg: 0.52814780670952843
+  max_friction_ratio: 0.49999993903377876
+  swing_clearance_mid: 0.21733466479316033
+  cost_of_transport: 0.24572749543581529
+  torque_cost: 1090.8047534333193
+  zero_dynamics_eigenvalue: 0.46587744591857205
+  impact_friction_ratio: 0.28945949908660623
+  liftoff_velocity: 0.31813783308282195
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.5 m, height 0.05 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.5 m, height 0.05 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:53Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:48Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1090.8
-  max_constraint_violation: 2.77811e-06
+  max_constraint_violation: 2.77399e-06
   feasible: true
-  evaluations: 461
-  seconds: 0.114417
+  evaluations: 734
+  seconds: 0.113464
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.77811e-06
-  constraint.eigenvalue: -0.434121
-  constraint.phase_velocity: -2.35535
-  constraint.torque_q31: -0.924338
-  constraint.torque_q32: -0.958644
-  constraint.torque_q41: -0.947123
-  constraint.torque_q42: -0.985338
-  constraint.normal_force: -0.32817
-  constraint.friction+: 3.49182e-07
-  constraint.friction-: -0.301584
-  constraint.torso: -0.102332
-  constraint.clearance: -4.78339e-10
-  constraint.corner_current_back: -4.2569
-  constraint.corner_target_near: -2.99876e-10
-  constraint.clearance_mid: -3.34675
+  constraint.periodicity: -2.77399e-06
+  constraint.eigenvalue: -0.434123
+  constraint.phase_velocity: -2.35544
+  constraint.torque_q31: -0.924339
+  constraint.torque_q32: -0.958631
+  constraint.torque_q41: -0.947144
+  constraint.torque_q42: -0.98534
+  constraint.normal_force: -0.328147
+  constraint.friction+: 3.47591e-07
+  constraint.friction-: -0.301609
+  constraint.torso: -0.102301
+  constraint.reach: -0.4
+  constraint.clearance: -2.08165e-10
+  constraint.corner_current_back: -4.25687
+  constraint.corner_target_near: -2.00032e-11
+  constraint.clearance_mid: -3.34669
   constraint.swing_descent: -10.7277
-  constraint.impact_friction+: -0.75833
+  constraint.impact_friction+: -0.758329
   constraint.impact_friction-: -0.202238
-  constraint.liftoff: -0.268886
-  constraint.speed_min: -0.402071
+  constraint.liftoff: -0.268895
+  constraint.speed_min: -0.402044

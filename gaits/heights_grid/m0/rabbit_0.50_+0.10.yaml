@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37830734961601981
-  theta_minus: 0.30603784100904191
+  theta_plus: -0.37139315975001108
+  theta_minus: 0.31383987673964148
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1330117996790745, -1.8478771644879748, -0.90417457545075708, 1.1225118244650223, 0.36411598631899733, -0.088642547907558294]
-    q32: [-0.088642547907558294, -0.8766912281847814, -0.036059710103430613, -1.5, -1.5, -1.1330117996790745]
-    q41: [0.97651054659661141, 1.2190510887979016, 1.6940658945086007e-21, 0.094664885901327725, 0, 0.25646242430370247]
-    q42: [0.25646242430370247, 0.63352578949053662, 1.8, 1.7982505852949682, 1.8, 0.97651054659661141]
+    q31: [-1.2049840315848437, -1.8391466404031556, -0.7196224046675489, 0.7086972255232652, 0.24564858956570101, -0.1484477073339962]
+    q32: [-0.1484477073339962, -0.82568345245745989, 0.40113246246616141, -1.439866023361785, -1.5, -1.2049840315848437]
+    q41: [0.99668810923811435, 1.2770859461823412, 8.6276129029362863e-18, 0, 6.7677932485618597e-19, 0.25408153371572445]
+    q42: [0.25408153371572445, 0.62056236068143855, 1.8, 1.4169345069981754, 1.8, 0.99668810923811435]
 properties:
-  dtheta_plus: 0.57475588193858973
-  step_length: 0.50000000000000011
+  dtheta_plus: 0.61687180891948767
+  step_length: 0.5
   step_height: 0.10000000000000001
-  step_duration: 1.3703512618570453
-  speed: 0.36486995262982436
-  max_abs_torque: 72.592503615127498
-  min_normal_force_mg: 0.60778880418067738
-  max_friction_ratio: 0.35211364427507996
-  swing_clearance_mid: 0.22128147683106514
-  cost_of_transport: 0.54371592859891082
-  torque_cost: 3645.748241583844
-  zero_dynamics_eigenvalue: 0.4192957724744904
-  impact_friction_ratio: 0.16110493842674722
-  liftoff_velocity: 0.18107108279944881
+  step_duration: 1.296299919280711
+  speed: 0.38571320769458911
+  max_abs_torque: 85.96769035211797
+  min_normal_force_mg: 0.6113484670337116
+  max_friction_ratio: 0.37924712121782583
+  swing_clearance_mid: 0.19289760780126358
+  cost_of_transport: 0.53391391541309385
+  torque_cost: 3935.8492818193617
+  zero_dynamics_eigenvalue: 0.40702657361247202
+  impact_friction_ratio: 0.10570863178809044
+  liftoff_velocity: 0.1630666953258742
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:55Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:49Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3645.69
-  max_constraint_violation: 3.92399e-06
+  objective_torque_cost: 3935.84
+  max_constraint_violation: 3.94647e-06
   feasible: true
-  evaluations: 8086
-  seconds: 1.97703
+  evaluations: 5908
+  seconds: 0.948793
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.92399e-06
-  constraint.eigenvalue: -0.480704
-  constraint.phase_velocity: -2.7427
-  constraint.torque_q31: -0.883579
-  constraint.torque_q32: -0.926305
-  constraint.torque_q41: -0.765791
-  constraint.torque_q42: -0.988359
-  constraint.normal_force: -0.407788
-  constraint.friction+: -0.171232
-  constraint.friction-: -0.185967
-  constraint.torso: 4.10896e-07
-  constraint.clearance: -1.73129e-07
-  constraint.corner_current_back: -3.8305
-  constraint.corner_target_near: -4.88825
-  constraint.clearance_mid: -3.42563
-  constraint.swing_descent: -20.739
-  constraint.impact_friction+: -0.334581
-  constraint.impact_friction-: -0.652689
-  constraint.liftoff: -0.220377
-  constraint.speed_min: -0.216404
+  constraint.periodicity: -3.94647e-06
+  constraint.eigenvalue: -0.492973
+  constraint.phase_velocity: -1.56774
+  constraint.torque_q31: -0.865556
+  constraint.torque_q32: -0.870052
+  constraint.torque_q41: -0.671534
+  constraint.torque_q42: -0.9802
+  constraint.normal_force: -0.411348
+  constraint.friction+: -0.16204
+  constraint.friction-: -0.164405
+  constraint.torso: 4.14507e-08
+  constraint.reach: -7.57859e-09
+  constraint.clearance: -1.07349e-08
+  constraint.corner_current_back: -3.5693
+  constraint.corner_target_near: -3.25279
+  constraint.clearance_mid: -2.85795
+  constraint.swing_descent: -18.3214
+  constraint.impact_friction+: -0.392107
+  constraint.impact_friction-: -0.602353
+  constraint.liftoff: -0.18839
+  constraint.speed_min: -0.285785

@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12863677123049305
-  theta_minus: 0.55513026795896836
+  theta_plus: -0.1286131138826892
+  theta_minus: 0.55514981322746382
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.050002463864995211, 0.15900006330089581, 0.20523132129641103, 0.44094674407250128, 0.35131025513821407, 0.3693058058343649]
-    q32: [0.3693058058343649, 0.2859442334468496, -0.22385753770020816, -0.41392118235343678, -0.30106369777562086, -0.050002463864995211]
-    q41: [0.14891160149655655, -0.021713352691816373, 4.5478128903595219e-19, 0.020284292833909846, 0.43137146960904937, 0.67782914047675924]
-    q42: [0.67782914047675924, 1.011381677158103, 1.8, 1.8, 1.0600212941547444, 0.14891160149655655]
+    q31: [-0.049966728110716063, 0.15916299016611732, 0.20522956693761055, 0.44090445935738659, 0.35133135884882882, 0.36938481385932725]
+    q32: [0.36938481385932725, 0.28617210995752879, -0.22388176299706652, -0.41394783076668779, -0.30109166381384572, -0.049966728110716063]
+    q41: [0.14891778296024633, -0.021801015716398031, 5.8375940256787663e-17, 0.020369640880862044, 0.43134036508170054, 0.67774055324046578]
+    q42: [0.67774055324046578, 1.0111547067761117, 1.8, 1.8, 1.0600708212430536, 0.14891778296024633]
 properties:
-  dtheta_plus: 1.0839180009351754
-  step_length: 0.50000000000000011
+  dtheta_plus: 1.0842381602026232
+  step_length: 0.5
   step_height: -0.14999999999999999
-  step_duration: 0.58248747699897152
-  speed: 0.85838755294113034
-  max_abs_torque: 22.120625577362446
-  min_normal_force_mg: 0.1954037022345127
-  max_friction_ratio: 0.44220067049200684
-  swing_clearance_mid: 0.23996557191436541
-  cost_of_transport: 0.17206019448247237
-  torque_cost: 111.24998264712667
-  zero_dynamics_eigenvalue: 0.3114364729553768
-  impact_friction_ratio: 0.25946761611829444
-  liftoff_velocity: 0.75370932817928915
+  step_duration: 0.58237111177856149
+  speed: 0.85855906978799124
+  max_abs_torque: 22.126261339643214
+  min_normal_force_mg: 0.1954070095084216
+  max_friction_ratio: 0.44232422442180991
+  swing_clearance_mid: 0.23995534234360227
+  cost_of_transport: 0.17207298045652406
+  torque_cost: 111.24999567932583
+  zero_dynamics_eigenvalue: 0.31147691506687175
+  impact_friction_ratio: 0.25945290631504886
+  liftoff_velocity: 0.75378395315118629
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:56Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:50Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 111.25
-  max_constraint_violation: 5.2787e-06
+  max_constraint_violation: 5.42739e-06
   feasible: true
-  evaluations: 633
-  seconds: 0.153313
+  evaluations: 614
+  seconds: 0.136323
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.2787e-06
-  constraint.eigenvalue: -0.588564
-  constraint.phase_velocity: -17.1475
+  constraint.periodicity: -5.42739e-06
+  constraint.eigenvalue: -0.588523
+  constraint.phase_velocity: -17.1557
   constraint.torque_q31: -0.997595
-  constraint.torque_q32: -0.996129
-  constraint.torque_q41: -0.988122
-  constraint.torque_q42: -0.978252
-  constraint.normal_force: 2.6136e-06
-  constraint.friction+: -0.0211826
-  constraint.friction-: -0.134093
-  constraint.torso: -0.74485
-  constraint.clearance: -5.27331e-08
-  constraint.corner_previous_front: -0.128445
-  constraint.corner_current_front: -3.39879
-  constraint.clearance_mid: -3.79931
+  constraint.torque_q32: -0.996113
+  constraint.torque_q41: -0.988141
+  constraint.torque_q42: -0.978241
+  constraint.normal_force: 2.62131e-06
+  constraint.friction+: -0.0211297
+  constraint.friction-: -0.134103
+  constraint.torso: -0.744825
+  constraint.reach: -0.4
+  constraint.clearance: -6.06774e-08
+  constraint.corner_previous_front: -0.128382
+  constraint.corner_current_front: -3.39883
+  constraint.clearance_mid: -3.79911
   constraint.swing_descent: -5.41555
-  constraint.impact_friction+: -0.735125
-  constraint.impact_friction-: -0.232823
-  constraint.liftoff: -0.316716
-  constraint.speed_min: -1.8613
+  constraint.impact_friction+: -0.735113
+  constraint.impact_friction-: -0.232838
+  constraint.liftoff: -0.316715
+  constraint.speed_min: -1.86188

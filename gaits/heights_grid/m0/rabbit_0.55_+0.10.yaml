@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40358947568062109
-  theta_minus: 0.34987627796046383
+  theta_plus: -0.39513994959167731
+  theta_minus: 0.35992467954465246
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1478000623531994, -1.906304163625651, -0.93692747083516437, 1.3756662991302973, 0.43161861924928296, 0.0069705713653268053]
-    q32: [0.0069705713653268053, -0.75403703030523928, 0.017751201128169625, -1.5, -1.5, -1.1478000623531994]
-    q41: [0.98412832723424115, 1.2766000947947014, 0, 0, 0, 0.18151856707935857]
-    q42: [0.18151856707935857, 0.47061561261392904, 1.8, 1.5561800590491717, 1.8, 0.98412832723424115]
+    q31: [-1.2274041422731365, -1.9117386910365388, -0.66308071978833205, 0.73887755930846055, 0.31836896119366159, -0.054955360031856026]
+    q32: [-0.054955360031856026, -0.70937811231174797, 0.49724689355197704, -1.4895658626373507, -1.5, -1.2274041422731365]
+    q41: [1.0122085026738279, 1.3414193972156681, 8.435257014570755e-20, 7.8376183753545416e-05, 1.236800451889287e-20, 0.17744019646392653]
+    q42: [0.17744019646392653, 0.45085157040992019, 1.8, 1.3116710738186836, 1.8, 1.0122085026738279]
 properties:
-  dtheta_plus: 0.6444703291957351
-  step_length: 0.54999999999999993
+  dtheta_plus: 0.685476538609055
+  step_length: 0.54999999999999982
   step_height: 0.10000000000000001
-  step_duration: 1.3517626323197156
-  speed: 0.40687616808593308
-  max_abs_torque: 75.370478876559872
-  min_normal_force_mg: 0.63026335942567846
-  max_friction_ratio: 0.38427930735367616
-  swing_clearance_mid: 0.19919090333608019
-  cost_of_transport: 0.53139362770327314
-  torque_cost: 3599.9692543848209
-  zero_dynamics_eigenvalue: 0.4036863520930733
-  impact_friction_ratio: 0.13422887395228927
-  liftoff_velocity: 0.17428595540866526
+  step_duration: 1.2853859077236516
+  speed: 0.42788706231735485
+  max_abs_torque: 87.675310312172968
+  min_normal_force_mg: 0.64033234235738834
+  max_friction_ratio: 0.39760582245098708
+  swing_clearance_mid: 0.17578478126029684
+  cost_of_transport: 0.51798025776839962
+  torque_cost: 3925.5440712216036
+  zero_dynamics_eigenvalue: 0.39286176349045021
+  impact_friction_ratio: 0.087362055645022599
+  liftoff_velocity: 0.1533021767086386
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.55 m, height 0.1 m, degree 5, started from rabbit_0.55_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.55 m, height 0.1 m, degree 5, started from rabbit_0.55_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:58Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:51Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3599.94
-  max_constraint_violation: 9.33972e-06
+  objective_torque_cost: 3925.54
+  max_constraint_violation: 3.51906e-06
   feasible: true
-  evaluations: 8248
-  seconds: 2.02642
+  evaluations: 5202
+  seconds: 0.892271
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -9.33972e-06
-  constraint.eigenvalue: -0.496314
-  constraint.phase_velocity: -3.81839
-  constraint.torque_q31: -0.865264
-  constraint.torque_q32: -0.913334
-  constraint.torque_q41: -0.747521
-  constraint.torque_q42: -0.986781
-  constraint.normal_force: -0.430262
-  constraint.friction+: -0.109885
-  constraint.friction-: -0.146901
-  constraint.torso: 7.83191e-06
-  constraint.clearance: -8.78449e-07
-  constraint.corner_current_back: -3.16845
-  constraint.corner_target_near: -5.2789
-  constraint.clearance_mid: -2.98382
-  constraint.swing_descent: -19.4309
-  constraint.impact_friction+: -0.36252
-  constraint.impact_friction-: -0.628591
-  constraint.liftoff: -0.189952
-  constraint.speed_min: -0.356668
+  constraint.periodicity: -3.51906e-06
+  constraint.eigenvalue: -0.507138
+  constraint.phase_velocity: -1.96833
+  constraint.torque_q31: -0.852331
+  constraint.torque_q32: -0.862329
+  constraint.torque_q41: -0.658355
+  constraint.torque_q42: -0.979248
+  constraint.normal_force: -0.440332
+  constraint.friction+: -0.145784
+  constraint.friction-: -0.141002
+  constraint.torso: -7.10876e-13
+  constraint.reach: 3.4639e-13
+  constraint.clearance: 8.24341e-14
+  constraint.corner_current_back: -3.19715
+  constraint.corner_target_near: -3.39569
+  constraint.clearance_mid: -2.5157
+  constraint.swing_descent: -17.1386
+  constraint.impact_friction+: -0.411072
+  constraint.impact_friction-: -0.585133
+  constraint.liftoff: -0.160783
+  constraint.speed_min: -0.426356

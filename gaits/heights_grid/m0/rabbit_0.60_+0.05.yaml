@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40210895696930987
-  theta_minus: 0.39441930438006945
+  theta_plus: -0.40255339084820541
+  theta_minus: 0.39376142017197069
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1970785582240278, -1.6999605730503942, -0.59420449681783816, 0.70366640756598209, 0.018257953727211406, -0.06647405268621509]
-    q32: [-0.06647405268621509, -0.46506812475135723, -0.48126781178347439, -0.60507801198629874, -1.5, -1.1970785582240278]
-    q41: [0.72558277490605416, 1.1102774194620983, 0, 3.8116482626443515e-21, 1.6940658945086007e-21, 0.057430286529187621]
-    q42: [0.057430286529187621, 0.23203376182533303, 1.8, 1.6065980789857268, 1.8, 0.72558277490605416]
+    q31: [-1.1917936359966346, -1.6959323831572031, -0.61592172068232343, 0.7558416124330144, 0.023744005807207477, -0.060608764684572825]
+    q32: [-0.060608764684572825, -0.46200121760982488, -0.52006500412165679, -0.61776782763526616, -1.5, -1.1917936359966346]
+    q41: [0.72268394994619745, 1.1006424088797031, 2.4460044433020866e-16, 8.7791962674626692e-16, 3.4262398013141725e-17, 0.052943829362426142]
+    q42: [0.052943829362426142, 0.22224713521099124, 1.8, 1.7999999999999996, 1.8, 0.72268394994619745]
 properties:
-  dtheta_plus: 0.80821398027885472
-  step_length: 0.59999999999999998
+  dtheta_plus: 0.80657137995778982
+  step_length: 0.6000000000000002
   step_height: 0.050000000000000003
-  step_duration: 1.2401487199042522
-  speed: 0.48381294144005887
-  max_abs_torque: 52.30990082086953
-  min_normal_force_mg: 0.49861136790265359
-  max_friction_ratio: 0.4999991390847533
-  swing_clearance_mid: 0.1960241395285553
-  cost_of_transport: 0.28566219420939604
-  torque_cost: 1624.0837995783277
-  zero_dynamics_eigenvalue: 0.38735280423070045
-  impact_friction_ratio: 0.27959377553203635
-  liftoff_velocity: 0.23818682952760928
+  step_duration: 1.2477122839912163
+  speed: 0.4808800936708772
+  max_abs_torque: 52.273602074390986
+  min_normal_force_mg: 0.50063657834585418
+  max_friction_ratio: 0.49999532775822914
+  swing_clearance_mid: 0.21160481284384297
+  cost_of_transport: 0.28523563182542466
+  torque_cost: 1614.2716652975225
+  zero_dynamics_eigenvalue: 0.3882460452933193
+  impact_friction_ratio: 0.27458720395471919
+  liftoff_velocity: 0.24082495805551518
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:02Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:52Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1624.07
-  max_constraint_violation: 6.27439e-06
+  objective_torque_cost: 1614.26
+  max_constraint_violation: 9.36774e-06
   feasible: true
-  evaluations: 4166
-  seconds: 1.01964
+  evaluations: 1089
+  seconds: 0.17948
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -6.27439e-06
-  constraint.eigenvalue: -0.512647
-  constraint.phase_velocity: -2.9507
-  constraint.torque_q31: -0.878982
-  constraint.torque_q32: -0.987564
-  constraint.torque_q41: -0.938238
-  constraint.torque_q42: -0.989848
-  constraint.normal_force: -0.29861
-  constraint.friction+: -3.27978e-08
-  constraint.friction-: -0.285286
-  constraint.torso: 6.39924e-07
-  constraint.clearance: -2.61694e-07
-  constraint.corner_current_back: -3.71663
-  constraint.corner_target_near: -0.0872865
-  constraint.clearance_mid: -2.92048
-  constraint.swing_descent: -10.573
-  constraint.impact_friction+: -0.7508
-  constraint.impact_friction-: -0.212266
-  constraint.liftoff: -0.182261
-  constraint.speed_min: -0.612787
+  constraint.periodicity: -9.36774e-06
+  constraint.eigenvalue: -0.511754
+  constraint.phase_velocity: -2.98154
+  constraint.torque_q31: -0.879165
+  constraint.torque_q32: -0.988759
+  constraint.torque_q41: -0.940636
+  constraint.torque_q42: -0.992422
+  constraint.normal_force: -0.300635
+  constraint.friction+: -1.7297e-06
+  constraint.friction-: -0.285419
+  constraint.torso: 6.51884e-06
+  constraint.reach: -0.4
+  constraint.clearance: -8.3849e-07
+  constraint.corner_current_back: -4.06937
+  constraint.corner_target_near: -0.0962031
+  constraint.clearance_mid: -3.2321
+  constraint.swing_descent: -10.6568
+  constraint.impact_friction+: -0.74694
+  constraint.impact_friction-: -0.217367
+  constraint.liftoff: -0.184437
+  constraint.speed_min: -0.603051

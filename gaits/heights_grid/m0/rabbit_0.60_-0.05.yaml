@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.29683984623253545
-  theta_minus: 0.47711025152584863
+  theta_plus: -0.29683929646013579
+  theta_minus: 0.47711099743909963
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.5902563232619964, -0.54043561142047802, -0.16442755306665996, 0.099284823691271978, 0.11660484736227858, 0.27932653360711807]
-    q32: [0.27932653360711807, 0.19961194814818051, 0.18202598769987666, -0.73815477302843668, -0.90000552034180314, -0.5902563232619964]
-    q41: [0.21461786524313836, 0.20586342852768824, 2.4068642366555917e-16, 0, 1.8505713251398305e-15, 0.023352347021677513]
-    q42: [0.023352347021677513, 0.20258936651033493, 0.87446693306136303, 1.8, 1.1950554202307457, 0.21461786524313836]
+    q31: [-0.59025467681268928, -0.54045739385568192, -0.1645044520601518, 0.099385209529800206, 0.11662654970410118, 0.27933473540210951]
+    q32: [0.27933473540210951, 0.19959455498412071, 0.18247483178131202, -0.73794805064679969, -0.89999589858073348, -0.59025467681268928]
+    q41: [0.21462734793231455, 0.20586573967179961, 0, 6.2079468220741299e-17, 0, 0.023349111301187758]
+    q42: [0.023349111301187758, 0.20258290681206265, 0.87290253024824449, 1.8, 1.195141109252406, 0.21462734793231455]
 properties:
-  dtheta_plus: 1.0946946559079331
+  dtheta_plus: 1.0946506106859919
   step_length: 0.60000000000000009
   step_height: -0.050000000000000003
-  step_duration: 0.8706882630192051
-  speed: 0.68911001271503947
-  max_abs_torque: 19.155715320079945
-  min_normal_force_mg: 0.47518061543059203
-  max_friction_ratio: 0.50001332548481214
-  swing_clearance_mid: 0.16234484350404499
-  cost_of_transport: 0.12270572311493386
-  torque_cost: 185.75064034401242
-  zero_dynamics_eigenvalue: 0.45834941497648646
-  impact_friction_ratio: 0.47267368411381366
-  liftoff_velocity: 0.57228324817445908
+  step_duration: 0.87070499933743317
+  speed: 0.68909676693779498
+  max_abs_torque: 19.153358321117487
+  min_normal_force_mg: 0.47515036632854579
+  max_friction_ratio: 0.50001333442903539
+  swing_clearance_mid: 0.16224489051561827
+  cost_of_transport: 0.12270737622000497
+  torque_cost: 185.75062606880616
+  zero_dynamics_eigenvalue: 0.45835731164933113
+  impact_friction_ratio: 0.47269419416246133
+  liftoff_velocity: 0.57226097382220809
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:04Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:54Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 185.751
-  max_constraint_violation: 6.35638e-06
+  max_constraint_violation: 6.36051e-06
   feasible: true
-  evaluations: 647
-  seconds: 0.157127
+  evaluations: 682
+  seconds: 0.111348
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 9.53415e-07
-  constraint.eigenvalue: -0.441651
-  constraint.phase_velocity: -8.14302
-  constraint.torque_q31: -0.984019
-  constraint.torque_q32: -0.989469
+  constraint.periodicity: 9.64228e-07
+  constraint.eigenvalue: -0.441643
+  constraint.phase_velocity: -8.14314
+  constraint.torque_q31: -0.984024
+  constraint.torque_q32: -0.989458
   constraint.torque_q41: -0.998958
-  constraint.torque_q42: -0.994152
-  constraint.normal_force: -0.275181
-  constraint.friction+: 6.35638e-06
-  constraint.friction-: -0.273628
-  constraint.torso: -0.625082
-  constraint.clearance: 1.3405e-06
-  constraint.corner_previous_front: -0.620341
-  constraint.corner_current_front: -2.2276
-  constraint.clearance_mid: -2.2469
-  constraint.swing_descent: -2.26738
-  constraint.impact_friction+: -0.879386
-  constraint.impact_friction-: -0.0247055
-  constraint.liftoff: -0.295255
-  constraint.speed_min: -1.29703
+  constraint.torque_q42: -0.99415
+  constraint.normal_force: -0.275151
+  constraint.friction+: 6.36051e-06
+  constraint.friction-: -0.273618
+  constraint.torso: -0.625057
+  constraint.reach: -0.4
+  constraint.clearance: 1.34194e-06
+  constraint.corner_previous_front: -0.619757
+  constraint.corner_current_front: -2.22637
+  constraint.clearance_mid: -2.2449
+  constraint.swing_descent: -2.26724
+  constraint.impact_friction+: -0.879397
+  constraint.impact_friction-: -0.0246867
+  constraint.liftoff: -0.295254
+  constraint.speed_min: -1.29698

@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.17097703056126934
-  theta_minus: 0.63061786361900807
+  theta_plus: -0.17097703069343662
+  theta_minus: 0.63061786352491889
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17199554879743834, 0.047874286427271567, 0.22850870928467581, 0.31404069006310992, 0.43341707539047553, 0.52954662787769213]
-    q32: [0.52954662787769213, 0.42991474133524654, -0.015031798901891052, -0.64220953917973467, -0.48447550115819971, -0.17199554879743834]
-    q41: [0.15514552059203573, 0.010210944810398526, 3.3885279092689408e-16, 3.4245207214779401e-16, 0.16810593655335862, 0.35525095560232955]
-    q42: [0.35525095560232955, 0.74575599062438025, 1.7999999999999998, 1.8, 1.1781498922034011, 0.15514552059203573]
+    q31: [-0.17199554890678187, 0.047874286011956341, 0.22850870942088738, 0.31404069046519018, 0.43341707502683546, 0.52954662725870971]
+    q32: [0.52954662725870971, 0.42991474018943826, -0.015031798905458709, -0.6422095386274953, -0.4844755010938363, -0.17199554890678187]
+    q41: [0.15514552055773925, 0.010210944648193665, 0, 0, 0.1681059373937967, 0.35525095666346707]
+    q42: [0.35525095666346707, 0.74575599193625985, 1.7999999999999998, 1.8, 1.1781498922057918, 0.15514552055773925]
 properties:
-  dtheta_plus: 1.2819571168523614
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.2819571152271012
+  step_length: 0.60000000000000009
   step_height: -0.14999999999999999
-  step_duration: 0.60359010124283408
-  speed: 0.99405208727671013
-  max_abs_torque: 26.388278846977752
-  min_normal_force_mg: 0.19705268191226333
-  max_friction_ratio: 0.50004761717119817
-  swing_clearance_mid: 0.24292609085515965
-  cost_of_transport: 0.14766775220709261
-  torque_cost: 89.185060159049584
-  zero_dynamics_eigenvalue: 0.32156693420100219
-  impact_friction_ratio: 0.31652086024313025
-  liftoff_velocity: 0.79057651022168929
+  step_duration: 0.60359010187108619
+  speed: 0.99405208624204233
+  max_abs_torque: 26.38827884457978
+  min_normal_force_mg: 0.1970526818987455
+  max_friction_ratio: 0.50004761717138102
+  swing_clearance_mid: 0.24292609090122616
+  cost_of_transport: 0.14766775218374786
+  torque_cost: 89.185060159072194
+  zero_dynamics_eigenvalue: 0.32156693397875363
+  impact_friction_ratio: 0.3165208603118127
+  liftoff_velocity: 0.79057650982055228
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:04Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:54Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 89.1851
   max_constraint_violation: 9.5597e-06
   feasible: true
   evaluations: 459
-  seconds: 0.111084
+  seconds: 0.0749473
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -70,6 +71,7 @@ provenance:
   constraint.friction+: 9.5597e-06
   constraint.friction-: -0.170174
   constraint.torso: -0.87241
+  constraint.reach: -0.4
   constraint.clearance: 3.07237e-07
   constraint.corner_previous_front: -0.165161
   constraint.corner_current_front: -3.52262

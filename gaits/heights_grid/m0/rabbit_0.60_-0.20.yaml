@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12238269554881197
-  theta_minus: 0.70405128697735986
+  theta_plus: -0.12238269674011169
+  theta_minus: 0.70405128615871015
 bezier:
   degree: 5
   coefficients:
-    q31: [0.0079933422087520023, 0.22917627964628812, 0.3382934662388894, 0.59825622159002811, 0.58700659397518251, 0.66538412743480913]
-    q32: [0.66538412743480913, 0.61152227354791255, 0.049620282557794403, -0.26842037570667626, -0.26104802311441488, 0.0079933422087520023]
-    q41: [0.14836287031806938, 0.017577948700924356, 0, 7.5803622780769547e-16, 0.31209982660732677, 0.48644926491829876]
-    q42: [0.48644926491829876, 0.78905380895298871, 1.8, 1.7999999999999996, 1.2196190134930243, 0.14836287031806938]
+    q31: [0.0079933355060227418, 0.22917627175959004, 0.3382934547399965, 0.59825621852280741, 0.5870065838375722, 0.66538411762650507]
+    q32: [0.66538411762650507, 0.61152226234187979, 0.049620264840184669, -0.26842037775765809, -0.26104803101321011, 0.0079933355060227418]
+    q41: [0.14836287069726745, 0.017577948211871974, 1.9741929250553986e-17, 2.8102266200940099e-16, 0.31209983368045563, 0.48644927225394641]
+    q42: [0.48644927225394641, 0.78905381553094989, 1.8, 1.8, 1.2196190138437997, 0.14836287069726745]
 properties:
-  dtheta_plus: 1.3443380851238496
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.3443380755775767
+  step_length: 0.60000000000000009
   step_height: -0.20000000000000001
-  step_duration: 0.55109527143964021
-  speed: 1.0887409692930312
-  max_abs_torque: 33.31677773149719
-  min_normal_force_mg: 0.1973761787725912
-  max_friction_ratio: 0.45791374113952177
-  swing_clearance_mid: 0.25761152499553469
-  cost_of_transport: 0.18280518195217549
-  torque_cost: 132.63209191925003
-  zero_dynamics_eigenvalue: 0.30458672401789522
-  impact_friction_ratio: 0.27542663475044865
-  liftoff_velocity: 0.78009330020339618
+  step_duration: 0.55109527452599549
+  speed: 1.0887409631956437
+  max_abs_torque: 33.31677762721035
+  min_normal_force_mg: 0.1973761787593854
+  max_friction_ratio: 0.45791374280853792
+  swing_clearance_mid: 0.25761152464382514
+  cost_of_transport: 0.18280518174718366
+  torque_cost: 132.63209192300442
+  zero_dynamics_eigenvalue: 0.30458672200698783
+  impact_friction_ratio: 0.27542663478575607
+  liftoff_velocity: 0.78009329710251063
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.6 m, height -0.2 m, degree 5, started from rabbit_0.60_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.6 m, height -0.2 m, degree 5, started from rabbit_0.60_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:04Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:54Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 132.632
   max_constraint_violation: 7.22888e-06
   feasible: true
   evaluations: 580
-  seconds: 0.139068
+  seconds: 0.0917794
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -70,6 +71,7 @@ provenance:
   constraint.friction+: -0.0118687
   constraint.friction-: -0.136543
   constraint.torso: -0.657598
+  constraint.reach: -0.4
   constraint.clearance: -3.18123e-07
   constraint.corner_previous_front: -0.0587363
   constraint.corner_current_front: -3.66519

@@ -6,43 +6,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.39138094974105331
-  theta_minus: 0.45830938002907529
+  theta_plus: -0.38910069645352946
+  theta_minus: 0.46167327826778176
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.152490016514111, -1.5206190841541296, -0.42907345716750706, 0.14626087173425037, -0.17159640891277006, -0.064076424916861829]
-    q32: [-0.064076424916861829, -0.27272991311080474, -0.4674347897599877, -0.7100275050717374, -1.4747079200399964, -1.152490016514111]
-    q41: [0.48994972079000615, 0.98360018667050064, 0, 1.5092644812413937e-17, 1.6940658945086007e-21, 0.012503197135764997]
-    q42: [0.012503197135764997, 0.17421596611754403, 1.7780830770318037, 1.5690754839795034, 1.4984883925262296, 0.48994972079000615]
+    q31: [-1.1182220263206466, -1.5484283976131477, -0.48846431135721857, 0.46530491710778582, -0.080790535429303562, -0.020360713976956601]
+    q32: [-0.020360713976956601, -0.34085244175339213, -0.4300687145473937, -0.21822063524813379, -1.4488396196790354, -1.1182220263206466]
+    q41: [0.51044778899929633, 0.93179317525792249, 3.6792993646358671e-20, 0, 0, 0.016273113754538771]
+    q42: [0.016273113754538771, 0.19561919112723034, 1.2630853293754913, 1.6873908917274341, 1.7702542586140593, 0.51044778899929633]
 properties:
-  dtheta_plus: 0.96300130841722142
+  dtheta_plus: 0.88782757132279821
   step_length: 0.65000000000000002
-  step_duration: 1.0868843366550245
-  speed: 0.59803971598342121
-  max_abs_torque: 50.571634283632129
-  min_normal_force_mg: 0.36947830386548386
-  max_friction_ratio: 0.50000001021897034
-  swing_clearance_mid: 0.197901517849667
-  cost_of_transport: 0.20520066076097154
-  torque_cost: 969.39605533140991
-  zero_dynamics_eigenvalue: 0.36965608850976833
-  impact_friction_ratio: 0.42957371963232199
-  liftoff_velocity: 0.36411934478063757
+  step_duration: 1.1494725739256926
+  speed: 0.5654767366742055
+  max_abs_torque: 48.661218327938442
+  min_normal_force_mg: 0.3284915479476414
+  max_friction_ratio: 0.49999994909477158
+  swing_clearance_mid: 0.18818289551348671
+  cost_of_transport: 0.22427687581522493
+  torque_cost: 982.59002517030569
+  zero_dynamics_eigenvalue: 0.37075610436828316
+  impact_friction_ratio: 0.46796636320068347
+  liftoff_velocity: 0.35341429647299227
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:38Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:40Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 969.392
-  max_constraint_violation: 2.66904e-06
+  objective_torque_cost: 982.586
+  max_constraint_violation: 3.02804e-06
   feasible: true
-  evaluations: 6555
-  seconds: 1.60224
+  evaluations: 4981
+  seconds: 0.830899
   nlopt_status: 3
   settings.step_length: 0.65
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -55,21 +56,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.66904e-06
-  constraint.eigenvalue: -0.530344
-  constraint.phase_velocity: -4.95725
-  constraint.torque_q31: -0.88704
-  constraint.torque_q32: -0.931065
-  constraint.torque_q41: -0.982214
-  constraint.torque_q42: -0.995539
-  constraint.normal_force: -0.169478
-  constraint.friction+: -6.48464e-09
-  constraint.friction-: -0.318942
-  constraint.torso: 3.3851e-09
-  constraint.clearance: -0.102446
-  constraint.clearance_mid: -2.95803
-  constraint.swing_descent: -5.67001
-  constraint.impact_friction+: -0.854103
-  constraint.impact_friction-: -0.0647085
-  constraint.liftoff: -0.204808
-  constraint.speed_min: -0.993485
+  constraint.periodicity: -3.02804e-06
+  constraint.eigenvalue: -0.529244
+  constraint.phase_velocity: -4.65695
+  constraint.torque_q31: -0.895678
+  constraint.torque_q32: -0.901411
+  constraint.torque_q41: -0.985106
+  constraint.torque_q42: -0.989704
+  constraint.normal_force: -0.128491
+  constraint.friction+: -2.15888e-08
+  constraint.friction-: -0.327497
+  constraint.torso: 2.45655e-08
+  constraint.reach: -0.4
+  constraint.clearance: -0.101386
+  constraint.clearance_mid: -2.76366
+  constraint.swing_descent: -6.07228
+  constraint.impact_friction+: -0.876718
+  constraint.impact_friction-: -0.0290139
+  constraint.liftoff: -0.210911
+  constraint.speed_min: -0.884949

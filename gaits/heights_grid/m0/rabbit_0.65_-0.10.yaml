@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.26718935199717159
-  theta_minus: 0.5819467184742827
+  theta_plus: -0.26718936205178884
+  theta_minus: 0.581946707858086
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.44340923314351488, -0.32545951017701025, -0.0021162858920714504, 0.19227398191029321, 0.29846736877367719, 0.48807684602485113]
-    q32: [0.48807684602485113, 0.40196514940701272, -0.010680058808697242, -0.68742660942934986, -0.78719421006275236, -0.44340923314351488]
-    q41: [0.18604680090243778, 0.10431353829518807, 0, 7.9229445947752788e-15, 0, 0.021346783508614315]
-    q42: [0.021346783508614315, 0.2519355837120576, 1.8, 1.7999999999999972, 1.2836925646824404, 0.18604680090243778]
+    q31: [-0.44340852812103426, -0.32545906806098179, -0.0021138968190534189, 0.19227604897385295, 0.29846862491958753, 0.48807711891813765]
+    q32: [0.48807711891813765, 0.40196367139202449, -0.010671407499446943, -0.68742387455879039, -0.78719318993329457, -0.44340852812103426]
+    q41: [0.18604668612420702, 0.10431181826194014, 5.4039558540345568e-16, 0, 4.066735961654952e-14, 0.021347531865612928]
+    q42: [0.021347531865612928, 0.2519375529885351, 1.7999999999997927, 1.8, 1.283693786829146, 0.18604668612420702]
 properties:
-  dtheta_plus: 1.1902479943426227
-  step_length: 0.64999999999999991
+  dtheta_plus: 1.1902465837042506
+  step_length: 0.65000000000000002
   step_height: -0.10000000000000001
-  step_duration: 0.78422564251323246
-  speed: 0.82884308388198658
-  max_abs_torque: 19.251868277033164
-  min_normal_force_mg: 0.35539590997565118
-  max_friction_ratio: 0.50002182825392971
-  swing_clearance_mid: 0.24613448959144071
-  cost_of_transport: 0.14146572986511138
-  torque_cost: 137.58153974233508
-  zero_dynamics_eigenvalue: 0.38024249636869711
-  impact_friction_ratio: 0.43278596857665319
-  liftoff_velocity: 0.65234190247890922
+  step_duration: 0.78422634236103994
+  speed: 0.82884234421795899
+  max_abs_torque: 19.251910435003182
+  min_normal_force_mg: 0.3553965807234461
+  max_friction_ratio: 0.50002182786445715
+  swing_clearance_mid: 0.24613525883994058
+  cost_of_transport: 0.14146570713170389
+  torque_cost: 137.58153937891603
+  zero_dynamics_eigenvalue: 0.38024277640585219
+  impact_friction_ratio: 0.43278619064402968
+  liftoff_velocity: 0.65234152449925809
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.65 m, height -0.1 m, degree 5, started from rabbit_0.65_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.65 m, height -0.1 m, degree 5, started from rabbit_0.65_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:08Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:57Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 137.582
-  max_constraint_violation: 7.81133e-06
+  max_constraint_violation: 7.81116e-06
   feasible: true
   evaluations: 546
-  seconds: 0.129014
+  seconds: 0.0901469
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 8.04489e-07
-  constraint.eigenvalue: -0.519758
+  constraint.periodicity: 8.03713e-07
+  constraint.eigenvalue: -0.519757
   constraint.phase_velocity: -13.4064
   constraint.torque_q31: -0.988519
   constraint.torque_q32: -0.991189
   constraint.torque_q41: -0.99859
   constraint.torque_q42: -0.983527
-  constraint.normal_force: -0.155396
-  constraint.friction+: 7.81133e-06
+  constraint.normal_force: -0.155397
+  constraint.friction+: 7.81116e-06
   constraint.friction-: -0.288998
-  constraint.torso: -0.80341
-  constraint.clearance: 1.144e-06
-  constraint.corner_previous_front: -0.552239
+  constraint.torso: -0.803411
+  constraint.reach: -0.4
+  constraint.clearance: 1.14398e-06
+  constraint.corner_previous_front: -0.552251
   constraint.corner_current_front: -3.30804
-  constraint.clearance_mid: -3.92269
-  constraint.swing_descent: -2.80151
+  constraint.clearance_mid: -3.92271
+  constraint.swing_descent: -2.8015
   constraint.impact_friction+: -0.856054
-  constraint.impact_friction-: -0.0616849
+  constraint.impact_friction-: -0.0616847
   constraint.liftoff: -0.280737
-  constraint.speed_min: -1.76281
+  constraint.speed_min: -1.7628

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.1728569723245244
-  theta_minus: 0.20671287982715283
+  theta_plus: -0.17285691346570398
+  theta_minus: 0.20671293642221278
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.31795709501610075, -0.079207808438812449, -0.0045023545690531189, 0.038151464112197525, 0.074221844835019812, 0.12185177759493059]
-    q32: [0.12185177759493059, 0.10348309048535692, -0.36437002491002157, -0.81843205426702192, -0.70219960509199952, -0.31795709501610075]
-    q41: [0.27528860815721734, -0.003684621322033732, 0, 6.2609281905082174e-18, 3.8773592763382718e-20, 0.15481056723850914]
-    q42: [0.15481056723850914, 0.3642419261718377, 1.7999999999999987, 1.8, 1.1936315139163995, 0.27528860815721734]
+    q31: [-0.31795653330962581, -0.079206737186514525, -0.0045036585550304545, 0.038153498543773055, 0.074222602361236692, 0.12185258741711029]
+    q32: [0.12185258741711029, 0.10348394578658748, -0.36437219033888307, -0.81842940161351163, -0.70219962415687609, -0.31795653330962581]
+    q41: [0.27528869758317787, -0.0036858984776035331, 3.304517632236636e-17, 0, 1.9026043691420979e-16, 0.15481015590553918]
+    q42: [0.15481015590553918, 0.36424100971548701, 1.8, 1.8, 1.1936340815509432, 0.27528869758317787]
 properties:
-  dtheta_plus: 0.80522667208975607
-  step_length: 0.29999999999999999
-  step_duration: 0.75498458982297256
-  speed: 0.39735910380679884
-  max_abs_torque: 17.832506584460532
-  min_normal_force_mg: 0.75432687270975363
-  max_friction_ratio: 0.31093112823903712
-  swing_clearance_mid: 0.19937242721063511
-  cost_of_transport: 0.1744802734703372
-  torque_cost: 119.52974649166782
-  zero_dynamics_eigenvalue: 0.7049760223421998
-  impact_friction_ratio: 0.29265618717095798
-  liftoff_velocity: 0.44637733793444112
+  dtheta_plus: 0.80522580317810699
+  step_length: 0.30000000000000004
+  step_duration: 0.75498601551711464
+  speed: 0.39735835344515652
+  max_abs_torque: 17.832736430286602
+  min_normal_force_mg: 0.75432196513878758
+  max_friction_ratio: 0.31093194342550595
+  swing_clearance_mid: 0.19937249626360803
+  cost_of_transport: 0.17448059325750478
+  torque_cost: 119.52974602241883
+  zero_dynamics_eigenvalue: 0.70497624740760922
+  impact_friction_ratio: 0.29265644517945366
+  liftoff_velocity: 0.44637728885454919
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.3 m, degree 5, started from rabbit_0.35.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.3 m, degree 5, started from rabbit_0.35.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:43Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:36Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 119.53
-  max_constraint_violation: 3.85253e-07
+  max_constraint_violation: 3.85298e-07
   feasible: true
   evaluations: 531
-  seconds: 0.131219
+  seconds: 0.0850625
   nlopt_status: 3
   settings.step_length: 0.3
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 3.17861e-07
+  constraint.periodicity: 3.17956e-07
   constraint.eigenvalue: -0.195024
-  constraint.phase_velocity: -2.11515
-  constraint.torque_q31: -0.994312
+  constraint.phase_velocity: -2.11513
+  constraint.torque_q31: -0.994311
   constraint.torque_q32: -0.997501
   constraint.torque_q41: -0.99813
-  constraint.torque_q42: -0.985867
-  constraint.normal_force: -0.554327
+  constraint.torque_q42: -0.985866
+  constraint.normal_force: -0.554322
   constraint.friction+: -0.16871
-  constraint.friction-: -0.327718
-  constraint.torso: -0.953169
-  constraint.clearance: 3.85253e-07
+  constraint.friction-: -0.327717
+  constraint.torso: -0.95317
+  constraint.reach: -0.4
+  constraint.clearance: 3.85298e-07
   constraint.clearance_mid: -2.98745
-  constraint.swing_descent: -5.56764
+  constraint.swing_descent: -5.56765
   constraint.impact_friction+: -0.760747
   constraint.impact_friction-: -0.198997
-  constraint.liftoff: -0.422275
-  constraint.speed_min: -0.324529
+  constraint.liftoff: -0.422276
+  constraint.speed_min: -0.324526

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.097217346388065701
-  theta_minus: 0.30985055615971746
+  theta_plus: -0.09722570485659425
+  theta_minus: 0.30984547282419778
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.070718876109740231, 0.10044846014382744, -0.02267537159516976, 0.19855163565074047, 0.048424431560548549, -0.028371104118082274]
-    q32: [-0.028371104118082274, -0.18438181733557829, -0.75648775900806653, -0.56934452873598607, -0.28979663389610261, -0.070718876109740231]
-    q41: [0.11565637936767457, -0.07919150342087454, 2.0196441836094724e-19, 0.038426294019038326, 0.51419082639727021, 0.84509664047992505]
-    q42: [0.84509664047992505, 1.2650779226770348, 1.8, 1.7127715632165792, 0.8037265449720522, 0.11565637936767457]
+    q31: [-0.071307869728274159, 0.10042126458457826, -0.020668481030849385, 0.19541699406123536, 0.04749933606918369, -0.028849888443091054]
+    q32: [-0.028849888443091054, -0.1841328971848481, -0.75052444354462533, -0.57361314661782914, -0.29099108362448162, -0.071307869728274159]
+    q41: [0.11592059202284939, -0.079801835568481042, 1.2716489988976535e-17, 0.04162360190100832, 0.51481284562435237, 0.84514698481406714]
+    q42: [0.84514698481406714, 1.2639588976477101, 1.7999999999999998, 1.7182098278296221, 0.80525013554295255, 0.11592059202284939]
 properties:
-  dtheta_plus: 0.63803094675148753
-  step_length: 0.29999999999999999
+  dtheta_plus: 0.63916769578195165
+  step_length: 0.29999999999999993
   step_height: -0.10000000000000001
-  step_duration: 0.59773454189566078
-  speed: 0.50189503696503346
-  max_abs_torque: 21.73732868754378
-  min_normal_force_mg: 0.19959805791813601
-  max_friction_ratio: 0.21994265500177487
-  swing_clearance_mid: 0.20892263406604078
-  cost_of_transport: 0.23094865512231
-  torque_cost: 130.27871543822133
-  zero_dynamics_eigenvalue: 0.35308349194998334
-  impact_friction_ratio: 0.15776746607821743
-  liftoff_velocity: 0.70627127459561168
+  step_duration: 0.59678710703810522
+  speed: 0.50269182504447896
+  max_abs_torque: 21.718402676035382
+  min_normal_force_mg: 0.19954090176144165
+  max_friction_ratio: 0.22044240684259622
+  swing_clearance_mid: 0.20951864684822866
+  cost_of_transport: 0.23119893019784063
+  torque_cost: 130.26593959525081
+  zero_dynamics_eigenvalue: 0.35346219260215528
+  impact_friction_ratio: 0.15790483739306146
+  liftoff_velocity: 0.70639271115238689
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.3 m, height -0.1 m, degree 5, started from rabbit_0.30_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.3 m, height -0.1 m, degree 5, started from rabbit_0.30_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:48Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:41Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 130.278
-  max_constraint_violation: 2.01023e-06
+  objective_torque_cost: 130.265
+  max_constraint_violation: 3.88548e-06
   feasible: true
-  evaluations: 2552
-  seconds: 0.637347
+  evaluations: 2664
+  seconds: 0.438742
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.01023e-06
-  constraint.eigenvalue: -0.546917
-  constraint.phase_velocity: -4.22208
-  constraint.torque_q31: -0.99915
-  constraint.torque_q32: -0.994747
-  constraint.torque_q41: -0.979
-  constraint.torque_q42: -0.995958
-  constraint.normal_force: 9.21554e-07
-  constraint.friction+: -0.0678216
-  constraint.friction-: -0.13208
-  constraint.torso: -0.859456
-  constraint.clearance: -3.32156e-10
-  constraint.corner_previous_front: -0.275763
-  constraint.corner_current_front: -2.71488
-  constraint.clearance_mid: -3.17845
-  constraint.swing_descent: -8.26029
-  constraint.impact_friction+: -0.649731
-  constraint.impact_friction-: -0.338051
-  constraint.liftoff: -0.490214
-  constraint.speed_min: -0.672986
+  constraint.periodicity: -3.88548e-06
+  constraint.eigenvalue: -0.546538
+  constraint.phase_velocity: -4.25787
+  constraint.torque_q31: -0.999168
+  constraint.torque_q32: -0.99492
+  constraint.torque_q41: -0.979036
+  constraint.torque_q42: -0.995892
+  constraint.normal_force: 1.8123e-06
+  constraint.friction+: -0.0676402
+  constraint.friction-: -0.132125
+  constraint.torso: -0.860203
+  constraint.reach: -0.4
+  constraint.clearance: -4.37737e-08
+  constraint.corner_previous_front: -0.278952
+  constraint.corner_current_front: -2.71604
+  constraint.clearance_mid: -3.19037
+  constraint.swing_descent: -8.25572
+  constraint.impact_friction+: -0.649853
+  constraint.impact_friction-: -0.337908
+  constraint.liftoff: -0.489706
+  constraint.speed_min: -0.675645

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.28631145677037539
-  theta_minus: 0.19072093475104138
+  theta_plus: -0.2894321490458136
+  theta_minus: 0.18977852165298956
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0625832855920119, -1.7562506424130195, -0.42591427167845758, -0.19601856244161492, 0.32892620812652534, -0.23364084910956426]
-    q32: [-0.23364084910956426, -1.081635033679204, 1.3679186392111702, -1.5, -1.4999985, -1.0625832855920119]
-    q41: [0.9730104262503807, 1.0371741049564138, 3.3881317890172014e-21, 0, 1.6601845766184287e-18, 0.26919033632831896]
-    q42: [0.26919033632831896, 0.61461804185440438, 1.8, 1.8, 1.8, 0.9730104262503807]
+    q31: [-1.1213695135216064, -1.7016967398944409, -0.5881256296013273, -0.13607499448244467, 0.14237836843856139, -0.31151466943610295]
+    q32: [-0.31151466943610295, -1.036952096132473, 1.3680646160175256, -1.4999999999999998, -1.4964197887349096, -1.1213695135216064]
+    q41: [0.98698280311896314, 1.1393317198571176, 0, 0.093150179723693813, 0, 0.32569445634556266]
+    q42: [0.32569445634556266, 0.75971474320748555, 1.8, 1.7665830897285859, 1.8, 0.98698280311896314]
 properties:
-  dtheta_plus: 0.31038159290316192
-  step_length: 0.3500000000000002
+  dtheta_plus: 0.3525915146234232
+  step_length: 0.35000000000000003
   step_height: 0.10000000000000001
-  step_duration: 1.1666344300652778
-  speed: 0.30000828964084003
-  max_abs_torque: 82.353177348380513
-  min_normal_force_mg: 1.0743642142216165
-  max_friction_ratio: 0.25564797192235134
-  swing_clearance_mid: 0.31969569218935712
-  cost_of_transport: 0.94514750786787882
-  torque_cost: 8935.6480814357437
-  zero_dynamics_eigenvalue: 0.5769786714841576
-  impact_friction_ratio: 0.35024083460805
-  liftoff_velocity: 0.12371449969879865
+  step_duration: 1.1666691595147933
+  speed: 0.29999935898328001
+  max_abs_torque: 97.473195927016661
+  min_normal_force_mg: 0.97178804252849538
+  max_friction_ratio: 0.29370561513812221
+  swing_clearance_mid: 0.3345782112106237
+  cost_of_transport: 0.90483687303208904
+  torque_cost: 9157.494333337263
+  zero_dynamics_eigenvalue: 0.53110397029673773
+  impact_friction_ratio: 0.25474645622563036
+  liftoff_velocity: 0.12097282029302781
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:51Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:44Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 8935.39
-  max_constraint_violation: 6.87819e-06
+  objective_torque_cost: 9157.48
+  max_constraint_violation: 5.51077e-06
   feasible: true
-  evaluations: 4184
-  seconds: 1.016
+  evaluations: 2326
+  seconds: 0.383709
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 3.31963e-06
-  constraint.eigenvalue: -0.323021
-  constraint.phase_velocity: -1.4084
-  constraint.torque_q31: -0.830661
-  constraint.torque_q32: -0.924383
-  constraint.torque_q41: -0.698577
-  constraint.torque_q42: -0.987903
-  constraint.normal_force: -0.874365
-  constraint.friction+: -0.444862
-  constraint.friction-: -0.361697
-  constraint.torso: 2.0848e-06
-  constraint.clearance: 1.92691e-07
-  constraint.corner_current_back: -4.69395
-  constraint.corner_target_near: -2.67392
-  constraint.clearance_mid: -5.39391
-  constraint.swing_descent: -28.9974
-  constraint.impact_friction+: -0.141341
-  constraint.impact_friction-: -0.802447
-  constraint.liftoff: -0.305835
-  constraint.speed_min: 6.87819e-06
+  constraint.periodicity: 3.99137e-07
+  constraint.eigenvalue: -0.368896
+  constraint.phase_velocity: -1.73952
+  constraint.torque_q31: -0.838637
+  constraint.torque_q32: -0.862735
+  constraint.torque_q41: -0.577733
+  constraint.torque_q42: -0.979126
+  constraint.normal_force: -0.771788
+  constraint.friction+: -0.456865
+  constraint.friction-: -0.330111
+  constraint.torso: -3.1777e-07
+  constraint.reach: -1.06316e-05
+  constraint.clearance: 3.11375e-07
+  constraint.corner_current_back: -4.67124
+  constraint.corner_target_near: -2.18201
+  constraint.clearance_mid: -5.69156
+  constraint.swing_descent: -25.5155
+  constraint.impact_friction+: -0.237663
+  constraint.impact_friction-: -0.731388
+  constraint.liftoff: -0.250968
+  constraint.speed_min: 5.51077e-06

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.081833467578557265
-  theta_minus: 0.44584933267081212
+  theta_plus: -0.081831053140594925
+  theta_minus: 0.44585182882437452
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.0022999781822452825, 0.18394559603232283, -0.00020957029467010924, 0.31704530318033669, 0.074073819956615355, -0.011696620598796503]
-    q32: [-0.011696620598796503, -0.18979027429795106, -0.76620900064718955, -0.26699838939802595, -0.22628495443056471, -0.0022999781822452825]
-    q41: [0.12572217020900561, -0.19496630816144195, 0, 0.33838066680498247, 0.87648507535821241, 1.1998810555408468]
-    q42: [1.1998810555408468, 1.5918680665913065, 1.8, 1.8, 1.0400362654099142, 0.12572217020900561]
+    q31: [-0.0022938351988244787, 0.18395834643399833, -0.00019558883502123766, 0.31705591266536565, 0.074082559016474911, -0.011688865391645598]
+    q32: [-0.011688865391645598, -0.18977525476865215, -0.7661604855732419, -0.26698259965268184, -0.22627599961965189, -0.0022938351988244787]
+    q41: [0.12572080151767362, -0.19497578930202236, 6.6525430625376965e-14, 0.33837838321710811, 0.87648149949349541, 1.1998766258332547]
+    q42: [1.1998766258332547, 1.5918525158244778, 1.8, 1.8, 1.040039233331064, 0.12572080151767362]
 properties:
-  dtheta_plus: 0.51487766155248638
+  dtheta_plus: 0.51489230318945389
   step_length: 0.34999999999999998
   step_height: -0.20000000000000001
-  step_duration: 0.72615518442921823
-  speed: 0.48199063713235268
-  max_abs_torque: 27.217505569183238
-  min_normal_force_mg: 0.19887722069733471
-  max_friction_ratio: 0.22415223353953317
-  swing_clearance_mid: 0.24477796114359937
-  cost_of_transport: 0.40913196758451015
-  torque_cost: 351.80769256694151
-  zero_dynamics_eigenvalue: 0.20716221491493442
-  impact_friction_ratio: 0.14008454374697699
-  liftoff_velocity: 0.59794026946734213
+  step_duration: 0.72613272252902583
+  speed: 0.48200554683859376
+  max_abs_torque: 27.218423890568225
+  min_normal_force_mg: 0.19887725261740655
+  max_friction_ratio: 0.22415554617780506
+  swing_clearance_mid: 0.24477992353962114
+  cost_of_transport: 0.40913334030534387
+  torque_cost: 351.80768043731695
+  zero_dynamics_eigenvalue: 0.20716804381126416
+  impact_friction_ratio: 0.14008473559272533
+  liftoff_velocity: 0.59794374724109778
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.35 m, height -0.2 m, degree 5, started from rabbit_0.35_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.35 m, height -0.2 m, degree 5, started from rabbit_0.35_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:53Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:45Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 351.807
-  max_constraint_violation: 6.07942e-06
+  max_constraint_violation: 6.08239e-06
   feasible: true
-  evaluations: 1173
-  seconds: 0.304554
+  evaluations: 2053
+  seconds: 0.368509
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.3886e-06
-  constraint.eigenvalue: -0.692838
-  constraint.phase_velocity: -2.98507
-  constraint.torque_q31: -0.993242
-  constraint.torque_q32: -0.991757
+  constraint.periodicity: -2.38687e-06
+  constraint.eigenvalue: -0.692832
+  constraint.phase_velocity: -2.98548
+  constraint.torque_q31: -0.993241
+  constraint.torque_q32: -0.991758
   constraint.torque_q41: -0.98729
-  constraint.torque_q42: -0.967076
-  constraint.normal_force: 6.07942e-06
+  constraint.torque_q42: -0.967074
+  constraint.normal_force: 6.08239e-06
   constraint.friction+: -0.106315
-  constraint.friction-: -0.0609148
-  constraint.torso: -0.728899
-  constraint.clearance: -1.0794e-06
-  constraint.corner_previous_front: -0.18236
-  constraint.corner_current_front: -3.27368
-  constraint.clearance_mid: -3.89556
-  constraint.swing_descent: -9.00201
+  constraint.friction-: -0.0609202
+  constraint.torso: -0.728892
+  constraint.reach: -0.4
+  constraint.clearance: -1.07884e-06
+  constraint.corner_previous_front: -0.182363
+  constraint.corner_current_front: -3.27357
+  constraint.clearance_mid: -3.8956
+  constraint.swing_descent: -9.00199
   constraint.impact_friction+: -0.633895
   constraint.impact_friction-: -0.356435
-  constraint.liftoff: -0.30035
-  constraint.speed_min: -0.606638
+  constraint.liftoff: -0.300351
+  constraint.speed_min: -0.606688

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.10876271047575553
-  theta_minus: 0.45303391822633227
+  theta_plus: -0.10873944196052177
+  theta_minus: 0.45305552928309317
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.071511933232499811, 0.14854493482409503, -0.038129822288030933, 0.21576014277471528, 0.11596407828210498, 0.091209601173573726]
-    q32: [0.091209601173573726, -0.016673981277177896, -0.77247616892199644, -0.54003087298237995, -0.34239978177067332, -0.071511933232499811]
-    q41: [0.12725732674434687, -0.11441631908561015, 3.6332154783493128e-18, 0.20657748640477189, 0.63219906074336174, 0.92540751533637533]
-    q42: [0.92540751533637533, 1.2863100711813464, 1.8, 1.8, 1.0045048806856072, 0.12725732674434687]
+    q31: [-0.071415454323343064, 0.14859979187294323, -0.038077672808547923, 0.21591125508341469, 0.11612309809123672, 0.091323995538728248]
+    q32: [0.091323995538728248, -0.016597057744159274, -0.77252971239766843, -0.53992592683006257, -0.34224141909629407, -0.071415454323343064]
+    q41: [0.12723881319841671, -0.11437840340452046, 0, 0.2064872265310099, 0.63210965093049465, 0.92534985596150399]
+    q42: [0.92534985596150399, 1.2862961005324702, 1.8, 1.7999999999999998, 1.0044216004559328, 0.12723881319841671]
 properties:
-  dtheta_plus: 0.78068893805023531
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.78073904179126152
+  step_length: 0.40000000000000002
   step_height: -0.14999999999999999
-  step_duration: 0.63576090595769807
-  speed: 0.6291673430241006
-  max_abs_torque: 19.34754227191118
-  min_normal_force_mg: 0.19785670917306591
-  max_friction_ratio: 0.25144976261194318
-  swing_clearance_mid: 0.22630111702323485
-  cost_of_transport: 0.2653709349510357
-  torque_cost: 187.7585868268113
-  zero_dynamics_eigenvalue: 0.27899514857801705
-  impact_friction_ratio: 0.1764617124639013
-  liftoff_velocity: 0.69926851647590516
+  step_duration: 0.63567209140956238
+  speed: 0.62925524874471916
+  max_abs_torque: 19.338029079877728
+  min_normal_force_mg: 0.19785734235572616
+  max_friction_ratio: 0.25142157294441686
+  swing_clearance_mid: 0.22629298715789031
+  cost_of_transport: 0.26536201977441903
+  torque_cost: 187.75853271864722
+  zero_dynamics_eigenvalue: 0.27902079039862865
+  impact_friction_ratio: 0.17644278766617655
+  liftoff_velocity: 0.69931154880863078
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height -0.15 m, degree 5, started from rabbit_0.40_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height -0.15 m, degree 5, started from rabbit_0.40_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:55Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 187.759
-  max_constraint_violation: 1.80986e-06
+  max_constraint_violation: 1.76895e-06
   feasible: true
-  evaluations: 750
-  seconds: 0.175686
+  evaluations: 732
+  seconds: 0.117521
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.94591e-07
-  constraint.eigenvalue: -0.621005
-  constraint.phase_velocity: -6.6811
-  constraint.torque_q31: -0.997082
-  constraint.torque_q32: -0.988455
-  constraint.torque_q41: -0.98911
-  constraint.torque_q42: -0.983363
-  constraint.normal_force: 1.80986e-06
-  constraint.friction+: -0.0830498
-  constraint.friction-: -0.110479
-  constraint.torso: -0.831868
-  constraint.clearance: -1.34795e-09
-  constraint.corner_previous_front: -0.100683
-  constraint.corner_current_front: -3.5378
-  constraint.clearance_mid: -3.52602
-  constraint.swing_descent: -6.92977
-  constraint.impact_friction+: -0.666169
-  constraint.impact_friction-: -0.318616
-  constraint.liftoff: -0.337363
-  constraint.speed_min: -1.09722
+  constraint.periodicity: 3.28601e-07
+  constraint.eigenvalue: -0.620979
+  constraint.phase_velocity: -6.68374
+  constraint.torque_q31: -0.997078
+  constraint.torque_q32: -0.988443
+  constraint.torque_q41: -0.989105
+  constraint.torque_q42: -0.98338
+  constraint.normal_force: 1.76895e-06
+  constraint.friction+: -0.0830679
+  constraint.friction-: -0.110459
+  constraint.torso: -0.831761
+  constraint.reach: -0.4
+  constraint.clearance: -2.19954e-09
+  constraint.corner_previous_front: -0.10062
+  constraint.corner_current_front: -3.53796
+  constraint.clearance_mid: -3.52586
+  constraint.swing_descent: -6.92999
+  constraint.impact_friction+: -0.666153
+  constraint.impact_friction-: -0.318635
+  constraint.liftoff: -0.337393
+  constraint.speed_min: -1.09752

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.094181569170626117
-  theta_minus: 0.49999308555164107
+  theta_plus: -0.094190730635325445
+  theta_minus: 0.49998438760680636
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.024436143702250751, 0.1806401661727966, 0.00032051307231882955, 0.32492025861072277, 0.12717859004982107, 0.074463492818262728]
-    q32: [0.074463492818262728, -0.078058270506125321, -0.75166120989597718, -0.30655774661881657, -0.27639676198564039, -0.024436143702250751]
-    q41: [0.12972663591718889, -0.18420374812921711, 0, 0.31807379018941001, 0.81710278830053418, 1.1202766723206961]
-    q42: [1.1202766723206961, 1.4855996137588865, 1.8, 1.8, 1.0986138801162439, 0.12972663591718889]
+    q31: [-0.024486990908841016, 0.18063084565633819, 0.00031006969500792394, 0.32484036746028672, 0.12709388148673351, 0.074408594166181868]
+    q32: [0.074408594166181868, -0.078072552398585626, -0.75160265212603983, -0.30660285885209304, -0.2764875144688746, -0.024486990908841016]
+    q41: [0.12973802292014422, -0.1842535774315793, 1.9064379820547514e-17, 0.31812704134509123, 0.81714790942771542, 1.120297089254362]
+    q42: [1.120297089254362, 1.485566199833652, 1.8, 1.8, 1.0986934646982007, 0.12973802292014422]
 properties:
-  dtheta_plus: 0.62549872057573408
-  step_length: 0.40000000000000002
+  dtheta_plus: 0.62551262035391131
+  step_length: 0.40000000000000008
   step_height: -0.20000000000000001
-  step_duration: 0.70476901184788632
-  speed: 0.5675618440589637
-  max_abs_torque: 30.939695748349795
-  min_normal_force_mg: 0.19999528618515225
-  max_friction_ratio: 0.24655976384848236
-  swing_clearance_mid: 0.24255672380427587
-  cost_of_transport: 0.36053268491518503
-  torque_cost: 310.38542852474052
-  zero_dynamics_eigenvalue: 0.21656645062660293
-  impact_friction_ratio: 0.15853717148675794
-  liftoff_velocity: 0.62074972260810357
+  step_duration: 0.70477887564775976
+  speed: 0.56755390069312373
+  max_abs_torque: 30.954133651720774
+  min_normal_force_mg: 0.19999528374580278
+  max_friction_ratio: 0.24656160931607174
+  swing_clearance_mid: 0.2425627834673931
+  cost_of_transport: 0.36056394866300184
+  torque_cost: 310.3854651253011
+  zero_dynamics_eigenvalue: 0.21656766648098466
+  impact_friction_ratio: 0.15855172848182844
+  liftoff_velocity: 0.62073538763772773
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height -0.2 m, degree 5, started from rabbit_0.40_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height -0.2 m, degree 5, started from rabbit_0.40_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:55Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 310.385
-  max_constraint_violation: 5.12296e-06
+  max_constraint_violation: 5.12478e-06
   feasible: true
-  evaluations: 911
-  seconds: 0.219861
+  evaluations: 833
+  seconds: 0.134017
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.86433e-06
-  constraint.eigenvalue: -0.683434
-  constraint.phase_velocity: -4.80678
-  constraint.torque_q31: -0.99331
-  constraint.torque_q32: -0.991732
-  constraint.torque_q41: -0.988342
-  constraint.torque_q42: -0.957455
-  constraint.normal_force: 5.12296e-06
-  constraint.friction+: -0.102179
-  constraint.friction-: -0.0648467
-  constraint.torso: -0.754097
-  constraint.clearance: -1.12891e-06
-  constraint.corner_previous_front: -0.112409
-  constraint.corner_current_front: -3.63305
-  constraint.clearance_mid: -3.85113
-  constraint.swing_descent: -7.76931
-  constraint.impact_friction+: -0.650414
-  constraint.impact_friction-: -0.337251
-  constraint.liftoff: -0.278688
-  constraint.speed_min: -0.891875
+  constraint.periodicity: -1.86153e-06
+  constraint.eigenvalue: -0.683432
+  constraint.phase_velocity: -4.80684
+  constraint.torque_q31: -0.993315
+  constraint.torque_q32: -0.991737
+  constraint.torque_q41: -0.988346
+  constraint.torque_q42: -0.957415
+  constraint.normal_force: 5.12478e-06
+  constraint.friction+: -0.102167
+  constraint.friction-: -0.0649316
+  constraint.torso: -0.754169
+  constraint.reach: -0.4
+  constraint.clearance: -1.12979e-06
+  constraint.corner_previous_front: -0.112429
+  constraint.corner_current_front: -3.63289
+  constraint.clearance_mid: -3.85126
+  constraint.swing_descent: -7.76908
+  constraint.impact_friction+: -0.650427
+  constraint.impact_friction-: -0.337236
+  constraint.liftoff: -0.278672
+  constraint.speed_min: -0.891849

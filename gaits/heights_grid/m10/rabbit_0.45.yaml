@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.25895639769602674
-  theta_minus: 0.31599853721214433
+  theta_plus: -0.26125653454099462
+  theta_minus: 0.31326103989764781
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.54186869783909319, -0.34515438576295188, -0.1428490149284492, 0.090690525510600181, 0.045098663277492464, 0.20294447826453355]
-    q32: [0.20294447826453355, 0.19581520562676388, -0.29762596153013382, -0.81926199015991119, -1.1107654784114931, -0.54186869783909319]
-    q41: [0.36737309311284544, 0.13309048226700188, 1.0137925587449907e-20, 3.2630620803991836e-18, 0, 0.027656610721934129]
-    q42: [0.027656610721934129, 0.14820660312997819, 1.7999968987869122, 1.8, 1.769579927359423, 0.36737309311284544]
+    q31: [-0.52124506884564281, -0.37604436857609536, -0.37166939671270011, 0.43029636003032318, 0.092646061608325433, 0.22026149306161424]
+    q32: [0.22026149306161424, 0.17035134954601608, -0.57941442691177436, 0.098614190735002827, -1.0254187255349168, -0.52124506884564281]
+    q41: [0.35009761291423441, 0.11504440189673698, 1.2705494208814505e-20, 5.0969148809843455e-18, 0, 0.01611963797700507]
+    q42: [0.01611963797700507, 0.12013261668222407, 1.567884238595689, 1.0621501085554939, 1.7756919952954482, 0.35009761291423441]
 properties:
-  dtheta_plus: 0.92590344532024205
-  step_length: 0.45000000000000012
-  step_duration: 0.96118033036648709
-  speed: 0.46817437455094429
-  max_abs_torque: 42.937313529504891
-  min_normal_force_mg: 0.84301943205328456
-  max_friction_ratio: 0.3873274586695255
-  swing_clearance_mid: 0.22452058749315856
-  cost_of_transport: 0.26432341724612129
-  torque_cost: 339.40829482579346
-  zero_dynamics_eigenvalue: 0.56918621164487049
-  impact_friction_ratio: 0.34239127534548797
-  liftoff_velocity: 0.50209353918079636
+  dtheta_plus: 0.81994957781690814
+  step_length: 0.44999999999999996
+  step_duration: 1.127384680650195
+  speed: 0.39915390702352993
+  max_abs_torque: 48.030934244723142
+  min_normal_force_mg: 0.62773500662372195
+  max_friction_ratio: 0.3985619848602095
+  swing_clearance_mid: 0.15779435073166592
+  cost_of_transport: 0.2280581877150136
+  torque_cost: 421.3131629697404
+  zero_dynamics_eigenvalue: 0.60613679152023325
+  impact_friction_ratio: 0.38851078402146921
+  liftoff_velocity: 0.43914023799042856
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, degree 5, built-in initial guess)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, degree 5, built-in initial guess)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:42Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:36Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 339.407
-  max_constraint_violation: 3.60128e-06
+  objective_torque_cost: 421.312
+  max_constraint_violation: 3.13919e-06
   feasible: true
-  evaluations: 4950
-  seconds: 1.20758
+  evaluations: 3620
+  seconds: 0.601297
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.60128e-06
-  constraint.eigenvalue: -0.330814
-  constraint.phase_velocity: -2.69544
-  constraint.torque_q31: -0.979872
-  constraint.torque_q32: -0.985958
-  constraint.torque_q41: -0.996818
-  constraint.torque_q42: -0.918061
-  constraint.normal_force: -0.643018
-  constraint.friction+: -0.0949846
-  constraint.friction-: -0.359137
-  constraint.torso: -0.812152
-  constraint.clearance: -0.0790428
-  constraint.clearance_mid: -3.49041
-  constraint.swing_descent: -6.80224
-  constraint.impact_friction+: -0.79697
-  constraint.impact_friction-: -0.149111
-  constraint.liftoff: -0.349287
-  constraint.speed_min: -0.560603
+  constraint.periodicity: -3.13919e-06
+  constraint.eigenvalue: -0.293863
+  constraint.phase_velocity: -1.92162
+  constraint.torque_q31: -0.98158
+  constraint.torque_q32: -0.917901
+  constraint.torque_q41: -0.996493
+  constraint.torque_q42: -0.897467
+  constraint.normal_force: -0.427733
+  constraint.friction+: -0.0636755
+  constraint.friction-: -0.36339
+  constraint.torso: -0.748373
+  constraint.reach: -0.4
+  constraint.clearance: -0.0612919
+  constraint.clearance_mid: -2.15589
+  constraint.swing_descent: -5.75691
+  constraint.impact_friction+: -0.828202
+  constraint.impact_friction-: -0.103922
+  constraint.liftoff: -0.346724
+  constraint.speed_min: -0.330542

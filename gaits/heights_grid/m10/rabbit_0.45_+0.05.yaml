@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33327354753463506
-  theta_minus: 0.25228129421491569
+  theta_plus: -0.33327495124737283
+  theta_minus: 0.25227506402624611
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.97104885618155701, -1.0560036222045077, -0.47836830645846923, 0.36692513225923162, -0.178089704323033, -0.14151574900537539]
-    q32: [-0.14151574900537539, -0.33349735791866097, -0.31059955210484164, -0.78063205424388349, -1.4999999999999989, -0.97104885618155701]
-    q41: [0.58618643944115001, 0.6105051889388442, 3.137918256398281e-16, 0, 4.2374856065469785e-16, 0.098229908587888187]
-    q42: [0.098229908587888187, 0.30021123693463614, 1.8, 1.8, 1.8, 0.58618643944115001]
+    q31: [-0.97102599945828871, -1.055975284250092, -0.47875040169865907, 0.36729396342456544, -0.17803824767545379, -0.1413878677234241]
+    q32: [-0.1413878677234241, -0.33329548178574503, -0.31044090020832199, -0.78023436431235949, -1.5, -0.97102599945828871]
+    q41: [0.58612252093642614, 0.61022231094638646, 1.2198674961801382e-19, 6.9159565605368683e-20, 0, 0.097946288013934665]
+    q42: [0.097946288013934665, 0.2995474906270536, 1.8, 1.8, 1.8, 0.58612252093642614]
 properties:
-  dtheta_plus: 0.7318988223519487
+  dtheta_plus: 0.73184955114257255
   step_length: 0.4499999999999999
   step_height: 0.050000000000000003
-  step_duration: 1.2358735530585074
-  speed: 0.36411492007928459
-  max_abs_torque: 51.128790991208298
-  min_normal_force_mg: 0.80467712304498151
-  max_friction_ratio: 0.40210533022352613
-  swing_clearance_mid: 0.222509081012225
-  cost_of_transport: 0.31398927270014515
-  torque_cost: 1724.2969544473372
-  zero_dynamics_eigenvalue: 0.54300962766383276
-  impact_friction_ratio: 0.25219931343900365
-  liftoff_velocity: 0.31408091299811497
+  step_duration: 1.2360175407642571
+  speed: 0.36407250314728939
+  max_abs_torque: 51.127521874192375
+  min_normal_force_mg: 0.80511265396545817
+  max_friction_ratio: 0.40177754877537813
+  swing_clearance_mid: 0.22250319574157118
+  cost_of_transport: 0.31395651231258648
+  torque_cost: 1724.297237997652
+  zero_dynamics_eigenvalue: 0.5431103710621028
+  impact_friction_ratio: 0.25216839708977423
+  liftoff_velocity: 0.31408191757053605
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:55Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:48Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1724.29
-  max_constraint_violation: 4.29819e-06
+  max_constraint_violation: 4.58888e-06
   feasible: true
-  evaluations: 546
-  seconds: 0.125127
+  evaluations: 598
+  seconds: 0.0980862
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.29819e-06
-  constraint.eigenvalue: -0.35699
-  constraint.phase_velocity: -0.944006
-  constraint.torque_q31: -0.884719
-  constraint.torque_q32: -0.939489
-  constraint.torque_q41: -0.915013
-  constraint.torque_q42: -0.977474
-  constraint.normal_force: -0.604675
-  constraint.friction+: -0.0787727
-  constraint.friction-: -0.382739
-  constraint.torso: -0.321495
-  constraint.clearance: -1.54038e-07
-  constraint.corner_current_back: -4.31893
-  constraint.corner_target_near: -0.0450828
-  constraint.clearance_mid: -3.45018
-  constraint.swing_descent: -11.4774
-  constraint.impact_friction+: -0.729362
-  constraint.impact_friction-: -0.240277
-  constraint.liftoff: -0.282936
-  constraint.speed_min: -0.213759
+  constraint.periodicity: -4.58888e-06
+  constraint.eigenvalue: -0.35689
+  constraint.phase_velocity: -0.943642
+  constraint.torque_q31: -0.884738
+  constraint.torque_q32: -0.939411
+  constraint.torque_q41: -0.915023
+  constraint.torque_q42: -0.977497
+  constraint.normal_force: -0.605111
+  constraint.friction+: -0.0790791
+  constraint.friction-: -0.382557
+  constraint.torso: -0.321368
+  constraint.reach: -0.4
+  constraint.clearance: -1.98714e-07
+  constraint.corner_current_back: -4.31869
+  constraint.corner_target_near: -0.0451457
+  constraint.clearance_mid: -3.45006
+  constraint.swing_descent: -11.4771
+  constraint.impact_friction+: -0.729337
+  constraint.impact_friction-: -0.240309
+  constraint.liftoff: -0.282976
+  constraint.speed_min: -0.213621

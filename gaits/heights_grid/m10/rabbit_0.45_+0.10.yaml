@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.34308995975654988
-  theta_minus: 0.26662215206163109
+  theta_plus: -0.34691649875279856
+  theta_minus: 0.26387255730419945
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0618769152012622, -1.6418021158120231, -1.0768922852355343, 0.80799710271996772, 0.33645940331155466, -0.033849539172112586]
-    q32: [-0.033849539172112586, -0.64487247186087404, 0.77648871670677522, -1.5, -1.5, -1.0618769152012622]
-    q41: [0.94653057134488217, 1.0802190626424255, 3.0016316478017992e-21, 0, 0, 0.10990004292294495]
-    q42: [0.10990004292294495, 0.2786834007758357, 1.7998738755196284, 0.88842713475886403, 1.8, 0.94653057134488217]
+    q31: [-1.1338594492849845, -1.7232394337983905, -0.74173089774375289, 0.36639838364109778, 0.24396288672863717, -0.13367235261059368]
+    q32: [-0.13367235261059368, -0.76686559265224119, 1.0447955214707552, -1.5, -1.5, -1.1338594492849845]
+    q41: [0.94690099564622654, 1.1185697324984969, 8.2651886806298525e-21, 0, 1.9585568953724313e-21, 0.16810491441144093]
+    q42: [0.16810491441144093, 0.40927522912601189, 1.8, 1.7018141215031186, 1.8, 0.94690099564622654]
 properties:
-  dtheta_plus: 0.50079105072214047
-  step_length: 0.44999999999999996
+  dtheta_plus: 0.4996752739081517
+  step_length: 0.44999999999999984
   step_height: 0.10000000000000001
-  step_duration: 1.461112389381592
-  speed: 0.30798452143059307
-  max_abs_torque: 101.22325653062299
-  min_normal_force_mg: 1.0320826816829318
-  max_friction_ratio: 0.37850321062228992
-  swing_clearance_mid: 0.14607437319344968
-  cost_of_transport: 0.60251289459900947
-  torque_cost: 6205.2917768640018
-  zero_dynamics_eigenvalue: 0.53828559255707409
-  impact_friction_ratio: 0.21132626803618529
-  liftoff_velocity: 0.13406979320876028
+  step_duration: 1.4142210711517453
+  speed: 0.31819636206772017
+  max_abs_torque: 98.319256317441017
+  min_normal_force_mg: 1.0066447828789411
+  max_friction_ratio: 0.35576692588894726
+  swing_clearance_mid: 0.25976088360696187
+  cost_of_transport: 0.63747425544036374
+  torque_cost: 6299.408856703586
+  zero_dynamics_eigenvalue: 0.51501129964917225
+  impact_friction_ratio: 0.15681940933648464
+  liftoff_velocity: 0.12868786073366295
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:57Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:49Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 6205.29
-  max_constraint_violation: 1.75914e-06
+  objective_torque_cost: 6299.41
+  max_constraint_violation: 2.19175e-06
   feasible: true
-  evaluations: 4913
-  seconds: 1.18045
+  evaluations: 5947
+  seconds: 1.10539
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.75914e-06
-  constraint.eigenvalue: -0.361714
-  constraint.phase_velocity: -1.52445
-  constraint.torque_q31: -0.870577
-  constraint.torque_q32: -0.809631
-  constraint.torque_q41: -0.544614
-  constraint.torque_q42: -0.973122
-  constraint.normal_force: -0.832082
-  constraint.friction+: -0.324879
-  constraint.friction-: -0.194445
-  constraint.torso: -4.19664e-14
-  constraint.clearance: -1.08524e-13
-  constraint.corner_current_back: -2.56146
-  constraint.corner_target_near: -3.05671
-  constraint.clearance_mid: -1.92149
-  constraint.swing_descent: -22.1262
-  constraint.impact_friction+: -0.282436
-  constraint.impact_friction-: -0.695956
-  constraint.liftoff: -0.210103
-  constraint.speed_min: -0.0267262
+  constraint.periodicity: 7.5806e-07
+  constraint.eigenvalue: -0.384989
+  constraint.phase_velocity: -0.681299
+  constraint.torque_q31: -0.836918
+  constraint.torque_q32: -0.823768
+  constraint.torque_q41: -0.570371
+  constraint.torque_q42: -0.974459
+  constraint.normal_force: -0.806645
+  constraint.friction+: -0.376344
+  constraint.friction-: -0.236438
+  constraint.torso: 2.19175e-06
+  constraint.reach: 1.99307e-11
+  constraint.clearance: -3.79171e-08
+  constraint.corner_current_back: -4.32174
+  constraint.corner_target_near: -2.70279
+  constraint.clearance_mid: -4.19522
+  constraint.swing_descent: -20.5451
+  constraint.impact_friction+: -0.339037
+  constraint.impact_friction-: -0.648889
+  constraint.liftoff: -0.196597
+  constraint.speed_min: -0.060637

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30044743479816755
-  theta_minus: 0.33935728923469316
+  theta_plus: -0.30519583116095722
+  theta_minus: 0.33353414661209796
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.64502416365545145, -0.55557099797012233, -0.24189572115092309, 0.1815629430175893, -0.021502764841034732, 0.14437243333943273]
-    q32: [0.14437243333943273, 0.10389029167291909, -0.25858710326170803, -0.62845590281076125, -1.1186887845986284, -0.64502416365545145]
-    q41: [0.32120651228422659, 0.23928156419383492, 1.0852609636695723e-21, 3.1763735522036263e-21, 3.2822526706104138e-21, 0.022022766360179559]
-    q42: [0.022022766360179559, 0.15182249192263134, 1.7364081385544552, 1.756481610667054, 1.4750974072026077, 0.32120651228422659]
+    q31: [-0.64291625152524345, -0.59168915480649409, -0.23649821198355464, 0.1502846794049324, -0.041966970538329214, 0.11918773377653993]
+    q32: [0.11918773377653993, 0.088966674381321525, -0.19791300669583056, -0.35251379988550469, -1.0250161218373475, -0.64291625152524345]
+    q41: [0.27481420681997715, 0.28143656945154261, 0, 0, 0, 0.028066191762520773]
+    q42: [0.028066191762520773, 0.15742997353814875, 1.620492219366876, 0.91723422961976186, 1.1913646920629564, 0.27481420681997715]
 properties:
-  dtheta_plus: 0.92617646146893151
+  dtheta_plus: 0.92998669603957185
   step_length: 0.5
-  step_duration: 1.0547437610584625
-  speed: 0.47404878650169702
-  max_abs_torque: 36.722122541212606
-  min_normal_force_mg: 0.64273025637208303
-  max_friction_ratio: 0.4999884807253514
-  swing_clearance_mid: 0.21377509209471152
-  cost_of_transport: 0.19190973498948508
-  torque_cost: 454.92844519153613
-  zero_dynamics_eigenvalue: 0.5581961620123389
-  impact_friction_ratio: 0.38573672618856231
-  liftoff_velocity: 0.45682272867204854
+  step_duration: 1.0569247075418524
+  speed: 0.47307059474735652
+  max_abs_torque: 34.391455863407856
+  min_normal_force_mg: 0.62139221099879505
+  max_friction_ratio: 0.49999975602237656
+  swing_clearance_mid: 0.13173269977881402
+  cost_of_transport: 0.14739255996070916
+  torque_cost: 464.11347130852329
+  zero_dynamics_eigenvalue: 0.58388009326481816
+  impact_friction_ratio: 0.40214054561391471
+  liftoff_velocity: 0.42919134614414167
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:44Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 454.927
-  max_constraint_violation: 1.80981e-06
+  objective_torque_cost: 464.112
+  max_constraint_violation: 2.21539e-06
   feasible: true
-  evaluations: 3281
-  seconds: 0.800459
+  evaluations: 4743
+  seconds: 0.765025
   nlopt_status: 3
   settings.step_length: 0.5
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.80981e-06
-  constraint.eigenvalue: -0.341804
-  constraint.phase_velocity: -2.70596
-  constraint.torque_q31: -0.963744
-  constraint.torque_q32: -0.940066
-  constraint.torque_q41: -0.990748
-  constraint.torque_q42: -0.974521
-  constraint.normal_force: -0.442729
-  constraint.friction+: -7.03655e-06
-  constraint.friction-: -0.364033
-  constraint.torso: -0.649746
-  constraint.clearance: -0.0937572
-  constraint.clearance_mid: -3.2755
-  constraint.swing_descent: -4.39981
-  constraint.impact_friction+: -0.826388
-  constraint.impact_friction-: -0.106607
-  constraint.liftoff: -0.301429
-  constraint.speed_min: -0.580176
+  constraint.periodicity: -2.21539e-06
+  constraint.eigenvalue: -0.31612
+  constraint.phase_velocity: -2.60839
+  constraint.torque_q31: -0.961463
+  constraint.torque_q32: -0.947432
+  constraint.torque_q41: -0.990986
+  constraint.torque_q42: -0.974438
+  constraint.normal_force: -0.421391
+  constraint.friction+: 3.53386e-07
+  constraint.friction-: -0.360743
+  constraint.torso: -0.63046
+  constraint.reach: -0.4
+  constraint.clearance: -0.0507816
+  constraint.clearance_mid: -1.63465
+  constraint.swing_descent: -3.07566
+  constraint.impact_friction+: -0.836997
+  constraint.impact_friction-: -0.0907931
+  constraint.liftoff: -0.288255
+  constraint.speed_min: -0.57692

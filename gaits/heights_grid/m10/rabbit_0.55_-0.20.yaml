@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12525447686725935
-  theta_minus: 0.65022233101195392
+  theta_plus: -0.12524895308972001
+  theta_minus: 0.65022656173002014
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.077065415416727887, 0.15580466367880452, 0.057665684917191602, 0.35568872951280073, 0.32774296966196681, 0.38685581120382312]
-    q32: [0.38685581120382312, 0.30945158251545329, -0.48780097342792561, -0.43890136384672168, -0.40050132039966502, -0.077065415416727887]
-    q41: [0.1309792782489832, -0.081656660122221808, 9.6695544179264565e-18, 0.18424691412579999, 0.53300254925118973, 0.75409044076630782]
-    q42: [0.75409044076630782, 1.0587153214933676, 1.8, 1.8, 1.2461269173021718, 0.1309792782489832]
+    q31: [-0.077056644333559424, 0.15581826007743543, 0.057689635739977901, 0.35568862446313804, 0.32775770187315806, 0.38687372300392719]
+    q32: [0.38687372300392719, 0.30948708490597049, -0.48773464319317744, -0.4388939647016234, -0.40049119771643227, -0.077056644333559424]
+    q41: [0.13097917084523453, -0.081649877228542861, 5.1328595181944698e-17, 0.18425378141541807, 0.53298810180054512, 0.75406946580974166]
+    q42: [0.75406946580974166, 1.0586757520639776, 1.8, 1.8, 1.2461305434487857, 0.13097917084523453]
 properties:
-  dtheta_plus: 1.0801699593325427
+  dtheta_plus: 1.0802268858004211
   step_length: 0.55000000000000016
   step_height: -0.20000000000000001
-  step_duration: 0.60407269976093059
-  speed: 0.91048643684389252
-  max_abs_torque: 38.573629384076987
-  min_normal_force_mg: 0.19882227425252991
-  max_friction_ratio: 0.33694493016507227
-  swing_clearance_mid: 0.24196966531247041
-  cost_of_transport: 0.25128883645875394
-  torque_cost: 201.94008401497433
-  zero_dynamics_eigenvalue: 0.26921652038008814
-  impact_friction_ratio: 0.21682376691749722
-  liftoff_velocity: 0.71929325655618903
+  step_duration: 0.60404437262446975
+  speed: 0.9105291348222383
+  max_abs_torque: 38.574363956442987
+  min_normal_force_mg: 0.19882263284761975
+  max_friction_ratio: 0.3369512925925921
+  swing_clearance_mid: 0.24197193261270394
+  cost_of_transport: 0.25128789218376585
+  torque_cost: 201.94007327621756
+  zero_dynamics_eigenvalue: 0.26922850970903939
+  impact_friction_ratio: 0.21682198466878352
+  liftoff_velocity: 0.71930605268359371
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.55 m, height -0.2 m, degree 5, started from rabbit_0.55_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.55 m, height -0.2 m, degree 5, started from rabbit_0.55_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:05Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:54Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 201.94
-  max_constraint_violation: 6.46679e-06
+  max_constraint_violation: 6.46341e-06
   feasible: true
-  evaluations: 648
-  seconds: 0.161683
+  evaluations: 579
+  seconds: 0.0952261
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -6.46679e-06
-  constraint.eigenvalue: -0.630783
-  constraint.phase_velocity: -17.2052
-  constraint.torque_q31: -0.99492
-  constraint.torque_q32: -0.987968
-  constraint.torque_q41: -0.991754
-  constraint.torque_q42: -0.93387
-  constraint.normal_force: 4.27917e-06
-  constraint.friction+: -0.0699449
-  constraint.friction-: -0.111622
-  constraint.torso: -0.810535
-  constraint.clearance: -4.31451e-08
-  constraint.corner_previous_front: -0.0142655
-  constraint.corner_current_front: -3.84802
-  constraint.clearance_mid: -3.83939
+  constraint.periodicity: -6.46341e-06
+  constraint.eigenvalue: -0.630771
+  constraint.phase_velocity: -17.2076
+  constraint.torque_q31: -0.994919
+  constraint.torque_q32: -0.987967
+  constraint.torque_q41: -0.991755
+  constraint.torque_q42: -0.933867
+  constraint.normal_force: 4.27987e-06
+  constraint.friction+: -0.0699424
+  constraint.friction-: -0.111619
+  constraint.torso: -0.81053
+  constraint.reach: -0.4
+  constraint.clearance: -4.09878e-08
+  constraint.corner_previous_front: -0.0142672
+  constraint.corner_current_front: -3.84799
+  constraint.clearance_mid: -3.83944
   constraint.swing_descent: -5.44194
-  constraint.impact_friction+: -0.700546
-  constraint.impact_friction-: -0.276746
-  constraint.liftoff: -0.259163
-  constraint.speed_min: -2.03497
+  constraint.impact_friction+: -0.700544
+  constraint.impact_friction-: -0.276748
+  constraint.liftoff: -0.259165
+  constraint.speed_min: -2.03511

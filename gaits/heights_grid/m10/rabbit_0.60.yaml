@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.3775505809316454
-  theta_minus: 0.39405302914535018
+  theta_plus: -0.37646348696733867
+  theta_minus: 0.39811352408624023
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.87022188901792719, -1.0808366980721364, -0.26218002944724889, 0.19581391621751654, -0.18895201331044126, 0.00077341803583580448]
-    q32: [0.00077341803583580448, -0.13815493456640746, 0.10362823762288705, -0.22088707739767827, -1.1632008640528479, -0.87022188901792719]
-    q41: [0.23395203193529801, 0.52834970732941411, 2.0328790734103208e-20, 4.3706900078321897e-19, 0.052420451482458975, 0.035168637981763153]
-    q42: [0.035168637981763153, 0.14011182880088038, 1.6213128184456582, 1.0997774827757316, 0.98608031659252027, 0.23395203193529801]
+    q31: [-0.89404872716453898, -0.89236890024591786, -0.28101296393005765, -0.033265570025769145, -0.39966422053050654, -0.041851155319523603]
+    q32: [-0.041851155319523603, 0.14429404805855839, 0.11353726801558338, -0.88144656193253035, -1.3688078230108158, -0.89404872716453898]
+    q41: [0.30408023135877726, 0.45589124544736742, 0, 1.5176183436836892e-18, 0.36095740494237583, 0.14883910977590456]
+    q42: [0.14883910977590456, -0.13003267234270535, 1.5895327887131014, 1.7456537527314899, 1.3307320414796768, 0.30408023135877726]
 properties:
-  dtheta_plus: 0.91144444388370116
+  dtheta_plus: 1.1215186240274442
   step_length: 0.60000000000000009
-  step_duration: 1.2070700520616717
-  speed: 0.49707139943966139
-  max_abs_torque: 62.675370327442522
-  min_normal_force_mg: 0.52190183417432745
-  max_friction_ratio: 0.50000009836938353
-  swing_clearance_mid: 0.1744865313666
-  cost_of_transport: 0.15649892249321162
-  torque_cost: 983.39294772270534
-  zero_dynamics_eigenvalue: 0.5056465036327632
-  impact_friction_ratio: 0.47188928273432923
-  liftoff_velocity: 0.43364585759284457
+  step_duration: 1.072004728115062
+  speed: 0.55969902395393167
+  max_abs_torque: 54.234155329736339
+  min_normal_force_mg: 0.64087515528604566
+  max_friction_ratio: 0.49997544249268322
+  swing_clearance_mid: 0.20715878569224511
+  cost_of_transport: 0.22380918187114024
+  torque_cost: 950.27662737416904
+  zero_dynamics_eigenvalue: 0.51017064477760776
+  impact_friction_ratio: 0.46415094753475883
+  liftoff_velocity: 0.48651007744697383
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:45Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:39Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 983.387
-  max_constraint_violation: 4.60698e-06
+  objective_torque_cost: 950.272
+  max_constraint_violation: 4.16231e-06
   feasible: true
-  evaluations: 2244
-  seconds: 0.535079
+  evaluations: 5162
+  seconds: 0.868807
   nlopt_status: 3
   settings.step_length: 0.6
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.60698e-06
-  constraint.eigenvalue: -0.394353
-  constraint.phase_velocity: -2.28138
-  constraint.torque_q31: -0.901899
-  constraint.torque_q32: -0.825411
-  constraint.torque_q41: -0.995435
-  constraint.torque_q42: -0.992272
-  constraint.normal_force: -0.321899
-  constraint.friction+: 3.42203e-07
-  constraint.friction-: -0.328711
-  constraint.torso: -0.283902
-  constraint.clearance: -0.000145184
-  constraint.clearance_mid: -2.48973
-  constraint.swing_descent: -2.09355
-  constraint.impact_friction+: -0.878943
-  constraint.impact_friction-: -0.0254223
-  constraint.liftoff: -0.254692
-  constraint.speed_min: -0.656953
+  constraint.periodicity: -4.16231e-06
+  constraint.eigenvalue: -0.389829
+  constraint.phase_velocity: -3.47063
+  constraint.torque_q31: -0.869273
+  constraint.torque_q32: -0.902229
+  constraint.torque_q41: -0.992692
+  constraint.torque_q42: -0.980552
+  constraint.normal_force: -0.440873
+  constraint.friction+: -1.55269e-05
+  constraint.friction-: -0.314023
+  constraint.torso: -0.365842
+  constraint.reach: -0.4
+  constraint.clearance: -0.100768
+  constraint.clearance_mid: -3.14318
+  constraint.swing_descent: -2.91018
+  constraint.impact_friction+: -0.874539
+  constraint.impact_friction-: -0.0325171
+  constraint.liftoff: -0.245331
+  constraint.speed_min: -0.865697

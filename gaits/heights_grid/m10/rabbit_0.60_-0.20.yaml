@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.13409912785353256
-  theta_minus: 0.6952985917097062
+  theta_plus: -0.13389598710090578
+  theta_minus: 0.69543958614665025
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.071665926642889316, 0.1552513408161327, 0.14045506445417721, 0.45530574037430455, 0.45505344203213888, 0.54611955735915796]
-    q32: [0.54611955735915796, 0.46942757615334574, -0.24632246061876228, -0.41151090524530548, -0.40028673566678513, -0.071665926642889316]
-    q41: [0.12647772810617966, -0.038712226178699821, 0, 0.03333492886667154, 0.36218709879445077, 0.54970219922856267]
-    q42: [0.54970219922856267, 0.87259058882207985, 1.8, 1.8, 1.2935132635491784, 0.12647772810617966]
+    q31: [-0.070936938236566605, 0.15600791365891958, 0.14189542514993966, 0.45644387533544095, 0.45635486156414934, 0.54731610092497451]
+    q32: [0.54731610092497451, 0.47095687096361055, -0.24342340791243963, -0.41027852034636475, -0.39921746680487391, -0.070936938236566605]
+    q41: [0.12642611037445792, -0.038363456703651155, 1.8767777833740497e-16, 0.032606001775928643, 0.36115239058969739, 0.54859117854648787]
+    q42: [0.54859117854648787, 0.87131265027688054, 1.8, 1.8, 1.2935210291866688, 0.12642611037445792]
 properties:
-  dtheta_plus: 1.2567491781617375
-  step_length: 0.6000000000000002
+  dtheta_plus: 1.2586562264214971
+  step_length: 0.60000000000000009
   step_height: -0.20000000000000001
-  step_duration: 0.57309787555454383
-  speed: 1.0469415881526785
-  max_abs_torque: 39.857561254863214
-  min_normal_force_mg: 0.19667411770957238
-  max_friction_ratio: 0.3658203257265672
-  swing_clearance_mid: 0.25227111772956656
-  cost_of_transport: 0.21893313010048096
-  torque_cost: 167.82927500801742
-  zero_dynamics_eigenvalue: 0.29728430855498672
-  impact_friction_ratio: 0.24152294622174872
-  liftoff_velocity: 0.76671003150178041
+  step_duration: 0.57234154178614605
+  speed: 1.0483250929637893
+  max_abs_torque: 39.863308042930427
+  min_normal_force_mg: 0.19666784504123358
+  max_friction_ratio: 0.36591358502751764
+  swing_clearance_mid: 0.25241479069032269
+  cost_of_transport: 0.21889642048480257
+  torque_cost: 167.8295545837467
+  zero_dynamics_eigenvalue: 0.29773203959382466
+  impact_friction_ratio: 0.24150602717809425
+  liftoff_velocity: 0.76726262987943328
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.6 m, height -0.2 m, degree 5, started from rabbit_0.60_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.6 m, height -0.2 m, degree 5, started from rabbit_0.60_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:09Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:56Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 167.829
-  max_constraint_violation: 8.76548e-06
+  max_constraint_violation: 8.73146e-06
   feasible: true
-  evaluations: 562
-  seconds: 0.135053
+  evaluations: 529
+  seconds: 0.103347
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.76548e-06
-  constraint.eigenvalue: -0.602716
-  constraint.phase_velocity: -25.2559
-  constraint.torque_q31: -0.995745
-  constraint.torque_q32: -0.992467
-  constraint.torque_q41: -0.988238
-  constraint.torque_q42: -0.929394
-  constraint.normal_force: 6.25056e-06
-  constraint.friction+: -0.0407355
-  constraint.friction-: -0.127962
-  constraint.torso: -0.790547
-  constraint.clearance: -3.46215e-07
-  constraint.corner_previous_front: -0.0317229
-  constraint.corner_current_front: -3.82159
-  constraint.clearance_mid: -4.04542
-  constraint.swing_descent: -4.87521
-  constraint.impact_friction+: -0.720798
-  constraint.impact_friction-: -0.251253
-  constraint.liftoff: -0.268038
-  constraint.speed_min: -2.48983
+  constraint.periodicity: -8.73146e-06
+  constraint.eigenvalue: -0.602268
+  constraint.phase_velocity: -25.3621
+  constraint.torque_q31: -0.995743
+  constraint.torque_q32: -0.992496
+  constraint.torque_q41: -0.988229
+  constraint.torque_q42: -0.929374
+  constraint.normal_force: 6.25075e-06
+  constraint.friction+: -0.0407423
+  constraint.friction-: -0.127981
+  constraint.torso: -0.789713
+  constraint.reach: -0.4
+  constraint.clearance: -3.45988e-07
+  constraint.corner_previous_front: -0.0320124
+  constraint.corner_current_front: -3.82056
+  constraint.clearance_mid: -4.0483
+  constraint.swing_descent: -4.87506
+  constraint.impact_friction+: -0.720784
+  constraint.impact_friction-: -0.25127
+  constraint.liftoff: -0.268219
+  constraint.speed_min: -2.49444

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.41392898846234194
-  theta_minus: 0.43051250909959571
+  theta_plus: -0.41836599413925674
+  theta_minus: 0.42687359832652361
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.99977792691212697, -1.0305834186975646, -0.43097592940592477, 0.0059782031587893069, -0.55296677519884119, -0.097728435928536028]
-    q32: [-0.097728435928536028, 0.21148047572178036, 0.095396180637650652, -0.65443413092469049, -1.5, -0.99977792691212697]
-    q41: [0.31475922160515335, 0.55298683695172557, 0, 0, 0.54653536662751268, 0.19954323476184688]
-    q42: [0.19954323476184688, -0.31673003911013542, 1.4974326637912869, 1.2593292463329304, 1.3513293189740954, 0.31475922160515335]
+    q31: [-0.96559531197095083, -0.92756997262330698, -0.41946707378982351, -0.077364330183785149, -0.6024567383514573, -0.092688588132926741]
+    q32: [-0.092688588132926741, 0.32003460714774473, 0.048376202105139918, -0.9644451007083813, -1.4695801734267755, -0.96559531197095083]
+    q41: [0.30248399255785674, 0.54910404617375175, 6.3527471044072525e-22, 1.207021949837378e-20, 0.64121420113775474, 0.2471497298133693]
+    q42: [0.2471497298133693, -0.33269559915952368, 1.4885153861310234, 1.7529238573312791, 1.2252883310498914, 0.30248399255785674]
 properties:
-  dtheta_plus: 1.2284699722637347
-  step_length: 0.64999999999999991
-  step_duration: 1.0749181195196555
-  speed: 0.60469722130134229
-  max_abs_torque: 71.269481265528611
-  min_normal_force_mg: 0.58049223267191141
-  max_friction_ratio: 0.49997235910928273
-  swing_clearance_mid: 0.16763719806234645
-  cost_of_transport: 0.2528602911996668
-  torque_cost: 1231.6761560778907
-  zero_dynamics_eigenvalue: 0.51137445850820618
-  impact_friction_ratio: 0.49999796029782712
-  liftoff_velocity: 0.47309805561640766
+  dtheta_plus: 1.3894950423055241
+  step_length: 0.65000000000000013
+  step_duration: 1.0030680841341586
+  speed: 0.64801184513918175
+  max_abs_torque: 83.546264310931321
+  min_normal_force_mg: 0.76764278381531892
+  max_friction_ratio: 0.46807048133635198
+  swing_clearance_mid: 0.18567610098181495
+  cost_of_transport: 0.26469152160974263
+  torque_cost: 1201.3434012942776
+  zero_dynamics_eigenvalue: 0.56014181015668107
+  impact_friction_ratio: 0.49999796192459584
+  liftoff_velocity: 0.47353114473011704
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:46Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:40Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1231.67
-  max_constraint_violation: 5.35209e-06
+  objective_torque_cost: 1201.34
+  max_constraint_violation: 4.08805e-06
   feasible: true
-  evaluations: 4318
-  seconds: 1.05196
+  evaluations: 3437
+  seconds: 0.629382
   nlopt_status: 3
   settings.step_length: 0.65
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.35209e-06
-  constraint.eigenvalue: -0.388626
-  constraint.phase_velocity: -4.43126
-  constraint.torque_q31: -0.77425
-  constraint.torque_q32: -0.80726
-  constraint.torque_q41: -0.980041
-  constraint.torque_q42: -0.968613
-  constraint.normal_force: -0.380489
-  constraint.friction+: -1.60356e-05
-  constraint.friction-: -0.256229
-  constraint.torso: -0.255949
-  constraint.clearance: -0.0879999
-  constraint.clearance_mid: -2.35274
-  constraint.swing_descent: -2.63763
+  constraint.periodicity: -4.08805e-06
+  constraint.eigenvalue: -0.339858
+  constraint.phase_velocity: -5.50085
+  constraint.torque_q31: -0.689776
+  constraint.torque_q32: -0.810622
+  constraint.torque_q41: -0.964968
+  constraint.torque_q42: -0.967088
+  constraint.normal_force: -0.567641
+  constraint.friction+: -0.0245106
+  constraint.friction-: -0.197429
+  constraint.torso: -0.290895
+  constraint.reach: -0.4
+  constraint.clearance: -0.0634408
+  constraint.clearance_mid: -2.71352
+  constraint.swing_descent: -2.3252
   constraint.impact_friction+: -0.894426
-  constraint.impact_friction-: -1.82437e-06
-  constraint.liftoff: -0.217794
-  constraint.speed_min: -1.01571
+  constraint.impact_friction-: -1.82291e-06
+  constraint.liftoff: -0.205264
+  constraint.speed_min: -1.16008

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.50302478386707661
-  theta_minus: 0.34418447349018844
+  theta_plus: -0.50302893703988927
+  theta_minus: 0.34418512828026193
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1856486796480104, -1.2267951167353217, -0.57652899485228837, -0.38212701621563933, -0.96534145209108346, -0.35640570427163021]
-    q32: [-0.35640570427163021, 0.20200019692529969, -0.20914148045851838, -1.4753468427666765, -1.4999999999999993, -1.1856486796480104]
-    q41: [0.24633365253902476, 0.78741734547100262, 5.5108175306601594e-17, 0, 0.83082820174301131, 0.28226621650079459]
-    q42: [0.28226621650079459, -0.43540169477814833, 1.7999999999999998, 1.2482100592440946, 0.23900996265972635, 0.24633365253902476]
+    q31: [-1.1857733311298277, -1.2271155880127314, -0.57679870452341542, -0.38186734604607858, -0.9652421726300725, -0.35653203688535884]
+    q32: [-0.35653203688535884, 0.20158790552818973, -0.20911357041791548, -1.4750652578242121, -1.4999999999999989, -1.1857733311298277]
+    q41: [0.24640700019079487, 0.78751152035646821, 1.6232962917655039e-16, 0, 0.83075350069079135, 0.28235254234215929]
+    q42: [0.28235254234215929, -0.43510113353410534, 1.7999999999999985, 1.2481758521854351, 0.23914253257225859, 0.24640700019079487]
 properties:
-  dtheta_plus: 1.6478323041760361
+  dtheta_plus: 1.6474580459013877
   step_length: 0.64999999999999991
   step_height: 0.050000000000000003
-  step_duration: 0.95324594087355663
-  speed: 0.68188069010221908
-  max_abs_torque: 116.49541253099535
-  min_normal_force_mg: 0.84857413930982228
-  max_friction_ratio: 0.4999848086277483
-  swing_clearance_mid: 0.086755065025702571
-  cost_of_transport: 0.3520729959509793
-  torque_cost: 2419.0567565897668
-  zero_dynamics_eigenvalue: 0.78264229892637482
-  impact_friction_ratio: 0.41909110028240337
-  liftoff_velocity: 0.39734882691630602
+  step_duration: 0.95323135930871572
+  speed: 0.68189112082021774
+  max_abs_torque: 116.43758189667095
+  min_normal_force_mg: 0.84927782490536685
+  max_friction_ratio: 0.49998940300284145
+  swing_clearance_mid: 0.086776939559583655
+  cost_of_transport: 0.35192650713826357
+  torque_cost: 2419.0544504869608
+  zero_dynamics_eigenvalue: 0.78254255677057594
+  impact_friction_ratio: 0.41907292059242829
+  liftoff_velocity: 0.3972026592096603
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:09Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:56Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2419.04
-  max_constraint_violation: 8.0281e-06
+  objective_torque_cost: 2419.05
+  max_constraint_violation: 3.78964e-06
   feasible: true
-  evaluations: 562
-  seconds: 0.134563
+  evaluations: 714
+  seconds: 0.121448
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.0281e-06
-  constraint.eigenvalue: -0.117358
-  constraint.phase_velocity: -5.85615
-  constraint.torque_q31: -0.396811
-  constraint.torque_q32: -0.917375
-  constraint.torque_q41: -0.918262
-  constraint.torque_q42: -0.929377
-  constraint.normal_force: -0.648564
-  constraint.friction+: -0.128065
-  constraint.friction-: -7.49645e-06
-  constraint.torso: -1.30246e-06
-  constraint.clearance: -6.64138e-07
-  constraint.corner_current_back: -1.12148
-  constraint.corner_target_near: -8.17745e-06
-  constraint.clearance_mid: -0.735101
-  constraint.swing_descent: -3.39073
-  constraint.impact_friction+: -0.84766
-  constraint.impact_friction-: -0.0746207
-  constraint.liftoff: -0.17612
-  constraint.speed_min: -1.2731
+  constraint.periodicity: -3.78964e-06
+  constraint.eigenvalue: -0.117457
+  constraint.phase_velocity: -5.85734
+  constraint.torque_q31: -0.397423
+  constraint.torque_q32: -0.91752
+  constraint.torque_q41: -0.918254
+  constraint.torque_q42: -0.929483
+  constraint.normal_force: -0.649273
+  constraint.friction+: -0.128126
+  constraint.friction-: -6.45351e-06
+  constraint.torso: -1.19435e-06
+  constraint.reach: -0.4
+  constraint.clearance: -5.03532e-07
+  constraint.corner_current_back: -1.12163
+  constraint.corner_target_near: -7.2315e-06
+  constraint.clearance_mid: -0.735539
+  constraint.swing_descent: -3.39066
+  constraint.impact_friction+: -0.847649
+  constraint.impact_friction-: -0.074638
+  constraint.liftoff: -0.176099
+  constraint.speed_min: -1.27305

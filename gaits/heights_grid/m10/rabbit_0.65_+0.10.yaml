@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.48916022899129052
-  theta_minus: 0.40391833263160359
+  theta_plus: -0.48916686663914122
+  theta_minus: 0.40391066958881372
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3587706493002591, -1.7024245923504662, -1.0251049635626197, 0.40338472824767596, -0.57827479830861028, -0.094146707900774951]
-    q32: [-0.094146707900774951, 0.35985411810352524, 0.28936825320115717, -1.5, -1.5, -1.3587706493002591]
-    q41: [0.92024022187270049, 1.3195910479896711, 0, 1.0330305828012672e-15, 1.2428361816321647, 0.17714946231952028]
-    q42: [0.17714946231952028, -1.0327422628312453, 1.8, 1.8, 1.5713171542252371, 0.92024022187270049]
+    q31: [-1.3587590916671142, -1.7023745171619686, -1.0251569282802773, 0.40338426607688066, -0.57831816689969961, -0.094164312475107759]
+    q32: [-0.094164312475107759, 0.35983797967750453, 0.28932107629223958, -1.4999999999999989, -1.5, -1.3587590916671142]
+    q41: [0.92021765056226901, 1.3195090031393988, 0, 6.6932522316211131e-16, 1.2429384184843544, 0.17718316463416614]
+    q42: [0.17718316463416614, -1.0327161905650784, 1.8, 1.8, 1.5712914754066118, 0.92021765056226901]
 properties:
-  dtheta_plus: 1.1324661238450864
-  step_length: 0.65000000000000013
+  dtheta_plus: 1.1325132802354512
+  step_length: 0.64999999999999991
   step_height: 0.10000000000000001
-  step_duration: 1.2090817103599463
-  speed: 0.537598074994033
-  max_abs_torque: 130.67471976503336
-  min_normal_force_mg: 0.20000003503368502
-  max_friction_ratio: 0.47779189616419548
-  swing_clearance_mid: 0.17093164384469078
-  cost_of_transport: 0.56802376189956361
-  torque_cost: 5796.0211780881864
-  zero_dynamics_eigenvalue: 0.55634387320138534
-  impact_friction_ratio: 0.37211566456192696
-  liftoff_velocity: 0.075690091190902892
+  step_duration: 1.209027681399524
+  speed: 0.53762209914630321
+  max_abs_torque: 130.67492337142556
+  min_normal_force_mg: 0.20000002352985258
+  max_friction_ratio: 0.47781075147749652
+  swing_clearance_mid: 0.17092878540132489
+  cost_of_transport: 0.56802107906434607
+  torque_cost: 5796.0211389332244
+  zero_dynamics_eigenvalue: 0.55639550265368531
+  impact_friction_ratio: 0.37211218896740911
+  liftoff_velocity: 0.075690467108292497
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.1 m, degree 5, started from rabbit_0.65_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.1 m, degree 5, started from rabbit_0.65_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:09Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:57Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 5796.02
-  max_constraint_violation: 2.01059e-06
+  max_constraint_violation: 2.1772e-06
   feasible: true
-  evaluations: 1477
-  seconds: 0.366519
+  evaluations: 1283
+  seconds: 0.211673
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.65345e-06
-  constraint.eigenvalue: -0.343656
-  constraint.phase_velocity: -3.88914
-  constraint.torque_q31: -0.726984
-  constraint.torque_q32: -0.799518
-  constraint.torque_q41: -0.241068
-  constraint.torque_q42: -0.907833
-  constraint.normal_force: 2.01059e-06
-  constraint.friction+: -0.176055
-  constraint.friction-: -0.0239434
-  constraint.torso: 3.75912e-08
-  constraint.clearance: 1.91387e-09
-  constraint.corner_current_back: -3.09597
-  constraint.corner_target_near: -5.59226e-08
-  constraint.clearance_mid: -2.41863
-  constraint.swing_descent: -6.71717
-  constraint.impact_friction+: -0.81736
-  constraint.impact_friction-: -0.119855
-  constraint.liftoff: -0.0577482
-  constraint.speed_min: -0.792022
+  constraint.periodicity: -1.7784e-06
+  constraint.eigenvalue: -0.343604
+  constraint.phase_velocity: -3.89035
+  constraint.torque_q31: -0.726973
+  constraint.torque_q32: -0.799496
+  constraint.torque_q41: -0.241066
+  constraint.torque_q42: -0.907816
+  constraint.normal_force: 2.1772e-06
+  constraint.friction+: -0.176086
+  constraint.friction-: -0.0239115
+  constraint.torso: -1.04379e-09
+  constraint.reach: -0.4
+  constraint.clearance: 6.01627e-10
+  constraint.corner_current_back: -3.0959
+  constraint.corner_target_near: -4.13719e-09
+  constraint.clearance_mid: -2.41858
+  constraint.swing_descent: -6.71686
+  constraint.impact_friction+: -0.817357
+  constraint.impact_friction-: -0.119859
+  constraint.liftoff: -0.0577496
+  constraint.speed_min: -0.792104

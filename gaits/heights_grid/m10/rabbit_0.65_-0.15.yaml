@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.20539081989844782
-  theta_minus: 0.65725216012352206
+  theta_plus: -0.20539082027088193
+  theta_minus: 0.65725215986520102
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.23231357362745159, -0.0095761206829002576, 0.13681759148863099, 0.21334878316340883, 0.45580992521686686, 0.61952455093513237]
-    q32: [0.61952455093513237, 0.47722497084026427, -0.072111274540176698, -0.78280132235495159, -0.6431895397389088, -0.23231357362745159]
-    q41: [0.13684143947781227, -0.023275401771541721, 9.0919947458015162e-17, 0, 0.012182882938434246, 0.15845115039658411]
-    q42: [0.15845115039658411, 0.61888525789977544, 1.8, 1.8, 1.3180040009318181, 0.13684143947781227]
+    q31: [-0.23231357574041986, -0.0095761216019990547, 0.13681759886831921, 0.21334877287714185, 0.45580992072224824, 0.61952454523664946]
+    q32: [0.61952454523664946, 0.47722496053626096, -0.072111274455812377, -0.78280134219323039, -0.64318954257799898, -0.23231357574041986]
+    q41: [0.13684143886797279, -0.023275403810474299, 1.076208563743588e-16, 1.6878915537187089e-16, 0.012182885056757431, 0.15845115718600006]
+    q42: [0.15845115718600006, 0.61888527449988029, 1.8, 1.8, 1.318003994704992, 0.13684143886797279]
 properties:
-  dtheta_plus: 1.2738777885689694
+  dtheta_plus: 1.2738777812607658
   step_length: 0.64999999999999991
   step_height: -0.14999999999999999
-  step_duration: 0.65563008973292869
-  speed: 0.99141270386900304
-  max_abs_torque: 31.470795192257
-  min_normal_force_mg: 0.19999962401042751
-  max_friction_ratio: 0.5000492854087869
-  swing_clearance_mid: 0.24225541277110735
-  cost_of_transport: 0.17043994601181689
-  torque_cost: 108.47338699774227
-  zero_dynamics_eigenvalue: 0.32549586831768246
-  impact_friction_ratio: 0.3136517441301423
-  liftoff_velocity: 0.74787245945546532
+  step_duration: 0.655630094081878
+  speed: 0.9914126972927283
+  max_abs_torque: 31.470795115573736
+  min_normal_force_mg: 0.1999996239874611
+  max_friction_ratio: 0.50004928538715077
+  swing_clearance_mid: 0.24225541162659145
+  cost_of_transport: 0.17043994548872918
+  torque_cost: 108.47338699897216
+  zero_dynamics_eigenvalue: 0.32549586497238558
+  impact_friction_ratio: 0.31365174320504446
+  liftoff_velocity: 0.74787246026364407
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height -0.15 m, degree 5, started from rabbit_0.65_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height -0.15 m, degree 5, started from rabbit_0.65_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:12Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:58Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 108.473
-  max_constraint_violation: 9.91465e-06
+  max_constraint_violation: 9.91464e-06
   feasible: true
   evaluations: 476
-  seconds: 0.118076
+  seconds: 0.0752875
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,18 +61,19 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 7.31725e-07
+  constraint.periodicity: 7.31733e-07
   constraint.eigenvalue: -0.574504
   constraint.phase_velocity: -21.2796
   constraint.torque_q31: -0.993375
   constraint.torque_q32: -0.994995
   constraint.torque_q41: -0.99946
   constraint.torque_q42: -0.955982
-  constraint.normal_force: 1.69001e-07
-  constraint.friction+: 9.91465e-06
+  constraint.normal_force: 1.69022e-07
+  constraint.friction+: 9.91464e-06
   constraint.friction-: -0.20001
   constraint.torso: -0.930837
-  constraint.clearance: 8.37054e-07
+  constraint.reach: -0.4
+  constraint.clearance: 8.37053e-07
   constraint.corner_previous_front: -0.177099
   constraint.corner_current_front: -3.65257
   constraint.clearance_mid: -3.84511

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.15377067983814355
-  theta_minus: 0.73059325557329913
+  theta_plus: -0.15377064681085914
+  theta_minus: 0.73059328840464266
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.11043677164853176, 0.1198830850163027, 0.19165985763954108, 0.39615743280327659, 0.54543995488193298, 0.68551343997185643]
-    q32: [0.68551343997185643, 0.58814944485891507, -0.064350316387598389, -0.54448354755611106, -0.47258153976621081, -0.11043677164853176]
-    q41: [0.12669382381708555, -0.022730179636174741, 0, 4.5502519929250368e-16, 0.16063252551235488, 0.30352127139919455]
-    q42: [0.30352127139919455, 0.68240626414484196, 1.8, 1.8, 1.3559824934660347, 0.12669382381708555]
+    q31: [-0.11042719122745334, 0.11981795015635391, 0.19178874386075531, 0.39619155208347279, 0.54548703291427536, 0.68552336232692268]
+    q32: [0.68552336232692268, 0.58808407210689273, -0.064133652286389481, -0.54438553385007793, -0.47252924951335179, -0.11042719122745334]
+    q41: [0.12669429613154184, -0.022670258687516542, 0, 0, 0.16060512277001193, 0.30352105945379348]
+    q42: [0.30352105945379348, 0.68246954694854711, 1.8, 1.7999999999999998, 1.3560017658984458, 0.12669429613154184]
 properties:
-  dtheta_plus: 1.3610816509767034
+  dtheta_plus: 1.361031838441696
   step_length: 0.65000000000000013
   step_height: -0.20000000000000001
-  step_duration: 0.57846564477404827
-  speed: 1.1236622362489539
-  max_abs_torque: 41.637984761047186
-  min_normal_force_mg: 0.19729768584169022
-  max_friction_ratio: 0.41324018641831495
-  swing_clearance_mid: 0.25468425676160261
-  cost_of_transport: 0.19971838130701206
-  torque_cost: 137.67001960789602
-  zero_dynamics_eigenvalue: 0.30591681791576458
-  impact_friction_ratio: 0.26787417035002858
-  liftoff_velocity: 0.78680344950623105
+  step_duration: 0.57845064299578519
+  speed: 1.1236913777702142
+  max_abs_torque: 41.635218722411835
+  min_normal_force_mg: 0.19729600905155834
+  max_friction_ratio: 0.41326665481770225
+  swing_clearance_mid: 0.25470314768608315
+  cost_of_transport: 0.19971158875456407
+  torque_cost: 137.67000007712466
+  zero_dynamics_eigenvalue: 0.30593153244042515
+  impact_friction_ratio: 0.26788487789347232
+  liftoff_velocity: 0.78679107171050522
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:12Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:58Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 137.67
-  max_constraint_violation: 5.43698e-06
+  max_constraint_violation: 5.68433e-06
   feasible: true
-  evaluations: 571
-  seconds: 0.139466
+  evaluations: 579
+  seconds: 0.091344
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.97157e-06
-  constraint.eigenvalue: -0.594083
-  constraint.phase_velocity: -30.0154
+  constraint.periodicity: -5.05498e-06
+  constraint.eigenvalue: -0.594068
+  constraint.phase_velocity: -30.0204
   constraint.torque_q31: -0.996102
   constraint.torque_q32: -0.996704
-  constraint.torque_q41: -0.997391
-  constraint.torque_q42: -0.922945
-  constraint.normal_force: 5.43698e-06
-  constraint.friction+: -0.0278251
-  constraint.friction-: -0.147815
-  constraint.torso: -0.822199
-  constraint.clearance: -2.15047e-07
-  constraint.corner_previous_front: -0.0685498
-  constraint.corner_current_front: -3.82355
-  constraint.clearance_mid: -4.09369
-  constraint.swing_descent: -4.39485
-  constraint.impact_friction+: -0.741723
-  constraint.impact_friction-: -0.224221
-  constraint.liftoff: -0.268076
-  constraint.speed_min: -2.74555
+  constraint.torque_q41: -0.997388
+  constraint.torque_q42: -0.922956
+  constraint.normal_force: 5.68433e-06
+  constraint.friction+: -0.0278835
+  constraint.friction-: -0.14783
+  constraint.torso: -0.822182
+  constraint.reach: -0.4
+  constraint.clearance: -2.19105e-07
+  constraint.corner_previous_front: -0.0685921
+  constraint.corner_current_front: -3.82359
+  constraint.clearance_mid: -4.09406
+  constraint.swing_descent: -4.39475
+  constraint.impact_friction+: -0.741732
+  constraint.impact_friction-: -0.22421
+  constraint.liftoff: -0.268078
+  constraint.speed_min: -2.74565

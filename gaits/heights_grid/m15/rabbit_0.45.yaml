@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.26897382731414132
-  theta_minus: 0.30428139025302009
+  theta_plus: -0.26507441880857729
+  theta_minus: 0.30877106038179591
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.53948887950285673, -0.38501856222258996, -0.26627680032510831, 0.26944946667097208, 0.0073476950074822731, 0.16028292417752943]
-    q32: [0.16028292417752943, 0.13762095866832499, -0.26987295820068857, 0.075291288611375906, -1.0087107658454115, -0.53948887950285673]
-    q41: [0.29045697540269311, 0.11104814666821883, 0, 9.3173624197973037e-21, 0, 0.037423803176243491]
-    q42: [0.037423803176243491, 0.1694975031507279, 1.5033004962307821, 0.7333028277746203, 1.5194033740176027, 0.29045697540269311]
+    q31: [-0.53675223311184073, -0.39605343188224912, -0.18006665888469855, 0.17303957486625074, 0.044033804155549111, 0.19083291116684342]
+    q32: [0.19083291116684342, 0.1472982180640855, 0.11099023985273206, -0.12818643877978456, -1.0372731401197837, -0.53675223311184073]
+    q41: [0.32077573868005549, 0.1032385205897329, 0, 0.010928784929162281, 0, 0.01329640850343345]
+    q42: [0.01329640850343345, 0.11764655096339963, 0.9330720991132575, 0.85348479545010725, 1.747472730534507, 0.32077573868005549]
 properties:
-  dtheta_plus: 0.86680294749011766
-  step_length: 0.44999999999999984
-  step_duration: 1.0686260700598917
-  speed: 0.42110146159430617
-  max_abs_torque: 54.678822379455113
-  min_normal_force_mg: 0.61369379747024411
-  max_friction_ratio: 0.44552038815121203
-  swing_clearance_mid: 0.13587109641029338
-  cost_of_transport: 0.20746442621858041
-  torque_cost: 435.19004867301555
-  zero_dynamics_eigenvalue: 0.62396535873568215
-  impact_friction_ratio: 0.40070494614565555
-  liftoff_velocity: 0.43413014417478896
+  dtheta_plus: 0.81925048262202782
+  step_length: 0.4499999999999999
+  step_duration: 1.0642002386415474
+  speed: 0.42285275238654835
+  max_abs_torque: 51.05356204034922
+  min_normal_force_mg: 0.89933982439590943
+  max_friction_ratio: 0.3229042016952236
+  swing_clearance_mid: 0.11658488944334283
+  cost_of_transport: 0.23740385150723253
+  torque_cost: 437.58807446996406
+  zero_dynamics_eigenvalue: 0.62371765824714243
+  impact_friction_ratio: 0.4105982319214096
+  liftoff_velocity: 0.42586518817939034
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.45 m, degree 5, built-in initial guess)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.45 m, degree 5, built-in initial guess)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:13Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:21Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 435.188
-  max_constraint_violation: 3.37605e-06
+  objective_torque_cost: 437.583
+  max_constraint_violation: 7.58272e-06
   feasible: true
-  evaluations: 4807
-  seconds: 1.13778
+  evaluations: 3298
+  seconds: 0.545403
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.37605e-06
-  constraint.eigenvalue: -0.276035
-  constraint.phase_velocity: -2.1364
-  constraint.torque_q31: -0.979855
-  constraint.torque_q32: -0.867119
-  constraint.torque_q41: -0.993015
-  constraint.torque_q42: -0.901957
-  constraint.normal_force: -0.41369
-  constraint.friction+: -0.0334327
-  constraint.friction-: -0.368698
-  constraint.torso: -0.747593
-  constraint.clearance: -0.061321
-  constraint.clearance_mid: -1.71742
-  constraint.swing_descent: -3.69087
-  constraint.impact_friction+: -0.83608
-  constraint.impact_friction-: -0.0921707
-  constraint.liftoff: -0.318197
-  constraint.speed_min: -0.403699
+  constraint.periodicity: -7.58272e-06
+  constraint.eigenvalue: -0.276282
+  constraint.phase_velocity: -1.95231
+  constraint.torque_q31: -0.978067
+  constraint.torque_q32: -0.965466
+  constraint.torque_q41: -0.991614
+  constraint.torque_q42: -0.884155
+  constraint.normal_force: -0.699335
+  constraint.friction+: -0.159268
+  constraint.friction-: -0.389503
+  constraint.torso: -0.761085
+  constraint.reach: -0.4
+  constraint.clearance: -0.0655465
+  constraint.clearance_mid: -1.3317
+  constraint.swing_descent: -4.56371
+  constraint.impact_friction+: -0.842356
+  constraint.impact_friction-: -0.0827018
+  constraint.liftoff: -0.326041
+  constraint.speed_min: -0.409571

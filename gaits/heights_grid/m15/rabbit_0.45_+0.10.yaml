@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.34517353561523917
-  theta_minus: 0.26401048262863391
+  theta_plus: -0.3505183245684072
+  theta_minus: 0.25974556728690834
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0968518452834499, -1.6693554387602143, -0.9136549316248106, 0.52927713305914892, 0.27330493121401256, -0.063670825703123546]
-    q32: [-0.063670825703123546, -0.64093403276145122, 1.1631285488138727, -1.3928572497194491, -1.4999985, -1.0968518452834499]
-    q41: [0.93817092211375863, 1.0957624874895968, 4.3608961893795619e-21, 3.8281918748954121e-21, 1.971998580326418e-21, 0.090176919440851933]
-    q42: [0.090176919440851933, 0.23689809784161331, 1.8, 1.72739714829325, 1.8, 0.93817092211375863]
+    q31: [-1.1405499415169809, -1.7112557657317216, -0.75919063788556251, 0.30754644522899649, 0.19887038246780547, -0.14320600745170337]
+    q32: [-0.14320600745170337, -0.74090523480251713, 1.2534115651220334, -1.366806664318065, -1.5, -1.1405499415169809]
+    q41: [0.93549348034370639, 1.1299417735192787, 0, 2.4087499437544166e-21, 7.8830312376303537e-22, 0.16133339592378251]
+    q42: [0.16133339592378251, 0.39795565728980831, 1.8, 0.95108472741225758, 1.8, 0.93549348034370639]
 properties:
-  dtheta_plus: 0.49138455738493964
-  step_length: 0.45000000000000001
+  dtheta_plus: 0.49345458062847747
+  step_length: 0.44999999999999996
   step_height: 0.10000000000000001
-  step_duration: 1.4999932696781948
-  speed: 0.30000134607040069
-  max_abs_torque: 109.10597850417938
-  min_normal_force_mg: 1.1691039092866866
-  max_friction_ratio: 0.36256741707866313
-  swing_clearance_mid: 0.27501587877666622
-  cost_of_transport: 0.65521973647493759
-  torque_cost: 7549.5368302720117
-  zero_dynamics_eigenvalue: 0.54599457707726262
-  impact_friction_ratio: 0.1721097508716353
-  liftoff_velocity: 0.11469386141897517
+  step_duration: 1.4369798900528323
+  speed: 0.31315678327513347
+  max_abs_torque: 107.75223018279065
+  min_normal_force_mg: 1.1241234813621972
+  max_friction_ratio: 0.35413791563945818
+  swing_clearance_mid: 0.21071756915697601
+  cost_of_transport: 0.65662345684048673
+  torque_cost: 7651.7576813367295
+  zero_dynamics_eigenvalue: 0.5245509575903804
+  impact_friction_ratio: 0.12058581262509965
+  liftoff_velocity: 0.11380344688902222
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:25Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:28Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7549.54
-  max_constraint_violation: 2.76943e-06
+  objective_torque_cost: 7651.76
+  max_constraint_violation: 1.89346e-06
   feasible: true
-  evaluations: 3699
-  seconds: 1.29967
+  evaluations: 4780
+  seconds: 0.765827
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.12293e-07
-  constraint.eigenvalue: -0.354005
-  constraint.phase_velocity: -0.701979
-  constraint.torque_q31: -0.832007
-  constraint.torque_q32: -0.788898
-  constraint.torque_q41: -0.470928
-  constraint.torque_q42: -0.970477
-  constraint.normal_force: -0.969104
-  constraint.friction+: -0.418935
-  constraint.friction-: -0.247673
-  constraint.torso: -1.28872e-07
-  constraint.clearance: 1.61198e-07
-  constraint.corner_current_back: -4.34671
-  constraint.corner_target_near: -2.80907
-  constraint.clearance_mid: -4.50032
-  constraint.swing_descent: -20.8996
-  constraint.impact_friction+: -0.323139
-  constraint.impact_friction-: -0.662371
-  constraint.liftoff: -0.181981
-  constraint.speed_min: 2.76943e-06
+  constraint.periodicity: -1.89346e-06
+  constraint.eigenvalue: -0.375449
+  constraint.phase_velocity: -0.566516
+  constraint.torque_q31: -0.80644
+  constraint.torque_q32: -0.797144
+  constraint.torque_q41: -0.483974
+  constraint.torque_q42: -0.97126
+  constraint.normal_force: -0.924123
+  constraint.friction+: -0.366441
+  constraint.friction-: -0.267635
+  constraint.torso: 3.47897e-11
+  constraint.reach: -7.17648e-12
+  constraint.clearance: -1.03548e-11
+  constraint.corner_current_back: -2.94735
+  constraint.corner_target_near: -2.28067
+  constraint.clearance_mid: -3.21435
+  constraint.swing_descent: -19.6984
+  constraint.impact_friction+: -0.376685
+  constraint.impact_friction-: -0.616122
+  constraint.liftoff: -0.174147
+  constraint.speed_min: -0.0439003

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33529632888686456
-  theta_minus: 0.37129279810478955
+  theta_plus: -0.33800168143903464
+  theta_minus: 0.36780142924552511
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.7413768396060294, -0.74457596947434335, -0.14476585232674347, 0.15814205031102374, -0.071704295374517987, 0.11873914343630831]
-    q32: [0.11873914343630831, -0.0086824848310560754, 0.14553756030543394, -0.46779331603607388, -1.2828489731346053, -0.7413768396060294]
-    q41: [0.32570380322073017, 0.30351744949692389, 8.6338068313630834e-18, 1.7430561625954213e-17, 0, 0.018650091119362937]
-    q42: [0.018650091119362937, 0.19109580113586, 1.4120235162296577, 1.3413579677938787, 1.6558945871822568, 0.32570380322073017]
+    q31: [-0.73291680818921023, -0.76518665608557879, -0.19915858425937941, 0.16357319232016462, -0.075640482649482588, 0.10951886047112383]
+    q32: [0.10951886047112383, -0.0070150109378093461, 0.16393354535601021, -0.36900676986263403, -1.207220937737314, -0.73291680818921023]
+    q41: [0.29671394033621246, 0.34671638919831171, 7.1468404924581591e-22, 5.6115932755597397e-21, 0, 0.023448824384663728]
+    q42: [0.023448824384663728, 0.19465952086260763, 1.0100657580817123, 1.0569549675383654, 1.426132647986299, 0.29671394033621246]
 properties:
-  dtheta_plus: 0.87403642004781346
+  dtheta_plus: 0.88055404666663251
   step_length: 0.55000000000000004
-  step_duration: 1.1906925898694021
-  speed: 0.46191603498626405
-  max_abs_torque: 50.203545986456504
-  min_normal_force_mg: 0.5892732771562359
-  max_friction_ratio: 0.49999997941951457
-  swing_clearance_mid: 0.18047910210254842
-  cost_of_transport: 0.23522694011137094
-  torque_cost: 808.03134403835691
-  zero_dynamics_eigenvalue: 0.51106185394296499
-  impact_friction_ratio: 0.41111635191049939
-  liftoff_velocity: 0.44453023596274499
+  step_duration: 1.1796800501813773
+  speed: 0.46622810982981089
+  max_abs_torque: 51.631228454800343
+  min_normal_force_mg: 0.57668209566635109
+  max_friction_ratio: 0.49999997078592839
+  swing_clearance_mid: 0.11862826073513799
+  cost_of_transport: 0.19366159200119051
+  torque_cost: 805.30363972009081
+  zero_dynamics_eigenvalue: 0.52636701479352099
+  impact_friction_ratio: 0.40944033387538409
+  liftoff_velocity: 0.42912836011220312
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:16Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:22Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 808.029
-  max_constraint_violation: 2.30327e-06
+  objective_torque_cost: 805.302
+  max_constraint_violation: 1.13532e-06
   feasible: true
-  evaluations: 5290
-  seconds: 1.2941
+  evaluations: 2125
+  seconds: 0.334134
   nlopt_status: 3
   settings.step_length: 0.55
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.30327e-06
-  constraint.eigenvalue: -0.388938
-  constraint.phase_velocity: -1.79428
-  constraint.torque_q31: -0.926641
-  constraint.torque_q32: -0.887982
-  constraint.torque_q41: -0.994196
-  constraint.torque_q42: -0.94339
-  constraint.normal_force: -0.389272
-  constraint.friction+: 2.96428e-07
-  constraint.friction-: -0.419056
-  constraint.torso: -0.532903
-  constraint.clearance: -0.139572
-  constraint.clearance_mid: -2.60958
-  constraint.swing_descent: -4.32486
-  constraint.impact_friction+: -0.842682
-  constraint.impact_friction-: -0.0822075
-  constraint.liftoff: -0.270439
-  constraint.speed_min: -0.53974
+  constraint.periodicity: -1.13532e-06
+  constraint.eigenvalue: -0.373633
+  constraint.phase_velocity: -1.94118
+  constraint.torque_q31: -0.925571
+  constraint.torque_q32: -0.88152
+  constraint.torque_q41: -0.994293
+  constraint.torque_q42: -0.965894
+  constraint.normal_force: -0.376681
+  constraint.friction+: 1.52379e-07
+  constraint.friction-: -0.414111
+  constraint.torso: -0.524072
+  constraint.reach: -0.4
+  constraint.clearance: -0.115572
+  constraint.clearance_mid: -1.37257
+  constraint.swing_descent: -3.6305
+  constraint.impact_friction+: -0.841627
+  constraint.impact_friction-: -0.083807
+  constraint.liftoff: -0.264383
+  constraint.speed_min: -0.554104

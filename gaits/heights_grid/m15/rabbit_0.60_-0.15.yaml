@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.17568186292551319
-  theta_minus: 0.62649124265077627
+  theta_plus: -0.1756864775089535
+  theta_minus: 0.6264879296747885
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17149748961814648, 0.062234542845865992, 0.10470298673680653, 0.22278519367720553, 0.37637636952540515, 0.50058250355094558]
-    q32: [0.50058250355094558, 0.38395038260622094, -0.22283850171507438, -0.77756377105249541, -0.56625539625850452, -0.17149748961814648]
-    q41: [0.12343970881925294, -0.050373869080978143, 1.0002310318638573e-16, 0, 0.19133058586116242, 0.38362593363364778]
-    q42: [0.38362593363364778, 0.80774002857167493, 1.8, 1.7999999999999996, 1.2619717179903889, 0.12343970881925294]
+    q31: [-0.17150456803721828, 0.062222315609977236, 0.1046806044222775, 0.22277672358821254, 0.3763611772056959, 0.5005584768008684]
+    q32: [0.5005584768008684, 0.38389673837493726, -0.22290216929836895, -0.77757582347742915, -0.56625980233722928, -0.17150456803721828]
+    q41: [0.12343743045418736, -0.050391432747863438, 0, 8.8404054463877977e-17, 0.19135120760926774, 0.38366015514549806]
+    q42: [0.38366015514549806, 0.80780575969521207, 1.8, 1.7999999999999998, 1.2619632714137015, 0.12343743045418736]
 properties:
-  dtheta_plus: 1.2193506480415066
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.2192806378688827
+  step_length: 0.59999999999999987
   step_height: -0.14999999999999999
-  step_duration: 0.62205969055673827
-  speed: 0.96453766271690899
-  max_abs_torque: 35.331477174848622
-  min_normal_force_mg: 0.1937493996545703
-  max_friction_ratio: 0.43810351014644666
-  swing_clearance_mid: 0.23794261223176158
-  cost_of_transport: 0.18971728217961395
-  torque_cost: 117.12057379774947
-  zero_dynamics_eigenvalue: 0.32129411319472911
-  impact_friction_ratio: 0.26697528532846626
-  liftoff_velocity: 0.7829475995730758
+  step_duration: 0.62208888296209097
+  speed: 0.96449240041565387
+  max_abs_torque: 35.329678152764551
+  min_normal_force_mg: 0.19374906913289372
+  max_friction_ratio: 0.43802684908014944
+  swing_clearance_mid: 0.23794116850584449
+  cost_of_transport: 0.18971638646446842
+  torque_cost: 117.12057664421977
+  zero_dynamics_eigenvalue: 0.32128115557460107
+  impact_friction_ratio: 0.26697686050800318
+  liftoff_velocity: 0.78293525421939347
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:33Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:35Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 117.12
-  max_constraint_violation: 8.11737e-06
+  max_constraint_violation: 8.14122e-06
   feasible: true
-  evaluations: 493
-  seconds: 0.15523
+  evaluations: 529
+  seconds: 0.107594
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -6.94827e-06
-  constraint.eigenvalue: -0.578706
-  constraint.phase_velocity: -19.9997
-  constraint.torque_q31: -0.996131
-  constraint.torque_q32: -0.99333
-  constraint.torque_q41: -0.997915
-  constraint.torque_q42: -0.944519
-  constraint.normal_force: 8.11737e-06
-  constraint.friction+: -0.0159673
-  constraint.friction-: -0.1557
-  constraint.torso: -0.89016
-  constraint.clearance: -3.4904e-07
-  constraint.corner_previous_front: -0.125015
-  constraint.corner_current_front: -3.69614
-  constraint.clearance_mid: -3.75885
-  constraint.swing_descent: -4.02956
-  constraint.impact_friction+: -0.741021
-  constraint.impact_friction-: -0.225139
+  constraint.periodicity: -6.96134e-06
+  constraint.eigenvalue: -0.578719
+  constraint.phase_velocity: -19.9969
+  constraint.torque_q31: -0.99613
+  constraint.torque_q32: -0.993331
+  constraint.torque_q41: -0.997913
+  constraint.torque_q42: -0.944525
+  constraint.normal_force: 8.14122e-06
+  constraint.friction+: -0.0159873
+  constraint.friction-: -0.155697
+  constraint.torso: -0.890166
+  constraint.reach: -0.4
+  constraint.clearance: -3.49722e-07
+  constraint.corner_previous_front: -0.125001
+  constraint.corner_current_front: -3.69618
+  constraint.clearance_mid: -3.75882
+  constraint.swing_descent: -4.02957
+  constraint.impact_friction+: -0.741023
+  constraint.impact_friction-: -0.225138
   constraint.liftoff: -0.294381
-  constraint.speed_min: -2.21514
+  constraint.speed_min: -2.21499

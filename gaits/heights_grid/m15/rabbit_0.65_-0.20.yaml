@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.15485111166489934
-  theta_minus: 0.72968656544511168
+  theta_plus: -0.15483127225561763
+  theta_minus: 0.72969924947592202
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.1112738560292445, 0.1170415977984344, 0.14618213171937622, 0.37528585037515055, 0.53333410716835061, 0.67604407882944639]
-    q32: [0.67604407882944639, 0.56522719635360019, -0.14463744657072655, -0.5699649638737575, -0.49317483782819194, -0.1112738560292445]
-    q41: [0.11769317499496784, -0.037238096613513322, 0, 0, 0.16330580901500252, 0.31213265949760804]
-    q42: [0.31213265949760804, 0.70869694815537654, 1.8, 1.7999999999999998, 1.3850340138604293, 0.11769317499496784]
+    q31: [-0.11121413005443621, 0.11707221891838383, 0.14638158651312513, 0.37530132772408503, 0.53350997106387299, 0.67619492764845446]
+    q32: [0.67619492764845446, 0.5653691897439922, -0.14419871413785051, -0.56991327448133933, -0.49306881932685309, -0.11121413005443621]
+    q41: [0.11769231735134915, -0.037145136914044793, 6.8182737652402558e-17, 1.0320838381942533e-17, 0.16309534307298967, 0.31193524540864714]
+    q42: [0.31193524540864714, 0.70856770997808993, 1.8, 1.8, 1.3850483825605577, 0.11769231735134915]
 properties:
-  dtheta_plus: 1.338818423656174
-  step_length: 0.65000000000000013
+  dtheta_plus: 1.3390173868730793
+  step_length: 0.65000000000000002
   step_height: -0.20000000000000001
-  step_duration: 0.58107595561761471
-  speed: 1.1186145179748961
-  max_abs_torque: 43.880194769454839
-  min_normal_force_mg: 0.19708574426768077
-  max_friction_ratio: 0.41467568535535687
-  swing_clearance_mid: 0.25311267280793226
-  cost_of_transport: 0.21415235353114537
-  torque_cost: 151.58309954946353
-  zero_dynamics_eigenvalue: 0.30575942546062751
-  impact_friction_ratio: 0.25555149752809964
-  liftoff_velocity: 0.78385530956351002
+  step_duration: 0.58099453653242261
+  speed: 1.1187712777463037
+  max_abs_torque: 43.880461567551208
+  min_normal_force_mg: 0.19708559584662447
+  max_friction_ratio: 0.41473041485307954
+  swing_clearance_mid: 0.25313617434561042
+  cost_of_transport: 0.21414782338491634
+  torque_cost: 151.58300967926968
+  zero_dynamics_eigenvalue: 0.30580886386847356
+  impact_friction_ratio: 0.25555179477823486
+  liftoff_velocity: 0.78391165305222321
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:36Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 151.583
-  max_constraint_violation: 6.5307e-06
+  max_constraint_violation: 7.27588e-06
   feasible: true
-  evaluations: 511
-  seconds: 0.0822048
+  evaluations: 564
+  seconds: 0.0894696
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.30462e-06
-  constraint.eigenvalue: -0.594241
-  constraint.phase_velocity: -28.8715
-  constraint.torque_q31: -0.995363
-  constraint.torque_q32: -0.996248
-  constraint.torque_q41: -0.996399
-  constraint.torque_q42: -0.914423
-  constraint.normal_force: 6.5307e-06
-  constraint.friction+: -0.0372295
-  constraint.friction-: -0.14503
-  constraint.torso: -0.829294
-  constraint.clearance: -2.25838e-07
-  constraint.corner_previous_front: -0.0573674
-  constraint.corner_current_front: -3.87845
-  constraint.clearance_mid: -4.06225
-  constraint.swing_descent: -4.29031
-  constraint.impact_friction+: -0.732026
+  constraint.periodicity: -5.50527e-06
+  constraint.eigenvalue: -0.594191
+  constraint.phase_velocity: -28.885
+  constraint.torque_q31: -0.995347
+  constraint.torque_q32: -0.996259
+  constraint.torque_q41: -0.996401
+  constraint.torque_q42: -0.914422
+  constraint.normal_force: 7.27588e-06
+  constraint.friction+: -0.037201
+  constraint.friction-: -0.145044
+  constraint.torso: -0.829228
+  constraint.reach: -0.4
+  constraint.clearance: -2.47102e-07
+  constraint.corner_previous_front: -0.0574532
+  constraint.corner_current_front: -3.87838
+  constraint.clearance_mid: -4.06272
+  constraint.swing_descent: -4.29027
+  constraint.impact_friction+: -0.732027
   constraint.impact_friction-: -0.236837
-  constraint.liftoff: -0.266394
-  constraint.speed_min: -2.72873
+  constraint.liftoff: -0.266413
+  constraint.speed_min: -2.72925

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11080348297130756
-  theta_minus: 0.36053405603602429
+  theta_plus: -0.11080774632195739
+  theta_minus: 0.36053002039844817
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.082585230044000535, 0.094792891922486855, -0.052781254768013625, 0.20337205337108344, 0.10666598384381692, 0.056470387343808048]
-    q32: [0.056470387343808048, -0.10504896585340864, -0.76880978393248423, -0.64341013888738652, -0.33922463171495637, -0.082585230044000535]
-    q41: [0.10360672232406838, -0.07933204871807821, 6.4087432614101523e-17, 0, 0.44274159128683338, 0.7681705655631148]
-    q42: [0.7681705655631148, 1.2185289357341396, 1.7999999999999987, 1.7999999999999996, 0.88657324745528165, 0.10360672232406838]
+    q31: [-0.082598999199046494, 0.094784777215616331, -0.052756384650849725, 0.20335164632095776, 0.10663894237057214, 0.056453617679490017]
+    q32: [0.056453617679490017, -0.10505305021862689, -0.7687953468583536, -0.64346844001096937, -0.33925339832085966, -0.082598999199046494]
+    q41: [0.1036111269899538, -0.07933169949824305, 0, 0, 0.4427627130521633, 0.76818142667369194]
+    q42: [0.76818142667369194, 1.2185222972508694, 1.8, 1.8, 0.88656537221317477, 0.1036111269899538]
 properties:
-  dtheta_plus: 0.73084766328468997
-  step_length: 0.34999999999999987
+  dtheta_plus: 0.73084684819440615
+  step_length: 0.35000000000000009
   step_height: -0.10000000000000001
-  step_duration: 0.6082843306854252
-  speed: 0.57538881464464797
-  max_abs_torque: 21.994608067560396
-  min_normal_force_mg: 0.1999332829029635
-  max_friction_ratio: 0.25061639661807772
-  swing_clearance_mid: 0.21872471389062648
-  cost_of_transport: 0.23317446066248537
-  torque_cost: 143.30966425148029
-  zero_dynamics_eigenvalue: 0.35921513799475963
-  impact_friction_ratio: 0.1681655776173695
-  liftoff_velocity: 0.72954742911715298
+  step_duration: 0.60829653413135498
+  speed: 0.57537727138261385
+  max_abs_torque: 22.007330225329071
+  min_normal_force_mg: 0.19994024417124764
+  max_friction_ratio: 0.25061126573260356
+  swing_clearance_mid: 0.21872161975183896
+  cost_of_transport: 0.23316358211298821
+  torque_cost: 143.30967129726582
+  zero_dynamics_eigenvalue: 0.3592122001710743
+  impact_friction_ratio: 0.16816150675264757
+  liftoff_velocity: 0.72953776541135007
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:42Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:02Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 143.308
-  max_constraint_violation: 9.50242e-06
+  max_constraint_violation: 9.50972e-06
   feasible: true
-  evaluations: 1020
-  seconds: 0.170104
+  evaluations: 935
+  seconds: 0.149577
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -9.50242e-06
-  constraint.eigenvalue: -0.540785
-  constraint.phase_velocity: -5.61345
+  constraint.periodicity: -9.50972e-06
+  constraint.eigenvalue: -0.540788
+  constraint.phase_velocity: -5.61339
   constraint.torque_q31: -0.998845
-  constraint.torque_q32: -0.992893
-  constraint.torque_q41: -0.9785
-  constraint.torque_q42: -0.994127
-  constraint.normal_force: 4.73064e-06
-  constraint.friction+: -0.0654483
-  constraint.friction-: -0.134547
-  constraint.torso: -0.866631
-  constraint.clearance: -4.08147e-07
-  constraint.corner_previous_front: -0.211776
-  constraint.corner_current_front: -3.17835
-  constraint.clearance_mid: -3.37449
-  constraint.swing_descent: -6.73322
-  constraint.impact_friction+: -0.658914
-  constraint.impact_friction-: -0.32724
-  constraint.liftoff: -0.443172
-  constraint.speed_min: -0.917978
+  constraint.torque_q32: -0.99289
+  constraint.torque_q41: -0.978475
+  constraint.torque_q42: -0.994128
+  constraint.normal_force: 4.73816e-06
+  constraint.friction+: -0.0654476
+  constraint.friction-: -0.134548
+  constraint.torso: -0.866643
+  constraint.reach: -0.4
+  constraint.clearance: -4.08054e-07
+  constraint.corner_previous_front: -0.211766
+  constraint.corner_current_front: -3.17847
+  constraint.clearance_mid: -3.37443
+  constraint.swing_descent: -6.73324
+  constraint.impact_friction+: -0.65891
+  constraint.impact_friction-: -0.327244
+  constraint.liftoff: -0.443162
+  constraint.speed_min: -0.91794

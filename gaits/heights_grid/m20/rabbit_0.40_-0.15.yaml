@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.10653882837366202
-  theta_minus: 0.45481639609835672
+  theta_plus: -0.10653397269996417
+  theta_minus: 0.45482082091411608
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.066821936502929696, 0.14948771753336021, -0.10872349283644976, 0.20290008164119352, 0.11433881271832402, 0.090150189825284749]
-    q32: [0.090150189825284749, -0.034395559939670278, -0.91765152999254085, -0.56503483141228095, -0.3579821011839861, -0.066821936502929696]
-    q41: [0.10930543643620652, -0.12500727545261278, 0, 0.188335489852652, 0.61664089940206579, 0.9180716327238152]
-    q42: [0.9180716327238152, 1.3123050650711912, 1.8, 1.8, 1.0275489602437133, 0.10930543643620652]
+    q31: [-0.066797678430959379, 0.14948948813707896, -0.10869900240244533, 0.20304663617640958, 0.11438580877279976, 0.090175604030290651]
+    q32: [0.090175604030290651, -0.034400500701486855, -0.91756655460288072, -0.56488669951273029, -0.35792292128750064, -0.066797678430959379]
+    q41: [0.10929597261812501, -0.12501394334542901, 1.6411750170766909e-17, 0.18821594453149865, 0.61661581769860019, 0.91805899492378551]
+    q42: [0.91805899492378551, 1.3123091996472636, 1.8, 1.8, 1.0275288934963085, 0.10929597261812501]
 properties:
-  dtheta_plus: 0.76228653658065082
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.76228283900641269
+  step_length: 0.39999999999999991
   step_height: -0.14999999999999999
-  step_duration: 0.64190595314293286
-  speed: 0.62314424417081571
-  max_abs_torque: 21.670316129329528
-  min_normal_force_mg: 0.19853865278693217
-  max_friction_ratio: 0.25589454534016859
-  swing_clearance_mid: 0.2249256033137445
-  cost_of_transport: 0.29749042778182522
-  torque_cost: 223.49722444870127
-  zero_dynamics_eigenvalue: 0.2794374554332601
-  impact_friction_ratio: 0.15929917407280486
-  liftoff_velocity: 0.70879434938713048
+  step_duration: 0.64187472168916582
+  speed: 0.62317456426287476
+  max_abs_torque: 21.669945321973046
+  min_normal_force_mg: 0.19853451881417603
+  max_friction_ratio: 0.25586683169265412
+  swing_clearance_mid: 0.22493211135324653
+  cost_of_transport: 0.29748818789452325
+  torque_cost: 223.49718622453614
+  zero_dynamics_eigenvalue: 0.27945499511510946
+  impact_friction_ratio: 0.15930239547578884
+  liftoff_velocity: 0.70879702447183934
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.4 m, height -0.15 m, degree 5, started from rabbit_0.40_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.4 m, height -0.15 m, degree 5, started from rabbit_0.40_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:45Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:05Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 223.497
-  max_constraint_violation: 2.42682e-06
+  max_constraint_violation: 2.40702e-06
   feasible: true
-  evaluations: 818
-  seconds: 0.133212
+  evaluations: 765
+  seconds: 0.143613
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.36531e-07
-  constraint.eigenvalue: -0.620563
-  constraint.phase_velocity: -5.96108
-  constraint.torque_q31: -0.996297
-  constraint.torque_q32: -0.985862
-  constraint.torque_q41: -0.989281
+  constraint.periodicity: 2.3867e-07
+  constraint.eigenvalue: -0.620545
+  constraint.phase_velocity: -5.96232
+  constraint.torque_q31: -0.996295
+  constraint.torque_q32: -0.985868
+  constraint.torque_q41: -0.989265
   constraint.torque_q42: -0.979129
-  constraint.normal_force: 2.42682e-06
-  constraint.friction+: -0.087458
-  constraint.friction-: -0.103134
-  constraint.torso: -0.842717
-  constraint.clearance: -2.45555e-09
-  constraint.corner_previous_front: -0.0810758
-  constraint.corner_current_front: -3.70054
-  constraint.clearance_mid: -3.49851
-  constraint.swing_descent: -6.82361
-  constraint.impact_friction+: -0.65109
-  constraint.impact_friction-: -0.336459
-  constraint.liftoff: -0.341485
-  constraint.speed_min: -1.07715
+  constraint.normal_force: 2.40702e-06
+  constraint.friction+: -0.0874779
+  constraint.friction-: -0.103135
+  constraint.torso: -0.842693
+  constraint.reach: -0.4
+  constraint.clearance: 1.11225e-09
+  constraint.corner_previous_front: -0.0810971
+  constraint.corner_current_front: -3.70038
+  constraint.clearance_mid: -3.49864
+  constraint.swing_descent: -6.82354
+  constraint.impact_friction+: -0.651093
+  constraint.impact_friction-: -0.336455
+  constraint.liftoff: -0.341496
+  constraint.speed_min: -1.07725

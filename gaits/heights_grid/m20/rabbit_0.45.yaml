@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.27699434879157586
-  theta_minus: 0.29476230589547192
+  theta_plus: -0.26655395256057912
+  theta_minus: 0.30704280578845483
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.49159511337629025, -0.40613886730934312, -0.30393712621571384, 0.26061159012087798, -0.00015213317433872858, 0.16938268850666832]
-    q32: [0.16938268850666832, 0.19494230397022422, -0.58392057535178987, -0.55082511318537875, -0.84117586213767992, -0.49159511337629025]
-    q41: [0.2060826632120355, 0.22011090539030892, 1.162253611597028e-17, 2.764367462236274e-17, 0, 0.027640368820213965]
-    q42: [0.027640368820213965, 0.13362766238895935, 1.8, 1.8, 0.84911876563145394, 0.2060826632120355]
+    q31: [-0.52626651328034013, -0.37321833520220132, -0.1355196552684709, 0.18214710041404311, 0.030581059986878954, 0.19288385842558431]
+    q32: [0.19288385842558431, 0.15372230764669578, 0.15937731457464746, -0.13587284738573799, -1.0640549594029143, -0.52626651328034013]
+    q41: [0.3090031801645442, 0.086748977332120919, 0, 8.9505971536361917e-18, 2.3039296165316969e-19, 0.017895953450763242]
+    q42: [0.017895953450763242, 0.13453561073925788, 0.93544682173563465, 0.88785859399210276, 1.7563330722792139, 0.3090031801645442]
 properties:
-  dtheta_plus: 0.89760168515162075
+  dtheta_plus: 0.81630060235005153
   step_length: 0.4499999999999999
-  step_duration: 1.1087017230319667
-  speed: 0.4058801304731311
-  max_abs_torque: 50.28540254792388
-  min_normal_force_mg: 0.74977897662234172
-  max_friction_ratio: 0.50000001896537094
-  swing_clearance_mid: 0.17980742693629059
-  cost_of_transport: 0.13599567643629143
-  torque_cost: 541.99314993741461
-  zero_dynamics_eigenvalue: 0.65858304280606661
-  impact_friction_ratio: 0.31825186389899546
-  liftoff_velocity: 0.37857690876309841
+  step_duration: 1.103002647489254
+  speed: 0.40797726190805361
+  max_abs_torque: 55.130537440156715
+  min_normal_force_mg: 0.90216909171742299
+  max_friction_ratio: 0.33885441258510063
+  swing_clearance_mid: 0.11917177055526246
+  cost_of_transport: 0.25655120902605827
+  torque_cost: 500.58405738621792
+  zero_dynamics_eigenvalue: 0.62327134504364967
+  impact_friction_ratio: 0.38956783180023807
+  liftoff_velocity: 0.42491499588443632
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.45 m, degree 5, built-in initial guess)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.45 m, degree 5, built-in initial guess)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:37Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:58Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 541.992
-  max_constraint_violation: 1.50489e-06
+  objective_torque_cost: 500.577
+  max_constraint_violation: 9.9616e-06
   feasible: true
-  evaluations: 5960
-  seconds: 0.993837
+  evaluations: 4250
+  seconds: 0.714932
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.50489e-06
-  constraint.eigenvalue: -0.241417
-  constraint.phase_velocity: -1.72892
-  constraint.torque_q31: -0.939435
-  constraint.torque_q32: -0.887616
-  constraint.torque_q41: -0.981441
-  constraint.torque_q42: -0.997332
-  constraint.normal_force: -0.549777
-  constraint.friction+: 9.01432e-07
-  constraint.friction-: -0.43579
-  constraint.torso: -0.775334
-  constraint.clearance: 2.43651e-11
-  constraint.clearance_mid: -2.59615
-  constraint.swing_descent: -2.783
-  constraint.impact_friction+: -0.779718
-  constraint.impact_friction-: -0.173189
-  constraint.liftoff: -0.277062
-  constraint.speed_min: -0.352948
+  constraint.periodicity: -9.9616e-06
+  constraint.eigenvalue: -0.276729
+  constraint.phase_velocity: -1.52793
+  constraint.torque_q31: -0.973438
+  constraint.torque_q32: -0.940642
+  constraint.torque_q41: -0.991516
+  constraint.torque_q42: -0.864913
+  constraint.normal_force: -0.70216
+  constraint.friction+: -0.145379
+  constraint.friction-: -0.43263
+  constraint.torso: -0.786697
+  constraint.reach: -0.4
+  constraint.clearance: -0.0660589
+  constraint.clearance_mid: -1.38344
+  constraint.swing_descent: -4.51512
+  constraint.impact_friction+: -0.828891
+  constraint.impact_friction-: -0.1029
+  constraint.liftoff: -0.316031
+  constraint.speed_min: -0.360008

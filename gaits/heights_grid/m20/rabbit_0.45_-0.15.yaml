@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12260277264999719
-  theta_minus: 0.50138033748326827
+  theta_plus: -0.1226092573369402
+  theta_minus: 0.50137464909059304
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.083415681633762423, 0.13551133457843553, -0.091527307598555624, 0.24373579812975418, 0.17792659812662232, 0.18348386286947985]
-    q32: [0.18348386286947985, 0.061532477823637466, -0.83844507997943007, -0.58194515719030371, -0.3958866177230157, -0.083415681633762423]
-    q41: [0.11012525399124912, -0.10779220854241253, 4.025237877334119e-18, 0.11961298742804405, 0.53981899187569782, 0.82429238525129545]
-    q42: [0.82429238525129545, 1.2220703155027166, 1.8, 1.8, 1.0811854126390192, 0.11012525399124912]
+    q31: [-0.083428070205776916, 0.13549940112362535, -0.091541787872421426, 0.24372028551437902, 0.17790029875881275, 0.18346400551153752]
+    q32: [0.18346400551153752, 0.061513816020472303, -0.83849281197418746, -0.58198122387932172, -0.3959099550378623, -0.083428070205776916]
+    q41: [0.11012790768925713, -0.10778511930006453, 1.3969158178277064e-16, 0.11961958548658357, 0.53984011052757086, 0.82431156910969472]
+    q42: [0.82431156910969472, 1.2220933176867785, 1.8, 1.8, 1.0811766050553495, 0.11012790768925713]
 properties:
-  dtheta_plus: 0.86300730437444928
-  step_length: 0.44999999999999996
+  dtheta_plus: 0.86297092235448714
+  step_length: 0.45000000000000001
   step_height: -0.14999999999999999
-  step_duration: 0.64218488197101042
-  speed: 0.70073278370996273
-  max_abs_torque: 25.545642287924323
-  min_normal_force_mg: 0.19598832733550667
-  max_friction_ratio: 0.28029654208864302
-  swing_clearance_mid: 0.22617509392272372
-  cost_of_transport: 0.26573511115186949
-  torque_cost: 199.84800432818099
-  zero_dynamics_eigenvalue: 0.28818901389068091
-  impact_friction_ratio: 0.18285635985079127
-  liftoff_velocity: 0.72731191854228805
+  step_duration: 0.64222531242314351
+  speed: 0.70068866999671942
+  max_abs_torque: 25.545990545189547
+  min_normal_force_mg: 0.19598768554181981
+  max_friction_ratio: 0.28028646071594515
+  swing_clearance_mid: 0.22617237206386842
+  cost_of_transport: 0.26573127544775066
+  torque_cost: 199.84802628920733
+  zero_dynamics_eigenvalue: 0.28817522100097431
+  impact_friction_ratio: 0.18285659228940118
+  liftoff_velocity: 0.72729654001348254
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:47Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:07Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 199.847
-  max_constraint_violation: 8.98939e-06
+  max_constraint_violation: 8.9946e-06
   feasible: true
-  evaluations: 809
-  seconds: 0.137821
+  evaluations: 647
+  seconds: 0.105691
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.98939e-06
-  constraint.eigenvalue: -0.611811
-  constraint.phase_velocity: -8.13625
+  constraint.periodicity: -8.9946e-06
+  constraint.eigenvalue: -0.611825
+  constraint.phase_velocity: -8.13467
   constraint.torque_q31: -0.996575
-  constraint.torque_q32: -0.984494
-  constraint.torque_q41: -0.980772
+  constraint.torque_q32: -0.984495
+  constraint.torque_q41: -0.980773
   constraint.torque_q42: -0.970996
-  constraint.normal_force: 5.62191e-06
-  constraint.friction+: -0.0794867
-  constraint.friction-: -0.113532
-  constraint.torso: -0.842917
-  constraint.clearance: -1.34228e-07
-  constraint.corner_previous_front: -0.0633438
-  constraint.corner_current_front: -3.73933
-  constraint.clearance_mid: -3.5235
-  constraint.swing_descent: -5.89141
+  constraint.normal_force: 5.6037e-06
+  constraint.friction+: -0.0794869
+  constraint.friction-: -0.11354
+  constraint.torso: -0.842925
+  constraint.reach: -0.4
+  constraint.clearance: -1.34255e-07
+  constraint.corner_previous_front: -0.0633424
+  constraint.corner_current_front: -3.73938
+  constraint.clearance_mid: -3.52345
+  constraint.swing_descent: -5.89144
   constraint.impact_friction+: -0.671719
   constraint.impact_friction-: -0.311971
-  constraint.liftoff: -0.324303
-  constraint.speed_min: -1.33579
+  constraint.liftoff: -0.324298
+  constraint.speed_min: -1.33564

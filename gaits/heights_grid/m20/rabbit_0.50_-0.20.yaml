@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11778842611889681
-  theta_minus: 0.60036912785276686
+  theta_plus: -0.11778747234542961
+  theta_minus: 0.6003699422790898
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.066620691240758298, 0.15927176041641133, -0.079725118852903787, 0.31940064290879672, 0.23279136214898616, 0.25404685861281123]
-    q32: [0.25404685861281123, 0.12630505126509831, -0.84686560261451327, -0.44157335482761634, -0.39771324820206272, -0.066620691240758298]
-    q41: [0.11338650972648641, -0.1451453706977352, 0, 0.21790947709626696, 0.64305000709254367, 0.90836651796267465]
-    q42: [0.90836651796267465, 1.2763235238940038, 1.8, 1.8, 1.2255701927198972, 0.11338650972648641]
+    q31: [-0.066615661806386964, 0.15926028255440117, -0.079727650280203594, 0.31941301638232544, 0.2328015878648986, 0.25405353529502073]
+    q32: [0.25405353529502073, 0.12631045375214697, -0.84693905498211064, -0.44156928733878692, -0.39770379162888148, -0.066615661806386964]
+    q41: [0.1133873038294075, -0.14510983315764503, 0, 0.21790100456796557, 0.64304443787330867, 0.90836373887563093]
+    q42: [0.90836373887563093, 1.2763256535698142, 1.8, 1.8, 1.2255516138120368, 0.1133873038294075]
 properties:
-  dtheta_plus: 0.85751792791841286
-  step_length: 0.5
+  dtheta_plus: 0.85752030779482691
+  step_length: 0.49999999999999989
   step_height: -0.20000000000000001
-  step_duration: 0.66490126193322863
-  speed: 0.75199135364283831
-  max_abs_torque: 38.700886675093741
-  min_normal_force_mg: 0.19890350968535173
-  max_friction_ratio: 0.30752527677971508
-  swing_clearance_mid: 0.23535020075878868
-  cost_of_transport: 0.31371733518302325
-  torque_cost: 270.18267437141321
-  zero_dynamics_eigenvalue: 0.23970245753853303
-  impact_friction_ratio: 0.17816055305649381
-  liftoff_velocity: 0.68366770442099356
+  step_duration: 0.66489843548934391
+  speed: 0.75199455031356166
+  max_abs_torque: 38.696863090013181
+  min_normal_force_mg: 0.19890356559552544
+  max_friction_ratio: 0.30751583417918804
+  swing_clearance_mid: 0.23534469271925917
+  cost_of_transport: 0.31371354099530468
+  torque_cost: 270.18266092137122
+  zero_dynamics_eigenvalue: 0.23970254201932267
+  impact_friction_ratio: 0.17815640770983157
+  liftoff_velocity: 0.68366897304881669
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:49Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 270.183
-  max_constraint_violation: 2.02727e-06
+  max_constraint_violation: 2.02748e-06
   feasible: true
-  evaluations: 596
-  seconds: 0.109278
+  evaluations: 650
+  seconds: 0.104349
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 4.39074e-07
-  constraint.eigenvalue: -0.660298
-  constraint.phase_velocity: -9.31585
+  constraint.periodicity: 4.42267e-07
+  constraint.eigenvalue: -0.660297
+  constraint.phase_velocity: -9.31588
   constraint.torque_q31: -0.993161
-  constraint.torque_q32: -0.988401
-  constraint.torque_q41: -0.988457
-  constraint.torque_q42: -0.933433
-  constraint.normal_force: 2.02727e-06
-  constraint.friction+: -0.0877945
-  constraint.friction-: -0.063671
-  constraint.torso: -0.820232
-  constraint.clearance: 3.80549e-07
-  constraint.corner_previous_front: -0.0166696
-  constraint.corner_current_front: -4.02131
-  constraint.clearance_mid: -3.707
-  constraint.swing_descent: -5.94151
-  constraint.impact_friction+: -0.667647
-  constraint.impact_friction-: -0.31685
-  constraint.liftoff: -0.260974
-  constraint.speed_min: -1.50664
+  constraint.torque_q32: -0.988396
+  constraint.torque_q41: -0.988455
+  constraint.torque_q42: -0.933447
+  constraint.normal_force: 2.02748e-06
+  constraint.friction+: -0.0877966
+  constraint.friction-: -0.0636438
+  constraint.torso: -0.820224
+  constraint.reach: -0.4
+  constraint.clearance: 3.8074e-07
+  constraint.corner_previous_front: -0.016654
+  constraint.corner_current_front: -4.02135
+  constraint.clearance_mid: -3.70689
+  constraint.swing_descent: -5.94158
+  constraint.impact_friction+: -0.667644
+  constraint.impact_friction-: -0.316854
+  constraint.liftoff: -0.260975
+  constraint.speed_min: -1.50665

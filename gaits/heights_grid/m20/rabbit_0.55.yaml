@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.34312617153646435
-  theta_minus: 0.36110314210133981
+  theta_plus: -0.33919706295562779
+  theta_minus: 0.36622487762006289
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.70436522939480617, -0.77950430720982877, -0.17475573503741856, 0.19742240736613054, -0.091547109587670539, 0.10659693249830066]
-    q32: [0.10659693249830066, -0.0089541559773324703, 0.380976206267786, -0.060691607294623452, -1.1031697518687096, -0.70436522939480617]
-    q41: [0.23023253462305757, 0.35428169559646588, 3.6368947777139487e-18, 2.146349724606875e-17, 0, 0.016766838112452265]
-    q42: [0.016766838112452265, 0.18080474416258166, 0.65857743766640064, 0.71423785368608439, 1.1714607055231059, 0.23023253462305757]
+    q31: [-0.71350064868787366, -0.75219359596914792, -0.13460759684446358, 0.13948350413797714, -0.077559238098222016, 0.12385524901774198]
+    q32: [0.12385524901774198, -0.0026488591765010394, 0.29015429175752422, -0.39871574225324674, -1.2158485995115997, -0.71350064868787366]
+    q41: [0.28225905286176911, 0.32790934353851775, 5.3341899853339564e-19, 0, 5.5751708588278048e-18, 0.018391138601919214]
+    q42: [0.018391138601919214, 0.1937494860307073, 0.99867653349985919, 1.0629460515948377, 1.4504171526023832, 0.28225905286176911]
 properties:
-  dtheta_plus: 0.85881938485096476
-  step_length: 0.55000000000000004
-  step_duration: 1.2281887014599391
-  speed: 0.44781392252364721
-  max_abs_torque: 65.795033044044345
-  min_normal_force_mg: 0.57980522105589105
-  max_friction_ratio: 0.49999997020531839
-  swing_clearance_mid: 0.088958087402849162
-  cost_of_transport: 0.17240031198945732
-  torque_cost: 969.75381645517075
-  zero_dynamics_eigenvalue: 0.55676747385610814
-  impact_friction_ratio: 0.43315471082092621
-  liftoff_velocity: 0.40757398548893231
+  dtheta_plus: 0.85442209236355193
+  step_length: 0.55000000000000016
+  step_duration: 1.222103155091059
+  speed: 0.45004384262392283
+  max_abs_torque: 52.479428329454194
+  min_normal_force_mg: 0.62566818493343868
+  max_friction_ratio: 0.49999864945888289
+  swing_clearance_mid: 0.12272848728613261
+  cost_of_transport: 0.21175595771122235
+  torque_cost: 966.1848944144798
+  zero_dynamics_eigenvalue: 0.5323407661298305
+  impact_friction_ratio: 0.40671453142003533
+  liftoff_velocity: 0.41908339438413222
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:39Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:59Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 969.751
-  max_constraint_violation: 2.10904e-06
+  objective_torque_cost: 966.18
+  max_constraint_violation: 3.29762e-06
   feasible: true
-  evaluations: 4749
-  seconds: 0.805084
+  evaluations: 1684
+  seconds: 0.308156
   nlopt_status: 3
   settings.step_length: 0.55
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.10904e-06
-  constraint.eigenvalue: -0.343233
-  constraint.phase_velocity: -1.53587
-  constraint.torque_q31: -0.909834
-  constraint.torque_q32: -0.807599
-  constraint.torque_q41: -0.993382
-  constraint.torque_q42: -0.98264
-  constraint.normal_force: -0.379803
-  constraint.friction+: 3.9705e-07
-  constraint.friction-: -0.437173
-  constraint.torso: -0.527207
-  constraint.clearance: -1.34719e-10
-  constraint.clearance_mid: -0.779162
-  constraint.swing_descent: -2.11149
-  constraint.impact_friction+: -0.856277
-  constraint.impact_friction-: -0.0613383
-  constraint.liftoff: -0.251737
-  constraint.speed_min: -0.492735
+  constraint.periodicity: -3.29762e-06
+  constraint.eigenvalue: -0.367659
+  constraint.phase_velocity: -1.50277
+  constraint.torque_q31: -0.908312
+  constraint.torque_q32: -0.877595
+  constraint.torque_q41: -0.993305
+  constraint.torque_q42: -0.957617
+  constraint.normal_force: -0.425665
+  constraint.friction+: -2.55877e-07
+  constraint.friction-: -0.457073
+  constraint.torso: -0.549032
+  constraint.reach: -0.4
+  constraint.clearance: -0.116958
+  constraint.clearance_mid: -1.45457
+  constraint.swing_descent: -3.4369
+  constraint.impact_friction+: -0.839905
+  constraint.impact_friction-: -0.0864119
+  constraint.liftoff: -0.254559
+  constraint.speed_min: -0.500177

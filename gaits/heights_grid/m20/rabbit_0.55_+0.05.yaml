@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40853231322576622
-  theta_minus: 0.3068439069934582
+  theta_plus: -0.40839916617220529
+  theta_minus: 0.30701490354099459
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0927728066858731, -1.358265068313989, -0.50172451823355435, 0.41342206540423571, -0.27479672591326632, -0.15504449836462852]
-    q32: [-0.15504449836462852, -0.30235436447162412, 0.021870395228787816, -0.46426440093671639, -1.4999999999999996, -1.0927728066858731]
-    q41: [0.48753888526889511, 0.88032022460991399, 0, 2.2886045882302038e-17, 1.040192590265679e-16, 0.042834709064854801]
-    q42: [0.042834709064854801, 0.19623221037061572, 1.8, 1.2304402424717196, 1.2436460795279538, 0.48753888526889511]
+    q31: [-1.0920313002652915, -1.3578767632886264, -0.50045483109215638, 0.4144204246309795, -0.27321738163230169, -0.15379044534130981]
+    q32: [-0.15379044534130981, -0.30159032862928992, 0.022966746767504903, -0.48820626082563623, -1.5, -1.0920313002652915]
+    q41: [0.48846568126371442, 0.88094196780585077, 9.0608443193080167e-16, 8.5109870540112113e-20, 4.9805825967381289e-16, 0.042812110842150718]
+    q42: [0.042812110842150718, 0.19621824537051114, 1.8, 1.2935947737090263, 1.2472744258974853, 0.48846568126371442]
 properties:
-  dtheta_plus: 0.83803263125688254
+  dtheta_plus: 0.83760580255349515
   step_length: 0.55000000000000004
   step_height: 0.050000000000000003
-  step_duration: 1.3608634124230556
-  speed: 0.40415518190816047
-  max_abs_torque: 79.541580687904258
-  min_normal_force_mg: 0.98778907054937681
-  max_friction_ratio: 0.49999997521589812
-  swing_clearance_mid: 0.16936431367341478
-  cost_of_transport: 0.35329429626696829
-  torque_cost: 3232.3045395372055
-  zero_dynamics_eigenvalue: 0.5247634335396979
-  impact_friction_ratio: 0.30565246920005695
-  liftoff_velocity: 0.26228367270803415
+  step_duration: 1.3607965357007408
+  speed: 0.40417504422641559
+  max_abs_torque: 79.563272738681007
+  min_normal_force_mg: 0.99128899233145584
+  max_friction_ratio: 0.50000004432275336
+  swing_clearance_mid: 0.17418087591590223
+  cost_of_transport: 0.35394899446580386
+  torque_cost: 3232.1901661487523
+  zero_dynamics_eigenvalue: 0.52451194160007808
+  impact_friction_ratio: 0.30537603226228166
+  liftoff_velocity: 0.26195114011787074
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:49Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3232.3
-  max_constraint_violation: 2.29916e-06
+  objective_torque_cost: 3232.18
+  max_constraint_violation: 2.2158e-06
   feasible: true
-  evaluations: 461
-  seconds: 0.0940551
+  evaluations: 478
+  seconds: 0.0757923
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.29916e-06
-  constraint.eigenvalue: -0.375237
-  constraint.phase_velocity: -0.756215
-  constraint.torque_q31: -0.719301
-  constraint.torque_q32: -0.839442
-  constraint.torque_q41: -0.929228
-  constraint.torque_q42: -0.984621
-  constraint.normal_force: -0.787788
-  constraint.friction+: 5.43934e-07
-  constraint.friction-: -0.353776
-  constraint.torso: -0.167223
-  constraint.clearance: -2.21156e-08
-  constraint.corner_current_back: -2.47373
-  constraint.corner_target_near: -2.77017e-08
-  constraint.clearance_mid: -2.38729
-  constraint.swing_descent: -6.79247
-  constraint.impact_friction+: -0.770466
-  constraint.impact_friction-: -0.18586
-  constraint.liftoff: -0.188671
-  constraint.speed_min: -0.347214
+  constraint.periodicity: -2.2158e-06
+  constraint.eigenvalue: -0.375488
+  constraint.phase_velocity: -0.763026
+  constraint.torque_q31: -0.719157
+  constraint.torque_q32: -0.84236
+  constraint.torque_q41: -0.928782
+  constraint.torque_q42: -0.984648
+  constraint.normal_force: -0.791288
+  constraint.friction+: 5.91532e-07
+  constraint.friction-: -0.35417
+  constraint.torso: -0.168705
+  constraint.reach: -0.4
+  constraint.clearance: -1.72943e-08
+  constraint.corner_current_back: -2.57814
+  constraint.corner_target_near: -2.81864e-08
+  constraint.clearance_mid: -2.48362
+  constraint.swing_descent: -6.81322
+  constraint.impact_friction+: -0.770261
+  constraint.impact_friction-: -0.186138
+  constraint.liftoff: -0.188496
+  constraint.speed_min: -0.347279

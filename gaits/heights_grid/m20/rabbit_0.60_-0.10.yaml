@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.22653566089733074
-  theta_minus: 0.55547272523570579
+  theta_plus: -0.22645704087334509
+  theta_minus: 0.55552234396031741
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.25488316737691696, -0.018303352104110188, 0.087579501230168694, 0.10183202450187483, 0.34366237102230651, 0.51916209668753255]
-    q32: [0.51916209668753255, 0.41826930081469976, 0.016975668928482776, -0.88704792420875045, -0.71744598853677832, -0.25488316737691696]
-    q41: [0.1326411670738209, -0.041468543823575982, 6.2400520177530281e-18, 0, 0, 0.14856741121099498]
-    q42: [0.14856741121099498, 0.56586316726345087, 1.4194573773101675, 1.8, 1.3003748576734984, 0.1326411670738209]
+    q31: [-0.25073910125752447, -0.011870837903016435, 0.075212689251258139, 0.10934546027586674, 0.34842978300049676, 0.5239781186879201]
+    q32: [0.5239781186879201, 0.4268449325686739, -0.11977233223678227, -0.87908772976624538, -0.71301737110875685, -0.25073910125752447]
+    q41: [0.13237642032773395, -0.043801904397621466, 0, 0, 3.2566431588457721e-17, 0.14690075010416978]
+    q42: [0.14690075010416978, 0.55905837994339302, 1.7432319645582239, 1.8, 1.2998296761288191, 0.13237642032773395]
 properties:
-  dtheta_plus: 1.2052417206889598
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.2097096996537056
+  step_length: 0.59999999999999987
   step_height: -0.10000000000000001
-  step_duration: 0.70590189027629902
-  speed: 0.84997647444342772
-  max_abs_torque: 27.693583441115223
-  min_normal_force_mg: 0.3368416432438
-  max_friction_ratio: 0.50002663717607387
-  swing_clearance_mid: 0.20109930224938841
-  cost_of_transport: 0.17796521539261237
-  torque_cost: 121.24435347428673
-  zero_dynamics_eigenvalue: 0.38451865970116217
-  impact_friction_ratio: 0.31604513177668886
-  liftoff_velocity: 0.70349306254079536
+  step_duration: 0.70706662139230758
+  speed: 0.84857633191412796
+  max_abs_torque: 27.547025201495551
+  min_normal_force_mg: 0.33882474645948096
+  max_friction_ratio: 0.50002645989843475
+  swing_clearance_mid: 0.22708015980871391
+  cost_of_transport: 0.17904634969439953
+  torque_cost: 116.95989892096992
+  zero_dynamics_eigenvalue: 0.38557657188315558
+  impact_friction_ratio: 0.31573673807731228
+  liftoff_velocity: 0.70431252207128336
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:53Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:14Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 121.244
-  max_constraint_violation: 8.99754e-06
+  objective_torque_cost: 116.96
+  max_constraint_violation: 8.9895e-06
   feasible: true
-  evaluations: 4829
-  seconds: 0.797633
+  evaluations: 5187
+  seconds: 0.870831
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 6.48837e-07
-  constraint.eigenvalue: -0.515481
-  constraint.phase_velocity: -14.1298
-  constraint.torque_q31: -0.995039
-  constraint.torque_q32: -0.99199
-  constraint.torque_q41: -0.999488
-  constraint.torque_q42: -0.965914
-  constraint.normal_force: -0.136842
-  constraint.friction+: 8.99754e-06
-  constraint.friction-: -0.336851
-  constraint.torso: -0.902747
-  constraint.clearance: 9.79484e-07
-  constraint.corner_previous_front: -0.25682
-  constraint.corner_current_front: -3.05118
-  constraint.clearance_mid: -3.02199
-  constraint.swing_descent: -2.91436
-  constraint.impact_friction+: -0.778109
-  constraint.impact_friction-: -0.175403
-  constraint.liftoff: -0.292257
-  constraint.speed_min: -1.83325
+  constraint.periodicity: 6.41616e-07
+  constraint.eigenvalue: -0.514423
+  constraint.phase_velocity: -13.9408
+  constraint.torque_q31: -0.994817
+  constraint.torque_q32: -0.992766
+  constraint.torque_q41: -0.99934
+  constraint.torque_q42: -0.966274
+  constraint.normal_force: -0.138825
+  constraint.friction+: 8.9895e-06
+  constraint.friction-: -0.338834
+  constraint.torso: -0.906587
+  constraint.reach: -0.4
+  constraint.clearance: 9.79461e-07
+  constraint.corner_previous_front: -0.29975
+  constraint.corner_current_front: -3.45013
+  constraint.clearance_mid: -3.5416
+  constraint.swing_descent: -2.91342
+  constraint.impact_friction+: -0.777884
+  constraint.impact_friction-: -0.175713
+  constraint.liftoff: -0.292911
+  constraint.speed_min: -1.82859

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.34047423287186257
-  theta_minus: 0.50009875438136397
+  theta_plus: -0.34047382658260605
+  theta_minus: 0.50009928056790098
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.58223604198309142, -0.67564718031844018, 0.17658176428947067, -0.069454642313938081, 0.07227891860783138, 0.32276025867774705]
-    q32: [0.32276025867774705, 0.058644386430402096, 0.97759117365563108, -1.082339386848252, -1.0212056773779716, -0.58223604198309142]
-    q41: [0.1487108354685597, 0.18783486467919794, 7.1677028203228125e-17, 6.3325647198484647e-18, 1.5929324678134868e-15, 0.019864208653335838]
-    q42: [0.019864208653335838, 0.32570582134239878, 0.13868868398286138, 1.7999999999999992, 1.1583355627094318, 0.1487108354685597]
+    q31: [-0.58224699551665005, -0.67565213085227338, 0.17654064516547835, -0.069535426840974676, 0.072263859079212595, 0.32276137583769993]
+    q32: [0.32276137583769993, 0.058680222279886063, 0.9776473644633592, -1.0824385120661981, -1.0212303314215638, -0.58224699551665005]
+    q41: [0.14872008251770949, 0.18786932886215812, 6.1804288392002058e-18, 5.3812109018184107e-17, 1.9373930492663435e-16, 0.019849554110023693]
+    q42: [0.019849554110023693, 0.32566135623515263, 0.13827334293901214, 1.7999999999999996, 1.1584104620050455, 0.14872008251770949]
 properties:
-  dtheta_plus: 0.86066920591490226
+  dtheta_plus: 0.8606822464209064
   step_length: 0.64999999999999991
   step_height: -0.050000000000000003
-  step_duration: 1.2417691373752433
-  speed: 0.52344673453063928
-  max_abs_torque: 42.495149655540089
-  min_normal_force_mg: 0.59749102069200755
-  max_friction_ratio: 0.49999998275952262
-  swing_clearance_mid: 0.1145741352753335
-  cost_of_transport: 0.15703241938132032
-  torque_cost: 660.20777054884798
-  zero_dynamics_eigenvalue: 0.41150891664620121
-  impact_friction_ratio: 0.42361509004626163
-  liftoff_velocity: 0.48594325205476063
+  step_duration: 1.2417715438047696
+  speed: 0.52344572014302204
+  max_abs_torque: 42.495159502386329
+  min_normal_force_mg: 0.5975877044402127
+  max_friction_ratio: 0.49999999473719375
+  swing_clearance_mid: 0.11454581605993314
+  cost_of_transport: 0.15704429088742755
+  torque_cost: 660.20774296907337
+  zero_dynamics_eigenvalue: 0.41150482034892588
+  impact_friction_ratio: 0.42362578020024394
+  liftoff_velocity: 0.48594438412822494
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:54Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:15Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 660.205
-  max_constraint_violation: 2.73146e-06
+  max_constraint_violation: 2.74697e-06
   feasible: true
-  evaluations: 1278
-  seconds: 0.249811
+  evaluations: 871
+  seconds: 0.195009
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.73146e-06
-  constraint.eigenvalue: -0.488491
-  constraint.phase_velocity: -2.01125
-  constraint.torque_q31: -0.919974
-  constraint.torque_q32: -0.98248
-  constraint.torque_q41: -0.997449
-  constraint.torque_q42: -0.994059
-  constraint.normal_force: -0.39749
-  constraint.friction+: -5.15271e-08
-  constraint.friction-: -0.447646
-  constraint.torso: -0.631229
-  constraint.clearance: -5.21377e-09
-  constraint.corner_previous_front: -0.697311
-  constraint.corner_current_front: -1.52292
-  constraint.clearance_mid: -1.29148
-  constraint.swing_descent: -2.01608
-  constraint.impact_friction+: -0.850455
-  constraint.impact_friction-: -0.0703344
-  constraint.liftoff: -0.23066
-  constraint.speed_min: -0.744844
+  constraint.periodicity: -2.74697e-06
+  constraint.eigenvalue: -0.488495
+  constraint.phase_velocity: -2.01105
+  constraint.torque_q31: -0.919975
+  constraint.torque_q32: -0.982484
+  constraint.torque_q41: -0.99745
+  constraint.torque_q42: -0.994052
+  constraint.normal_force: -0.397587
+  constraint.friction+: -4.46259e-08
+  constraint.friction-: -0.447648
+  constraint.torso: -0.631222
+  constraint.reach: -0.4
+  constraint.clearance: -2.91735e-11
+  constraint.corner_previous_front: -0.697006
+  constraint.corner_current_front: -1.52263
+  constraint.clearance_mid: -1.29092
+  constraint.swing_descent: -2.01585
+  constraint.impact_friction+: -0.850462
+  constraint.impact_friction-: -0.0703243
+  constraint.liftoff: -0.230657
+  constraint.speed_min: -0.744841

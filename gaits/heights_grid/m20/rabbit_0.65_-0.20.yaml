@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.15577381292367987
-  theta_minus: 0.72892648659027071
+  theta_plus: -0.15577523775535485
+  theta_minus: 0.72892558751266123
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.11062862447460653, 0.11425561638576509, 0.10615052780278664, 0.35807853329265871, 0.52440158107772727, 0.66939756775942316]
-    q32: [0.66939756775942316, 0.54490172215773125, -0.22056122286579624, -0.59273185118794769, -0.50984703131125841, -0.11062862447460653]
-    q41: [0.1101104669754642, -0.047792439608202397, 1.8649338308604337e-16, 1.4649251519539383e-16, 0.16547063283438138, 0.31945868153530599]
-    q42: [0.31945868153530599, 0.73403759389322853, 1.8, 1.8, 1.4094803257567197, 0.1101104669754642]
+    q31: [-0.11063330322401298, 0.1142507043978304, 0.10613423355200838, 0.35807779733716238, 0.52438702780374802, 0.66938674466654691]
+    q32: [0.66938674466654691, 0.54489513740604845, -0.22059451668056587, -0.59273395850722199, -0.5098557147529067, -0.11063330322401298]
+    q41: [0.11011110870558045, -0.047791695596991798, 0, 2.8025309287215105e-16, 0.16548775862401663, 0.31947266346049291]
+    q42: [0.31947266346049291, 0.73404200137235831, 1.7999999999999998, 1.8, 1.409478226963186, 0.11011110870558045]
 properties:
-  dtheta_plus: 1.3150589450443906
-  step_length: 0.65000000000000002
+  dtheta_plus: 1.3150467681712668
+  step_length: 0.65000000000000013
   step_height: -0.20000000000000001
-  step_duration: 0.58502775354960435
-  speed: 1.1110584003172197
-  max_abs_torque: 45.721893755479201
-  min_normal_force_mg: 0.19697695525864645
-  max_friction_ratio: 0.41595521928934898
-  swing_clearance_mid: 0.25122330973466966
-  cost_of_transport: 0.22762922776381406
-  torque_cost: 165.24903868998672
-  zero_dynamics_eigenvalue: 0.30437334281027978
-  impact_friction_ratio: 0.24556097700153054
-  liftoff_velocity: 0.7796565483816128
+  step_duration: 0.58503358758630097
+  speed: 1.1110473206875762
+  max_abs_torque: 45.721691834353379
+  min_normal_force_mg: 0.19697696123074782
+  max_friction_ratio: 0.41595206744256141
+  swing_clearance_mid: 0.25122157053149807
+  cost_of_transport: 0.22762909693795139
+  torque_cost: 165.24904361158974
+  zero_dynamics_eigenvalue: 0.30436978720588781
+  impact_friction_ratio: 0.24556085428175889
+  liftoff_velocity: 0.77965167806408953
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.65 m, height -0.2 m, degree 5, started from rabbit_0.65_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:55Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:16Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 165.249
-  max_constraint_violation: 7.4088e-06
+  max_constraint_violation: 7.40279e-06
   feasible: true
-  evaluations: 510
-  seconds: 0.0832185
+  evaluations: 563
+  seconds: 0.0920897
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.52805e-06
-  constraint.eigenvalue: -0.595627
-  constraint.phase_velocity: -27.545
-  constraint.torque_q31: -0.992664
-  constraint.torque_q32: -0.995016
-  constraint.torque_q41: -0.99538
-  constraint.torque_q42: -0.907089
-  constraint.normal_force: 7.4088e-06
-  constraint.friction+: -0.0385899
-  constraint.friction-: -0.14231
-  constraint.torso: -0.832999
-  constraint.clearance: -2.24094e-07
-  constraint.corner_previous_front: -0.0471671
+  constraint.periodicity: -5.53008e-06
+  constraint.eigenvalue: -0.59563
+  constraint.phase_velocity: -27.544
+  constraint.torque_q31: -0.992665
+  constraint.torque_q32: -0.995015
+  constraint.torque_q41: -0.995379
+  constraint.torque_q42: -0.90709
+  constraint.normal_force: 7.40279e-06
+  constraint.friction+: -0.0385917
+  constraint.friction-: -0.142308
+  constraint.torso: -0.833004
+  constraint.reach: -0.4
+  constraint.clearance: -2.23743e-07
+  constraint.corner_previous_front: -0.0471614
   constraint.corner_current_front: -3.92748
-  constraint.clearance_mid: -4.02447
-  constraint.swing_descent: -4.20075
+  constraint.clearance_mid: -4.02443
+  constraint.swing_descent: -4.20076
   constraint.impact_friction+: -0.72405
   constraint.impact_friction-: -0.247098
-  constraint.liftoff: -0.264418
-  constraint.speed_min: -2.70354
+  constraint.liftoff: -0.264416
+  constraint.speed_min: -2.70351

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12197885705459488
-  theta_minus: 0.26700336012101927
+  theta_plus: -0.12197885714791395
+  theta_minus: 0.26700336002877251
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.14603748937821892, 0.05074115760732531, 0.083592208255778844, 0.068571864106600405, 0.092669376527488898, 0.03843920438125166]
-    q32: [0.03843920438125166, -0.092903717477243256, -0.46708732245675705, -0.77262489308825155, -0.3953156510241298, -0.14603748937821892]
-    q41: [0.14847162329040198, -0.060346168088764029, 2.8780565164610444e-18, 6.2675612017074891e-19, 0.24049459986053998, 0.55748267012268915]
-    q42: [0.55748267012268915, 0.97351958261860483, 1.8, 1.6732002392842524, 0.82352239175305408, 0.14847162329040198]
+    q31: [-0.14603748971290301, 0.050741157282319843, 0.083592207300061463, 0.068571863284674101, 0.092669376106363513, 0.038439203850617137]
+    q32: [0.038439203850617137, -0.092903718375725364, -0.4670873247121417, -0.77262489589894945, -0.39531565132760765, -0.14603748971290301]
+    q41: [0.14847162310720799, -0.060346168313585663, 2.1374439807293237e-18, 3.3386023899325028e-18, 0.24049459976054507, 0.5574826703335406]
+    q42: [0.5574826703335406, 0.97351958352525658, 1.8, 1.6732002430741171, 0.82352239077153866, 0.14847162310720799]
 properties:
-  dtheta_plus: 0.76633814953906576
-  step_length: 0.29999999999999993
+  dtheta_plus: 0.76633814872928174
+  step_length: 0.29999999999999999
   step_height: -0.050000000000000003
-  step_duration: 0.56533328950386041
-  speed: 0.53066041849982259
-  max_abs_torque: 12.772687807678512
-  min_normal_force_mg: 0.19955701900093087
-  max_friction_ratio: 0.33439127975126398
-  swing_clearance_mid: 0.19598520905907149
-  cost_of_transport: 0.13343229057906986
-  torque_cost: 54.714302558982432
-  zero_dynamics_eigenvalue: 0.46575177074056667
-  impact_friction_ratio: 0.21290189664258558
-  liftoff_velocity: 0.6941586290260805
+  step_duration: 0.56533329022474255
+  speed: 0.53066041782315354
+  max_abs_torque: 12.772687875255468
+  min_normal_force_mg: 0.19955701901331044
+  max_friction_ratio: 0.33439127934982127
+  swing_clearance_mid: 0.19598520928516538
+  cost_of_transport: 0.13343229028060608
+  torque_cost: 54.714302559076735
+  zero_dynamics_eigenvalue: 0.46575177029941967
+  impact_friction_ratio: 0.21290189641642357
+  liftoff_velocity: 0.69415862912083659
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.3 m, height -0.05 m, degree 5, started from rabbit_0.30.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.3 m, height -0.05 m, degree 5, started from rabbit_0.30.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:15Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:03Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 54.714
   max_constraint_violation: 8.95885e-06
   feasible: true
   evaluations: 1343
-  seconds: 0.321975
+  seconds: 0.212927
   nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -71,6 +72,7 @@ provenance:
   constraint.friction+: -0.03312
   constraint.friction-: -0.166871
   constraint.torso: -0.909779
+  constraint.reach: -0.4
   constraint.clearance: -3.89132e-07
   constraint.corner_previous_front: -0.585861
   constraint.corner_current_front: -2.49634

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.28909194371342778
-  theta_minus: 0.19041999748864605
+  theta_plus: -0.2894575331328455
+  theta_minus: 0.19268819969408907
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0308647659773404, -1.8528755634407199, -0.34745097843141082, -0.12870931680491465, 0.44995197706332396, -0.22249838332238533]
-    q32: [-0.22249838332238533, -1.2399258082504878, 0.66573360717881291, -1.5, -1.4999970000014999, -1.0308647659773404]
-    q41: [0.99033793624894706, 1.0555214320164403, 3.2769587146900744e-18, 2.2951718252526795e-16, 0, 0.3326290533431846]
-    q42: [0.3326290533431846, 0.75843754835941712, 1.8, 1.774619932183181, 1.8, 0.99033793624894706]
+    q31: [-1.1229343049598781, -1.8217029590462577, -0.42668922583357149, -0.20034089428649501, 0.206774900843673, -0.32834350804077506]
+    q32: [-0.32834350804077506, -1.1932961913067235, 1.0169414131531498, -1.4999999999999993, -1.4371975780094999, -1.1229343049598781]
+    q41: [1.0129929561292663, 1.2132107339384304, 0, 0.1183909916684381, 0, 0.38810282794492929]
+    q42: [0.38810282794492929, 0.92141206737669124, 1.8, 1.8, 1.8, 1.0129929561292663]
 properties:
-  dtheta_plus: 0.28870414282455792
-  step_length: 0.35000000000000003
+  dtheta_plus: 0.32910806192083936
+  step_length: 0.35000000000000014
   step_height: 0.10000000000000001
-  step_duration: 1.1666737626922843
-  speed: 0.29999817531879663
-  max_abs_torque: 64.59149315683139
-  min_normal_force_mg: 0.93561934622143217
-  max_friction_ratio: 0.21514940949796568
-  swing_clearance_mid: 0.25194400330293365
-  cost_of_transport: 0.90477421337329333
-  torque_cost: 7124.8411382801723
-  zero_dynamics_eigenvalue: 0.5586262126670295
-  impact_friction_ratio: 0.39814117749055056
-  liftoff_velocity: 0.14185621376526295
+  step_duration: 1.1666491733286126
+  speed: 0.30000449835437792
+  max_abs_torque: 79.751679275350781
+  min_normal_force_mg: 0.81918709257870959
+  max_friction_ratio: 0.25790884792637897
+  swing_clearance_mid: 0.30106720597161274
+  cost_of_transport: 0.8790169246349222
+  torque_cost: 7483.4434060255071
+  zero_dynamics_eigenvalue: 0.50154619667478906
+  impact_friction_ratio: 0.26619583044226425
+  liftoff_velocity: 0.12608946950209454
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:19Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:05Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7124.86
-  max_constraint_violation: 4.02139e-06
+  objective_torque_cost: 7483.37
+  max_constraint_violation: 6.24467e-06
   feasible: true
-  evaluations: 3788
-  seconds: 0.923922
+  evaluations: 4822
+  seconds: 0.783731
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.68105e-07
-  constraint.eigenvalue: -0.341374
-  constraint.phase_velocity: -1.08375
-  constraint.torque_q31: -0.853146
-  constraint.torque_q32: -0.969287
-  constraint.torque_q41: -0.814575
-  constraint.torque_q42: -0.991327
-  constraint.normal_force: -0.735619
-  constraint.friction+: -0.409538
-  constraint.friction-: -0.359761
-  constraint.torso: 7.47766e-07
-  constraint.clearance: -3.53767e-07
-  constraint.corner_current_back: -4.60669
-  constraint.corner_target_near: -3.27702
-  constraint.clearance_mid: -4.03888
-  constraint.swing_descent: -32.0725
-  constraint.impact_friction+: -0.0946341
-  constraint.impact_friction-: -0.834437
-  constraint.liftoff: -0.362812
-  constraint.speed_min: 4.02139e-06
+  constraint.periodicity: 2.48962e-06
+  constraint.eigenvalue: -0.398454
+  constraint.phase_velocity: -1.44706
+  constraint.torque_q31: -0.848608
+  constraint.torque_q32: -0.934245
+  constraint.torque_q41: -0.71732
+  constraint.torque_q42: -0.988651
+  constraint.normal_force: -0.619188
+  constraint.friction+: -0.371729
+  constraint.friction-: -0.333977
+  constraint.torso: 3.57703e-06
+  constraint.reach: -5.073e-06
+  constraint.clearance: -1.08963e-08
+  constraint.corner_current_back: -4.78299
+  constraint.corner_target_near: -2.27577
+  constraint.clearance_mid: -5.02134
+  constraint.swing_descent: -26.147
+  constraint.impact_friction+: -0.225936
+  constraint.impact_friction-: -0.740412
+  constraint.liftoff: -0.265746
+  constraint.speed_min: 6.24467e-06

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.14223656308576788
-  theta_minus: 0.30998288690038794
+  theta_plus: -0.14223656524275502
+  theta_minus: 0.30998288489505105
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.16031680624117664, 0.053361898409196334, 0.10085369377960028, 0.085282669795251315, 0.15329611966052556, 0.12547031511276516]
-    q32: [0.12547031511276516, 0.010861666487656199, -0.37405255729481357, -0.82267009441412764, -0.43122712718032113, -0.16031680624117664]
-    q41: [0.15129001724877641, -0.060402603095946, 0, 3.8704376431397203e-18, 0.18259950237876374, 0.48415467451320449]
-    q42: [0.48415467451320449, 0.89313375737284662, 1.8, 1.8, 0.88889453498293391, 0.15129001724877641]
+    q31: [-0.16031680631488451, 0.053361894652678377, 0.10085369889744268, 0.085282674579081244, 0.15329611799517609, 0.12547031100445458]
+    q32: [0.12547031100445458, 0.010861657730722687, -0.37405254949100342, -0.82267008547758391, -0.43122712473568037, -0.16031680631488451]
+    q41: [0.15129001650697202, -0.060402600017538055, 0, 0, 0.18259950710538078, 0.484154682143906]
+    q42: [0.484154682143906, 0.8931337705500243, 1.8, 1.8, 0.88889453038748023, 0.15129001650697202]
 properties:
-  dtheta_plus: 0.88479020185223378
-  step_length: 0.34999999999999987
+  dtheta_plus: 0.88479017709940655
+  step_length: 0.34999999999999998
   step_height: -0.050000000000000003
-  step_duration: 0.58677632554788084
-  speed: 0.59647941602483745
-  max_abs_torque: 12.761570309097186
-  min_normal_force_mg: 0.19999439380822162
-  max_friction_ratio: 0.47236610885013991
-  swing_clearance_mid: 0.20943703044835926
-  cost_of_transport: 0.12782438095009477
-  torque_cost: 55.434440438642582
-  zero_dynamics_eigenvalue: 0.47176529735159717
-  impact_friction_ratio: 0.25159230604437283
-  liftoff_velocity: 0.69539784993698439
+  step_duration: 0.58677634656136879
+  speed: 0.59647939466386579
+  max_abs_torque: 12.761568721563993
+  min_normal_force_mg: 0.19999439380906353
+  max_friction_ratio: 0.47236610033971715
+  swing_clearance_mid: 0.20943703096764504
+  cost_of_transport: 0.12782437718756426
+  torque_cost: 55.434440439764096
+  zero_dynamics_eigenvalue: 0.47176529303421361
+  impact_friction_ratio: 0.25159230643264247
+  liftoff_velocity: 0.69539783980918402
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.35 m, height -0.05 m, degree 5, started from rabbit_0.35.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.35 m, height -0.05 m, degree 5, started from rabbit_0.35.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:20Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:06Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 55.4342
   max_constraint_violation: 8.67608e-06
   feasible: true
   evaluations: 986
-  seconds: 0.233825
+  seconds: 0.153895
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -71,6 +72,7 @@ provenance:
   constraint.friction+: -0.00552598
   constraint.friction-: -0.194465
   constraint.torso: -0.895183
+  constraint.reach: -0.4
   constraint.clearance: -3.51581e-07
   constraint.corner_previous_front: -0.550669
   constraint.corner_current_front: -2.82776

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30081024926690453
-  theta_minus: 0.21973625917032338
+  theta_plus: -0.30080467983092318
+  theta_minus: 0.21974305845009037
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.92867543181421364, -0.92103326919675133, -0.49811131309242612, 0.332981065981307, -0.18831251329259918, -0.17479509677864474]
-    q32: [-0.17479509677864474, -0.35227277184150796, -0.57184870952273348, -0.98992087195998602, -1.5, -0.92867543181421364]
-    q41: [0.61061160849255003, 0.52740251455675757, 3.2467481157207828e-16, 7.339055053376441e-17, 9.7248130501072916e-17, 0.14394395529586804]
-    q42: [0.14394395529586804, 0.38668154491050188, 1.8, 1.7999999999999998, 1.8, 0.61061160849255003]
+    q31: [-0.9287059058330166, -0.92106602688200923, -0.49799202217394073, 0.33266986219369143, -0.1883469392289884, -0.17482578260926965]
+    q32: [-0.17482578260926965, -0.35228030767844337, -0.57154272105176462, -0.99016112422424041, -1.5, -0.9287059058330166]
+    q41: [0.61064068364752622, 0.52750976501664593, 7.3622074652961512e-16, 2.9417673421029842e-15, 1.1320508015403138e-19, 0.14397591376205943]
+    q42: [0.14397591376205943, 0.38674973895578812, 1.8, 1.8, 1.8, 0.61064068364752622]
 properties:
-  dtheta_plus: 0.71772742686270419
+  dtheta_plus: 0.7177669852479226
   step_length: 0.39999999999999997
   step_height: 0.050000000000000003
-  step_duration: 1.1248122049277429
-  speed: 0.35561491798152711
-  max_abs_torque: 41.948894567696541
-  min_normal_force_mg: 0.60329028746337743
-  max_friction_ratio: 0.48053532467749605
-  swing_clearance_mid: 0.21310059326380526
-  cost_of_transport: 0.3239605467195148
-  torque_cost: 1306.605527382947
-  zero_dynamics_eigenvalue: 0.53072648068496608
-  impact_friction_ratio: 0.17016070788692003
-  liftoff_velocity: 0.37338751167127332
+  step_duration: 1.1247240852684022
+  speed: 0.35564277962852076
+  max_abs_torque: 41.947458527376682
+  min_normal_force_mg: 0.60329459258736229
+  max_friction_ratio: 0.48053711867247778
+  swing_clearance_mid: 0.21310919783702531
+  cost_of_transport: 0.32398192277086052
+  torque_cost: 1306.6054587167218
+  zero_dynamics_eigenvalue: 0.53070582358374663
+  impact_friction_ratio: 0.1701831263334341
+  liftoff_velocity: 0.37337107523471125
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:21Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:07Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1306.6
-  max_constraint_violation: 2.7269e-06
+  max_constraint_violation: 2.63457e-06
   feasible: true
-  evaluations: 1328
-  seconds: 0.365782
+  evaluations: 1908
+  seconds: 0.326924
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.7269e-06
-  constraint.eigenvalue: -0.369274
-  constraint.phase_velocity: -1.32892
-  constraint.torque_q31: -0.921794
-  constraint.torque_q32: -0.931669
-  constraint.torque_q41: -0.933672
-  constraint.torque_q42: -0.96595
-  constraint.normal_force: -0.403289
-  constraint.friction+: -0.011742
-  constraint.friction-: -0.363026
-  constraint.torso: -0.380423
-  constraint.clearance: -7.01386e-09
-  constraint.corner_current_back: -4.15997
-  constraint.corner_target_near: -0.269385
-  constraint.clearance_mid: -3.26201
-  constraint.swing_descent: -14.1435
-  constraint.impact_friction+: -0.660664
-  constraint.impact_friction-: -0.325165
-  constraint.liftoff: -0.355936
-  constraint.speed_min: -0.185403
+  constraint.periodicity: -2.63457e-06
+  constraint.eigenvalue: -0.369294
+  constraint.phase_velocity: -1.32915
+  constraint.torque_q31: -0.921799
+  constraint.torque_q32: -0.93173
+  constraint.torque_q41: -0.933613
+  constraint.torque_q42: -0.965949
+  constraint.normal_force: -0.403293
+  constraint.friction+: -0.0117411
+  constraint.friction-: -0.363009
+  constraint.torso: -0.380425
+  constraint.reach: -0.4
+  constraint.clearance: -2.46994e-09
+  constraint.corner_current_back: -4.16024
+  constraint.corner_target_near: -0.26924
+  constraint.clearance_mid: -3.26218
+  constraint.swing_descent: -14.1432
+  constraint.impact_friction+: -0.660684
+  constraint.impact_friction-: -0.325142
+  constraint.liftoff: -0.355902
+  constraint.speed_min: -0.185495

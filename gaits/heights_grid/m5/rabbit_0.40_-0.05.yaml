@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.16298654795719808
-  theta_minus: 0.35187155498677991
+  theta_plus: -0.16298655229572917
+  theta_minus: 0.35187154869940634
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17564273754121906, 0.044387342195797486, 0.1135787854850329, 0.10262791600714183, 0.23147904337048542, 0.22404786200493829]
-    q32: [0.22404786200493829, 0.10941482951742822, -0.29289906311182135, -0.81692253266358295, -0.46608478458655461, -0.17564273754121906]
-    q41: [0.15644671271096111, -0.050507881527086906, 1.0471444810431288e-18, 0, 0.095714739850591188, 0.38678171950660239]
-    q42: [0.38678171950660239, 0.80760682347777502, 1.8, 1.8, 0.96663980272945638, 0.15644671271096111]
+    q31: [-0.17564316726411738, 0.04438374974004114, 0.11357989931628551, 0.10262690210847068, 0.23148069700131116, 0.22404737885774387]
+    q32: [0.22404737885774387, 0.10941035449773349, -0.29289262742256406, -0.81692472238622649, -0.46608310070266751, -0.17564316726411738]
+    q41: [0.15644658767492961, -0.050505533608333875, 0, 2.0965335993964815e-17, 0.095712626715250229, 0.38678169742147805]
+    q42: [0.38678169742147805, 0.80761101032576144, 1.8, 1.8, 0.96663908313632163, 0.15644658767492961]
 properties:
-  dtheta_plus: 0.98633760485963951
+  dtheta_plus: 0.986333005859653
   step_length: 0.40000000000000002
   step_height: -0.050000000000000003
-  step_duration: 0.60521309663535716
-  speed: 0.6609242301988737
-  max_abs_torque: 9.0294689064530154
-  min_normal_force_mg: 0.20000040935498434
-  max_friction_ratio: 0.50004070158811165
-  swing_clearance_mid: 0.21291535960695754
-  cost_of_transport: 0.12032468834311628
-  torque_cost: 56.207133968385513
-  zero_dynamics_eigenvalue: 0.48149542861778116
-  impact_friction_ratio: 0.29107971320838838
-  liftoff_velocity: 0.69273066733811695
+  step_duration: 0.60521271491375073
+  speed: 0.66092464705901677
+  max_abs_torque: 9.0302560973432904
+  min_normal_force_mg: 0.20000040896235086
+  max_friction_ratio: 0.50004070168851167
+  swing_clearance_mid: 0.21291572988985935
+  cost_of_transport: 0.12032434188891075
+  torque_cost: 56.207133100078956
+  zero_dynamics_eigenvalue: 0.48149565891255358
+  impact_friction_ratio: 0.29108007636561278
+  liftoff_velocity: 0.69272965422570754
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.4 m, height -0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.4 m, height -0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:23Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:08Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 56.2072
-  max_constraint_violation: 8.09379e-06
+  max_constraint_violation: 8.09376e-06
   feasible: true
   evaluations: 698
-  seconds: 0.267359
+  seconds: 0.1092
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 4.44455e-07
-  constraint.eigenvalue: -0.418505
-  constraint.phase_velocity: -9.00953
+  constraint.periodicity: 4.4488e-07
+  constraint.eigenvalue: -0.418504
+  constraint.phase_velocity: -9.00957
   constraint.torque_q31: -0.998342
   constraint.torque_q32: -0.996376
   constraint.torque_q41: -0.999218
   constraint.torque_q42: -0.997119
-  constraint.normal_force: -6.92482e-07
-  constraint.friction+: 8.09379e-06
+  constraint.normal_force: -6.92361e-07
+  constraint.friction+: 8.09376e-06
   constraint.friction-: -0.200009
-  constraint.torso: -0.884232
-  constraint.clearance: 7.11869e-07
-  constraint.corner_previous_front: -0.516752
+  constraint.torso: -0.884233
+  constraint.reach: -0.4
+  constraint.clearance: 7.118e-07
+  constraint.corner_previous_front: -0.516765
   constraint.corner_current_front: -2.96282
   constraint.clearance_mid: -3.25831
   constraint.swing_descent: -4.28997
-  constraint.impact_friction+: -0.759556
+  constraint.impact_friction+: -0.759557
   constraint.impact_friction-: -0.200595
-  constraint.liftoff: -0.429936
+  constraint.liftoff: -0.429937
   constraint.speed_min: -1.20308

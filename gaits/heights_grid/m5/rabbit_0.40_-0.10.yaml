@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12941343598792021
-  theta_minus: 0.40558503470950874
+  theta_plus: -0.1294156993532303
+  theta_minus: 0.40558278842585332
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.10753226062953275, 0.089935347938225413, 0.079258668690322734, 0.23524501193482775, 0.17483697174420137, 0.14705761908640919]
-    q32: [0.14705761908640919, 0.015451317687183996, -0.4666971238080545, -0.64348069380323469, -0.35461571713348999, -0.10753226062953275]
-    q41: [0.13046143079986772, -0.059792046849751118, 0, 9.2337761497710653e-17, 0.38743320309815255, 0.69127861276284175]
-    q42: [0.69127861276284175, 1.1065848934995111, 1.8, 1.8, 0.90512422152446748, 0.13046143079986772]
+    q31: [-0.10750874668287917, 0.089985987524919112, 0.07922903657154845, 0.23528099503520811, 0.17486344713037139, 0.1470734706496451]
+    q32: [0.1470734706496451, 0.015451989937570743, -0.46684685029812528, -0.64344539366375952, -0.35459477144424517, -0.10750874668287917]
+    q41: [0.13045117138416945, -0.059850432599335923, 4.0993007914704026e-18, 4.9464285090670248e-17, 0.38742076899713074, 0.69128371227728824]
+    q42: [0.69128371227728824, 1.1066235050037421, 1.8, 1.8, 0.90509143884248788, 0.13045117138416945]
 properties:
-  dtheta_plus: 0.8713638787688841
-  step_length: 0.40000000000000002
+  dtheta_plus: 0.8713147068905257
+  step_length: 0.40000000000000008
   step_height: -0.10000000000000001
-  step_duration: 0.60141551897531975
-  speed: 0.66509756961628186
-  max_abs_torque: 9.94954245983185
-  min_normal_force_mg: 0.19219288315539018
-  max_friction_ratio: 0.3214933204026898
-  swing_clearance_mid: 0.22227480442409309
-  cost_of_transport: 0.15558021187463539
-  torque_cost: 80.307048181258239
-  zero_dynamics_eigenvalue: 0.35504907634766492
-  impact_friction_ratio: 0.22452155684540348
-  liftoff_velocity: 0.74616844533423055
+  step_duration: 0.60146648312210038
+  speed: 0.66504121380741721
+  max_abs_torque: 9.9397956889765204
+  min_normal_force_mg: 0.19215660272075888
+  max_friction_ratio: 0.32137679379963646
+  swing_clearance_mid: 0.22226809392039112
+  cost_of_transport: 0.15556470518444523
+  torque_cost: 80.307033978258474
+  zero_dynamics_eigenvalue: 0.35502850898759836
+  impact_friction_ratio: 0.22451145341366707
+  liftoff_velocity: 0.74616746862059746
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.4 m, height -0.1 m, degree 5, started from rabbit_0.40_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.4 m, height -0.1 m, degree 5, started from rabbit_0.40_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:23Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:08Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 80.3065
-  max_constraint_violation: 6.89733e-06
+  max_constraint_violation: 6.74396e-06
   feasible: true
-  evaluations: 697
-  seconds: 0.167395
+  evaluations: 766
+  seconds: 0.121492
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -6.89733e-06
-  constraint.eigenvalue: -0.544951
-  constraint.phase_velocity: -9.20517
-  constraint.torque_q31: -0.998863
-  constraint.torque_q32: -0.996604
-  constraint.torque_q41: -0.9956
-  constraint.torque_q42: -0.995718
-  constraint.normal_force: 2.77146e-06
-  constraint.friction+: -0.0518196
-  constraint.friction-: -0.146966
-  constraint.torso: -0.854814
-  constraint.clearance: -1.12065e-07
-  constraint.corner_previous_front: -0.254388
-  constraint.corner_current_front: -3.11063
-  constraint.clearance_mid: -3.4455
-  constraint.swing_descent: -5.8624
-  constraint.impact_friction+: -0.706923
-  constraint.impact_friction-: -0.268787
-  constraint.liftoff: -0.407616
-  constraint.speed_min: -1.21701
+  constraint.periodicity: -6.74396e-06
+  constraint.eigenvalue: -0.544971
+  constraint.phase_velocity: -9.20247
+  constraint.torque_q31: -0.998861
+  constraint.torque_q32: -0.996615
+  constraint.torque_q41: -0.995609
+  constraint.torque_q42: -0.995719
+  constraint.normal_force: 2.69842e-06
+  constraint.friction+: -0.051814
+  constraint.friction-: -0.146964
+  constraint.torso: -0.854779
+  constraint.reach: -0.4
+  constraint.clearance: -1.03079e-07
+  constraint.corner_previous_front: -0.254292
+  constraint.corner_current_front: -3.11079
+  constraint.clearance_mid: -3.44536
+  constraint.swing_descent: -5.86253
+  constraint.impact_friction+: -0.706914
+  constraint.impact_friction-: -0.268797
+  constraint.liftoff: -0.40763
+  constraint.speed_min: -1.21682

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.328772936100513
-  theta_minus: 0.25747690271127144
+  theta_plus: -0.32877825298180902
+  theta_minus: 0.25747002726475499
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.9873629258100769, -1.0589143203490567, -0.55770054677850578, 0.41412149979632601, -0.17018159293466958, -0.14804128033630354]
-    q32: [-0.14804128033630354, -0.33785019873276334, -0.51625345323860528, -0.76784175888036799, -1.5, -0.9873629258100769]
-    q41: [0.6059516830774373, 0.60780947339106495, 0, 0, 0, 0.099808069753459572]
-    q42: [0.099808069753459572, 0.29701540864201981, 1.8, 1.7999999999999998, 1.8, 0.6059516830774373]
+    q31: [-0.98743443087334692, -1.0589837804562912, -0.55773152041771135, 0.4140457383084522, -0.17027099800768239, -0.14810693827186264]
+    q32: [-0.14810693827186264, -0.33788262960248228, -0.51602800557145789, -0.76747725337801764, -1.5, -0.98743443087334692]
+    q41: [0.60591970064995282, 0.60777390296030176, 4.3758453704452973e-16, 0, 9.1642372333664155e-16, 0.099761275940112346]
+    q42: [0.099761275940112346, 0.29690445048327635, 1.8, 1.7999999999999998, 1.8, 0.60591970064995282]
 properties:
-  dtheta_plus: 0.75695033116433785
+  dtheta_plus: 0.75696527935261182
   step_length: 0.45000000000000007
   step_height: 0.050000000000000003
-  step_duration: 1.1868708863701689
-  speed: 0.37914823353384641
-  max_abs_torque: 44.365283142926273
-  min_normal_force_mg: 0.65926150352376545
-  max_friction_ratio: 0.45074648561771719
-  swing_clearance_mid: 0.21676924061043773
-  cost_of_transport: 0.28465986663797982
-  torque_cost: 1318.6389036017649
-  zero_dynamics_eigenvalue: 0.51831559490115386
-  impact_friction_ratio: 0.24049008710277792
-  liftoff_velocity: 0.33680339199636311
+  step_duration: 1.1868767400876303
+  speed: 0.37914636356153997
+  max_abs_torque: 44.366397095452363
+  min_normal_force_mg: 0.65933460640935304
+  max_friction_ratio: 0.45064794624942744
+  swing_clearance_mid: 0.21678947968497636
+  cost_of_transport: 0.28465936424158461
+  torque_cost: 1318.6388586321771
+  zero_dynamics_eigenvalue: 0.51834293084807814
+  impact_friction_ratio: 0.24059805754833641
+  liftoff_velocity: 0.33679511647184657
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height 0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:25Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:08Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1318.64
-  max_constraint_violation: 2.74684e-06
+  max_constraint_violation: 2.68461e-06
   feasible: true
-  evaluations: 4731
-  seconds: 1.1167
+  evaluations: 513
+  seconds: 0.0824436
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.74684e-06
-  constraint.eigenvalue: -0.381684
-  constraint.phase_velocity: -1.42716
-  constraint.torque_q31: -0.912558
-  constraint.torque_q32: -0.943952
-  constraint.torque_q41: -0.931936
-  constraint.torque_q42: -0.976998
-  constraint.normal_force: -0.45926
-  constraint.friction+: -0.0324704
-  constraint.friction-: -0.344648
-  constraint.torso: -0.291508
-  constraint.clearance: -1.28398e-08
-  constraint.corner_current_back: -4.25994
-  constraint.corner_target_near: -0.0749248
-  constraint.clearance_mid: -3.33538
-  constraint.swing_descent: -11.8778
-  constraint.impact_friction+: -0.719963
-  constraint.impact_friction-: -0.252316
-  constraint.liftoff: -0.301154
-  constraint.speed_min: -0.263853
+  constraint.periodicity: -2.68461e-06
+  constraint.eigenvalue: -0.381657
+  constraint.phase_velocity: -1.42673
+  constraint.torque_q31: -0.912555
+  constraint.torque_q32: -0.943909
+  constraint.torque_q41: -0.931924
+  constraint.torque_q42: -0.977005
+  constraint.normal_force: -0.459334
+  constraint.friction+: -0.032539
+  constraint.friction-: -0.344602
+  constraint.torso: -0.291386
+  constraint.reach: -0.4
+  constraint.clearance: -1.23916e-09
+  constraint.corner_current_back: -4.26028
+  constraint.corner_target_near: -0.0746291
+  constraint.clearance_mid: -3.33579
+  constraint.swing_descent: -11.8755
+  constraint.impact_friction+: -0.72005
+  constraint.impact_friction-: -0.252205
+  constraint.liftoff: -0.301146
+  constraint.speed_min: -0.263846

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.18768374371619734
-  theta_minus: 0.38983562146280681
+  theta_plus: -0.18767913157935145
+  theta_minus: 0.38983961525365352
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.20243565025403659, 0.026940773237591198, 0.11123639784839565, 0.12534166643194519, 0.29479158190712285, 0.32324035717609306]
-    q32: [0.32324035717609306, 0.22767861249200422, -0.21270034003780808, -0.79498477569105674, -0.52209101305351091, -0.20243565025403659]
-    q41: [0.16684151699605554, -0.036084263307356951, 1.5188690407698694e-17, 0, 0.014793213927365656, 0.27052823249380448]
-    q42: [0.27052823249380448, 0.66922410016726164, 1.8, 1.8, 1.0623549015439731, 0.16684151699605554]
+    q31: [-0.20242404692017765, 0.026977430131962854, 0.11131820629760789, 0.12533969601406464, 0.29479727143486639, 0.32327108088398782]
+    q32: [0.32327108088398782, 0.22775638698404896, -0.2125342496720822, -0.79499837418053687, -0.52209761853818271, -0.20242404692017765]
+    q41: [0.16684620424082228, -0.036088155415797601, 2.7081231510496084e-18, 7.9970233434850614e-18, 0.014787320055039958, 0.27049344229850125]
+    q42: [0.27049344229850125, 0.66913745537253777, 1.8, 1.8, 1.0623614143829354, 0.16684620424082228]
 properties:
-  dtheta_plus: 1.0978676089884662
+  dtheta_plus: 1.0979662901358174
   step_length: 0.45000000000000007
   step_height: -0.050000000000000003
-  step_duration: 0.62796477096370551
-  speed: 0.71660070884137017
-  max_abs_torque: 12.368953489390679
-  min_normal_force_mg: 0.31576384494742982
-  max_friction_ratio: 0.50002459210758909
-  swing_clearance_mid: 0.21648406687468111
-  cost_of_transport: 0.12022423745483297
-  torque_cost: 60.975804078429142
-  zero_dynamics_eigenvalue: 0.49905753807880954
-  impact_friction_ratio: 0.33405710123633597
-  liftoff_velocity: 0.67718969516133665
+  step_duration: 0.62792245787524359
+  speed: 0.71664899758913647
+  max_abs_torque: 12.369838840398625
+  min_normal_force_mg: 0.31582441850992315
+  max_friction_ratio: 0.50002457004061884
+  swing_clearance_mid: 0.21648532778492052
+  cost_of_transport: 0.12022697715605905
+  torque_cost: 60.975803429121896
+  zero_dynamics_eigenvalue: 0.4990715309212444
+  impact_friction_ratio: 0.33405366657999386
+  liftoff_velocity: 0.6772063806584887
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.45 m, height -0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height -0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:27Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 60.9758
-  max_constraint_violation: 7.72288e-06
+  max_constraint_violation: 7.71715e-06
   feasible: true
-  evaluations: 630
-  seconds: 0.147473
+  evaluations: 715
+  seconds: 0.113825
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 5.25408e-07
-  constraint.eigenvalue: -0.400942
-  constraint.phase_velocity: -10.6108
-  constraint.torque_q31: -0.997291
+  constraint.periodicity: 5.28482e-07
+  constraint.eigenvalue: -0.400928
+  constraint.phase_velocity: -10.6127
+  constraint.torque_q31: -0.997292
   constraint.torque_q32: -0.997986
   constraint.torque_q41: -0.99932
-  constraint.torque_q42: -0.9932
-  constraint.normal_force: -0.115764
-  constraint.friction+: 7.72288e-06
-  constraint.friction-: -0.315772
-  constraint.torso: -0.880439
-  constraint.clearance: 8.20486e-07
-  constraint.corner_previous_front: -0.52881
-  constraint.corner_current_front: -3.06573
-  constraint.clearance_mid: -3.32968
-  constraint.swing_descent: -3.48061
-  constraint.impact_friction+: -0.791084
-  constraint.impact_friction-: -0.157393
-  constraint.liftoff: -0.390277
-  constraint.speed_min: -1.38867
+  constraint.torque_q42: -0.993199
+  constraint.normal_force: -0.115825
+  constraint.friction+: 7.71715e-06
+  constraint.friction-: -0.315832
+  constraint.torso: -0.880408
+  constraint.reach: -0.4
+  constraint.clearance: 8.22114e-07
+  constraint.corner_previous_front: -0.528985
+  constraint.corner_current_front: -3.06568
+  constraint.clearance_mid: -3.32971
+  constraint.swing_descent: -3.48059
+  constraint.impact_friction+: -0.791082
+  constraint.impact_friction-: -0.157396
+  constraint.liftoff: -0.390268
+  constraint.speed_min: -1.38883

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.14877784904798888
-  theta_minus: 0.44851512570774849
+  theta_plus: -0.14877789947234513
+  theta_minus: 0.44851508601078993
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.15468373776325517, 0.063353239131884453, 0.11260386670139882, 0.18361958854698013, 0.20042475472666169, 0.21445610640608459]
-    q32: [0.21445610640608459, 0.10709176616160981, -0.33174872637477004, -0.75088246768306033, -0.43972609796992124, -0.15468373776325517]
-    q41: [0.13800967408328485, -0.047752837341521165, 3.2186173634055354e-17, 4.5507969759283391e-17, 0.3173608150577038, 0.59431593525607995]
-    q42: [0.59431593525607995, 0.99835791307041966, 1.8, 1.8, 0.97104182426995522, 0.13800967408328485]
+    q31: [-0.15468468977707972, 0.063352808701915092, 0.11260442890081358, 0.1836187385817909, 0.20042310420634254, 0.21445514403724442]
+    q32: [0.21445514403724442, 0.10709193711684795, -0.33174609422271362, -0.75088341891346777, -0.43972769492662761, -0.15468468977707972]
+    q41: [0.13800986169341994, -0.047752824990925646, 1.1594208588795634e-18, 0, 0.31736170121392709, 0.59431616503104179]
+    q42: [0.59431616503104179, 0.99835675910951838, 1.8, 1.8, 0.97104193638325031, 0.13800986169341994]
 properties:
-  dtheta_plus: 1.0054697493717759
-  step_length: 0.44999999999999996
+  dtheta_plus: 1.0054712409409265
+  step_length: 0.4499999999999999
   step_height: -0.10000000000000001
-  step_duration: 0.60307342045073298
-  speed: 0.74617780313327853
-  max_abs_torque: 14.00705136287381
-  min_normal_force_mg: 0.19258315775610096
-  max_friction_ratio: 0.39516384964709289
-  swing_clearance_mid: 0.22383007085969536
-  cost_of_transport: 0.14675228625388012
-  torque_cost: 74.527319499164449
-  zero_dynamics_eigenvalue: 0.35841045941242738
-  impact_friction_ratio: 0.25134716086377634
-  liftoff_velocity: 0.76886691704939925
+  step_duration: 0.60307295440227882
+  speed: 0.7461783797716588
+  max_abs_torque: 14.00705116760143
+  min_normal_force_mg: 0.19258252509397436
+  max_friction_ratio: 0.3951647505664565
+  swing_clearance_mid: 0.22383013465112422
+  cost_of_transport: 0.14675227838338153
+  torque_cost: 74.527319157447877
+  zero_dynamics_eigenvalue: 0.35841050420668041
+  impact_friction_ratio: 0.2513470451705791
+  liftoff_velocity: 0.76886709304529932
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.45 m, height -0.1 m, degree 5, started from rabbit_0.45_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height -0.1 m, degree 5, started from rabbit_0.45_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:27Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 74.5271
-  max_constraint_violation: 6.08812e-06
+  max_constraint_violation: 6.0882e-06
   feasible: true
   evaluations: 596
-  seconds: 0.142754
+  seconds: 0.0939291
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,19 +61,20 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.53363e-06
-  constraint.eigenvalue: -0.54159
+  constraint.periodicity: -5.53369e-06
+  constraint.eigenvalue: -0.541589
   constraint.phase_velocity: -11.9598
   constraint.torque_q31: -0.998149
-  constraint.torque_q32: -0.992
+  constraint.torque_q32: -0.992001
   constraint.torque_q41: -0.997706
   constraint.torque_q42: -0.99128
-  constraint.normal_force: 6.08812e-06
+  constraint.normal_force: 6.0882e-06
   constraint.friction+: -0.0294637
-  constraint.friction-: -0.157276
-  constraint.torso: -0.894269
-  constraint.clearance: -3.51545e-07
-  constraint.corner_previous_front: -0.260172
+  constraint.friction-: -0.157275
+  constraint.torso: -0.89427
+  constraint.reach: -0.4
+  constraint.clearance: -3.51557e-07
+  constraint.corner_previous_front: -0.260174
   constraint.corner_current_front: -3.23911
   constraint.clearance_mid: -3.4766
   constraint.swing_descent: -5.0365

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12151187306495818
-  theta_minus: 0.50288957329228834
+  theta_plus: -0.1215151526034723
+  theta_minus: 0.50288679473766928
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.076809211741353189, 0.13934557109162429, 0.057757644561996634, 0.29977050629594565, 0.20611728816917521, 0.20416442921911565]
-    q32: [0.20416442921911565, 0.10922327263087418, -0.53253048335373643, -0.49833132869926461, -0.34302768004224138, -0.076809211741353189]
-    q41: [0.13772107068271405, -0.076333545929408275, 0, 0.1345707591185682, 0.55292337793248625, 0.82457668147626939]
-    q42: [0.82457668147626939, 1.1658134874722514, 1.8, 1.8, 1.0377948824885233, 0.13772107068271405]
+    q31: [-0.076836836884237286, 0.13932182942585103, 0.057765288799930203, 0.29969026853224418, 0.20607700307307084, 0.20413485753400609]
+    q32: [0.20413485753400609, 0.10920424392478005, -0.53244760288561921, -0.49839167850719585, -0.34306820229775731, -0.076836836884237286]
+    q41: [0.1377264751922698, -0.076333511718659736, 0, 0.13463339482382938, 0.5529432170452323, 0.82458698103806627]
+    q42: [0.82458698103806627, 1.165805920221493, 1.8, 1.8, 1.0378193715151738, 0.1377264751922698]
 properties:
-  dtheta_plus: 0.91541130372508883
-  step_length: 0.45000000000000012
+  dtheta_plus: 0.91541519113631076
+  step_length: 0.44999999999999996
   step_height: -0.14999999999999999
-  step_duration: 0.61392696226592092
-  speed: 0.73298621441728395
-  max_abs_torque: 21.543676329240036
-  min_normal_force_mg: 0.19613327714526954
-  max_friction_ratio: 0.32405351998762993
-  swing_clearance_mid: 0.23191954877794374
-  cost_of_transport: 0.21648271427790255
-  torque_cost: 148.67255326826961
-  zero_dynamics_eigenvalue: 0.29351093323267086
-  impact_friction_ratio: 0.21501684930998108
-  liftoff_velocity: 0.71947189942338508
+  step_duration: 0.6139271033389857
+  speed: 0.73298604598586714
+  max_abs_torque: 21.546244590722093
+  min_normal_force_mg: 0.1961338554212442
+  max_friction_ratio: 0.32404075777431796
+  swing_clearance_mid: 0.23192356464588806
+  cost_of_transport: 0.21648298275098768
+  torque_cost: 148.67258114471579
+  zero_dynamics_eigenvalue: 0.29351110340550424
+  impact_friction_ratio: 0.21502106000293306
+  liftoff_velocity: 0.71946542325876428
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:28Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 148.672
-  max_constraint_violation: 7.82476e-06
+  max_constraint_violation: 7.82524e-06
   feasible: true
-  evaluations: 664
-  seconds: 0.170404
+  evaluations: 630
+  seconds: 0.0997438
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -7.82476e-06
+  constraint.periodicity: -7.82524e-06
   constraint.eigenvalue: -0.606489
-  constraint.phase_velocity: -10.7543
-  constraint.torque_q31: -0.997383
-  constraint.torque_q32: -0.991561
-  constraint.torque_q41: -0.985982
-  constraint.torque_q42: -0.979372
-  constraint.normal_force: 3.56595e-06
-  constraint.friction+: -0.0587175
-  constraint.friction-: -0.12213
-  constraint.torso: -0.810728
-  constraint.clearance: -1.29883e-07
-  constraint.corner_previous_front: -0.106426
-  constraint.corner_current_front: -3.45395
-  constraint.clearance_mid: -3.63839
-  constraint.swing_descent: -6.06297
-  constraint.impact_friction+: -0.69904
-  constraint.impact_friction-: -0.278615
-  constraint.liftoff: -0.321683
+  constraint.phase_velocity: -10.7545
+  constraint.torque_q31: -0.997382
+  constraint.torque_q32: -0.991567
+  constraint.torque_q41: -0.985985
+  constraint.torque_q42: -0.979367
+  constraint.normal_force: 3.55565e-06
+  constraint.friction+: -0.0587162
+  constraint.friction-: -0.122126
+  constraint.torso: -0.810764
+  constraint.reach: -0.4
+  constraint.clearance: -1.29843e-07
+  constraint.corner_previous_front: -0.10646
+  constraint.corner_current_front: -3.45388
+  constraint.clearance_mid: -3.63847
+  constraint.swing_descent: -6.06294
+  constraint.impact_friction+: -0.699044
+  constraint.impact_friction-: -0.278611
+  constraint.liftoff: -0.321676
   constraint.speed_min: -1.4433

@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.30438912436199927
-  theta_minus: 0.33452230699566854
+  theta_plus: -0.30615612613798904
+  theta_minus: 0.33235079354153685
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.67416072095860136, -0.64998260330466728, -0.29946049198063041, 0.23321614639187674, -0.039332494429024409, 0.092999141568054611]
-    q32: [0.092999141568054611, 0.045648214188722606, -0.28892983556758833, 0.056571410473948071, -0.99394776606662749, -0.67416072095860136]
-    q41: [0.28317876133068137, 0.30004557844595453, 2.2234614865425384e-21, 0, 2.7528570785764761e-21, 0.026681898992705008]
-    q42: [0.026681898992705008, 0.14633289487092671, 1.7498827796562615, 0.26261640179675344, 1.1734151770334611, 0.28317876133068137]
+    q31: [-0.67463557193151691, -0.65991388508215876, -0.33722614842189613, 0.19343284088691753, -0.056776701779442169, 0.081829537107909217]
+    q32: [0.081829537107909217, 0.051719033539068149, -0.26727977366588379, -0.14500566601676082, -0.96685947029430541, -0.67463557193151691]
+    q41: [0.26434799043477136, 0.3296372296593878, 2.541098841762901e-21, 1.7364175418713157e-20, 7.6232965252887031e-21, 0.028431611714970863]
+    q42: [0.028431611714970863, 0.14665582134213384, 1.4546338412931947, 0.67348676485030834, 1.0339095428852747, 0.26434799043477136]
 properties:
-  dtheta_plus: 0.92134904240897586
-  step_length: 0.50000000000000011
-  step_duration: 1.0473571465192162
-  speed: 0.47739207362235386
-  max_abs_torque: 35.873762412860444
-  min_normal_force_mg: 0.51914547288812851
-  max_friction_ratio: 0.49999993647233343
-  swing_clearance_mid: 0.10621592260030727
-  cost_of_transport: 0.12847527746343645
-  torque_cost: 402.37863332098459
-  zero_dynamics_eigenvalue: 0.58681702436841432
-  impact_friction_ratio: 0.44394933148191967
-  liftoff_velocity: 0.42034147240686714
+  dtheta_plus: 0.94550423741441558
+  step_length: 0.5
+  step_duration: 1.0149438701979203
+  speed: 0.49263808047089042
+  max_abs_torque: 37.131774343005986
+  min_normal_force_mg: 0.5466039348418148
+  max_friction_ratio: 0.4999999550581305
+  swing_clearance_mid: 0.10405147572071022
+  cost_of_transport: 0.11632694472513141
+  torque_cost: 386.80350376898019
+  zero_dynamics_eigenvalue: 0.59296022359836187
+  impact_friction_ratio: 0.43592253176204987
+  liftoff_velocity: 0.41767197357905284
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:11Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:00Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 402.377
-  max_constraint_violation: 1.89706e-06
+  objective_torque_cost: 386.802
+  max_constraint_violation: 1.78325e-06
   feasible: true
-  evaluations: 3009
-  seconds: 0.795259
+  evaluations: 2754
+  seconds: 0.440552
   nlopt_status: 3
   settings.step_length: 0.5
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.89706e-06
-  constraint.eigenvalue: -0.313183
-  constraint.phase_velocity: -2.92909
-  constraint.torque_q31: -0.968954
-  constraint.torque_q32: -0.942803
-  constraint.torque_q41: -0.993092
-  constraint.torque_q42: -0.959404
-  constraint.normal_force: -0.319144
-  constraint.friction+: 3.22077e-07
-  constraint.friction-: -0.31507
-  constraint.torso: -0.567453
-  constraint.clearance: -0.000244873
-  constraint.clearance_mid: -1.12432
-  constraint.swing_descent: -2.72811
-  constraint.impact_friction+: -0.86275
-  constraint.impact_friction-: -0.0512292
-  constraint.liftoff: -0.294937
-  constraint.speed_min: -0.591324
+  constraint.periodicity: -1.78325e-06
+  constraint.eigenvalue: -0.30704
+  constraint.phase_velocity: -3.35437
+  constraint.torque_q31: -0.969284
+  constraint.torque_q32: -0.938721
+  constraint.torque_q41: -0.992476
+  constraint.torque_q42: -0.986052
+  constraint.normal_force: -0.346603
+  constraint.friction+: 3.19426e-07
+  constraint.friction-: -0.304114
+  constraint.torso: -0.55702
+  constraint.reach: -0.4
+  constraint.clearance: -9.84568e-05
+  constraint.clearance_mid: -1.08103
+  constraint.swing_descent: -2.44838
+  constraint.impact_friction+: -0.857949
+  constraint.impact_friction-: -0.058739
+  constraint.liftoff: -0.288328
+  constraint.speed_min: -0.642142

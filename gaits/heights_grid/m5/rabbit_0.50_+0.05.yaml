@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.35628257756387499
-  theta_minus: 0.29708929291263586
+  theta_plus: -0.35630100808028076
+  theta_minus: 0.2970679065287421
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0464916593863318, -1.2271943111876868, -0.61871549820153471, 0.50293275224632705, -0.13622323779670562, -0.1177930428295178]
-    q32: [-0.1177930428295178, -0.33957509974261346, -0.51043799771704768, -0.63427527334448064, -1.4999999999999052, -1.0464916593863318]
-    q41: [0.61532521670941698, 0.73042015910055214, 0, 5.9793924301362704e-14, 0, 0.064671724548810525]
-    q42: [0.064671724548810525, 0.22843267610681045, 1.8, 1.8, 1.7999999999998395, 0.61532521670941698]
+    q31: [-1.0465751321821446, -1.2273584858498809, -0.61883372763586597, 0.50211100178762036, -0.13630418421589566, -0.1179499569849769]
+    q32: [-0.1179499569849769, -0.33988680407336042, -0.5109617847984127, -0.63616727168055442, -1.5, -1.0465751321821446]
+    q41: [0.61524451105369593, 0.73029269330128821, 2.4245983780165916e-17, 3.1150187605974424e-16, 5.6158708185542457e-17, 0.064731989877406249]
+    q42: [0.064731989877406249, 0.2285855879798315, 1.7999999999999998, 1.8, 1.7999999999999994, 0.61524451105369593]
 properties:
-  dtheta_plus: 0.78056406114075161
-  step_length: 0.5
+  dtheta_plus: 0.78050555965744683
+  step_length: 0.49999999999999983
   step_height: 0.050000000000000003
-  step_duration: 1.2304876967116825
-  speed: 0.40634294949570371
-  max_abs_torque: 47.706269433318809
-  min_normal_force_mg: 0.67000008215654583
-  max_friction_ratio: 0.46218870204558499
-  swing_clearance_mid: 0.21936353580949608
-  cost_of_transport: 0.27237493234354349
-  torque_cost: 1428.7523690543774
-  zero_dynamics_eigenvalue: 0.49245605101466988
-  impact_friction_ratio: 0.29034132354811654
-  liftoff_velocity: 0.3009145732724256
+  step_duration: 1.2299953852757137
+  speed: 0.406505590171723
+  max_abs_torque: 47.720669992273749
+  min_normal_force_mg: 0.67057428978444922
+  max_friction_ratio: 0.46263562475130965
+  swing_clearance_mid: 0.21930371806755031
+  cost_of_transport: 0.27235739255167207
+  torque_cost: 1428.7553391090687
+  zero_dynamics_eigenvalue: 0.49247209496965932
+  impact_friction_ratio: 0.29045478546157438
+  liftoff_velocity: 0.30094748934715132
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, height 0.05 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, height 0.05 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:28Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:10Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 1428.75
-  max_constraint_violation: 2.7237e-06
+  max_constraint_violation: 3.32222e-06
   feasible: true
-  evaluations: 547
-  seconds: 0.129172
+  evaluations: 716
+  seconds: 0.109858
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.7237e-06
-  constraint.eigenvalue: -0.407544
-  constraint.phase_velocity: -1.76251
-  constraint.torque_q31: -0.898848
-  constraint.torque_q32: -0.963416
-  constraint.torque_q41: -0.932806
-  constraint.torque_q42: -0.982855
-  constraint.normal_force: -0.469999
-  constraint.friction+: -0.0253331
-  constraint.friction-: -0.332535
-  constraint.torso: -0.199504
-  constraint.clearance: -2.27535e-09
-  constraint.corner_current_back: -4.27112
-  constraint.corner_target_near: -1.23699e-09
-  constraint.clearance_mid: -3.38727
-  constraint.swing_descent: -10.4949
-  constraint.impact_friction+: -0.758997
-  constraint.impact_friction-: -0.201344
-  constraint.liftoff: -0.254057
-  constraint.speed_min: -0.354505
+  constraint.periodicity: -3.32222e-06
+  constraint.eigenvalue: -0.407528
+  constraint.phase_velocity: -1.76849
+  constraint.torque_q31: -0.898787
+  constraint.torque_q32: -0.963874
+  constraint.torque_q41: -0.932913
+  constraint.torque_q42: -0.982781
+  constraint.normal_force: -0.470573
+  constraint.friction+: -0.0250551
+  constraint.friction-: -0.332648
+  constraint.torso: -0.199228
+  constraint.reach: -0.4
+  constraint.clearance: -1.215e-07
+  constraint.corner_current_back: -4.27042
+  constraint.corner_target_near: -5.99115e-08
+  constraint.clearance_mid: -3.38607
+  constraint.swing_descent: -10.4925
+  constraint.impact_friction+: -0.759083
+  constraint.impact_friction-: -0.201229
+  constraint.liftoff: -0.254092
+  constraint.speed_min: -0.355054

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.35837838459271348
-  theta_minus: 0.32267438688604988
+  theta_plus: -0.37369239168136298
+  theta_minus: 0.30812693353368165
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.9435329001352144, -2.0801549145291354, -0.36403451015017663, 0.51156482392980274, 1.0170024253567416, 0.19678098671552996]
-    q32: [0.19678098671552996, -1.0092437742845388, 0.34093829812055565, -0.88485531597319578, -1.4996429131220614, -0.9435329001352144]
-    q41: [0.99621455668171299, 1.0624825229588926, 4.0502371015944406e-22, 1.0061882856171291e-16, 1.0090767871396771e-17, 0.077692325937750897]
-    q42: [0.077692325937750897, 0.22230094425357394, 1.7943788511769263, 1.7103871425491297, 1.8, 0.99621455668171299]
+    q31: [-1.1661266496700924, -1.8089300226446834, -0.77392902440727074, 0.6613957640574285, 0.28731629458518132, -0.092487972871671958]
+    q32: [-0.092487972871671958, -0.75193102794972277, 0.61742221657930774, -1.4871370139273354, -1.5, -1.1661266496700924]
+    q41: [0.96913348771428132, 1.2194387419471924, 7.8648332641541871e-21, 0, 0, 0.18549478454752968]
+    q42: [0.18549478454752968, 0.46088607457378605, 1.8, 1.6861431626460568, 1.8, 0.96913348771428132]
 properties:
-  dtheta_plus: 0.4054420722174697
-  step_length: 0.50000000000000011
+  dtheta_plus: 0.58202262645166647
+  step_length: 0.5
   step_height: 0.10000000000000001
-  step_duration: 1.4550605478236558
-  speed: 0.34362831206430111
-  max_abs_torque: 85.562340303724596
-  min_normal_force_mg: 0.92729176412069481
-  max_friction_ratio: 0.25343776581461713
-  swing_clearance_mid: 0.20364642498162527
-  cost_of_transport: 0.74147475409335462
-  torque_cost: 6004.4346893839056
-  zero_dynamics_eigenvalue: 0.55054979372565116
-  impact_friction_ratio: 0.40286691483487092
-  liftoff_velocity: 0.15095005340107071
+  step_duration: 1.376635880742854
+  speed: 0.36320424811983854
+  max_abs_torque: 90.737398368364055
+  min_normal_force_mg: 0.81161569729728544
+  max_friction_ratio: 0.37514083257284125
+  swing_clearance_mid: 0.22063879216765594
+  cost_of_transport: 0.56285617005915767
+  torque_cost: 4792.3981989249678
+  zero_dynamics_eigenvalue: 0.45558287593488039
+  impact_friction_ratio: 0.1198531067050214
+  liftoff_velocity: 0.14295462879067034
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, height 0.1 m, degree 5, started from rabbit_0.50_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:28Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:11Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 6004.4
-  max_constraint_violation: 8.85346e-06
+  objective_torque_cost: 4792.4
+  max_constraint_violation: 1.82729e-06
   feasible: true
-  evaluations: 2616
-  seconds: 0.627242
+  evaluations: 4996
+  seconds: 0.800572
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.85346e-06
-  constraint.eigenvalue: -0.34945
-  constraint.phase_velocity: -2.60319
-  constraint.torque_q31: -0.674622
-  constraint.torque_q32: -0.90892
-  constraint.torque_q41: -0.863027
-  constraint.torque_q42: -0.977879
-  constraint.normal_force: -0.727291
-  constraint.friction+: -0.451386
-  constraint.friction-: -0.283167
-  constraint.torso: 3.67038e-06
-  constraint.clearance: -4.42035e-07
-  constraint.corner_current_back: -3.85516
-  constraint.corner_target_near: -4.36536
-  constraint.clearance_mid: -3.07293
-  constraint.swing_descent: -31.5767
-  constraint.impact_friction+: -0.0900965
-  constraint.impact_friction-: -0.83746
-  constraint.liftoff: -0.293222
-  constraint.speed_min: -0.146249
+  constraint.periodicity: -1.82729e-06
+  constraint.eigenvalue: -0.444417
+  constraint.phase_velocity: -1.40292
+  constraint.torque_q31: -0.8501
+  constraint.torque_q32: -0.85751
+  constraint.torque_q41: -0.634076
+  constraint.torque_q42: -0.978879
+  constraint.normal_force: -0.611615
+  constraint.friction+: -0.258781
+  constraint.friction-: -0.186643
+  constraint.torso: 3.71125e-12
+  constraint.reach: -7.54952e-13
+  constraint.clearance: -1.01558e-12
+  constraint.corner_current_back: -4.10247
+  constraint.corner_target_near: -3.17958
+  constraint.clearance_mid: -3.41278
+  constraint.swing_descent: -18.9442
+  constraint.impact_friction+: -0.377446
+  constraint.impact_friction-: -0.615448
+  constraint.liftoff: -0.180272
+  constraint.speed_min: -0.210723

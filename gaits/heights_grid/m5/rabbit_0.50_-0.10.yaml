@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.16928083726889087
-  theta_minus: 0.48927271430421071
+  theta_plus: -0.1692808368930192
+  theta_minus: 0.48927271469423117
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.18768667245180609, 0.041085312189434953, 0.13581369896455714, 0.16523702826624667, 0.25876055197076403, 0.30611843871284544]
-    q32: [0.30611843871284544, 0.2017190172176741, -0.21943012270972787, -0.80213992956809632, -0.50252822031515276, -0.18768667245180609]
-    q41: [0.14254597619682902, -0.038618986407711386, 0, 0, 0.21761953320936114, 0.47204285701372911]
-    q42: [0.47204285701372911, 0.88682177307407795, 1.8, 1.8, 1.0428755235301657, 0.14254597619682902]
+    q31: [-0.18768665601703038, 0.041085317275874084, 0.13581368386734854, 0.16523708669880213, 0.25876057447926643, 0.30611845758344391]
+    q32: [0.30611845758344391, 0.20171903854041218, -0.21943011250361377, -0.80213980368737159, -0.50252819513853275, -0.18768665601703038]
+    q41: [0.14254597999182467, -0.03861897681179316, 3.6498279120273378e-17, 0, 0.21761954010564608, 0.47204285596537676]
+    q42: [0.47204285596537676, 0.88682175040884781, 1.8, 1.8, 1.0428755754903456, 0.14254597999182467]
 properties:
-  dtheta_plus: 1.1132347700119716
-  step_length: 0.49999999999999994
+  dtheta_plus: 1.1132347707197525
+  step_length: 0.5
   step_height: -0.10000000000000001
-  step_duration: 0.61400616796314134
-  speed: 0.81432406722991557
-  max_abs_torque: 18.142737483224238
-  min_normal_force_mg: 0.19366332517524523
-  max_friction_ratio: 0.50004824594074115
-  swing_clearance_mid: 0.22643459489344023
-  cost_of_transport: 0.14085817469280967
-  torque_cost: 74.726128068679287
-  zero_dynamics_eigenvalue: 0.36595051691487096
-  impact_friction_ratio: 0.28253051512447269
-  liftoff_velocity: 0.780289814851575
+  step_duration: 0.61400616279046316
+  speed: 0.81432407409016661
+  max_abs_torque: 18.142739876186965
+  min_normal_force_mg: 0.19366334999851084
+  max_friction_ratio: 0.50004824589104735
+  swing_clearance_mid: 0.22643460287228417
+  cost_of_transport: 0.14085818087763033
+  torque_cost: 74.726128041443715
+  zero_dynamics_eigenvalue: 0.36595053148274137
+  impact_friction_ratio: 0.2825305310098396
+  liftoff_velocity: 0.78028979952577826
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:31Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:12Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 74.7261
-  max_constraint_violation: 9.65514e-06
+  max_constraint_violation: 9.65513e-06
   feasible: true
   evaluations: 563
-  seconds: 0.137573
+  seconds: 0.0931468
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -67,11 +68,12 @@ provenance:
   constraint.torque_q32: -0.992528
   constraint.torque_q41: -0.999247
   constraint.torque_q42: -0.985371
-  constraint.normal_force: 3.46669e-06
-  constraint.friction+: 9.65514e-06
+  constraint.normal_force: 3.46665e-06
+  constraint.friction+: 9.65513e-06
   constraint.friction-: -0.175202
   constraint.torso: -0.91043
-  constraint.clearance: 3.27941e-07
+  constraint.reach: -0.4
+  constraint.clearance: 3.2795e-07
   constraint.corner_previous_front: -0.269687
   constraint.corner_current_front: -3.31808
   constraint.clearance_mid: -3.52869

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11238178713969191
-  theta_minus: 0.60566535925156495
+  theta_plus: -0.11241629375702331
+  theta_minus: 0.60563754533185987
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.054829033158829144, 0.17774175626498617, 0.092180628645425089, 0.33942968933528272, 0.26497665137287163, 0.28850800679557242]
-    q32: [0.28850800679557242, 0.2198717967346972, -0.49338351436389954, -0.3869807673793953, -0.34404552007287603, -0.054829033158829144]
-    q41: [0.14635517784559135, -0.095568883165877194, 1.5057492945102884e-17, 0.2777315602365571, 0.65445977039154168, 0.8957753907193019]
-    q42: [0.8957753907193019, 1.1736491319615086, 1.8, 1.8, 1.1829543459493468, 0.14635517784559135]
+    q31: [-0.055011014755343701, 0.17758751812365492, 0.092099227293112901, 0.33894210460155638, 0.26469770086865346, 0.28829580359186785]
+    q32: [0.28829580359186785, 0.21971688437435277, -0.49349881232749793, -0.38749225642924368, -0.34433104425194616, -0.055011014755343701]
+    q41: [0.14639038564988643, -0.095565635847220276, 7.7355680954693004e-17, 0.27804384669299392, 0.65461055244217381, 0.89588442713322969]
+    q42: [0.89588442713322969, 1.1736780679064691, 1.8, 1.8, 1.1830358331292385, 0.14639038564988643]
 properties:
-  dtheta_plus: 0.96471504695409227
-  step_length: 0.49999999999999994
+  dtheta_plus: 0.96462913556239271
+  step_length: 0.5
   step_height: -0.20000000000000001
-  step_duration: 0.61568508397315591
-  speed: 0.81210348117155318
-  max_abs_torque: 35.198564869113923
-  min_normal_force_mg: 0.19909557515732884
-  max_friction_ratio: 0.30869466431198644
-  swing_clearance_mid: 0.24075979669295799
-  cost_of_transport: 0.26346346668907111
-  torque_cost: 214.46547655844213
-  zero_dynamics_eigenvalue: 0.25303304787447828
-  impact_friction_ratio: 0.2070538543523531
-  liftoff_velocity: 0.68150244596064213
+  step_duration: 0.61576980618420041
+  speed: 0.81199174590647405
+  max_abs_torque: 35.210492537571866
+  min_normal_force_mg: 0.19907727891947199
+  max_friction_ratio: 0.30872843864771171
+  swing_clearance_mid: 0.24074281468361128
+  cost_of_transport: 0.26348668422844457
+  torque_cost: 214.46558142221301
+  zero_dynamics_eigenvalue: 0.25299347447026832
+  impact_friction_ratio: 0.20705925454937982
+  liftoff_velocity: 0.6814386063404555
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:31Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:12Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 214.465
-  max_constraint_violation: 8.84727e-06
+  max_constraint_violation: 8.72307e-06
   feasible: true
-  evaluations: 674
-  seconds: 0.164748
+  evaluations: 631
+  seconds: 0.100678
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -8.21521e-06
-  constraint.eigenvalue: -0.646967
-  constraint.phase_velocity: -13.5123
-  constraint.torque_q31: -0.994864
-  constraint.torque_q32: -0.989895
-  constraint.torque_q41: -0.991668
-  constraint.torque_q42: -0.944936
-  constraint.normal_force: 8.84727e-06
-  constraint.friction+: -0.0755458
-  constraint.friction-: -0.102405
-  constraint.torso: -0.781526
-  constraint.clearance: -1.22065e-07
-  constraint.corner_previous_front: -0.0315814
-  constraint.corner_current_front: -3.74715
-  constraint.clearance_mid: -3.8152
-  constraint.swing_descent: -6.16499
-  constraint.impact_friction+: -0.692368
-  constraint.impact_friction-: -0.286862
-  constraint.liftoff: -0.257036
-  constraint.speed_min: -1.70703
+  constraint.periodicity: -8.26451e-06
+  constraint.eigenvalue: -0.647007
+  constraint.phase_velocity: -13.5067
+  constraint.torque_q31: -0.99487
+  constraint.torque_q32: -0.989893
+  constraint.torque_q41: -0.991665
+  constraint.torque_q42: -0.944899
+  constraint.normal_force: 8.72307e-06
+  constraint.friction+: -0.0755089
+  constraint.friction-: -0.102412
+  constraint.torso: -0.781777
+  constraint.reach: -0.4
+  constraint.clearance: -1.2198e-07
+  constraint.corner_previous_front: -0.031593
+  constraint.corner_current_front: -3.74735
+  constraint.clearance_mid: -3.81486
+  constraint.swing_descent: -6.16497
+  constraint.impact_friction+: -0.692373
+  constraint.impact_friction-: -0.286856
+  constraint.liftoff: -0.256998
+  constraint.speed_min: -1.70665

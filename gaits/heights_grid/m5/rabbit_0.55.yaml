@@ -7,43 +7,44 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33924861081011692
-  theta_minus: 0.36616509719949553
+  theta_plus: -0.33801270969444108
+  theta_minus: 0.36775063689362697
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.79983437809426372, -0.90561905587927383, -0.37931026130366402, 0.23111242283672881, -0.093318576717235077, 0.036399475973455275]
-    q32: [0.036399475973455275, -0.077516821749618076, -0.16601933856001136, -0.031550164931923759, -1.0780700388020641, -0.79983437809426372]
-    q41: [0.28179986309586669, 0.44163536499475609, 1.0164395367051604e-20, 2.8799120206646212e-20, 0, 0.020159570979653572]
-    q42: [0.020159570979653572, 0.15541171000508336, 1.5269976565306784, 0.64300471966918227, 1.1425994924749121, 0.28179986309586669]
+    q31: [-0.80884755734515257, -0.89062469834984948, -0.44539993531096911, 0.19729332271604369, -0.10690724129777877, 0.03762486094142975]
+    q32: [0.03762486094142975, -0.054063846569351037, -0.29542410428687038, -0.083610338606100204, -1.1167380534196802, -0.80884755734515257]
+    q41: [0.2958263079390886, 0.44495118599387529, 0, 1.3234889800848443e-21, 0, 0.014408164542060068]
+    q42: [0.014408164542060068, 0.14222936670329103, 1.3980240694423891, 0.64684330373309795, 1.1857492277542172, 0.2958263079390886]
 properties:
-  dtheta_plus: 0.91447773008399391
+  dtheta_plus: 0.93669664973598799
   step_length: 0.54999999999999993
-  step_duration: 1.0927865737543525
-  speed: 0.50330047349541684
-  max_abs_torque: 40.189730857622777
-  min_normal_force_mg: 0.52135664678952931
-  max_friction_ratio: 0.49999987801251117
-  swing_clearance_mid: 0.12866609277126134
-  cost_of_transport: 0.13639490621128775
-  torque_cost: 560.99140118528658
-  zero_dynamics_eigenvalue: 0.54504642746143805
-  impact_friction_ratio: 0.48018984474028581
-  liftoff_velocity: 0.41346651735839635
+  step_duration: 1.054071401445315
+  speed: 0.52178628435023888
+  max_abs_torque: 45.093377967693627
+  min_normal_force_mg: 0.49011567399346584
+  max_friction_ratio: 0.49999997064261126
+  swing_clearance_mid: 0.11203005639392588
+  cost_of_transport: 0.14137511349420623
+  torque_cost: 558.57812068043279
+  zero_dynamics_eigenvalue: 0.535701955287747
+  impact_friction_ratio: 0.46773571454388757
+  liftoff_velocity: 0.42318149291291196
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:12Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:00Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 560.989
-  max_constraint_violation: 2.61306e-06
+  objective_torque_cost: 558.577
+  max_constraint_violation: 1.07214e-06
   feasible: true
-  evaluations: 3060
-  seconds: 0.721099
+  evaluations: 2142
+  seconds: 0.34356
   nlopt_status: 3
   settings.step_length: 0.55
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -56,21 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.61306e-06
-  constraint.eigenvalue: -0.354954
-  constraint.phase_velocity: -3.26334
-  constraint.torque_q31: -0.951818
-  constraint.torque_q32: -0.928212
-  constraint.torque_q41: -0.995058
-  constraint.torque_q42: -0.98499
-  constraint.normal_force: -0.321355
-  constraint.friction+: 2.05481e-07
-  constraint.friction-: -0.299083
-  constraint.torso: -0.377069
-  constraint.clearance: -0.0112067
-  constraint.clearance_mid: -1.57332
-  constraint.swing_descent: -2.28269
-  constraint.impact_friction+: -0.883598
-  constraint.impact_friction-: -0.017858
-  constraint.liftoff: -0.272379
-  constraint.speed_min: -0.677693
+  constraint.periodicity: -1.07214e-06
+  constraint.eigenvalue: -0.364298
+  constraint.phase_velocity: -3.97841
+  constraint.torque_q31: -0.952993
+  constraint.torque_q32: -0.909626
+  constraint.torque_q41: -0.995323
+  constraint.torque_q42: -0.982338
+  constraint.normal_force: -0.290115
+  constraint.friction+: 8.78512e-08
+  constraint.friction-: -0.307656
+  constraint.torso: -0.367315
+  constraint.reach: -0.4
+  constraint.clearance: -0.0327252
+  constraint.clearance_mid: -1.2406
+  constraint.swing_descent: -2.6403
+  constraint.impact_friction+: -0.876586
+  constraint.impact_friction-: -0.0292254
+  constraint.liftoff: -0.271808
+  constraint.speed_min: -0.739297

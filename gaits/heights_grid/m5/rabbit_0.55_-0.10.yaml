@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.19191106390730628
-  theta_minus: 0.52736512022259474
+  theta_plus: -0.19191101324081658
+  theta_minus: 0.52736513717582945
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.20883116301309662, 0.018637874844363383, 0.14612055649101377, 0.18019750019743505, 0.355409893163177, 0.43112361152095446]
-    q32: [0.43112361152095446, 0.31578639652197688, -0.12786346527390172, -0.78237975715066022, -0.54867175334492435, -0.20883116301309662]
-    q41: [0.14948750939391983, -0.023658237501360702, 0, 1.2462819269426148e-17, 0.08114177923204717, 0.30813032858561978]
-    q42: [0.30813032858561978, 0.74190871171186801, 1.8, 1.8, 1.1427953137240481, 0.14948750939391983]
+    q31: [-0.20882441416518097, 0.018641024639982157, 0.14612117099496125, 0.18020834846663664, 0.35542306562597903, 0.43113026968051527]
+    q32: [0.43113026968051527, 0.3157827293127321, -0.12786500146259699, -0.7823667325686634, -0.54866064911032242, -0.20882441416518097]
+    q41: [0.14948664526995731, -0.023662636334058795, 8.5986549640520299e-17, 0, 0.081135961218076008, 0.30812957841185695]
+    q42: [0.30812957841185695, 0.74191772479168172, 1.7999999999999994, 1.8, 1.1427999179030397, 0.14948664526995731]
 properties:
-  dtheta_plus: 1.2085646211239707
-  step_length: 0.54999999999999993
+  dtheta_plus: 1.2085529581665533
+  step_length: 0.55000000000000004
   step_height: -0.10000000000000001
-  step_duration: 0.62678897807626521
-  speed: 0.8774883082469872
-  max_abs_torque: 20.433554518886371
-  min_normal_force_mg: 0.20000009266365407
-  max_friction_ratio: 0.50004615060467361
-  swing_clearance_mid: 0.23132028740272328
-  cost_of_transport: 0.1391387305489582
-  torque_cost: 79.575594879955631
-  zero_dynamics_eigenvalue: 0.38529686723598305
-  impact_friction_ratio: 0.32139330327347559
-  liftoff_velocity: 0.76916428309511975
+  step_duration: 0.62679101844648288
+  speed: 0.87748545179091542
+  max_abs_torque: 20.433825851626189
+  min_normal_force_mg: 0.20000008750329279
+  max_friction_ratio: 0.50004614802159919
+  swing_clearance_mid: 0.23132091373366587
+  cost_of_transport: 0.13913853428681819
+  torque_cost: 79.575590293133459
+  zero_dynamics_eigenvalue: 0.38529855868812096
+  impact_friction_ratio: 0.32139485283967345
+  liftoff_velocity: 0.76916110235831081
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.55 m, height -0.1 m, degree 5, started from rabbit_0.55_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:33Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:14Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 79.5756
-  max_constraint_violation: 9.25382e-06
+  max_constraint_violation: 9.25321e-06
   feasible: true
   evaluations: 512
-  seconds: 0.125536
+  seconds: 0.0810503
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 6.99496e-07
-  constraint.eigenvalue: -0.514703
-  constraint.phase_velocity: -16.797
-  constraint.torque_q31: -0.996779
-  constraint.torque_q32: -0.997305
+  constraint.periodicity: 6.96784e-07
+  constraint.eigenvalue: -0.514701
+  constraint.phase_velocity: -16.7969
+  constraint.torque_q31: -0.996778
+  constraint.torque_q32: -0.997306
   constraint.torque_q41: -0.999243
   constraint.torque_q42: -0.981443
-  constraint.normal_force: -3.45471e-07
-  constraint.friction+: 9.25382e-06
+  constraint.normal_force: -3.39333e-07
+  constraint.friction+: 9.25321e-06
   constraint.friction-: -0.20001
-  constraint.torso: -0.903627
-  constraint.clearance: 8.04339e-07
-  constraint.corner_previous_front: -0.289149
-  constraint.corner_current_front: -3.38621
-  constraint.clearance_mid: -3.62641
-  constraint.swing_descent: -3.70155
-  constraint.impact_friction+: -0.781998
-  constraint.impact_friction-: -0.17004
-  constraint.liftoff: -0.340826
-  constraint.speed_min: -1.92496
+  constraint.torso: -0.903617
+  constraint.reach: -0.4
+  constraint.clearance: 8.0553e-07
+  constraint.corner_previous_front: -0.289148
+  constraint.corner_current_front: -3.38622
+  constraint.clearance_mid: -3.62642
+  constraint.swing_descent: -3.70153
+  constraint.impact_friction+: -0.781999
+  constraint.impact_friction-: -0.170039
+  constraint.liftoff: -0.340828
+  constraint.speed_min: -1.92495

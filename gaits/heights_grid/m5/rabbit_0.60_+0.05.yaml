@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.41450852589261561
-  theta_minus: 0.37753056753658437
+  theta_plus: -0.4293663848508022
+  theta_minus: 0.3599889159191621
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2053973939234541, -1.6913318718446992, -0.51438314219084658, 0.41690840513683919, -0.082853502017689859, -0.10579505768751446]
-    q32: [-0.10579505768751446, -0.43687876366350498, -0.18994504000801909, -0.63821216426304239, -1.5, -1.2053973939234541]
-    q41: [0.65334678886340836, 1.102690884469149, 6.7762635780344027e-21, 0, 1.0164395367051604e-20, 0.038220303249928929]
-    q42: [0.038220303249928929, 0.18618479828318937, 1.8, 0.9778855141138415, 1.6408488824435712, 0.65334678886340836]
+    q31: [-1.2058246545655462, -1.4956437713210846, -0.90683390266470487, 0.63051886374200716, -0.45567562146535051, -0.19906277185530147]
+    q32: [-0.19906277185530147, -0.055283779425469248, -0.40705686230944471, -0.55631601332876801, -1.5, -1.2058246545655462]
+    q41: [0.58341545111975102, 0.97849652466421611, 0, 0, 0.51580324523872767, 0.14860228723919003]
+    q42: [0.14860228723919003, -0.33821817310967006, 1.8, 1.5132120038954588, 1.2755757296802415, 0.58341545111975102]
 properties:
-  dtheta_plus: 0.80441777621477417
-  step_length: 0.59999999999999987
+  dtheta_plus: 1.0000927685844567
+  step_length: 0.59999999999999998
   step_height: 0.050000000000000003
-  step_duration: 1.2637012506547933
-  speed: 0.47479576338878099
-  max_abs_torque: 61.918625150192241
-  min_normal_force_mg: 0.64632372709730967
-  max_friction_ratio: 0.49999939321375297
-  swing_clearance_mid: 0.14609678133789139
-  cost_of_transport: 0.30886641104058077
-  torque_cost: 2060.6197074126721
-  zero_dynamics_eigenvalue: 0.42014945120298924
-  impact_friction_ratio: 0.3324438284870167
-  liftoff_velocity: 0.22613238409671782
+  step_duration: 1.2618620539700329
+  speed: 0.475487790533282
+  max_abs_torque: 60.084635381554264
+  min_normal_force_mg: 0.72440827487749726
+  max_friction_ratio: 0.47300083073090898
+  swing_clearance_mid: 0.16065868079904516
+  cost_of_transport: 0.274052502597602
+  torque_cost: 2098.3248561670248
+  zero_dynamics_eigenvalue: 0.50431073677866356
+  impact_friction_ratio: 0.32616284476336288
+  liftoff_velocity: 0.2394880826672548
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:35Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:15Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2060.61
-  max_constraint_violation: 5.48484e-06
+  objective_torque_cost: 2098.32
+  max_constraint_violation: 1.06573e-06
   feasible: true
-  evaluations: 4008
-  seconds: 1.5649
+  evaluations: 3366
+  seconds: 0.653079
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.48484e-06
-  constraint.eigenvalue: -0.479851
-  constraint.phase_velocity: -2.26928
-  constraint.torque_q31: -0.829831
-  constraint.torque_q32: -0.97529
-  constraint.torque_q41: -0.929621
-  constraint.torque_q42: -0.981431
-  constraint.normal_force: -0.446323
-  constraint.friction+: 3.68197e-08
-  constraint.friction-: -0.296846
-  constraint.torso: 4.85664e-07
-  constraint.clearance: -1.91322e-07
-  constraint.corner_current_back: -2.51987
-  constraint.corner_target_near: -2.17343e-07
-  constraint.clearance_mid: -1.92194
-  constraint.swing_descent: -8.57869
-  constraint.impact_friction+: -0.789936
-  constraint.impact_friction-: -0.159
-  constraint.liftoff: -0.170991
-  constraint.speed_min: -0.582718
+  constraint.periodicity: -1.06573e-06
+  constraint.eigenvalue: -0.395689
+  constraint.phase_velocity: -2.33595
+  constraint.torque_q31: -0.840048
+  constraint.torque_q32: -0.96767
+  constraint.torque_q41: -0.910763
+  constraint.torque_q42: -0.976908
+  constraint.normal_force: -0.524408
+  constraint.friction+: -0.0195583
+  constraint.friction-: -0.190708
+  constraint.torso: -9.50012e-11
+  constraint.reach: -0.4
+  constraint.clearance: 6.37917e-11
+  constraint.corner_current_back: -2.72349
+  constraint.corner_target_near: 1.13379e-10
+  constraint.clearance_mid: -2.21317
+  constraint.swing_descent: -6.4155
+  constraint.impact_friction+: -0.78544
+  constraint.impact_friction-: -0.165268
+  constraint.liftoff: -0.163479
+  constraint.speed_min: -0.584976

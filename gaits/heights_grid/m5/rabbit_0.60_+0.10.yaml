@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.41963466946648498
-  theta_minus: 0.40821358964891219
+  theta_plus: -0.44186166887396516
+  theta_minus: 0.38061280874886971
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2712856783089186, -2.095601317183021, -0.34859343531036685, 0.2858213595524407, 0.39478290131957888, 0.036530930711550613]
-    q32: [0.036530930711550613, -0.59543963830224045, 1.2126750455636985, -1.5, -1.2852356319007727, -1.2712856783089186]
-    q41: [1.0420586916816101, 1.5304915246970543, 0, 3.6974973381120337e-22, 0, 0.082121991871466224]
-    q42: [0.082121991871466224, 0.23306300983566686, 1.8, 1.7203081110700844, 1.8, 1.0420586916816101]
+    q31: [-1.3114671490402208, -1.6830086376973983, -0.99492753733491357, 0.51168223170233529, -0.4627338074614013, -0.070684213844039834]
+    q32: [-0.070684213844039834, 0.28039743958785684, 0.29788778038189295, -1.4599123359365132, -1.5, -1.3114671490402208]
+    q41: [0.96074642420520584, 1.2756389478144627, 9.7710756179940697e-17, 0, 1.1251200497679374, 0.12412950905851389]
+    q42: [0.12412950905851389, -1.0258554046023936, 1.8, 1.8, 1.8, 0.96074642420520584]
 properties:
-  dtheta_plus: 0.6944684186212523
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.0043793924392252
+  step_length: 0.60000000000000009
   step_height: 0.10000000000000001
-  step_duration: 1.3505906157610847
-  speed: 0.44425008807120137
-  max_abs_torque: 100.69941699268756
-  min_normal_force_mg: 0.81669473414763005
-  max_friction_ratio: 0.40033485428085952
-  swing_clearance_mid: 0.26350375673299153
-  cost_of_transport: 0.55896716839755278
-  torque_cost: 5333.3855743931244
-  zero_dynamics_eigenvalue: 0.40875905211823427
-  impact_friction_ratio: 0.10392313445670739
-  liftoff_velocity: 0.085109057887833989
+  step_duration: 1.2280812938504344
+  speed: 0.48856700529881447
+  max_abs_torque: 122.05538710137046
+  min_normal_force_mg: 0.19999884286757347
+  max_friction_ratio: 0.44286582599578067
+  swing_clearance_mid: 0.17742944494920065
+  cost_of_transport: 0.52475517833866836
+  torque_cost: 4840.8861567147087
+  zero_dynamics_eigenvalue: 0.51897018249914151
+  impact_friction_ratio: 0.27023039267126558
+  liftoff_velocity: 0.10184772891415597
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.60_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.65_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:36Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:20Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 5333.39
-  max_constraint_violation: 2.3324e-06
+  objective_torque_cost: 4840.89
+  max_constraint_violation: 4.11536e-06
   feasible: true
-  evaluations: 3944
-  seconds: 0.969071
+  evaluations: 443
+  seconds: 0.0711621
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 1.62209e-07
-  constraint.eigenvalue: -0.491241
-  constraint.phase_velocity: -1.55265
-  constraint.torque_q31: -0.809488
-  constraint.torque_q32: -0.842293
-  constraint.torque_q41: -0.554745
-  constraint.torque_q42: -0.977355
-  constraint.normal_force: -0.616695
-  constraint.friction+: -0.182983
-  constraint.friction-: -0.154896
-  constraint.torso: 2.3324e-06
-  constraint.clearance: -2.2555e-08
-  constraint.corner_current_back: -4.34204
-  constraint.corner_target_near: -0.580187
-  constraint.clearance_mid: -4.27008
-  constraint.swing_descent: -12.5821
-  constraint.impact_friction+: -0.600688
-  constraint.impact_friction-: -0.393955
-  constraint.liftoff: -0.086731
-  constraint.speed_min: -0.480831
+  constraint.periodicity: 5.25473e-07
+  constraint.eigenvalue: -0.38103
+  constraint.phase_velocity: -2.76482
+  constraint.torque_q31: -0.801004
+  constraint.torque_q32: -0.805443
+  constraint.torque_q41: -0.337889
+  constraint.torque_q42: -0.920026
+  constraint.normal_force: 6.91572e-07
+  constraint.friction+: -0.175254
+  constraint.friction-: -0.0247453
+  constraint.torso: 4.11536e-06
+  constraint.reach: -0.4
+  constraint.clearance: -2.39594e-08
+  constraint.corner_current_back: -3.41622
+  constraint.corner_target_near: -0.147268
+  constraint.clearance_mid: -2.54859
+  constraint.swing_descent: -9.86127
+  constraint.impact_friction+: -0.74356
+  constraint.impact_friction-: -0.221813
+  constraint.liftoff: -0.0862106
+  constraint.speed_min: -0.628547

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.29795223524782199
-  theta_minus: 0.4755609596101551
+  theta_plus: -0.29795195725635198
+  theta_minus: 0.47556130182103357
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.52630887706825402, -0.44595165307884577, -0.082130136253353442, 0.083272795912535072, 0.14372903954930041, 0.33237966288236914]
-    q32: [0.33237966288236914, 0.25924182465415285, 0.27489325898066225, -0.79869609904859906, -0.88808381214242649, -0.52630887706825402]
-    q41: [0.19331921568973498, 0.14748465394812094, 9.8540001435302657e-17, 1.6156264084281162e-16, 0, 0.02296852550444288]
-    q42: [0.02296852550444288, 0.21230341292228699, 0.88113053163211996, 1.8, 1.2141126938244891, 0.19331921568973498]
+    q31: [-0.52631511962306154, -0.44596613348476144, -0.082150391501363815, 0.08330468435836208, 0.14372647857674606, 0.33237959656129568]
+    q32: [0.33237959656129568, 0.25924444481430992, 0.27484655365172239, -0.79861968355981094, -0.88808930928433849, -0.52631511962306154]
+    q41: [0.19332349363328138, 0.14749801788378372, 3.9321810510386385e-17, 8.3373664756477596e-17, 0, 0.022960579419338024]
+    q42: [0.022960579419338024, 0.21228363707578507, 0.88121859345495179, 1.8, 1.2141325907381189, 0.19332349363328138]
 properties:
-  dtheta_plus: 1.0671396700625733
-  step_length: 0.59999999999999998
+  dtheta_plus: 1.0671422472798853
+  step_length: 0.60000000000000009
   step_height: -0.050000000000000003
-  step_duration: 0.91258050244543465
-  speed: 0.65747624279960482
-  max_abs_torque: 20.158814866378467
-  min_normal_force_mg: 0.53687952533478955
-  max_friction_ratio: 0.50001191142210655
-  swing_clearance_mid: 0.16042439723990221
-  cost_of_transport: 0.13275257285157357
-  torque_cost: 202.44352042292846
-  zero_dynamics_eigenvalue: 0.46078393058026296
-  impact_friction_ratio: 0.44256566959169424
-  liftoff_velocity: 0.56656232594539313
+  step_duration: 0.91256108719566587
+  speed: 0.65749023097601322
+  max_abs_torque: 20.159011444869886
+  min_normal_force_mg: 0.53683906417372074
+  max_friction_ratio: 0.50001191634753062
+  swing_clearance_mid: 0.16043502602612383
+  cost_of_transport: 0.132753597104109
+  torque_cost: 202.44351746664623
+  zero_dynamics_eigenvalue: 0.46078586377215314
+  impact_friction_ratio: 0.44256934997344943
+  liftoff_velocity: 0.56656058058651848
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:38Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 202.444
-  max_constraint_violation: 6.40485e-06
+  max_constraint_violation: 6.40692e-06
   feasible: true
-  evaluations: 647
-  seconds: 0.154481
+  evaluations: 646
+  seconds: 0.1476
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.05
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 8.82927e-07
-  constraint.eigenvalue: -0.439216
-  constraint.phase_velocity: -6.75438
+  constraint.periodicity: 8.74191e-07
+  constraint.eigenvalue: -0.439214
+  constraint.phase_velocity: -6.75516
   constraint.torque_q31: -0.982081
-  constraint.torque_q32: -0.992686
+  constraint.torque_q32: -0.992678
   constraint.torque_q41: -0.999107
-  constraint.torque_q42: -0.99115
-  constraint.normal_force: -0.33688
-  constraint.friction+: 6.40485e-06
-  constraint.friction-: -0.310097
-  constraint.torso: -0.727721
-  constraint.clearance: 1.35727e-06
-  constraint.corner_previous_front: -0.641999
-  constraint.corner_current_front: -2.25113
-  constraint.clearance_mid: -2.20849
-  constraint.swing_descent: -2.17138
-  constraint.impact_friction+: -0.861927
-  constraint.impact_friction-: -0.0525207
-  constraint.liftoff: -0.289753
-  constraint.speed_min: -1.19158
+  constraint.torque_q42: -0.991151
+  constraint.normal_force: -0.336839
+  constraint.friction+: 6.40692e-06
+  constraint.friction-: -0.310096
+  constraint.torso: -0.727708
+  constraint.reach: -0.4
+  constraint.clearance: 1.35805e-06
+  constraint.corner_previous_front: -0.642056
+  constraint.corner_current_front: -2.25124
+  constraint.clearance_mid: -2.2087
+  constraint.swing_descent: -2.17137
+  constraint.impact_friction+: -0.86193
+  constraint.impact_friction-: -0.0525173
+  constraint.liftoff: -0.289751
+  constraint.speed_min: -1.19163

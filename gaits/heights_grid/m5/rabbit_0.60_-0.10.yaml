@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.22541785485174992
-  theta_minus: 0.55699777592078159
+  theta_plus: -0.22541785457859276
+  theta_minus: 0.5569977761005801
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.27248484423996339, -0.054377690168637555, 0.10644071851920803, 0.1931613083058854, 0.38068949667861973, 0.51678562872375433]
-    q32: [0.51678562872375433, 0.42525315387805934, -0.06369457026352815, -0.7352948350062668, -0.64845638863774213, -0.27248484423996339]
-    q41: [0.16089731095097415, 0.0024943133703673459, 0, 1.9325151982813428e-16, 0, 0.14718762656860171]
-    q42: [0.14718762656860171, 0.52063255552835574, 1.8, 1.8, 1.2467834526444019, 0.16089731095097415]
+    q31: [-0.272484827226811, -0.054377662592306447, 0.10644073630033433, 0.1931613244620112, 0.38068951289880604, 0.51678564819943074]
+    q32: [0.51678564819943074, 0.42525318689450253, -0.063694574542219717, -0.7352948202522368, -0.64845637404725298, -0.272484827226811]
+    q41: [0.16089731046422637, 0.0024943063692508816, 1.2787857575023145e-16, 0, 4.7962963632031225e-15, 0.14718762097008861]
+    q42: [0.14718762097008861, 0.52063253720243852, 1.7999999999999452, 1.8, 1.2467834549682721, 0.16089731046422637]
 properties:
-  dtheta_plus: 1.258034906328245
+  dtheta_plus: 1.25803491233544
   step_length: 0.59999999999999987
   step_height: -0.10000000000000001
-  step_duration: 0.67740559259003563
-  speed: 0.88573227998594117
-  max_abs_torque: 21.302676398671608
-  min_normal_force_mg: 0.32655773931766202
-  max_friction_ratio: 0.5000263716546699
-  swing_clearance_mid: 0.2371746908192241
-  cost_of_transport: 0.14603871504464364
-  torque_cost: 96.024127420964945
-  zero_dynamics_eigenvalue: 0.39623510758761571
-  impact_friction_ratio: 0.3638372623343184
-  liftoff_velocity: 0.72144412136113156
+  step_duration: 0.67740560189241916
+  speed: 0.88573226782273895
+  max_abs_torque: 21.302676480995689
+  min_normal_force_mg: 0.32655775814706939
+  max_friction_ratio: 0.50002637164219721
+  swing_clearance_mid: 0.23717468830027108
+  cost_of_transport: 0.14603871651844999
+  torque_cost: 96.024127419287495
+  zero_dynamics_eigenvalue: 0.39623510822348618
+  impact_friction_ratio: 0.36383726190513294
+  liftoff_velocity: 0.72144412040578743
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.6 m, height -0.1 m, degree 5, started from rabbit_0.60_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:38Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 96.0242
-  max_constraint_violation: 8.65253e-06
+  max_constraint_violation: 8.65252e-06
   feasible: true
   evaluations: 579
-  seconds: 0.136523
+  seconds: 0.0927135
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.1
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,7 +61,7 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 7.67423e-07
+  constraint.periodicity: 7.67403e-07
   constraint.eigenvalue: -0.503765
   constraint.phase_velocity: -16.5709
   constraint.torque_q31: -0.995006
@@ -68,10 +69,11 @@ provenance:
   constraint.torque_q41: -0.999079
   constraint.torque_q42: -0.979831
   constraint.normal_force: -0.126558
-  constraint.friction+: 8.65253e-06
+  constraint.friction+: 8.65252e-06
   constraint.friction-: -0.322869
   constraint.torso: -0.944364
-  constraint.clearance: 9.62017e-07
+  constraint.reach: -0.4
+  constraint.clearance: 9.62015e-07
   constraint.corner_previous_front: -0.361714
   constraint.corner_current_front: -3.40028
   constraint.clearance_mid: -3.74349

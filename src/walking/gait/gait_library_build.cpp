@@ -58,7 +58,15 @@ BuiltGait buildOne(const Rabbit& rabbit, const GaitLibraryJob& job, double L, do
   s.initial = initial;
   LineBuffer buffer(progress.line);
   std::ostream log(&buffer);
-  const GaitOptimizerResult r = optimizeGait(rabbit, s, progress.line ? &log : nullptr);
+  GaitOptimizerResult r = optimizeGait(rabbit, s, progress.line ? &log : nullptr);
+  if (!r.feasible && r.parameters.size() > 0) {  // SLSQP restarted once from where it stopped
+    s.initial = r.parameters;
+    GaitOptimizerResult again = optimizeGait(rabbit, s, progress.line ? &log : nullptr);
+    again.seconds += r.seconds;
+    again.evaluations += r.evaluations;
+    if (again.feasible || again.max_violation < r.max_violation) r = std::move(again);
+    s.initial = initial;
+  }
   std::string step = "step " + shortNumber(L) + " m";
   if (dh != 0.0) step += ", height " + shortNumber(dh) + " m";
   const std::string how = job.command + " (" + step + ", degree " + std::to_string(s.degree) +
@@ -231,14 +239,18 @@ std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLi
         const std::string out = (fs::path(dir) / name).string();
         const std::string aside = (fs::path(dir) / "infeasible" / name).string();
         built.push_back(buildOne(rabbit, job, L, dh, out, init, from, progress, next));
-        if (!built.back().feasible && k > 0) {  // a second start: the same height one step length shorter
-          const std::string shorter = libraryFileName(steps.length(k - 1), dh);
-          if (const fs::path from_path = fs::path(dir) / shorter; fs::exists(from_path)) {
-            const auto p = parametersOf(from_path.string());
-            const double seconds = built.back().seconds;
-            built.back() = buildOne(rabbit, job, L, dh, out, p, shorter, progress, next);
-            built.back().seconds += seconds;
-          }
+        // Further starts: the same height one step length shorter, then the fallback folder's same gait.
+        std::vector<fs::path> starts;
+        if (k > 0) starts.push_back(fs::path(dir) / libraryFileName(steps.length(k - 1), dh));
+        if (!job.fallback_folder.empty()) starts.push_back(fs::path(job.fallback_folder) / name);
+        for (const fs::path& from_path : starts) {
+          if (built.back().feasible || !fs::exists(from_path)) continue;
+          const double seconds = built.back().seconds;
+          built.back() = buildOne(rabbit, job, L, dh, out, parametersOf(from_path.string()),
+                                  from_path.parent_path() == fs::path(dir) ? from_path.filename().string()
+                                                                           : from_path.string(),
+                                  progress, next);
+          built.back().seconds += seconds;
         }
         if (built.back().feasible) {
           init = next;
@@ -250,6 +262,27 @@ std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLi
         }
       }
     }
+  }
+  // A last pass: each gait still aside starts once more from the same height one step length longer.
+  for (BuiltGait& b : built) {
+    if (b.feasible || b.step_height == 0.0) continue;
+    const int k = steps.closest(b.step_length);
+    if (k + 1 >= steps.count) continue;
+    const std::string longer = libraryFileName(steps.length(k + 1), b.step_height);
+    if (!fs::exists(fs::path(dir) / longer)) continue;
+    const std::string name = libraryFileName(b.step_length, b.step_height);
+    const std::string out = (fs::path(dir) / name).string();
+    std::optional<Eigen::VectorXd> next;
+    BuiltGait again = buildOne(rabbit, job, b.step_length, b.step_height, out,
+                               parametersOf((fs::path(dir) / longer).string()), longer, progress, next);
+    again.seconds += b.seconds;
+    if (again.feasible) {
+      fs::remove(b.path);
+    } else {
+      fs::rename(out, b.path);
+      again.path = b.path;
+    }
+    b = std::move(again);
   }
   return built;
 }

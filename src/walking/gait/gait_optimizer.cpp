@@ -69,6 +69,9 @@ void GaitOptimizerSettings::validate() const {
   positive(stone_width, "stone_width");
   positive(corner_clearance, "corner_clearance");
   if (speed) positive(*speed, "speed");
+  if (reach_R1) positive(*reach_R1, "reach_R1");
+  if (!(reach_inset >= 0.0 && reach_inset < 0.5 * stone_width))
+    throw rcbf::InputError("gait optimizer: reach_inset must be in [0, stone_width / 2), got " + fmt(reach_inset));
   if (speed_min) positive(*speed_min, "speed_min");
   if (speed_max) positive(*speed_max, "speed_max");
   if (speed_min && speed_max && !(*speed_min < *speed_max))
@@ -233,6 +236,11 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
     add("friction-" + at, (-S.lambda(0) - s.friction * S.lambda(1)) / mg);
     if (s.torso_max)  // the unactuated torso's pitch |q1| <= torso_max (none by default: flat gaits as they were)
       add("torso" + at, std::abs(S.q(4)) / *s.torso_max - 1.0);
+    if (s.reach_R1) {  // inside O1 of the target's window (footstep_barriers.hpp g1 >= 0)
+      const double l_max = s.step_length + 0.5 * s.stone_width - s.reach_inset;
+      add("reach" + at, (std::hypot(S.swing_foot(0) + *s.reach_R1, S.swing_foot(1) - dh) - (*s.reach_R1 + l_max)) /
+                            s.clearance_mid);
+    }
     if (i > 0 && i < s.samples - 1)  // above the line dh (2 s - 1) from the start height -dh to the end height dh
       add("clearance" + at, (s.clearance_floor * 4.0 * S.s * (1.0 - S.s) + dh * (2.0 * S.s - 1.0) - S.swing_foot(1)) /
                                 s.clearance_mid);
@@ -480,6 +488,7 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
     p.emplace_back("settings.corner_clearance", fmt(s.corner_clearance));
   }
   p.emplace_back("settings.speed", s.speed ? fmt(*s.speed) : "free");
+  if (s.reach_R1) p.emplace_back("settings.reach_R1", fmt(*s.reach_R1));
   if (s.speed_min) p.emplace_back("settings.speed_min", fmt(*s.speed_min));
   if (s.speed_max) p.emplace_back("settings.speed_max", fmt(*s.speed_max));
   p.emplace_back("settings.degree", std::to_string(s.degree));

@@ -230,3 +230,41 @@ TEST(StepHeightGrid, BlendIsTheLibraryAtANodeMassAndLinearBetween) {
 }
 
 }  // namespace
+
+namespace {
+
+// The reach row (gait_optimizer.hpp reach_R1): at every sample (|r - (-R1, dh)| - (R1 + L + w/2 - inset)) /
+// clearance_mid of the swing foot r, the distance outside the footstep barrier's circle O1; absent when unset.
+TEST(ReachRow, IsTheDistanceOutsideTheBarriersCircleO1) {
+  RabbitWorkspace ws(rabbit());
+  const GaitFile g = loadGait(rcbf::resolveDataPath("gaits/heights_grid/m10/rabbit_0.45_+0.05.yaml"));
+  GaitOptimizerSettings s;
+  s.step_length = 0.45;
+  s.step_height = 0.05;
+  s.clearance_floor = 0.06;
+  s.descent_rate = 0.1;
+  const Eigen::VectorXd p = gaitParameters(g.gait, g.properties.dtheta_plus);
+  for (const auto& r : evaluateGaitParameters(rabbit(), ws, s, p, s.steps).rows)
+    EXPECT_NE(r.name.rfind("reach", 0), 0u) << r.name;
+  s.reach_R1 = 0.5;
+  const GaitEvaluation e = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  const Gait gait = gaitFromParameters(rabbit(), ws, s, p);
+  const ZeroDynamics zd = integrateZeroDynamics(rabbit(), ws, gait, {s.steps, s.samples});
+  const Orbit o = evaluateStep(rabbit(), ws, gait, zd, p(p.size() - 1) * p(p.size() - 1), s.samples);
+  const double l_max = 0.45 + 0.025 - 0.005;
+  int n = 0;
+  double worst = -1e9;
+  for (const auto& r : e.rows) {
+    if (r.name.rfind("reach[", 0) != 0) continue;
+    const OrbitSample& S = o.samples[static_cast<std::size_t>(n++)];
+    const double want = (std::hypot(S.swing_foot(0) + 0.5, S.swing_foot(1) - 0.05) - (0.5 + l_max)) / s.clearance_mid;
+    EXPECT_NEAR(r.value, want, 1e-15);
+    worst = std::max(worst, r.value);
+  }
+  EXPECT_EQ(n, s.samples);
+  // The library gait was designed with the row: inside O1 at every sample, on its wall at touch-down at most.
+  EXPECT_LE(worst, 1e-5);
+  EXPECT_GT(worst, -0.5);
+}
+
+}  // namespace

@@ -6,47 +6,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.57078052457794104
-  theta_minus: -0.032689417914883945
+  theta_plus: -0.55901552465785653
+  theta_minus: -0.015121077261739002
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.92505136262708254, -1.8203002872343461, -0.11667694050896803, 0.39850088099023651, 0.68316930309789115, -0.060215816465379962]
-    q32: [-0.060215816465379962, -1.1639437664053947, -0.18959849648511468, -1.0582052853366652, -1.49999999999997, -0.92505136262708254]
-    q41: [1.0346329313113412, 1.130792746627471, 3.1164320938893202e-13, 0.32169749227026323, 0, 0.38114405231405052]
-    q42: [0.38114405231405052, 0.85962475303381958, 1.7999999999999723, 1.7999999999999596, 1.7999999999999845, 1.0346329313113412]
+    q31: [-1.2139577312344123, -2.1384086877438473, -0.36060051622979816, 0.42161792837649431, 0.29305648372018178, -0.35331870408972293]
+    q32: [-0.35331870408972293, -1.4434274999102934, 0.060898739321076506, -1.3330316311959736, -1.5, -1.2139577312344123]
+    q41: [1.0994659261266473, 1.4209247998309202, 0, 0, 0, 0.46597676662950349]
+    q42: [0.46597676662950349, 1.1460174546667332, 1.8, 1.8, 1.7999999999693248, 1.0994659261266473]
 properties:
   dtheta_plus: 0
-  step_length: 0.35000000000000003
+  step_length: 0.34999999999999981
   step_height: 0.20000000000000001
-  step_duration: 538091.10666305944
-  speed: 6.504474719355698e-07
-  max_abs_torque: 471.007798814745
-  min_normal_force_mg: -1.0804013813482354
-  max_friction_ratio: 74.564059443357692
-  swing_clearance_mid: 0.23376738947178755
-  cost_of_transport: 4.1763781596424874
-  torque_cost: 73806348807.677872
-  zero_dynamics_eigenvalue: 0.50900616337388815
-  impact_friction_ratio: 0.15713714422825481
+  step_duration: 543894.44739611587
+  speed: 6.4350721298152248e-07
+  max_abs_torque: 272.92796548050688
+  min_normal_force_mg: -0.69983208814464271
+  max_friction_ratio: 4217.4405701235664
+  swing_clearance_mid: 0.22300028285258428
+  cost_of_transport: 2.7858407938411398
+  torque_cost: 26315350489.365356
+  zero_dynamics_eigenvalue: 0.41701237655309281
+  impact_friction_ratio: 0.066574585033848083
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:31:46Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:44Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7.35668e+10
-  max_constraint_violation: 1875.21
+  objective_torque_cost: 2.58867e+10
+  max_constraint_violation: 541.561
   feasible: false
-  evaluations: 857
-  seconds: 0.218459
+  evaluations: 938
+  seconds: 0.201708
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -59,23 +60,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.88329
-  constraint.eigenvalue: -0.390994
-  constraint.phase_velocity: 1875.21
-  constraint.torque_q31: 8.6332
-  constraint.torque_q32: 2.27547
-  constraint.torque_q41: 0.776322
-  constraint.torque_q42: -0.901221
-  constraint.normal_force: 1.27562
-  constraint.friction+: -0.410505
-  constraint.friction-: 2.00395
-  constraint.torso: -0.0207629
-  constraint.clearance: 0.181709
-  constraint.corner_current_back: -4.2506
-  constraint.corner_target_near: -4.56264
-  constraint.clearance_mid: -3.67535
-  constraint.swing_descent: -43.0297
-  constraint.impact_friction+: -0.338707
-  constraint.impact_friction-: -0.649171
-  constraint.liftoff: -0.394816
+  constraint.periodicity: -1.4728
+  constraint.eigenvalue: -0.482988
+  constraint.phase_velocity: 541.561
+  constraint.torque_q31: 2.18525
+  constraint.torque_q32: 0.00912892
+  constraint.torque_q41: -0.448483
+  constraint.torque_q42: -0.97087
+  constraint.normal_force: 0.894772
+  constraint.friction+: -0.127722
+  constraint.friction-: 1.07674
+  constraint.torso: -0.306206
+  constraint.reach: 1.68679e-05
+  constraint.clearance: 0.203505
+  constraint.corner_current_back: -4.85721
+  constraint.corner_target_near: -3.11211
+  constraint.clearance_mid: -3.46001
+  constraint.swing_descent: -29.4778
+  constraint.impact_friction+: -0.432468
+  constraint.impact_friction-: -0.565323
+  constraint.liftoff: -0.257383
   constraint.speed_min: 0.999998

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.374469753176495
-  theta_minus: 0.20441010715692473
+  theta_plus: -0.36168450913774453
+  theta_minus: 0.21344500596215832
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1167649567825151, -2.4099862749310819, -0.080246368702872189, -1.1032994594051087, 0.83967859360568919, -0.15759974065576549]
-    q32: [-0.15759974065576549, -1.5763993831325547, 1.2515373764797251, -1.4999999999946907, -1.4999999999999323, -1.1167649567825151]
-    q41: [1.2000012, 1.4916393460350035, 0, 0.99735912188045206, 1.1142210794887345e-12, 0.43943048841333998]
-    q42: [0.43943048841333998, 1.0004790154185637, 1.7999999999995249, 1.3557977961046253, 1.7999999999994378, 1.2000012]
+    q31: [-1.2291599673595068, -1.9224178514325729, -0.94700131389330677, 0.46981326433783815, 0.30890622998211353, -0.24555046828023097]
+    q32: [-0.24555046828023097, -1.0221765689602131, 1.4999999999876268, -0.9007152133318348, -1.4999999999972928, -1.2291599673595068]
+    q41: [1.2000012, 1.4947894757165845, 1.0597149460028765e-11, 0.051915570058149264, 1.5126518093655505e-11, 0.38304123204125373]
+    q42: [0.38304123204125373, 0.86629840102873723, 1.7999999999903533, 1.7999999999966383, 1.7999999999896628, 1.2000012]
 properties:
-  dtheta_plus: 0.1292529552095901
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.308565818912231
+  step_length: 0.39999999999999991
   step_height: 0.14999999999999999
-  step_duration: 551865.74429322197
-  speed: 7.2481396813691079e-07
-  max_abs_torque: 73.677783780292813
-  min_normal_force_mg: 1.0253401623365752
-  max_friction_ratio: 0.21821306277066066
-  swing_clearance_mid: 0.21925483404014473
-  cost_of_transport: 0.95496531400083406
-  torque_cost: 3836797081.480628
-  zero_dynamics_eigenvalue: 0.49908057229526936
-  impact_friction_ratio: 0.47013948132793071
-  liftoff_velocity: 0.038345380457806458
+  step_duration: 462979.86336038588
+  speed: 8.6396846095364173e-07
+  max_abs_torque: 105.74738288616538
+  min_normal_force_mg: 0.97395239885579132
+  max_friction_ratio: 0.31015812588012093
+  swing_clearance_mid: 0.38544337006072538
+  cost_of_transport: 1.085323165203709
+  torque_cost: 2836379579.6975498
+  zero_dynamics_eigenvalue: 0.4488797393115424
+  impact_friction_ratio: 0.31021364344327396
+  liftoff_velocity: 0.057692085691315981
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height 0.15 m, degree 5, started from rabbit_0.40_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.4 m, height 0.15 m, degree 5, started from rabbit_0.40_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:54Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 15103
-  max_constraint_violation: 0.417019
+  objective_torque_cost: 19333.2
+  max_constraint_violation: 0.31939
   feasible: false
-  evaluations: 1139
-  seconds: 0.337936
-  nlopt_status: "stopped: nlopt roundoff-limited"
+  evaluations: 1010
+  seconds: 0.19142
+  nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.417019
-  constraint.eigenvalue: -0.400919
-  constraint.phase_velocity: -1.4936
-  constraint.torque_q31: -0.619271
-  constraint.torque_q32: -0.897659
-  constraint.torque_q41: -0.637236
-  constraint.torque_q42: -0.988704
-  constraint.normal_force: -0.74195
-  constraint.friction+: -0.266366
-  constraint.friction-: -0.306615
-  constraint.torso: 0.0571323
-  constraint.clearance: 0.0673967
-  constraint.corner_current_back: -3.56081
-  constraint.corner_target_near: -2.51827
-  constraint.clearance_mid: -3.3851
-  constraint.swing_descent: -35.0903
-  constraint.impact_friction+: -0.027023
-  constraint.impact_friction-: -0.877952
-  constraint.liftoff: -0.21715
-  constraint.speed_min: -0.202467
+  constraint.periodicity: -0.31939
+  constraint.eigenvalue: -0.45112
+  constraint.phase_velocity: -0.192917
+  constraint.torque_q31: 0.00149597
+  constraint.torque_q32: -0.609907
+  constraint.torque_q41: 0.00534091
+  constraint.torque_q42: -0.956155
+  constraint.normal_force: -0.41003
+  constraint.friction+: 0.0413706
+  constraint.friction-: -0.0458038
+  constraint.torso: 0.0123275
+  constraint.reach: 1.00552e-06
+  constraint.clearance: 0.0470949
+  constraint.corner_current_back: -4.92213
+  constraint.corner_target_near: -2.02014
+  constraint.clearance_mid: -6.70887
+  constraint.swing_descent: -23.2765
+  constraint.impact_friction+: -0.181265
+  constraint.impact_friction-: -0.773835
+  constraint.liftoff: -0.143579
+  constraint.speed_min: 0.0302314

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.4001120645708931
-  theta_minus: 0.30774372952760359
+  theta_plus: -0.45475571908932599
+  theta_minus: 0.24803713049457393
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1496892653980346, -2.0420510704694799, -0.84338255284853525, 0.13724471503723265, 0.79340950443936942, 0.083409912713752227]
-    q32: [0.083409912713752227, -0.78235544046311634, 1.4933628567474662, -1.4999999998071591, -1.499999999965911, -1.1496892653980346]
-    q41: [1.1879437793813021, 1.4225893885897658, 1.3356665564001797e-12, 0.93525862581325836, 0.00095090016088766058, 0.13745701135472177]
-    q42: [0.13745701135472177, 0.30106503675470059, 1.799999999999361, 0.47493997031192914, 1.5760932721582883, 1.1879437793813021]
+    q31: [-1.3308906328553818, -2.050213293789195, -0.48891049382620955, -0.27796660935969042, 0.23721348436477632, -0.19297036755522873]
+    q32: [-0.19297036755522873, -0.87741897661029222, 1.4999999999996882, -1.2499844861675977, -1.499999999999803, -1.3308906328553818]
+    q41: [1.0466748577564973, 1.3582789157022477, 4.0645787980818989e-14, 0.43424823809449431, 1.6737801878419588e-13, 0.17642002632399062]
+    q42: [0.17642002632399062, 0.42696930427132346, 1.7999999999998921, 1.5913110386331173, 1.8, 1.0466748577564973]
 properties:
-  dtheta_plus: 0.44787595293116778
-  step_length: 0.50000000000000011
+  dtheta_plus: 0.25230994648590394
+  step_length: 0.5
   step_height: 0.14999999999999999
-  step_duration: 467185.71246010793
-  speed: 1.0702382086282105e-06
-  max_abs_torque: 109.47423534200377
-  min_normal_force_mg: 1.015934898959016
-  max_friction_ratio: 0.42113547702096621
-  swing_clearance_mid: 0.097849559461244129
-  cost_of_transport: 1.3127255574858709
-  torque_cost: 5604587806.6366005
-  zero_dynamics_eigenvalue: 0.49725551179973387
-  impact_friction_ratio: 0.4697943753581692
-  liftoff_velocity: 0.077609987783651455
+  step_duration: 654768.96545308537
+  speed: 7.636281289752505e-07
+  max_abs_torque: 67.752412771948713
+  min_normal_force_mg: 0.98989567557333347
+  max_friction_ratio: 0.30301205100834899
+  swing_clearance_mid: 0.30563676692519914
+  cost_of_transport: 0.59071408896075639
+  torque_cost: 2278586918.6736245
+  zero_dynamics_eigenvalue: 0.44149707250617753
+  impact_friction_ratio: 0.018530352027241043
+  liftoff_velocity: 0.042590624337524037
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.5 m, height 0.15 m, degree 5, started from rabbit_0.50_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.5 m, height 0.15 m, degree 5, started from rabbit_0.50_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:00Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:51Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 14995.9
-  max_constraint_violation: 0.135187
+  objective_torque_cost: 12736.1
+  max_constraint_violation: 0.485362
   feasible: false
-  evaluations: 2621
-  seconds: 0.723634
+  evaluations: 2662
+  seconds: 0.479982
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.135187
-  constraint.eigenvalue: -0.402744
-  constraint.phase_velocity: -4.26331
-  constraint.torque_q31: -0.297797
-  constraint.torque_q32: -0.73591
-  constraint.torque_q41: -0.321062
-  constraint.torque_q42: -0.972882
-  constraint.normal_force: -0.788302
-  constraint.friction+: -0.190735
-  constraint.friction-: -0.120327
-  constraint.torso: 0.00876671
-  constraint.clearance: 0.0245385
-  constraint.corner_current_back: -1.40506
-  constraint.corner_target_near: -1.62851
-  constraint.clearance_mid: -0.956991
-  constraint.swing_descent: -24.4616
-  constraint.impact_friction+: -0.027339
-  constraint.impact_friction-: -0.877756
-  constraint.liftoff: -0.154074
-  constraint.speed_min: -0.267428
+  constraint.periodicity: -0.485362
+  constraint.eigenvalue: -0.458503
+  constraint.phase_velocity: -4.88901
+  constraint.torque_q31: -0.307031
+  constraint.torque_q32: -0.59395
+  constraint.torque_q41: -0.158946
+  constraint.torque_q42: -0.940672
+  constraint.normal_force: -0.488188
+  constraint.friction+: -0.0492788
+  constraint.friction-: -0.00745523
+  constraint.torso: 0.0280237
+  constraint.reach: -0.4
+  constraint.clearance: 0.0865485
+  constraint.corner_current_back: -4.20303
+  constraint.corner_target_near: -0.989588
+  constraint.clearance_mid: -5.11274
+  constraint.swing_descent: -16.9647
+  constraint.impact_friction+: -0.481387
+  constraint.impact_friction-: -0.518441
+  constraint.liftoff: -0.128588
+  constraint.speed_min: -0.645099

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.5092986864296758
-  theta_minus: 0.42271086468700014
+  theta_plus: -0.56445530029959867
+  theta_minus: 0.3429433180674763
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.5295975699287978, -2.0883880210512902, -0.3940138661945588, -0.1503497081392533, -0.35530247461022268, -0.071761232169788192]
-    q32: [-0.071761232169788192, 0.17837949943880038, 1.4999999999904878, -1.2467351719102988, -1.4999999999686324, -1.5295975699287978]
-    q41: [1.1935019190991194, 1.6102305056832213, 0, 0, 1.2183280768177884, 0.14184834581445213]
-    q42: [0.14184834581445213, -1.0571613922090668, 1.8, 1.8, 1.7999999999977425, 1.1935019190991194]
+    q31: [-1.4563848604120064, -2.1302446392361389, -0.22361608386805112, -0.13249468487071597, -0.49317470040722639, -0.13174285744399034]
+    q32: [-0.13174285744399034, 0.18225290656920184, 0.52540226992315131, -1.5, -1.5, -1.4563848604120064]
+    q41: [0.94186000143646986, 1.4084736107391418, 0, 0, 1.2989705540371534, 0.1073732322345875]
+    q42: [0.1073732322345875, -1.3930811614089604, 1.8, 1.8, 1.8, 0.94186000143646986]
 properties:
-  dtheta_plus: 0.88141705016394301
-  step_length: 0.64999999999999991
+  dtheta_plus: 0.49442326853887386
+  step_length: 0.65000000000000024
   step_height: 0.14999999999999999
-  step_duration: 441152.06801947043
-  speed: 1.4734148315752923e-06
-  max_abs_torque: 147.70289072187882
-  min_normal_force_mg: 0.38405030442438426
-  max_friction_ratio: 0.46667717750862819
-  swing_clearance_mid: 0.32066879581628488
-  cost_of_transport: 0.76776617583748041
-  torque_cost: 1391615039.6289146
-  zero_dynamics_eigenvalue: 0.44263468873717265
-  impact_friction_ratio: 0.24035484949534544
-  liftoff_velocity: 0.04127243483427194
+  step_duration: 783387.88132973516
+  speed: 8.2972945521786703e-07
+  max_abs_torque: 70.9341190928332
+  min_normal_force_mg: 0.77603886855312487
+  max_friction_ratio: 0.34407103457180499
+  swing_clearance_mid: 0.14515742151978472
+  cost_of_transport: 0.54254423407788299
+  torque_cost: 2519117341.3282251
+  zero_dynamics_eigenvalue: 0.46484754459045652
+  impact_friction_ratio: 0.41419173149917776
+  liftoff_velocity: 0.046979808514250557
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.65_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:10Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:57:57Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.3216e+09
-  max_constraint_violation: 20.3449
+  objective_torque_cost: 6.80695e+08
+  max_constraint_violation: 9.84423
   feasible: false
-  evaluations: 1461
-  seconds: 0.382361
-  nlopt_status: 3
+  evaluations: 1091
+  seconds: 0.204591
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.65
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.017828
-  constraint.eigenvalue: -0.457365
-  constraint.phase_velocity: 20.3449
-  constraint.torque_q31: -0.800647
-  constraint.torque_q32: -0.754484
-  constraint.torque_q41: 0.0058852
-  constraint.torque_q42: -0.943095
-  constraint.normal_force: -0.172929
-  constraint.friction+: -0.318544
-  constraint.friction-: 0.00166443
-  constraint.torso: 0.00750914
-  constraint.clearance: 1.23387e-05
-  constraint.corner_current_back: -4.04318
-  constraint.corner_target_near: -0.0104595
-  constraint.clearance_mid: -5.41338
-  constraint.swing_descent: -9.04004
-  constraint.impact_friction+: -0.719854
-  constraint.impact_friction-: -0.252455
-  constraint.liftoff: -0.0414847
-  constraint.speed_min: 0.999995
+  constraint.periodicity: -0.381818
+  constraint.eigenvalue: -0.435152
+  constraint.phase_velocity: 9.84423
+  constraint.torque_q31: -0.370627
+  constraint.torque_q32: -0.955184
+  constraint.torque_q41: -0.742547
+  constraint.torque_q42: -0.979715
+  constraint.normal_force: -0.109319
+  constraint.friction+: -0.309341
+  constraint.friction-: 2.19878e-05
+  constraint.torso: 0.00194482
+  constraint.reach: -0.4
+  constraint.clearance: 0.0933526
+  constraint.corner_current_back: -3.29575
+  constraint.corner_target_near: 0.0824499
+  constraint.clearance_mid: -1.90315
+  constraint.swing_descent: -8.24812
+  constraint.impact_friction+: -0.84461
+  constraint.impact_friction-: -0.0792771
+  constraint.liftoff: -0.0736103
+  constraint.speed_min: 0.999993

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.50777066407792903
-  theta_minus: 0.42493890858785638
+  theta_plus: -0.56814147849900365
+  theta_minus: 0.33681587995749052
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.4009071568664884, -2.3101602662104228, -0.80950393807408272, 0.52885891691075004, 0.44667146011340764, 0.059799921978324067]
-    q32: [0.059799921978324067, -0.56665992610845206, 1.4999999999260227, -1.5, -1.4999999999962965, -1.4009071568664884]
-    q41: [1.2000012, 1.8692388047727517, 0, 1.5702823110410749, 1.6767579222944829e-11, 0.14400618764194578]
-    q42: [0.14400618764194578, 0.36437061942396493, 1.7999999999247605, 1.5582223621443863, 0.83370976364139993, 1.2000012]
+    q31: [-1.47732481170241, -2.1027796562118906, -0.63275930875788222, 0.5544154973979708, -0.34287834756906466, -0.1537763453810459]
+    q32: [-0.1537763453810459, -0.0028598339753356794, 1.2323892637171137, -1.2595511289334205, -1.5, -1.47732481170241]
+    q41: [0.91870014219439633, 1.6060489414368382, 5.4158710502405505e-10, 1.4529203447993799e-09, 0.6531235063512536, 0.081517926464656609]
+    q42: [0.081517926464656609, -0.70163032768488742, 1.8, 0.93270847101944865, 0.8285186369918327, 0.91870014219439633]
 properties:
-  dtheta_plus: 0.71193891549442156
-  step_length: 0.64999999999999991
+  dtheta_plus: 0.57964595038632793
+  step_length: 0.65000000000000013
   step_height: 0.14999999999999999
-  step_duration: 321786.42532589153
-  speed: 2.0199733389676329e-06
-  max_abs_torque: 147.09972814125595
-  min_normal_force_mg: 0.80448022838898026
-  max_friction_ratio: 0.54885777144013115
-  swing_clearance_mid: 0.10892967953275301
-  cost_of_transport: 1.2127357694991792
-  torque_cost: 5984227484.7352238
-  zero_dynamics_eigenvalue: 0.35247225756793787
-  impact_friction_ratio: 0.50026026840417726
-  liftoff_velocity: 0.053984789649219156
+  step_duration: 737540.72756404232
+  speed: 8.8130726305356363e-07
+  max_abs_torque: 78.029144815212447
+  min_normal_force_mg: 0.97193351168275033
+  max_friction_ratio: 0.4416724071747663
+  swing_clearance_mid: 0.09442457725923703
+  cost_of_transport: 0.66582343346298067
+  torque_cost: 3007078700.7620997
+  zero_dynamics_eigenvalue: 0.41382276069599183
+  impact_friction_ratio: 0.033843525797204344
+  liftoff_velocity: 0.043913132356065393
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.65_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.65_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:35Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:35Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 23582
-  max_constraint_violation: 0.144215
+  objective_torque_cost: 7.62493e+07
+  max_constraint_violation: 1.40352
   feasible: false
-  evaluations: 2141
-  seconds: 0.368254
-  nlopt_status: 3
+  evaluations: 1714
+  seconds: 0.346368
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.65
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.0320832
-  constraint.eigenvalue: -0.547528
-  constraint.phase_velocity: -0.0361898
-  constraint.torque_q31: 0.0407945
-  constraint.torque_q32: -0.590998
-  constraint.torque_q41: 0.00353314
-  constraint.torque_q42: -0.966814
-  constraint.normal_force: -0.461218
-  constraint.friction+: -0.0497052
-  constraint.friction-: 0.144215
-  constraint.torso: 0.013156
-  constraint.clearance: 0.00456428
-  constraint.corner_current_back: -1.70052
-  constraint.corner_target_near: -2.98917
-  constraint.clearance_mid: -1.17859
-  constraint.swing_descent: -12.1034
-  constraint.impact_friction+: 0.000232767
-  constraint.impact_friction-: -0.894567
-  constraint.liftoff: -0.0526592
-  constraint.speed_min: -0.292036
+  constraint.periodicity: -0.399874
+  constraint.eigenvalue: -0.486177
+  constraint.phase_velocity: 1.40352
+  constraint.torque_q31: 0.0020092
+  constraint.torque_q32: -0.609133
+  constraint.torque_q41: -0.136441
+  constraint.torque_q42: -0.917736
+  constraint.normal_force: -0.452437
+  constraint.friction+: -0.113012
+  constraint.friction-: 0.143129
+  constraint.torso: 0.000188278
+  constraint.reach: -2.30913e-10
+  constraint.clearance: 0.100792
+  constraint.corner_current_back: -1.2401
+  constraint.corner_target_near: -1.42753
+  constraint.clearance_mid: -0.888492
+  constraint.swing_descent: -7.77539
+  constraint.impact_friction+: -0.46589
+  constraint.impact_friction-: -0.533538
+  constraint.liftoff: -0.0533887
+  constraint.speed_min: 0.99997

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.57792200332895194
-  theta_minus: 0.013964482070836018
+  theta_plus: -0.57355419181910816
+  theta_minus: 0.019507910026748773
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3322178615915741, -2.3390713076912832, -0.61984175296933897, 0.060307826165673532, 0.30467423645688657, -0.36227482376663139]
-    q32: [-0.36227482376663139, -1.4370940273602371, 1.4999999978876493, -1.4999996721030566, -1.4999999748082051, -1.3322178615915741]
-    q41: [0.94765137407163957, 1.1075936003203988, 0, 0, 2.2774128554878259e-07, 0.19153826922133033]
-    q42: [0.19153826922133033, 0.4693513869849118, 1.8, 1.8, 1.799999993531193, 0.94765137407163957]
+    q31: [-1.3643999620549363, -2.2574130311235852, -0.63110440449929917, 0.081305212444700889, 0.19722558719752234, -0.39661165686652455]
+    q32: [-0.39661165686652455, -1.3452604278476588, 1.5, -1.4510864268919399, -1.5, -1.3643999620549363]
+    q41: [0.96553208252433209, 1.1659752775654357, 0, 0, 0, 0.21607967583922225]
+    q42: [0.21607967583922225, 0.51958027264479512, 1.8, 1.8, 1.8, 0.96553208252433209]
 properties:
   dtheta_plus: 0
-  step_length: 0.40000000000000002
+  step_length: 0.39999999999999997
   step_height: 0.20000000000000001
-  step_duration: 591886.48539978685
-  speed: 6.7580525973628537e-07
-  max_abs_torque: 305.87514414281122
-  min_normal_force_mg: -0.27242028985351563
-  max_friction_ratio: 163.95836131589584
-  swing_clearance_mid: 0.23007156688947622
-  cost_of_transport: 2.9562423052272462
-  torque_cost: 32390454210.154804
-  zero_dynamics_eigenvalue: 0.504803938039317
-  impact_friction_ratio: 0.032538249712579785
+  step_duration: 593062.10184585978
+  speed: 6.7446562300142088e-07
+  max_abs_torque: 191.73933766579182
+  min_normal_force_mg: 0.17342223813623442
+  max_friction_ratio: 3.5977169092206345
+  swing_clearance_mid: 0.24134479385042232
+  cost_of_transport: 2.1616080434772993
+  torque_cost: 16457738180.820524
+  zero_dynamics_eigenvalue: 0.49172553558651544
+  impact_friction_ratio: 0.080657829829126573
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.4 m, height 0.2 m, degree 5, started from rabbit_0.40_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.4 m, height 0.2 m, degree 5, started from rabbit_0.40_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:44Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:04Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3.08894e+10
-  max_constraint_violation: 804.059
+  objective_torque_cost: 1.4758e+10
+  max_constraint_violation: 350.358
   feasible: false
-  evaluations: 454
-  seconds: 0.0947295
+  evaluations: 1244
+  seconds: 0.23444
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.53756
-  constraint.eigenvalue: -0.395196
-  constraint.phase_velocity: 804.059
-  constraint.torque_q31: 3.12432
-  constraint.torque_q32: 0.539458
-  constraint.torque_q41: -0.0351265
-  constraint.torque_q42: -0.950677
-  constraint.normal_force: 0.47242
-  constraint.friction+: -0.437761
-  constraint.friction-: 1.18696
-  constraint.torso: 0.130559
-  constraint.clearance: 0.263479
-  constraint.corner_current_back: -4.62133
-  constraint.corner_target_near: -1.97612
-  constraint.clearance_mid: -3.60143
-  constraint.swing_descent: -24.9017
-  constraint.impact_friction+: -0.532257
-  constraint.impact_friction-: -0.467214
-  constraint.liftoff: -0.20954
+  constraint.periodicity: -1.47356
+  constraint.eigenvalue: -0.408274
+  constraint.phase_velocity: 350.358
+  constraint.torque_q31: 0.592902
+  constraint.torque_q32: -0.296342
+  constraint.torque_q41: -0.556823
+  constraint.torque_q42: -0.973616
+  constraint.normal_force: 0.0146276
+  constraint.friction+: -0.45054
+  constraint.friction-: 0.631271
+  constraint.torso: 0.0831013
+  constraint.reach: -0.4
+  constraint.clearance: 0.26973
+  constraint.corner_current_back: -4.62656
+  constraint.corner_target_near: -1.39499
+  constraint.clearance_mid: -3.8269
+  constraint.swing_descent: -21.377
+  constraint.impact_friction+: -0.578778
+  constraint.impact_friction-: -0.417985
+  constraint.liftoff: -0.184
   constraint.speed_min: 0.999997

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.52889860383422405
-  theta_minus: 0.27448301529683522
+  theta_plus: -0.53020055311867431
+  theta_minus: 0.2737379392002684
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.5274455523145194, -2.2166571635386858, -0.31773457581457809, -0.41088931709159754, -0.46963811468118727, -0.12406586578992046]
-    q32: [-0.12406586578992046, 0.22631193185219184, 1.4327341542283887, -1.4999999998587807, -1.4999999998854678, -1.5274455523145194]
-    q41: [1.1999961358389424, 1.6177638185227008, 0, 0, 1.3206420650820336, 1.0518630783499817e-09]
-    q42: [1.0518630783499817e-09, -1.6259516991393155, 1.8, 1.8, 1.8, 1.1999961358389424]
+    q31: [-1.486885400614973, -2.1269002405902127, -0.70937218021239756, -0.30957359526016409, -0.51556638803352328, -0.12230768743047549]
+    q32: [-0.12230768743047549, 0.20788157479447483, 1.5, -1.4999999999987079, -1.5, -1.486885400614973]
+    q41: [1.2000012, 1.447288012117893, 0.36187136570257789, 1.113880892259326, 1.799999999998253, 0.078722758268890206]
+    q42: [0.078722758268890206, -1.6490780992490233, 1.8, 1.8, 1.7999999999984737, 1.2000012]
 properties:
-  dtheta_plus: 0.28260865197548457
+  dtheta_plus: 0.38378313300168615
   step_length: 0.55000000000000016
   step_height: 0.20000000000000001
-  step_duration: 755179.03061844432
-  speed: 7.2830412087791237e-07
-  max_abs_torque: 90.320575174748711
-  min_normal_force_mg: 1.0595148715107796
-  max_friction_ratio: 0.31088742801346075
-  swing_clearance_mid: 0.2404100892173375
-  cost_of_transport: 0.8273659310862248
-  torque_cost: 4589753653.7170305
-  zero_dynamics_eigenvalue: 0.41557808606533619
-  impact_friction_ratio: 0.15297449779594416
-  liftoff_velocity: 0.018913849815473407
+  step_duration: 723545.14671879157
+  speed: 7.6014607035123912e-07
+  max_abs_torque: 111.82156994112367
+  min_normal_force_mg: 0.95170612850232195
+  max_friction_ratio: 0.34932579969984717
+  swing_clearance_mid: 0.1101963562142575
+  cost_of_transport: 1.1873190404313709
+  torque_cost: 12479050314.2628
+  zero_dynamics_eigenvalue: 0.49720891038973852
+  impact_friction_ratio: 0.018798126928847702
+  liftoff_velocity: 0.024630154445982468
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.55 m, height 0.2 m, degree 5, started from rabbit_0.55_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.55 m, height 0.2 m, degree 5, started from rabbit_0.55_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:50Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:11Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2.25179e+09
-  max_constraint_violation: 21.6724
+  objective_torque_cost: 36042.9
+  max_constraint_violation: 0.379895
   feasible: false
-  evaluations: 642
-  seconds: 0.120167
+  evaluations: 526
+  seconds: 0.108882
   nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.55
   settings.step_height: 0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.485252
-  constraint.eigenvalue: -0.484422
-  constraint.phase_velocity: 21.6724
-  constraint.torque_q31: -0.54242
-  constraint.torque_q32: -0.874687
-  constraint.torque_q41: 2.18082e-05
-  constraint.torque_q42: -0.969048
-  constraint.normal_force: -0.383519
-  constraint.friction+: -0.32521
-  constraint.friction-: -0.2326
-  constraint.torso: 0.0129981
-  constraint.clearance: 0.102832
-  constraint.corner_current_back: -3.81257
-  constraint.corner_target_near: -0.12927
-  constraint.clearance_mid: -3.8082
-  constraint.swing_descent: -11.5183
-  constraint.impact_friction+: -0.645466
-  constraint.impact_friction-: -0.343035
-  constraint.liftoff: -0.0536736
-  constraint.speed_min: 0.999996
+  constraint.periodicity: -0.379895
+  constraint.eigenvalue: -0.402791
+  constraint.phase_velocity: 0.0750798
+  constraint.torque_q31: 0.0416565
+  constraint.torque_q32: -0.558982
+  constraint.torque_q41: 0.0838381
+  constraint.torque_q42: -0.938613
+  constraint.normal_force: 0.101302
+  constraint.friction+: -0.000651686
+  constraint.friction-: 0.137649
+  constraint.torso: 0.000384058
+  constraint.reach: -0.4
+  constraint.clearance: 0.0822823
+  constraint.corner_current_back: -1.6978
+  constraint.corner_target_near: -0.55032
+  constraint.clearance_mid: -1.20393
+  constraint.swing_descent: -13.897
+  constraint.impact_friction+: -0.481117
+  constraint.impact_friction-: -0.518706
+  constraint.liftoff: -0.0633933
+  constraint.speed_min: -0.174775

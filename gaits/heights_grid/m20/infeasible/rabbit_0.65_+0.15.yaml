@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.51179814930501766
-  theta_minus: 0.41900340961455518
+  theta_plus: -0.51171512807559749
+  theta_minus: 0.41981770551502867
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.4636948744703187, -2.1691704958743867, -0.46687325710409133, -0.091265024767476777, -0.16024578332600922, -0.010123706119503306]
-    q32: [-0.010123706119503306, 0.077523567199204321, 1.4999999999687172, -1.3213592989897094, -1.4999999999727063, -1.4636948744703187]
-    q41: [1.1825362524772796, 1.6187078294528978, 0, 0, 1.1264085119259359, 0.13699703361479468]
-    q42: [0.13699703361479468, -1.0023394608858751, 1.8, 1.8, 1.8, 1.1825362524772796]
+    q31: [-1.4530836558650599, -2.1761213969567792, -0.47416111332245564, -0.096114498719649041, -0.11488222791290452, -0.0042555284929526316]
+    q32: [-0.0042555284929526316, 0.035260663535296277, 1.4999999999639106, -1.4384435592652067, -1.4999999999989089, -1.4530836558650599]
+    q41: [1.1859800348892857, 1.6022842908238646, 0, 0, 1.1319608161972974, 0.15138944732632353]
+    q42: [0.15138944732632353, -0.95546675407706627, 1.8, 1.8, 1.8, 1.1859800348892857]
 properties:
-  dtheta_plus: 0.76539698380381027
-  step_length: 0.65000000000000013
+  dtheta_plus: 0.7626570899996179
+  step_length: 0.64999999999999991
   step_height: 0.14999999999999999
-  step_duration: 404899.59763406281
-  speed: 1.6053362458202597e-06
-  max_abs_torque: 148.47771825319685
-  min_normal_force_mg: 0.67673010597639283
-  max_friction_ratio: 0.42012002870188736
-  swing_clearance_mid: 0.30346749392329986
-  cost_of_transport: 0.84824195512892608
-  torque_cost: 1593442259.4039676
-  zero_dynamics_eigenvalue: 0.44137656504599498
-  impact_friction_ratio: 0.057227950901081188
-  liftoff_velocity: 0.038907535975437502
+  step_duration: 391244.71794427832
+  speed: 1.6613642822203517e-06
+  max_abs_torque: 147.75069345403472
+  min_normal_force_mg: 0.72815892938524351
+  max_friction_ratio: 0.42239736525600785
+  swing_clearance_mid: 0.28809270459745639
+  cost_of_transport: 0.84613468600362018
+  torque_cost: 1535866736.037545
+  zero_dynamics_eigenvalue: 0.44908443703616013
+  impact_friction_ratio: 0.016614314931984907
+  liftoff_velocity: 0.039719242644464636
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.65 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.15.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:33:54Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:59:15Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.30396e+09
-  max_constraint_violation: 13.7488
+  objective_torque_cost: 1.16933e+09
+  max_constraint_violation: 11.5931
   feasible: false
-  evaluations: 573
-  seconds: 0.108693
+  evaluations: 1228
+  seconds: 0.217344
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.0320409
-  constraint.eigenvalue: -0.458623
-  constraint.phase_velocity: 13.7488
-  constraint.torque_q31: -0.640993
-  constraint.torque_q32: -0.822755
-  constraint.torque_q41: 0.0126878
-  constraint.torque_q42: -0.962589
-  constraint.normal_force: -0.456844
-  constraint.friction+: -0.376318
-  constraint.friction-: -0.17687
-  constraint.torso: 0.0266042
-  constraint.clearance: 6.52562e-08
-  constraint.corner_current_back: -4.00631
-  constraint.corner_target_near: -0.453898
-  constraint.clearance_mid: -5.06935
-  constraint.swing_descent: -11.8794
-  constraint.impact_friction+: -0.556318
-  constraint.impact_friction-: -0.442049
-  constraint.liftoff: -0.0434151
-  constraint.speed_min: 0.999994
+  constraint.periodicity: -0.0357403
+  constraint.eigenvalue: -0.450916
+  constraint.phase_velocity: 11.5931
+  constraint.torque_q31: -0.623736
+  constraint.torque_q32: -0.819239
+  constraint.torque_q41: 0.0106961
+  constraint.torque_q42: -0.962264
+  constraint.normal_force: -0.506517
+  constraint.friction+: -0.3724
+  constraint.friction-: -0.167549
+  constraint.torso: 0.0312297
+  constraint.reach: -0.4
+  constraint.clearance: 3.99254e-05
+  constraint.corner_current_back: -3.9684
+  constraint.corner_target_near: -0.614236
+  constraint.clearance_mid: -4.76185
+  constraint.swing_descent: -12.5545
+  constraint.impact_friction+: -0.516543
+  constraint.impact_friction-: -0.483319
+  constraint.liftoff: -0.0453848
+  constraint.speed_min: 0.999993

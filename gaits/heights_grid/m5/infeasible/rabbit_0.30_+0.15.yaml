@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37392640089594609
-  theta_minus: 0.076775468250340706
+  theta_plus: -0.40106016678439615
+  theta_minus: 0.049175300268556432
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.93236110066374578, -1.6711953837852835, 0.16048586535431114, 0.12088415899679686, 0.39324184070413398, -0.17030900148150202]
-    q32: [-0.17030900148150202, -1.0973325632312807, 0.64087381886927475, -1.4873883545276221, -1.4999999999994234, -0.93236110066374578]
-    q41: [1.2, 1.6303856911056966, 0, 0, 0, 0.57729953992808569]
-    q42: [0.57729953992808569, 1.44283018624134, 1.8, 1.7999999999999969, 1.7999999999997358, 1.2]
+    q31: [-1.1057137480007102, -1.960980078384752, -0.17615987071345465, -0.0028312867025349921, 0.2106846460001186, -0.35926879916423565]
+    q32: [-0.35926879916423565, -1.4142264504035194, 0.037921105311471484, -0.94158936245578617, -1.4999999999530271, -1.1057137480007102]
+    q41: [1.1488808399896182, 1.5989415792498967, 6.0418063781153553e-11, 1.2296071712908363e-11, 1.3034193263266539e-10, 0.55646187642257416]
+    q42: [0.55646187642257416, 1.4683768209238468, 1.8, 1.8, 1.8, 1.1488808399896182]
 properties:
   dtheta_plus: 0
-  step_length: 0.29999999999999988
+  step_length: 0.3000000000000001
   step_height: 0.14999999999999999
-  step_duration: 450701.86914628471
-  speed: 6.656284797936541e-07
-  max_abs_torque: 70.587549606997541
-  min_normal_force_mg: 0.22096720635882344
-  max_friction_ratio: 0.75293631556347007
-  swing_clearance_mid: 0.24996438914759195
-  cost_of_transport: 1.167506285771891
-  torque_cost: 3025485843.5241685
-  zero_dynamics_eigenvalue: 0.41802877483005102
-  impact_friction_ratio: 0.37852388430838452
+  step_duration: 450235.4670529514
+  speed: 6.6631800902685802e-07
+  max_abs_torque: 63.519346078038581
+  min_normal_force_mg: 0.14170789643525067
+  max_friction_ratio: 1.1559722300341355
+  swing_clearance_mid: 0.25046200869976054
+  cost_of_transport: 1.0859983122722772
+  torque_cost: 2882781659.6902843
+  zero_dynamics_eigenvalue: 0.42246416065117248
+  impact_friction_ratio: 0.25252536462545888
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.3 m, height 0.15 m, degree 5, started from rabbit_0.30_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:15Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:02Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2.23543e+09
-  max_constraint_violation: 45.6581
+  objective_torque_cost: 2.19075e+09
+  max_constraint_violation: 96.2307
   feasible: false
-  evaluations: 1322
-  seconds: 0.36257
-  nlopt_status: "stopped: nlopt roundoff-limited"
+  evaluations: 1042
+  seconds: 0.198654
+  nlopt_status: 3
   settings.step_length: 0.3
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.08235
-  constraint.eigenvalue: -0.481971
-  constraint.phase_velocity: 45.6581
-  constraint.torque_q31: -0.853644
-  constraint.torque_q32: -0.937966
-  constraint.torque_q41: -0.624418
-  constraint.torque_q42: -0.994517
-  constraint.normal_force: -0.0257766
-  constraint.friction+: -0.233241
-  constraint.friction-: 0.0629133
-  constraint.torso: -0.57601
-  constraint.clearance: 0.102288
-  constraint.corner_current_back: -4.95167
-  constraint.corner_target_near: -3.53302
-  constraint.clearance_mid: -3.99929
-  constraint.swing_descent: -37.7818
-  constraint.impact_friction+: -0.113609
-  constraint.impact_friction-: -0.821632
-  constraint.liftoff: -0.249085
-  constraint.speed_min: 0.999997
+  constraint.periodicity: -1.11609
+  constraint.eigenvalue: -0.477536
+  constraint.phase_velocity: 96.2307
+  constraint.torque_q31: -0.82068
+  constraint.torque_q32: -0.947578
+  constraint.torque_q41: -0.744878
+  constraint.torque_q42: -0.99498
+  constraint.normal_force: 0.0408977
+  constraint.friction+: -0.198607
+  constraint.friction-: 0.103813
+  constraint.torso: -0.363287
+  constraint.reach: 3.95382e-05
+  constraint.clearance: 0.10823
+  constraint.corner_current_back: -5.02249
+  constraint.corner_target_near: -2.25463
+  constraint.clearance_mid: -4.00924
+  constraint.swing_descent: -33.7449
+  constraint.impact_friction+: -0.239942
+  constraint.impact_friction-: -0.729621
+  constraint.liftoff: -0.241592
+  constraint.speed_min: 0.999998

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.465435466442644
-  theta_minus: 0.17202783568083116
+  theta_plus: -0.38524174174576964
+  theta_minus: 0.2590276805379414
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1199850511155687, -2.3767133822814905, -0.49778270924367113, 0.45966251980553435, 0.66795895506926573, -0.14944589036612696]
-    q32: [-0.14944589036612696, -1.5575254422168738, -0.017512005513206846, -1.3357956141105478, -1.5, -1.1199850511155687]
-    q41: [1.0014015038239159, 1.2112558281408732, 2.0480592202241714e-10, 0.40504364793857855, 3.8016191256244799e-11, 0.33524978657198273]
-    q42: [0.33524978657198273, 0.83316203959790336, 1.7999999999943226, 1.799999999911774, 1.7999999999298246, 1.0014015038239159]
+    q31: [-1.2859688660040653, -1.9578479742548023, -0.92127411141560822, 0.31308728973597244, 0.29352033173713882, -0.21389024270046228]
+    q32: [-0.21389024270046228, -0.93182682194853039, 1.5, -1.2258735134330914, -1.5, -1.2859688660040653]
+    q41: [1.2000012, 1.5214300615488112, 0, 1.0896339432906401, 0, 0.34438279796021559]
+    q42: [0.34438279796021559, 0.78150708752844378, 1.8, 1.8, 1.7999999988448965, 1.2000012]
 properties:
-  dtheta_plus: 0.40880665894409068
-  step_length: 0.44999999999999979
+  dtheta_plus: 0.46712646490216964
+  step_length: 0.45000000000000007
   step_height: 0.14999999999999999
-  step_duration: 66934.358289037016
-  speed: 6.7230046197918654e-06
-  max_abs_torque: 409504332.15003335
-  min_normal_force_mg: -1280149.811007651
-  max_friction_ratio: 37.693169540476163
-  swing_clearance_mid: 0.22223568946246913
-  cost_of_transport: 470420.51010768273
-  torque_cost: 289044977533222.69
-  zero_dynamics_eigenvalue: 800689.32298149634
-  impact_friction_ratio: 0.21448608933735072
-  liftoff_velocity: 0.1703054105898065
+  step_duration: 414480.92270817381
+  speed: 1.0856953247926308e-06
+  max_abs_torque: 122.28493836553764
+  min_normal_force_mg: 0.62750574137253834
+  max_friction_ratio: 0.48813868609176742
+  swing_clearance_mid: 0.284012049597756
+  cost_of_transport: 1.0724223974865656
+  torque_cost: 4105080461.4776387
+  zero_dynamics_eigenvalue: 0.40938950554793518
+  impact_friction_ratio: 0.23267637839355265
+  liftoff_velocity: 0.079928914897720499
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:27Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:09Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 5.69445e+18
-  max_constraint_violation: 8.00566e+15
+  objective_torque_cost: 17812.8
+  max_constraint_violation: 0.193362
   feasible: false
-  evaluations: 2160
-  seconds: 0.600284
+  evaluations: 1541
+  seconds: 0.266042
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.15
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -224860
-  constraint.eigenvalue: 800688
-  constraint.phase_velocity: 9.30574e+09
-  constraint.torque_q31: 8.00566e+15
-  constraint.torque_q32: 2.23692e+15
-  constraint.torque_q41: 1.07635e+15
-  constraint.torque_q42: 4.62502e+13
-  constraint.normal_force: 5.94666e+07
-  constraint.friction+: 3.03564e+06
-  constraint.friction-: 7.10756e+07
-  constraint.torso: 0.0925335
-  constraint.clearance: 0.0814941
-  constraint.corner_current_back: -4.06379
-  constraint.corner_target_near: -4.75858
-  constraint.clearance_mid: -3.44471
-  constraint.swing_descent: -31.5538
-  constraint.impact_friction+: -0.279165
-  constraint.impact_friction-: -0.698598
-  constraint.liftoff: -0.274271
-  constraint.speed_min: 0.999997
+  constraint.periodicity: -0.193362
+  constraint.eigenvalue: -0.49061
+  constraint.phase_velocity: 0.0778556
+  constraint.torque_q31: -0.0592971
+  constraint.torque_q32: -0.595639
+  constraint.torque_q41: 0.00622766
+  constraint.torque_q42: -0.945436
+  constraint.normal_force: -0.356269
+  constraint.friction+: 0.00110909
+  constraint.friction-: 0.0288075
+  constraint.torso: 0.00270489
+  constraint.reach: 4.42094e-07
+  constraint.clearance: 0.0276117
+  constraint.corner_current_back: -4.35529
+  constraint.corner_target_near: -2.42718
+  constraint.clearance_mid: -4.68024
+  constraint.swing_descent: -19.8162
+  constraint.impact_friction+: -0.260369
+  constraint.impact_friction-: -0.713614
+  constraint.liftoff: -0.131784
+  constraint.speed_min: -0.0240294

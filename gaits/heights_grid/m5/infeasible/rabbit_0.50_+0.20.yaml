@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.64273588226042588
-  theta_minus: 0.071153296248336967
+  theta_plus: -0.54802576363663225
+  theta_minus: 0.20152648671752971
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1867854786593521, -2.2816100835112252, 0.156290941358462, 0.063209643932746432, 0.3191544532962019, -0.20221424786596487]
-    q32: [-0.20221424786596487, -0.97423328878986615, 1.2107294074906942, 0.51356389271937575, -1.5, -1.1867854786593521]
-    q41: [0.77971954734027238, 0.4300195890270132, 1.5369216316285517e-13, 0, 1.3980931992408316, 0.23835544277102372]
-    q42: [0.23835544277102372, -0.92629403336153349, 1.7999999999999643, 1.8, 1.7874622997235621, 0.77971954734027238]
+    q31: [-1.3220255934994201, -2.8447777735972073, -0.2683221418781529, -1.2043359725354184, 0.62643660645288579, -0.20019016243715881]
+    q32: [-0.20019016243715881, -1.7530036665772313, 1.5, -1.5, -1.5, -1.3220255934994201]
+    q41: [1.2000012, 1.7905827027313421, 7.0439140631428643e-13, 1.8, 5.9647359967884839e-11, 0.45543483858380135]
+    q42: [0.45543483858380135, 1.2207273884479377, 1.7999999999990777, 1.7999999999928527, 1.7999999999618832, 1.2000012]
 properties:
   dtheta_plus: 0
-  step_length: 0.49999999999999978
+  step_length: 0.49999999999999989
   step_height: 0.20000000000000001
-  step_duration: 713889.17850876111
-  speed: 7.0038882091537908e-07
-  max_abs_torque: 264.03148572447225
-  min_normal_force_mg: 0.15916213061974038
-  max_friction_ratio: 4.9715897960365494
-  swing_clearance_mid: 0.2274885150567037
-  cost_of_transport: 2.0732246471338818
-  torque_cost: 27268873390.823425
-  zero_dynamics_eigenvalue: 0.62671166671686174
-  impact_friction_ratio: 0.017949069162962263
+  step_duration: 749552.25035416114
+  speed: 6.6706490409941593e-07
+  max_abs_torque: 75.739275035595256
+  min_normal_force_mg: 0.69880620777332214
+  max_friction_ratio: 0.52607240054348092
+  swing_clearance_mid: 0.23456604233372563
+  cost_of_transport: 0.94818274200937702
+  torque_cost: 5837514880.358201
+  zero_dynamics_eigenvalue: 0.35358837341101912
+  impact_friction_ratio: 0.1614349517831532
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.5 m, height 0.2 m, degree 5, started from rabbit_0.50_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.5 m, height 0.2 m, degree 5, started from rabbit_0.50_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:30Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:12Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.85372e+10
-  max_constraint_violation: 37.0654
+  objective_torque_cost: 18484.4
+  max_constraint_violation: 0.748494
   feasible: false
-  evaluations: 1954
-  seconds: 0.967098
+  evaluations: 901
+  seconds: 0.180426
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: 0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.02766
-  constraint.eigenvalue: -0.273288
-  constraint.phase_velocity: 37.0654
-  constraint.torque_q31: 2.01034
-  constraint.torque_q32: -0.16181
-  constraint.torque_q41: 1.17933e-05
-  constraint.torque_q42: -0.959715
-  constraint.normal_force: 0.035009
-  constraint.friction+: 0.0523689
-  constraint.friction-: 0.987344
-  constraint.torso: -0.000740018
-  constraint.clearance: 0.147829
-  constraint.corner_current_back: -3.51489
-  constraint.corner_target_near: -1.95742
-  constraint.clearance_mid: -3.54977
-  constraint.swing_descent: -37.0222
-  constraint.impact_friction+: -0.481973
-  constraint.impact_friction-: -0.517866
-  constraint.liftoff: -0.367339
-  constraint.speed_min: 0.999996
+  constraint.periodicity: -0.748494
+  constraint.eigenvalue: -0.546412
+  constraint.phase_velocity: 6.21196e-05
+  constraint.torque_q31: 0.119029
+  constraint.torque_q32: -0.561922
+  constraint.torque_q41: -0.511542
+  constraint.torque_q42: -0.974525
+  constraint.normal_force: -0.288799
+  constraint.friction+: 0.176524
+  constraint.friction-: 0.000160795
+  constraint.torso: 0.172506
+  constraint.reach: 0.00556995
+  constraint.clearance: 0.0985662
+  constraint.corner_current_back: -3.84211
+  constraint.corner_target_near: -2.26489
+  constraint.clearance_mid: -3.69132
+  constraint.swing_descent: -25.3469
+  constraint.impact_friction+: -0.334238
+  constraint.impact_friction-: -0.652981
+  constraint.liftoff: -0.144207
+  constraint.speed_min: -0.109603

@@ -7,47 +7,48 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.59564311546449566
-  theta_minus: 0.35830239469505537
+  theta_plus: -0.59513638768346555
+  theta_minus: 0.35854545627097456
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.6457312566699658, -2.2318934499578029, -0.16322182345008029, -0.062551793030493547, -0.52295672064960996, -0.17564170225393877]
-    q32: [-0.17564170225393877, 0.11749264693007128, 1.5, -1.5, -1.499999999999976, -1.6457312566699658]
-    q41: [1.2, 1.546418896559473, 0, 0, 1.6172104014398476, 0.16771191148704778]
-    q42: [0.16771191148704778, -1.2814849815063158, 1.8, 1.8, 1.6961745094181908, 1.2]
+    q31: [-1.3887137269900331, -2.1809817367776541, -1.136649600655846, 1.2827557983490032, -0.10215434688592614, 0.085286674036254617]
+    q32: [0.085286674036254617, 0.19231827276657765, 0.34776431043946299, -1.5, -1.433379576595899, -1.3887137269900331]
+    q41: [1.2000012, 1.4792104769715138, 0, 0.24181817456924357, 1.7999999999854699, 0.15936408585630468]
+    q42: [0.15936408585630468, -1.4275844901409549, 1.7999999999973766, 1.4279559798824872, 1.8, 1.2000012]
 properties:
-  dtheta_plus: 0.60681825306221748
-  step_length: 0.64999999999999991
+  dtheta_plus: 0.55283647402949798
+  step_length: 0.65000000000000002
   step_height: 0.20000000000000001
-  step_duration: 820393.53515851742
-  speed: 7.923026841921739e-07
-  max_abs_torque: 80.84316608828064
-  min_normal_force_mg: 0.64603804595480341
-  max_friction_ratio: 0.41385207535861379
-  swing_clearance_mid: 0.19744450362731214
-  cost_of_transport: 0.72207196174032073
-  torque_cost: 3085982347.1001906
-  zero_dynamics_eigenvalue: 0.47758873007957359
-  impact_friction_ratio: 0.26977143145657106
-  liftoff_velocity: 0.027358070697785272
+  step_duration: 828114.13543945167
+  speed: 7.8491595805820585e-07
+  max_abs_torque: 137.80873286684226
+  min_normal_force_mg: 0.65246059811843948
+  max_friction_ratio: 0.92617522858714141
+  swing_clearance_mid: 0.080254283005851357
+  cost_of_transport: 1.500229250022842
+  torque_cost: 12191032054.031672
+  zero_dynamics_eigenvalue: 0.51615113056555884
+  impact_friction_ratio: 0.058495304830728879
+  liftoff_velocity: 0.04345488128033892
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 (step 0.65 m, height 0.2 m, degree 5, started from rabbit_0.65_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.65 m, height 0.2 m, degree 5, started from rabbit_0.65_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 5f7d850-dirty
-  date: 2026-12-22T10:32:41Z
+  git: 62c4aaf-dirty
+  date: 2026-12-22T10:58:20Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.69628e+09
-  max_constraint_violation: 18.9514
+  objective_torque_cost: 18672
+  max_constraint_violation: 0.326601
   feasible: false
-  evaluations: 676
-  seconds: 0.178283
+  evaluations: 2126
+  seconds: 0.440625
   nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.65
   settings.step_height: 0.2
   settings.stone_width: 0.05
   settings.corner_clearance: 0.02
   settings.speed: free
+  settings.reach_R1: 0.5
   settings.speed_min: 0.3
   settings.degree: 5
   settings.torque_limit: 150
@@ -60,23 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.357283
-  constraint.eigenvalue: -0.422411
-  constraint.phase_velocity: 18.9514
-  constraint.torque_q31: -0.545577
-  constraint.torque_q32: -0.686919
-  constraint.torque_q41: 0.0036982
-  constraint.torque_q42: -0.911985
-  constraint.normal_force: -0.0148124
-  constraint.friction+: -0.220966
-  constraint.friction-: 0.0923626
-  constraint.torso: 0.0202528
-  constraint.clearance: 0.0937244
-  constraint.corner_current_back: -3.30723
-  constraint.corner_target_near: 3.29579e-06
-  constraint.clearance_mid: -2.94889
-  constraint.swing_descent: -7.66038
-  constraint.impact_friction+: -0.743202
-  constraint.impact_friction-: -0.222282
-  constraint.liftoff: -0.0447079
-  constraint.speed_min: 0.999995
+  constraint.periodicity: -0.326601
+  constraint.eigenvalue: -0.383849
+  constraint.phase_velocity: -0.707588
+  constraint.torque_q31: 0.0918652
+  constraint.torque_q32: -0.629919
+  constraint.torque_q41: -0.358246
+  constraint.torque_q42: -0.945862
+  constraint.normal_force: 8.76813e-07
+  constraint.friction+: -0.0139021
+  constraint.friction-: 0.0765735
+  constraint.torso: 0.000320844
+  constraint.reach: 7.66173e-08
+  constraint.clearance: 0.0753683
+  constraint.corner_current_back: -1.15147
+  constraint.corner_target_near: -3.6422
+  constraint.clearance_mid: -0.605086
+  constraint.swing_descent: -16.1457
+  constraint.impact_friction+: -0.440751
+  constraint.impact_friction-: -0.557542
+  constraint.liftoff: -0.0803954
+  constraint.speed_min: -0.415636

@@ -58,6 +58,9 @@ struct GaitLibraryJob {
   std::string model_file;        // recorded in each gait file (relative to the data folder when inside it)
   std::string command;           // recorded as the start of each file's `command`; the gait's step, degree and
                                  // warm start are appended in parentheses
+  // A library folder (e.g. a neighbouring design load's) whose gait of the same (L, dh) is one more start for a
+  // step-height gait infeasible from the starts of buildHeightGaitLibrary; empty: none.
+  std::string fallback_folder;
 };
 
 // One gait as built: its file, the optimiser's summary and the file's properties.
@@ -83,7 +86,8 @@ struct GaitBuildProgress {
 
 // The step-length library of `rabbit` into `dir` (created): from the gait closest to 0.45 m outwards, each gait
 // from its neighbour's solution, the first from the built-in initial guess; or, for k with initial[k] set, from
-// initial[k] (e.g. the same step length of a neighbouring load). Returns the gaits in the order built.
+// initial[k] (e.g. the same step length of a neighbouring load); a gait that ends infeasible is optimised once
+// more from where the optimiser stopped (every build of this file does so). Returns the gaits in the order built.
 std::vector<BuiltGait> buildGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
                                         const std::string& dir, const GaitBuildProgress& progress = {},
                                         const std::vector<std::optional<Eigen::VectorXd>>& initial = {});
@@ -99,7 +103,9 @@ std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLi
 // The library over step length x step height into `dir`: first the flat gaits (height 0, as buildGaitLibrary),
 // then for each step length the heights outwards from 0, up and down, each from the neighbouring height's solution
 // of the same step length. A gait the optimiser cannot make feasible from there starts once more from the same
-// height one step length shorter (when that one is a library gait); if it is still infeasible, it is moved to
+// height one step length shorter (when that one is a library gait), then from job.fallback_folder's gait of the
+// same (L, dh) (when there is one), and after all others once more from the same height one step length longer;
+// if it is still infeasible, it is moved to
 // DIR/infeasible/ (its file keeps the failing numbers) and the next height starts from the last feasible one.
 // Returns the gaits in the order built.
 std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,

@@ -9,7 +9,8 @@
 //              theta' >= min_phase_velocity, |u_i| <= torque_limit, N >= min_normal_fraction m g,
 //              |F| <= friction N, swing foot h(s) >= clearance_floor 4 s (1 - s) and h(1/2) >= clearance_mid,
 //              swing foot descending at impact, impulse in the friction cone, old stance foot lifting off,
-//              optionally speed = target (equality) and speed_min <= speed <= speed_max;
+//              optionally speed = target (equality), speed_min <= speed <= speed_max and the swing foot inside
+//              the footstep barrier's circle O1 (reach_R1);
 // with a step height dh != 0 (a staircase of constant rise dh, docs/gait.md "Stepping stones at different heights"):
 // the swing foot lands at (L, dh), the clearance floor is measured from the line dh (2 s - 1) between the start
 // height -dh and the end height dh, and the foot passes each stone corner that sticks up into its path at least
@@ -47,6 +48,12 @@ struct GaitOptimizerSettings {
   // is at most touchdown_forward times the phase rate (a foot that lands slowly, or retracts, skids less on a soft
   // contact); none: no row.
   std::optional<double> touchdown_forward;
+  // m, the swing foot inside the footstep barrier's circle O1 for the target stone at every sample (footstep_barriers
+  // .hpp): || r - (-reach_R1, dh) || <= reach_R1 + L + stone_width / 2 - reach_inset, r the swing foot relative to
+  // the stance foot; a gait that swings the foot past the target's far edge and back onto it is refused by the
+  // barrier the controller adds. None: no row.
+  std::optional<double> reach_R1;
+  double reach_inset = 0.005;  // m, the barrier window's inset (config barriers.inset)
   double min_liftoff = 0.0;             // m/s per rad/s of theta-', old stance foot vertical velocity after impact
   double max_eigenvalue = 0.9;          // restricted Poincare map eigenvalue (stability margin)
   double min_phase_velocity = 0.2;      // rad/s
