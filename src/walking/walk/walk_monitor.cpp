@@ -44,6 +44,7 @@ WalkMonitor::WalkMonitor(const Rabbit& kinematics, const Terrain& terrain, const
   stance_x_ = terrain.stones.front().center;
   stance_z_ = terrain.stones.front().top;
   if (config.plant.kind == PlantKind::Mujoco) face_margin_ = config.plant.mujoco.foot_radius;
+  stub_depth_ = kStubDepth + face_margin_;
 }
 
 void WalkMonitor::fail(const Failure& f) {
@@ -152,7 +153,7 @@ bool WalkMonitor::checkStones(double t, int step, const Vec10& x) {
   const int target = std::min(step + 1, terrain_.steps());
   for (int k = target; k <= terrain_.steps(); ++k) {
     const Stone& s = terrain_.stones[static_cast<std::size_t>(k)];
-    if (p.x() >= s.lo() - face_margin_ && p.x() <= s.hi() + face_margin_ && p.y() < s.top - kStubDepth) {
+    if (p.x() >= s.lo() - face_margin_ && p.x() <= s.hi() + face_margin_ && p.y() < s.top - stub_depth_) {
       fail({FailureReason::Stubbed, t, step, p.y(), s.top, p.y() - s.top,
             fmt("the swing foot is inside stone's faces at x = %.4f m, %.4g m below its top", p.x(), s.top - p.y())});
       return false;
@@ -221,7 +222,7 @@ bool WalkMonitor::impact(const Touchdown& td) {
   if (terrain_.heights) {
     stance_z_ = l.stone_top;
     const bool near_face = l.foot_x >= l.stone_lo - face_margin_ && l.foot_x <= l.stone_hi + face_margin_;
-    if (td.stubbed || (near_face && l.foot_z < l.stone_top - kStubDepth)) {
+    if (td.stubbed || (near_face && l.foot_z < l.stone_top - stub_depth_)) {
       l.inside = false;
       landings_.back().inside = false;
       fail({FailureReason::Stubbed, td.t, target - 1, l.foot_z, l.stone_top, l.foot_z - l.stone_top,

@@ -383,4 +383,30 @@ TEST(WalkMonitor, ALandingBelowTheTopAtTheFaceIsAStub) {
   EXPECT_STREQ(toString(FailureReason::Missed), "missed");
 }
 
+// On MuJoCo the soft contact presses the sphere's lowest point (the model foot point) millimetres into the top it
+// lands on: a landing that deep inside the top is a landing; a stub is the sphere's centre below the top (the foot
+// point more than kStubDepth + the foot's radius below it).
+TEST(WalkMonitor, OnMujocoAFootPressedIntoTheTopIsALandingAndOneARadiusBelowItAStub) {
+  const Terrain t = raised(0.08);
+  ExperimentConfig c = config();
+  c.plant.kind = PlantKind::Mujoco;
+  const double r = c.plant.mujoco.foot_radius;
+  ASSERT_GT(r, 0.01);
+  WalkMonitor m(nominal(), t, c, nominal().totalMass());
+  Touchdown td = landing(t.stones[1].center);
+  td.foot_z = 0.08 - 0.002;  // 2 mm into the top
+  EXPECT_TRUE(m.impact(td));
+  EXPECT_FALSE(m.failure().has_value());
+  WalkMonitor s(nominal(), t, c, nominal().totalMass());
+  Touchdown face = landing(t.stones[1].lo() - 0.5 * r);
+  face.foot_z = 0.08 - r - WalkMonitor::kStubDepth - 1e-4;
+  EXPECT_FALSE(s.impact(face));
+  ASSERT_TRUE(s.failure().has_value());
+  EXPECT_EQ(s.failure()->reason, FailureReason::Stubbed);
+  // The rigid plant's depth is kStubDepth: the same 2 mm is a stub there.
+  WalkMonitor g(nominal(), t, config(), nominal().totalMass());
+  EXPECT_FALSE(g.impact(td));
+  EXPECT_EQ(g.failure()->reason, FailureReason::Stubbed);
+}
+
 }  // namespace

@@ -84,7 +84,9 @@ class WalkMonitor {
  public:
   // A swing foot this far below the lower of the stance and target stones' tops, over the gap ahead of the stance
   // stone, has missed the target (FailureReason::Missed); a swing foot this far below a stone's top inside its
-  // faces (widened by the MuJoCo foot's radius) has struck it (Stubbed). Terrain with heights only.
+  // faces (widened by the MuJoCo foot's radius) has struck it (Stubbed); on MuJoCo the depth is kStubDepth plus the
+  // foot's radius (the sphere's centre below the top: it meets a face; a soft contact presses the sphere's lowest
+  // point, the model foot point, a few millimetres into the top it lands on). Terrain with heights only.
   static constexpr double kMissDepth = 0.05;   // m
   static constexpr double kStubDepth = 1e-3;   // m
   // kinematics: the plant's (Plant::kinematics(); link lengths for the hip height, knees, swing foot, barriers).
@@ -134,6 +136,7 @@ class WalkMonitor {
   double stance_x_ = 0.0;
   double stance_z_ = 0.0;
   double face_margin_ = 0.0;  // m, the faces widened by the MuJoCo foot's radius (0 rigid)
+  double stub_depth_ = kStubDepth;  // m, kStubDepth (+ the MuJoCo foot's radius)
   std::vector<Landing> landings_;
   std::optional<Failure> failure_;
   RunExtremes extremes_;
