@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <map>
+#include <optional>
+#include <set>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -318,6 +321,7 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   static StepGrid lib_steps;
   static double height_min = -0.20, height_max = 0.20, height_spacing = 0.0;
   static std::string fallback;
+  static std::vector<double> loads;
   auto* l = gait.add_subcommand("library", "Optimise gaits for step lengths 0.30..0.60 m (0.05 m apart); with "
                                            "--height-spacing, also for step heights (stones at different heights)");
   addDesignOptions(l, lib);
@@ -332,9 +336,19 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
   l->add_option("--fallback", fallback,
                 "A step-height library folder (e.g. a neighbouring design load's) whose gait of the same step length "
                 "and height is one more start for a gait that stays infeasible (default: none)");
+  l->add_option("--loads", loads,
+                "With --height-spacing: a step-height library per torso load (kg, increasing, at --load-position), "
+                "each in OUT/m<load>, the middle load first and each other one with its neighbour towards the "
+                "middle as --fallback (the adaptive controller's height_gaits.grid)")
+      ->delimiter(',');
   l->add_option("--out", lib.out, "Output folder")->required();
   l->callback([&run] {
     run = [] {
+      if (!loads.empty() && (height_spacing == 0.0 || lib.load != 0.0 || !fallback.empty()))
+        throw rcbf::InputError("--loads: expected with --height-spacing and without --load or --fallback");
+      for (std::size_t i = 0; i < loads.size(); ++i)
+        if (!(loads[i] >= 0.0 && loads[i] <= 100.0 && (i == 0 || loads[i] > loads[i - 1])))
+          throw rcbf::InputError("--loads: expected increasing values in [0, 100] kg, got " + shortNumber(loads[i]));
       const Rabbit rabbit = loadRabbit(lib);
       checkStepGrid(rabbit, lib_steps);
       std::string how = "rcbf gait library --clearance-floor " + shortNumber(lib.clearance_floor) +
@@ -369,27 +383,57 @@ void setupGait(CLI::App& app, std::function<int()>& run) {
           throw rcbf::InputError("--fallback: expected a step-height library folder, got " + fallback);
         how += " --fallback " + fallback;
       }
+      if (!loads.empty()) {
+        how += " --loads ";
+        for (std::size_t i = 0; i < loads.size(); ++i) how += (i ? "," : "") + shortNumber(loads[i]);
+      }
       GaitLibraryJob job = jobFor(lib, how);
       if (!fallback.empty()) job.fallback_folder = rcbf::resolveDataPath(fallback);
       int done = 0;
-      const int total = lib_steps.count * heights.count;
+      std::set<std::string> seen;
+      int total = lib_steps.count * heights.count;
       const auto t0 = std::chrono::steady_clock::now();
       GaitBuildProgress progress{[](const std::string& line) { std::cerr << line << "\n"; },
                                  [&](const BuiltGait& b) {
                                    const double secs =
                                        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                                   std::cerr << "rcbf gait library: gait " << ++done << " of " << total << " (step "
+                                   // A gait with further starts is reported once per start: counted once.
+                                   std::string cell = fs::path(b.path).parent_path().string();
+                                   if (fs::path(cell).filename() == "infeasible") cell = fs::path(cell).parent_path();
+                                   if (seen.insert(cell + "/" + shortNumber(b.step_length) + "_" +
+                                                   shortNumber(b.step_height))
+                                           .second)
+                                     ++done;
+                                   std::cerr << "rcbf gait library: gait " << done << " of " << total << " (step "
                                              << b.step_length << " m, height " << b.step_height << " m) "
                                              << (b.feasible ? "feasible" : "INFEASIBLE") << ", " << std::fixed
                                              << std::setprecision(1) << b.seconds << " s, " << secs << " s in all\n"
                                              << std::defaultfloat << std::setprecision(6);
                                    printGait(b);
                                  }};
-      const auto built = buildHeightGaitLibrary(rabbit, job, lib_steps, heights, lib.out, progress);
-      const std::string table = feasibilityTable(built, job.design);
-      const std::string table_path = (fs::path(lib.out) / "feasibility.txt").string();
-      std::ofstream(table_path) << table;
-      std::cout << table << table_path << ": " << built.size() << " gaits, "
+      if (!loads.empty()) total *= static_cast<int>(loads.size());
+      const std::string model = lib.model.empty() ? rcbf::walking::defaultModelPath() : lib.model;
+      const std::optional<double> position =
+          lib.load_position >= 0.0 ? std::optional<double>(lib.load_position) : std::nullopt;
+      const auto built = loads.empty()
+                             ? buildHeightGaitLibrary(rabbit, job, lib_steps, heights, lib.out, progress)
+                             : buildStepHeightGrid(model, job, lib_steps, heights, loads, position, lib.out, progress);
+      // One feasibility table per library folder (each load's with --loads).
+      std::map<std::string, std::vector<BuiltGait>> by_folder;
+      for (const BuiltGait& b : built) {
+        fs::path folder = fs::path(b.path).parent_path();
+        if (folder.filename() == "infeasible") folder = folder.parent_path();
+        by_folder[folder.string()].push_back(b);
+      }
+      for (const auto& [folder, gaits] : by_folder) {
+        const std::string table = feasibilityTable(gaits, job.design);
+        const std::string table_path = (fs::path(folder) / "feasibility.txt").string();
+        std::ofstream(table_path) << table;
+        std::cout << table << table_path << ": " << gaits.size() << " gaits, "
+                  << std::count_if(gaits.begin(), gaits.end(), [](const BuiltGait& b) { return b.feasible; })
+                  << " feasible\n";
+      }
+      std::cout << lib.out << ": " << built.size() << " gaits, "
                 << std::count_if(built.begin(), built.end(), [](const BuiltGait& b) { return b.feasible; })
                 << " feasible, " << std::fixed << std::setprecision(1)
                 << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n";

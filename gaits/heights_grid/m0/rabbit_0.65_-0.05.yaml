@@ -31,16 +31,16 @@ properties:
   impact_friction_ratio: 0.50000214300542223
   liftoff_velocity: 0.54137606951906414
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m0 --fallback gaits/heights_grid/m5 (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 0 kg) (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:56Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:09Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 336.38
   max_constraint_violation: 6.42584e-06
   feasible: true
   evaluations: 648
-  seconds: 0.102899
+  seconds: 0.105567
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.05

@@ -31,16 +31,16 @@ properties:
   impact_friction_ratio: 0.38851078402146921
   liftoff_velocity: 0.43914023799042856
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, degree 5, built-in initial guess)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 10 kg) (step 0.45 m, degree 5, built-in initial guess)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:57:36Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:13:48Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 421.312
   max_constraint_violation: 3.13919e-06
   feasible: true
   evaluations: 3620
-  seconds: 0.601297
+  seconds: 0.561593
   nlopt_status: 3
   settings.step_length: 0.45
   settings.speed: free

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.14163676751396914
-  theta_minus: 0.31029561384666354
+  theta_plus: -0.14163676407106315
+  theta_minus: 0.31029561715163967
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.16386642002262072, 0.051032109201557319, 0.075347055252970585, 0.035355954583080079, 0.13556097097137818, 0.11728831394162051]
-    q32: [0.11728831394162051, -0.0082047890146710323, -0.41700332380051242, -0.89146876198034897, -0.46685568588174042, -0.16386642002262072]
-    q41: [0.13635216062025715, -0.074683011666928395, 8.9639511574452478e-18, 2.6684846560960673e-18, 0.17314414762275457, 0.47790745541303997]
-    q42: [0.47790745541303997, 0.91298285779398314, 1.8, 1.8, 0.9216550008410882, 0.13635216062025715]
+    q31: [-0.16386641935492161, 0.051032082531123596, 0.075347045585068009, 0.035355979088032403, 0.13556098152689947, 0.11728832382343995]
+    q32: [0.11728832382343995, -0.008204775800220776, -0.41700332737339274, -0.89146871015425755, -0.46685567417612511, -0.16386641935492161]
+    q41: [0.1363521687553963, -0.074682963142397918, 0, 0, 0.17314414617189322, 0.47790744484407877]
+    q42: [0.47790744484407877, 0.91298282796577568, 1.8, 1.8, 0.92165501436099628, 0.1363521687553963]
 properties:
-  dtheta_plus: 0.87270289108648713
-  step_length: 0.34999999999999987
+  dtheta_plus: 0.87270292495539981
+  step_length: 0.34999999999999992
   step_height: -0.050000000000000003
-  step_duration: 0.59112638994061151
-  speed: 0.59208995902748174
-  max_abs_torque: 15.307425309468188
-  min_normal_force_mg: 0.19999827294990744
-  max_friction_ratio: 0.38111945993185636
-  swing_clearance_mid: 0.20986900003360459
-  cost_of_transport: 0.1517148709560677
-  torque_cost: 69.872720173599788
-  zero_dynamics_eigenvalue: 0.47739089261325196
-  impact_friction_ratio: 0.22391381688520146
-  liftoff_velocity: 0.69939840164408096
+  step_duration: 0.59112633896418199
+  speed: 0.59209001008701023
+  max_abs_torque: 15.307422077919426
+  min_normal_force_mg: 0.19999827295079661
+  max_friction_ratio: 0.38111944965052219
+  swing_clearance_mid: 0.20986900123983621
+  cost_of_transport: 0.15171487540663395
+  torque_cost: 69.872720163816425
+  zero_dynamics_eigenvalue: 0.47739091482199741
+  impact_friction_ratio: 0.22391382016379013
+  liftoff_velocity: 0.69939839778707358
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.35 m, height -0.05 m, degree 5, started from rabbit_0.35.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.35 m, height -0.05 m, degree 5, started from rabbit_0.35.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:24Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 69.8724
   max_constraint_violation: 6.29649e-06
   feasible: true
   evaluations: 884
-  seconds: 0.137829
+  seconds: 0.14243
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.05
@@ -73,7 +73,7 @@ provenance:
   constraint.friction-: -0.176219
   constraint.torso: -0.916185
   constraint.reach: -0.4
-  constraint.clearance: -1.52534e-08
+  constraint.clearance: -1.52537e-08
   constraint.corner_previous_front: -0.513863
   constraint.corner_current_front: -2.93241
   constraint.clearance_mid: -3.19738

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11221407650258097
-  theta_minus: 0.35926536848370882
+  theta_plus: -0.11221407639972772
+  theta_minus: 0.35926536858339336
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.086640930735025101, 0.093798980317355285, -0.026526217439365295, 0.21163541177405501, 0.10435337392775511, 0.053705334198518306]
-    q32: [0.053705334198518306, -0.10097224114303399, -0.71523856946264797, -0.63473933399220694, -0.33471382701021252, -0.086640930735025101]
-    q41: [0.11013670686797007, -0.07746047453991052, 0, 1.8990883995941565e-18, 0.44962034451034921, 0.77240306697346284]
-    q42: [0.77240306697346284, 1.2103597733265625, 1.8, 1.8, 0.87234202709475839, 0.11013670686797007]
+    q31: [-0.086640930822548992, 0.093798979669291974, -0.026526215241625604, 0.21163541235038366, 0.1043533741102247, 0.053705334261223522]
+    q32: [0.053705334261223522, -0.10097224137368634, -0.7152385631424103, -0.63473933234428737, -0.33471382680930767, -0.086640930822548992]
+    q41: [0.1101367069359432, -0.077460474466132315, 0, 3.7356967869539163e-17, 0.44962034449773919, 0.77240306673464032]
+    q42: [0.77240306673464032, 1.210359772586133, 1.8, 1.8, 0.872342028398993, 0.1101367069359432]
 properties:
-  dtheta_plus: 0.73629741448357022
+  dtheta_plus: 0.73629741513873581
   step_length: 0.34999999999999998
   step_height: -0.10000000000000001
-  step_duration: 0.60813091816561371
-  speed: 0.57553396734991147
-  max_abs_torque: 21.205367417848439
-  min_normal_force_mg: 0.20000091877412754
-  max_friction_ratio: 0.25271376910331095
-  swing_clearance_mid: 0.21893786666218382
-  cost_of_transport: 0.21546018156443258
-  torque_cost: 126.00160211708076
-  zero_dynamics_eigenvalue: 0.3569915196141637
-  impact_friction_ratio: 0.17579921244663529
-  liftoff_velocity: 0.72665086784144672
+  step_duration: 0.60813091635389871
+  speed: 0.57553396906451515
+  max_abs_torque: 21.205367494961774
+  min_normal_force_mg: 0.20000091877379281
+  max_friction_ratio: 0.2527137692842184
+  swing_clearance_mid: 0.21893786693221895
+  cost_of_transport: 0.21546018187582267
+  torque_cost: 126.00160211644477
+  zero_dynamics_eigenvalue: 0.35699152049483468
+  impact_friction_ratio: 0.17579921274856336
+  liftoff_velocity: 0.72665086781130184
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.35 m, height -0.1 m, degree 5, started from rabbit_0.35_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:24Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 126
   max_constraint_violation: 9.27793e-06
   feasible: true
   evaluations: 833
-  seconds: 0.130286
+  seconds: 0.134618
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.1

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.32079649540694621
-  theta_minus: 0.22207674126828114
+  theta_plus: -0.32009618458277095
+  theta_minus: 0.22317359044111718
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1255764265301804, -1.6541438367258177, -0.73151140266740278, 0.12318340577041359, 0.15348902154248048, -0.21313128005880913]
-    q32: [-0.21313128005880913, -0.81833559707911208, 1.4898447863928728, -1.4598825775904407, -1.4999970000014999, -1.1255764265301804]
-    q41: [0.94335862869231168, 1.0846893121073387, 1.7708282553535216e-20, 0, 0, 0.20421480910002371]
-    q42: [0.20421480910002371, 0.48271398384603159, 1.8, 1.2477903332227924, 1.8, 0.94335862869231168]
+    q31: [-1.1329404398918548, -1.6390543732125988, -0.77164876586190245, 0.12936791796844524, 0.12699833014548936, -0.22346450066344159]
+    q32: [-0.22346450066344159, -0.80313914595725733, 1.5, -1.2861389211027776, -1.4856466033680169, -1.1329404398918548]
+    q41: [0.94809227171909694, 1.1057384124202252, 1.3213713977167085e-19, 1.6436674341469698e-16, 0, 0.21567994331004681]
+    q42: [0.21567994331004681, 0.50801648420433176, 1.8, 0.59196658296211491, 1.8, 0.94809227171909694]
 properties:
-  dtheta_plus: 0.43283561485481126
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.44335558774768519
+  step_length: 0.40000000000000013
   step_height: 0.10000000000000001
-  step_duration: 1.3333326635730454
-  speed: 0.30000015069614044
-  max_abs_torque: 110.90972347431357
-  min_normal_force_mg: 1.1500642418127016
-  max_friction_ratio: 0.34057913443975596
-  swing_clearance_mid: 0.2755499500301769
-  cost_of_transport: 0.74734307146024093
-  torque_cost: 8727.2183319959586
-  zero_dynamics_eigenvalue: 0.54800763582656209
-  impact_friction_ratio: 0.17105314591078424
-  liftoff_velocity: 0.11448347623468458
+  step_duration: 1.3333405350986236
+  speed: 0.299998379611562
+  max_abs_torque: 116.11549612202859
+  min_normal_force_mg: 1.1183652187822808
+  max_friction_ratio: 0.35076534777287782
+  swing_clearance_mid: 0.22680819700878441
+  cost_of_transport: 0.7312323751900881
+  torque_cost: 8928.069531895082
+  zero_dynamics_eigenvalue: 0.54204975203034067
+  impact_friction_ratio: 0.14609234896916481
+  liftoff_velocity: 0.11146826024422177
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.4 m, height 0.1 m, degree 5, started from rabbit_0.40_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.4 m, height 0.1 m, degree 5, started from rabbit_0.40_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:26Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:39Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 8727.21
-  max_constraint_violation: 3.92987e-06
+  objective_torque_cost: 8928.06
+  max_constraint_violation: 9.20318e-06
   feasible: true
-  evaluations: 4072
-  seconds: 0.65278
+  evaluations: 3973
+  seconds: 0.639434
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.1
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.78109e-07
-  constraint.eigenvalue: -0.351992
-  constraint.phase_velocity: -0.978183
-  constraint.torque_q31: -0.815355
-  constraint.torque_q32: -0.773346
-  constraint.torque_q41: -0.453291
-  constraint.torque_q42: -0.96793
-  constraint.normal_force: -0.950064
-  constraint.friction+: -0.428544
-  constraint.friction-: -0.29057
-  constraint.torso: -2.58592e-07
-  constraint.reach: -1.06944e-05
-  constraint.clearance: 3.45148e-07
-  constraint.corner_current_back: -3.58911
-  constraint.corner_target_near: -2.18791
-  constraint.clearance_mid: -4.511
-  constraint.swing_descent: -21.7156
-  constraint.impact_friction+: -0.324238
-  constraint.impact_friction-: -0.661446
-  constraint.liftoff: -0.203166
-  constraint.speed_min: 3.92987e-06
+  constraint.periodicity: 2.29783e-07
+  constraint.eigenvalue: -0.35795
+  constraint.phase_velocity: -0.888394
+  constraint.torque_q31: -0.82328
+  constraint.torque_q32: -0.742348
+  constraint.torque_q41: -0.400764
+  constraint.torque_q42: -0.963901
+  constraint.normal_force: -0.918365
+  constraint.friction+: -0.390853
+  constraint.friction-: -0.277258
+  constraint.torso: -9.87393e-08
+  constraint.reach: -1.1911e-06
+  constraint.clearance: -5.6702e-08
+  constraint.corner_current_back: -2.49373
+  constraint.corner_target_near: -1.74634
+  constraint.clearance_mid: -3.53616
+  constraint.swing_descent: -20.9141
+  constraint.impact_friction+: -0.35019
+  constraint.impact_friction-: -0.639306
+  constraint.liftoff: -0.192737
+  constraint.speed_min: 9.20318e-06

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.092767006466264512
-  theta_minus: 0.50112398513954937
+  theta_plus: -0.092767006304066951
+  theta_minus: 0.50112398527935731
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.023909219586238012, 0.17237557262934664, -0.04221439143743895, 0.33008056864213753, 0.12674610523288676, 0.07067477166498401]
-    q32: [0.07067477166498401, -0.096421172698505336, -0.82667374489602263, -0.3064080151406694, -0.28013926652192472, -0.023909219586238012]
-    q41: [0.11750350799254954, -0.1826132241845454, 0, 0.29262686166715046, 0.80565924409371248, 1.116117508701733]
-    q42: [1.116117508701733, 1.5067043511813674, 1.8, 1.8, 1.1044062811808202, 0.11750350799254954]
+    q31: [-0.023909217483508494, 0.17237557259210992, -0.04221439610508769, 0.33008057638174698, 0.12674610896514579, 0.070674773485414871]
+    q32: [0.070674773485414871, -0.096421175064224762, -0.82667375831048118, -0.30640800914847249, -0.2801392616111672, -0.023909217483508494]
+    q41: [0.11750350704328333, -0.18261322315628709, 8.1001879859936949e-17, 0.29262685449050591, 0.80565924166494185, 1.1161175082722852]
+    q42: [1.1161175082722852, 1.5067043565638882, 1.8, 1.8, 1.1044062757672555, 0.11750350704328333]
 properties:
-  dtheta_plus: 0.61403047714751979
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.6140304731843419
+  step_length: 0.40000000000000008
   step_height: -0.20000000000000001
-  step_duration: 0.70564215837209521
-  speed: 0.56685955516432485
-  max_abs_torque: 31.791440939469986
-  min_normal_force_mg: 0.19995222984821417
-  max_friction_ratio: 0.2494398252970349
-  swing_clearance_mid: 0.24275164435505092
-  cost_of_transport: 0.37757707847722771
-  torque_cost: 333.17121572223471
-  zero_dynamics_eigenvalue: 0.21747841464947479
-  impact_friction_ratio: 0.15018718799785313
-  liftoff_velocity: 0.62661282617085956
+  step_duration: 0.70564216158190984
+  speed: 0.56685955258580267
+  max_abs_torque: 31.791440194258399
+  min_normal_force_mg: 0.1999522299876863
+  max_friction_ratio: 0.24943982519717151
+  swing_clearance_mid: 0.24275164405177735
+  cost_of_transport: 0.37757707679769353
+  torque_cost: 333.17121571805063
+  zero_dynamics_eigenvalue: 0.21747841345294497
+  impact_friction_ratio: 0.15018718767719164
+  liftoff_velocity: 0.62661282680417063
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.4 m, height -0.2 m, degree 5, started from rabbit_0.40_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.4 m, height -0.2 m, degree 5, started from rabbit_0.40_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:27Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:40Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 333.171
   max_constraint_violation: 6.30802e-06
   feasible: true
   evaluations: 765
-  seconds: 0.135604
+  seconds: 0.125732
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.2

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12312656961544063
-  theta_minus: 0.50105691769676552
+  theta_plus: -0.12312656967929411
+  theta_minus: 0.50105691761999671
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.086297614787366889, 0.13324888909523458, -0.054851499424804107, 0.25432452387961574, 0.17944684064831176, 0.18344614292691061]
-    q32: [0.18344614292691061, 0.068964906387543934, -0.75807424685212021, -0.56449749170849517, -0.38657811433623263, -0.086297614787366889]
-    q41: [0.11782359235883057, -0.10236059414546718, 0, 0.12365898277130932, 0.54569329290805946, 0.82670305155468771]
-    q42: [0.82670305155468771, 1.2082163416613905, 1.8, 1.8, 1.0681826854956327, 0.11782359235883057]
+    q31: [-0.086297613309961843, 0.13324889341911894, -0.054851496583919745, 0.25432453224054696, 0.1794468429854266, 0.18344614382292362]
+    q32: [0.18344614382292362, 0.068964904523003107, -0.75807423926487938, -0.56449748404988465, -0.38657811169449213, -0.086297613309961843]
+    q41: [0.11782359127892077, -0.10236060406430485, 0, 0.12365897536452071, 0.54569329192478622, 0.82670305161173163]
+    q42: [0.82670305161173163, 1.2082163436879609, 1.8, 1.8, 1.0681826865404698, 0.11782359127892077]
 properties:
-  dtheta_plus: 0.87407718944831259
-  step_length: 0.4499999999999999
+  dtheta_plus: 0.87407718627066333
+  step_length: 0.44999999999999996
   step_height: -0.14999999999999999
-  step_duration: 0.63652234401461605
-  speed: 0.70696654128714587
-  max_abs_torque: 24.415219154343408
-  min_normal_force_mg: 0.19582323405658333
-  max_friction_ratio: 0.27874497857545222
-  swing_clearance_mid: 0.22757447831754424
-  cost_of_transport: 0.25051621001990532
-  torque_cost: 183.03398338706444
-  zero_dynamics_eigenvalue: 0.28932436164438086
-  impact_friction_ratio: 0.19137801464056867
-  liftoff_velocity: 0.72405297495242449
+  step_duration: 0.6365223450598323
+  speed: 0.70696654012625515
+  max_abs_torque: 24.415219481589126
+  min_normal_force_mg: 0.19582323377620342
+  max_friction_ratio: 0.27874497653799091
+  swing_clearance_mid: 0.22757447899070543
+  cost_of_transport: 0.25051621074499292
+  torque_cost: 183.0339833850079
+  zero_dynamics_eigenvalue: 0.28932436183918292
+  impact_friction_ratio: 0.1913780154476169
+  liftoff_velocity: 0.72405297493975229
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.45 m, height -0.15 m, degree 5, started from rabbit_0.45_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:29Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:42Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 183.033
   max_constraint_violation: 8.67848e-06
   feasible: true
   evaluations: 681
-  seconds: 0.10719
+  seconds: 0.110555
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.15
@@ -73,7 +73,7 @@ provenance:
   constraint.friction-: -0.116501
   constraint.torso: -0.840432
   constraint.reach: -0.4
-  constraint.clearance: -1.31727e-07
+  constraint.clearance: -1.31726e-07
   constraint.corner_previous_front: -0.0739805
   constraint.corner_current_front: -3.67116
   constraint.clearance_mid: -3.55149

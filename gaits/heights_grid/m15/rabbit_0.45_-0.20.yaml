@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.10537008085146848
-  theta_minus: 0.55213932763149587
+  theta_plus: -0.10537008030303199
+  theta_minus: 0.55213932813223199
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.045616152385259498, 0.1682056262605966, -0.04129110872408838, 0.33077675634561116, 0.18077100186971723, 0.16106791960581185]
-    q32: [0.16106791960581185, 0.018206545215626702, -0.80324393599354416, -0.36097973804623107, -0.33285723331514999, -0.045616152385259498]
-    q41: [0.12028586398028938, -0.16639285441262525, 0, 0.26508020597665705, 0.73410271553288686, 1.0219365369640754]
-    q42: [1.0219365369640754, 1.3901430536297852, 1.8, 1.8, 1.1602841767148353, 0.12028586398028938]
+    q31: [-0.045616151953203066, 0.1682056260550541, -0.041291099876177607, 0.33077675448780741, 0.18077100274953106, 0.16106792075949736]
+    q32: [0.16106792075949736, 0.01820654866406296, -0.80324391159346076, -0.36097973670207489, -0.33285723252518756, -0.045616151953203066]
+    q41: [0.1202858641689855, -0.16639285278907961, 0, 0.26508020960969875, 0.7341027152651689, 1.0219365356141126]
+    q42: [1.0219365356141126, 1.3901430477842922, 1.8, 1.8, 1.1602841798408485, 0.1202858641689855]
 properties:
-  dtheta_plus: 0.73502611164888842
-  step_length: 0.44999999999999996
+  dtheta_plus: 0.73502611770840787
+  step_length: 0.45000000000000001
   step_height: -0.20000000000000001
-  step_duration: 0.68336300751874268
-  speed: 0.65850798923682996
-  max_abs_torque: 34.839281765163228
-  min_normal_force_mg: 0.19908290938220402
-  max_friction_ratio: 0.27455940567397119
-  swing_clearance_mid: 0.23981642894852132
-  cost_of_transport: 0.33422124857735175
-  torque_cost: 290.80163170381098
-  zero_dynamics_eigenvalue: 0.2282663600419737
-  impact_friction_ratio: 0.16802819648689835
-  liftoff_velocity: 0.65201015918822747
+  step_duration: 0.68336300094386593
+  speed: 0.65850799557256789
+  max_abs_torque: 34.839282246500034
+  min_normal_force_mg: 0.19908290935619305
+  max_friction_ratio: 0.2745594059564655
+  swing_clearance_mid: 0.23981642983455118
+  cost_of_transport: 0.33422124925990238
+  torque_cost: 290.80163170262023
+  zero_dynamics_eigenvalue: 0.22826636248678145
+  impact_friction_ratio: 0.16802819679298303
+  liftoff_velocity: 0.65201015961550901
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.45 m, height -0.2 m, degree 5, started from rabbit_0.45_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.45 m, height -0.2 m, degree 5, started from rabbit_0.45_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:29Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:42Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 290.801
   max_constraint_violation: 5.27916e-06
   feasible: true
   evaluations: 613
-  seconds: 0.109604
+  seconds: 0.100761
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.2

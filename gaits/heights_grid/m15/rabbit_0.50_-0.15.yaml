@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.13758769927712394
-  theta_minus: 0.54709137298629673
+  theta_plus: -0.1375876984269957
+  theta_minus: 0.54709137369197092
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.10185711243393393, 0.11492621312960004, -0.0071102005357265713, 0.31101255762737251, 0.2541979236244804, 0.2888464110570616]
-    q32: [0.2888464110570616, 0.17638605700466553, -0.59368413156460775, -0.56913896027194955, -0.42097438458762626, -0.10185711243393393]
-    q41: [0.11852275415076975, -0.075365512663722836, 0, 0.030253692138221058, 0.44723941290673286, 0.70647385169562005]
-    q42: [0.70647385169562005, 1.0911696990411413, 1.8, 1.8, 1.1275416254863997, 0.11852275415076975]
+    q31: [-0.10185711108016329, 0.11492621488631471, -0.0071101907595339355, 0.31101255922861881, 0.25419792603202651, 0.28884641392739607]
+    q32: [0.28884641392739607, 0.17638606306844851, -0.59368410588057841, -0.56913895501769274, -0.42097438297518786, -0.10185711108016329]
+    q41: [0.11852275440344677, -0.075365512206367211, 0, 0.030253693874722938, 0.44723941149641622, 0.70647384862626139]
+    q42: [0.70647384862626139, 1.0911696906993216, 1.8, 1.8, 1.1275416295991676, 0.11852275440344677]
 properties:
-  dtheta_plus: 0.9966633472723907
-  step_length: 0.49999999999999994
+  dtheta_plus: 0.99666335730837141
+  step_length: 0.50000000000000011
   step_height: -0.14999999999999999
-  step_duration: 0.62070890231484888
-  speed: 0.80553057662830096
-  max_abs_torque: 28.546706136071812
-  min_normal_force_mg: 0.19347447368123524
-  max_friction_ratio: 0.35297844525243566
-  swing_clearance_mid: 0.23243916342822374
-  cost_of_transport: 0.22261522463601027
-  torque_cost: 157.70504227397882
-  zero_dynamics_eigenvalue: 0.30522641811256035
-  impact_friction_ratio: 0.21650809086530451
-  liftoff_velocity: 0.74879710849769898
+  step_duration: 0.6207088955544029
+  speed: 0.80553058540173106
+  max_abs_torque: 28.546706649817263
+  min_normal_force_mg: 0.19347447365712966
+  max_friction_ratio: 0.35297844996627237
+  swing_clearance_mid: 0.23243916450366681
+  cost_of_transport: 0.22261522492973337
+  torque_cost: 157.70504227250174
+  zero_dynamics_eigenvalue: 0.30522642128019356
+  impact_friction_ratio: 0.21650809119037104
+  liftoff_velocity: 0.74879711002732419
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:31Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:44Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 157.704
   max_constraint_violation: 6.62055e-06
   feasible: true
   evaluations: 648
-  seconds: 0.102988
+  seconds: 0.105583
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.15
@@ -73,7 +73,7 @@ provenance:
   constraint.friction-: -0.126965
   constraint.torso: -0.84168
   constraint.reach: -0.4
-  constraint.clearance: -4.62568e-08
+  constraint.clearance: -4.62571e-08
   constraint.corner_previous_front: -0.0766291
   constraint.corner_current_front: -3.66569
   constraint.clearance_mid: -3.64878

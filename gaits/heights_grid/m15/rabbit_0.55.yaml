@@ -7,40 +7,40 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33800168143903464
-  theta_minus: 0.36780142924552511
+  theta_plus: -0.33937619974276056
+  theta_minus: 0.36597471701885692
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.73291680818921023, -0.76518665608557879, -0.19915858425937941, 0.16357319232016462, -0.075640482649482588, 0.10951886047112383]
-    q32: [0.10951886047112383, -0.0070150109378093461, 0.16393354535601021, -0.36900676986263403, -1.207220937737314, -0.73291680818921023]
-    q41: [0.29671394033621246, 0.34671638919831171, 7.1468404924581591e-22, 5.6115932755597397e-21, 0, 0.023448824384663728]
-    q42: [0.023448824384663728, 0.19465952086260763, 1.0100657580817123, 1.0569549675383654, 1.426132647986299, 0.29671394033621246]
+    q31: [-0.72822312057296246, -0.77448237955330634, -0.19677287138389971, 0.15040663934146484, -0.078024898292402847, 0.11034161913244714]
+    q32: [0.11034161913244714, 0.0068953878208107694, 0.21077626927689522, -0.3650042221910576, -1.1671003893698546, -0.72822312057296246]
+    q41: [0.279723280672108, 0.36126778009623528, 0, 0, 0, 0.013295634784523634]
+    q42: [0.013295634784523634, 0.16483948454913255, 0.90920928723352223, 0.97652484945709006, 1.3196515152212274, 0.279723280672108]
 properties:
-  dtheta_plus: 0.88055404666663251
-  step_length: 0.55000000000000004
-  step_duration: 1.1796800501813773
-  speed: 0.46622810982981089
-  max_abs_torque: 51.631228454800343
-  min_normal_force_mg: 0.57668209566635109
-  max_friction_ratio: 0.49999997078592839
-  swing_clearance_mid: 0.11862826073513799
-  cost_of_transport: 0.19366159200119051
-  torque_cost: 805.30363972009081
-  zero_dynamics_eigenvalue: 0.52636701479352099
-  impact_friction_ratio: 0.40944033387538409
-  liftoff_velocity: 0.42912836011220312
+  dtheta_plus: 0.88403098737224706
+  step_length: 0.54999999999999993
+  step_duration: 1.174141230344157
+  speed: 0.46842746493008114
+  max_abs_torque: 46.724372715622614
+  min_normal_force_mg: 0.60798088864606026
+  max_friction_ratio: 0.49999965129845769
+  swing_clearance_mid: 0.10324269209935338
+  cost_of_transport: 0.17881458556276389
+  torque_cost: 802.24718041841913
+  zero_dynamics_eigenvalue: 0.53605995827256858
+  impact_friction_ratio: 0.41402722351155624
+  liftoff_velocity: 0.42190107151421136
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.55 m, degree 5, started from rabbit_0.50.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:22Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:32Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 805.302
-  max_constraint_violation: 1.13532e-06
+  objective_torque_cost: 802.24
+  max_constraint_violation: 5.76881e-06
   feasible: true
-  evaluations: 2125
-  seconds: 0.334134
+  evaluations: 2636
+  seconds: 0.411153
   nlopt_status: 3
   settings.step_length: 0.55
   settings.speed: free
@@ -57,22 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.13532e-06
-  constraint.eigenvalue: -0.373633
-  constraint.phase_velocity: -1.94118
-  constraint.torque_q31: -0.925571
-  constraint.torque_q32: -0.88152
-  constraint.torque_q41: -0.994293
-  constraint.torque_q42: -0.965894
-  constraint.normal_force: -0.376681
-  constraint.friction+: 1.52379e-07
-  constraint.friction-: -0.414111
-  constraint.torso: -0.524072
+  constraint.periodicity: -5.76881e-06
+  constraint.eigenvalue: -0.36394
+  constraint.phase_velocity: -1.95595
+  constraint.torque_q31: -0.923338
+  constraint.torque_q32: -0.902969
+  constraint.torque_q41: -0.993515
+  constraint.torque_q42: -0.972791
+  constraint.normal_force: -0.407977
+  constraint.friction+: 6.99383e-07
+  constraint.friction-: -0.410891
+  constraint.torso: -0.521991
   constraint.reach: -0.4
-  constraint.clearance: -0.115572
-  constraint.clearance_mid: -1.37257
-  constraint.swing_descent: -3.6305
-  constraint.impact_friction+: -0.841627
-  constraint.impact_friction-: -0.083807
-  constraint.liftoff: -0.264383
-  constraint.speed_min: -0.554104
+  constraint.clearance: -0.0876176
+  constraint.clearance_mid: -1.06485
+  constraint.swing_descent: -3.21705
+  constraint.impact_friction+: -0.844507
+  constraint.impact_friction-: -0.0794337
+  constraint.liftoff: -0.261454
+  constraint.speed_min: -0.561478

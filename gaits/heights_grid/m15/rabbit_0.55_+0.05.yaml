@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.4010257020831598
-  theta_minus: 0.31648393994119939
+  theta_plus: -0.40101411057066433
+  theta_minus: 0.31649849255353529
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0919296219992278, -1.3786209652854231, -0.54204501917677195, 0.45563709439279032, -0.20854116165168224, -0.12758297620622144]
-    q32: [-0.12758297620622144, -0.31892744337595286, -0.11168179962827965, -0.71266260750170596, -1.5, -1.0919296219992278]
-    q41: [0.53754648933029703, 0.88702035517259226, 9.0530881402539616e-20, 0, 2.0599549897890729e-16, 0.043872481793002703]
-    q42: [0.043872481793002703, 0.19623798182396843, 1.8, 1.7999999999998813, 1.4239990234285029, 0.53754648933029703]
+    q31: [-1.0919268420757442, -1.3786426727704062, -0.54227964399044915, 0.45554954020038196, -0.20847703128596995, -0.12752733606715888]
+    q32: [-0.12752733606715888, -0.31886099492047043, -0.11167526630154041, -0.71290157247378105, -1.5, -1.0919268420757442]
+    q41: [0.53761669217393215, 0.88710328971039776, 7.3861273000574999e-22, 1.5767916418624011e-17, 2.6758109616942254e-19, 0.04384288640516075]
+    q42: [0.04384288640516075, 0.19615785655985157, 1.8, 1.7999999999999976, 1.4241976674064947, 0.53761669217393215]
 properties:
-  dtheta_plus: 0.8138570387873415
-  step_length: 0.55000000000000004
+  dtheta_plus: 0.81385301345637107
+  step_length: 0.54999999999999982
   step_height: 0.050000000000000003
-  step_duration: 1.3308042303703553
-  speed: 0.41328392820553189
-  max_abs_torque: 70.398532298766924
-  min_normal_force_mg: 0.90490940320787017
-  max_friction_ratio: 0.49999729092750678
-  swing_clearance_mid: 0.21335376266041317
-  cost_of_transport: 0.32703450211706525
-  torque_cost: 2651.2416561416399
-  zero_dynamics_eigenvalue: 0.50392838472267831
-  impact_friction_ratio: 0.30479339164648839
-  liftoff_velocity: 0.25647379487238253
+  step_duration: 1.3305960956425191
+  speed: 0.41334857497414756
+  max_abs_torque: 70.388220713250661
+  min_normal_force_mg: 0.90495871518601689
+  max_friction_ratio: 0.4999999734799917
+  swing_clearance_mid: 0.21336753043354681
+  cost_of_transport: 0.32705350334190364
+  torque_cost: 2651.2406755862717
+  zero_dynamics_eigenvalue: 0.50392116643938345
+  impact_friction_ratio: 0.30479458160697065
+  liftoff_velocity: 0.2564382896442145
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:31Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:44Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 2651.23
-  max_constraint_violation: 3.41916e-06
+  max_constraint_violation: 2.48494e-06
   feasible: true
-  evaluations: 563
-  seconds: 0.11936
+  evaluations: 631
+  seconds: 0.100408
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.41916e-06
-  constraint.eigenvalue: -0.396072
-  constraint.phase_velocity: -1.14755
-  constraint.torque_q31: -0.779998
-  constraint.torque_q32: -0.937497
-  constraint.torque_q41: -0.923801
-  constraint.torque_q42: -0.988285
-  constraint.normal_force: -0.704908
-  constraint.friction+: -1.75507e-06
-  constraint.friction-: -0.341145
-  constraint.torso: -0.16127
+  constraint.periodicity: -2.48494e-06
+  constraint.eigenvalue: -0.396079
+  constraint.phase_velocity: -1.14954
+  constraint.torque_q31: -0.780065
+  constraint.torque_q32: -0.937606
+  constraint.torque_q41: -0.923723
+  constraint.torque_q42: -0.988278
+  constraint.normal_force: -0.704958
+  constraint.friction+: 4.82085e-07
+  constraint.friction-: -0.34107
+  constraint.torso: -0.161255
   constraint.reach: -0.4
-  constraint.clearance: -5.90255e-08
-  constraint.corner_current_back: -3.71738
-  constraint.corner_target_near: -5.30304e-07
-  constraint.clearance_mid: -3.26708
-  constraint.swing_descent: -7.66999
-  constraint.impact_friction+: -0.769829
-  constraint.impact_friction-: -0.186726
-  constraint.liftoff: -0.192763
-  constraint.speed_min: -0.377656
+  constraint.clearance: 4.81339e-10
+  constraint.corner_current_back: -3.71767
+  constraint.corner_target_near: -9.18035e-09
+  constraint.clearance_mid: -3.26735
+  constraint.swing_descent: -7.67093
+  constraint.impact_friction+: -0.76983
+  constraint.impact_friction-: -0.186725
+  constraint.liftoff: -0.192741
+  constraint.speed_min: -0.377859

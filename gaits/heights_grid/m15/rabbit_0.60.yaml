@@ -7,40 +7,40 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37559321266214818
-  theta_minus: 0.39681340575422702
+  theta_plus: -0.37306148311801796
+  theta_minus: 0.40014524764866638
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.85900933010332758, -1.0204968313105742, -0.24184946747291136, 0.14467073101975564, -0.20737434164554897, 0.025858457341123797]
-    q32: [0.025858457341123797, -0.090498249738864861, 0.30468306469229067, -0.23601075355935719, -1.2723562702352011, -0.85900933010332758]
-    q41: [0.26545687460452388, 0.48842016809403177, 2.4616895029578104e-21, 0, 0.074974413805244333, 0.040534536548371497]
-    q42: [0.040534536548371497, 0.12526848491300821, 1.0651108464105477, 1.1094514025701983, 1.2839923223143943, 0.26545687460452388]
+    q31: [-0.8496849728722301, -1.0331045508910075, -0.25718057993436799, 0.1582554875304571, -0.1306342208687794, 0.064044821138624808]
+    q32: [0.064044821138624808, -0.13242029833698085, 0.17241808948183504, -0.32402747931333742, -1.2999791750094001, -0.8496849728722301]
+    q41: [0.29687626840393017, 0.51132058684854131, 2.3955150539535681e-21, 1.0932018975500814e-20, 0, 0.015830141915589117]
+    q42: [0.015830141915589117, 0.21081917133108885, 0.92073777567597215, 1.0212428266023852, 1.3837334252582842, 0.29687626840393017]
 properties:
-  dtheta_plus: 0.90459949511360938
-  step_length: 0.59999999999999987
-  step_duration: 1.189354544583364
-  speed: 0.50447530783193206
-  max_abs_torque: 74.46286479247199
-  min_normal_force_mg: 0.48697314749162512
-  max_friction_ratio: 0.49999998623868658
-  swing_clearance_mid: 0.15095343573647754
-  cost_of_transport: 0.20143028313892683
-  torque_cost: 1172.3830987887586
-  zero_dynamics_eigenvalue: 0.49416541512882295
-  impact_friction_ratio: 0.4721511021438361
-  liftoff_velocity: 0.43875998098826374
+  dtheta_plus: 0.86978632082038088
+  step_length: 0.6000000000000002
+  step_duration: 1.1962961015355098
+  speed: 0.50154806926969686
+  max_abs_torque: 64.32731525613454
+  min_normal_force_mg: 0.50527908196393767
+  max_friction_ratio: 0.49999998231588144
+  swing_clearance_mid: 0.11525968895289779
+  cost_of_transport: 0.20573053633991176
+  torque_cost: 1182.406779015447
+  zero_dynamics_eigenvalue: 0.48147270483513027
+  impact_friction_ratio: 0.43920391422362065
+  liftoff_velocity: 0.41870835224863184
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:22Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:32Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1172.38
-  max_constraint_violation: 1.17086e-06
+  objective_torque_cost: 1182.4
+  max_constraint_violation: 2.4461e-06
   feasible: true
-  evaluations: 2516
-  seconds: 0.410198
+  evaluations: 2210
+  seconds: 0.344939
   nlopt_status: 3
   settings.step_length: 0.6
   settings.speed: free
@@ -57,22 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.17086e-06
-  constraint.eigenvalue: -0.405835
-  constraint.phase_velocity: -2.4845
-  constraint.torque_q31: -0.886941
-  constraint.torque_q32: -0.753567
-  constraint.torque_q41: -0.99583
-  constraint.torque_q42: -0.990037
-  constraint.normal_force: -0.286972
-  constraint.friction+: 6.71641e-08
-  constraint.friction-: -0.381412
-  constraint.torso: -0.330584
+  constraint.periodicity: -2.4461e-06
+  constraint.eigenvalue: -0.418527
+  constraint.phase_velocity: -2.57754
+  constraint.torque_q31: -0.877562
+  constraint.torque_q32: -0.816088
+  constraint.torque_q41: -0.99519
+  constraint.torque_q42: -0.982272
+  constraint.normal_force: -0.305278
+  constraint.friction+: 1.64246e-07
+  constraint.friction-: -0.406449
+  constraint.torso: -0.345385
   constraint.reach: -0.4
-  constraint.clearance: -0.044905
-  constraint.clearance_mid: -2.01907
-  constraint.swing_descent: -2.3567
-  constraint.impact_friction+: -0.87909
-  constraint.impact_friction-: -0.025183
-  constraint.liftoff: -0.244576
-  constraint.speed_min: -0.681595
+  constraint.clearance: -0.114699
+  constraint.clearance_mid: -1.30519
+  constraint.swing_descent: -3.36012
+  constraint.impact_friction+: -0.85992
+  constraint.impact_friction-: -0.0556639
+  constraint.liftoff: -0.240251
+  constraint.speed_min: -0.671849

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.43867334091007704
-  theta_minus: 0.3446005943474405
+  theta_plus: -0.4386419562686914
+  theta_minus: 0.34464408749416714
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1969486007876255, -1.6117951453315287, -0.6041381777073882, 0.44977480283746873, -0.28513716445101489, -0.18429671918357377]
-    q32: [-0.18429671918357377, -0.37195581446212478, -0.11129315646318846, -0.58791788595528516, -1.4999999999999998, -1.1969486007876255]
-    q41: [0.48692761956479313, 1.0671332930260067, 3.2430371627349078e-16, 1.3962474161880942e-15, 1.8852666416923139e-16, 0.028171726871724621]
-    q42: [0.028171726871724621, 0.16750602657327104, 1.8, 1.7923216381970528, 1.05948244179937, 0.48692761956479313]
+    q31: [-1.1970440845483266, -1.6119174087658714, -0.60420833923536743, 0.44887952438428413, -0.28505371877894903, -0.18428729134043387]
+    q32: [-0.18428729134043387, -0.37188156604529649, -0.11026711750023284, -0.58435612980045892, -1.4999999999999984, -1.1970440845483266]
+    q41: [0.48718511974908879, 1.0675663250685525, 4.3722307779881961e-18, 1.3580962644999355e-17, 8.8233809904578939e-17, 0.02824362085902057]
+    q42: [0.02824362085902057, 0.16763257516469054, 1.7999999999999989, 1.7786360764647509, 1.0599366233060206, 0.48718511974908879]
 properties:
-  dtheta_plus: 0.86615197259772181
-  step_length: 0.59999999999999998
+  dtheta_plus: 0.86614385716110154
+  step_length: 0.59999999999999987
   step_height: 0.050000000000000003
-  step_duration: 1.3411801565274997
-  speed: 0.44736719155872595
-  max_abs_torque: 80.481561231323298
-  min_normal_force_mg: 0.89131404818257343
-  max_friction_ratio: 0.49999997903388704
-  swing_clearance_mid: 0.20678226111786491
-  cost_of_transport: 0.36678783183301961
-  torque_cost: 3101.5889781006254
-  zero_dynamics_eigenvalue: 0.47241567390531281
-  impact_friction_ratio: 0.31909696903626411
-  liftoff_velocity: 0.25381925940086864
+  step_duration: 1.3409528181712271
+  speed: 0.44744303592893864
+  max_abs_torque: 80.448954922751597
+  min_normal_force_mg: 0.89048909596763282
+  max_friction_ratio: 0.49999968048029553
+  swing_clearance_mid: 0.20574265298896247
+  cost_of_transport: 0.3666347795500729
+  torque_cost: 3101.6025821145668
+  zero_dynamics_eigenvalue: 0.47238218291918244
+  impact_friction_ratio: 0.31913990376301582
+  liftoff_velocity: 0.25364669600988277
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height 0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:33Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:46Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3101.58
-  max_constraint_violation: 2.50645e-06
+  objective_torque_cost: 3101.59
+  max_constraint_violation: 4.22789e-06
   feasible: true
-  evaluations: 546
-  seconds: 0.110684
+  evaluations: 631
+  seconds: 0.0999657
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.50645e-06
-  constraint.eigenvalue: -0.427584
-  constraint.phase_velocity: -1.4215
-  constraint.torque_q31: -0.712118
-  constraint.torque_q32: -0.836196
-  constraint.torque_q41: -0.943603
-  constraint.torque_q42: -0.989815
-  constraint.normal_force: -0.691313
-  constraint.friction+: 3.08122e-07
-  constraint.friction-: -0.289097
-  constraint.torso: 2.96623e-09
+  constraint.periodicity: -4.22789e-06
+  constraint.eigenvalue: -0.427618
+  constraint.phase_velocity: -1.42244
+  constraint.torque_q31: -0.712349
+  constraint.torque_q32: -0.836693
+  constraint.torque_q41: -0.943382
+  constraint.torque_q42: -0.98979
+  constraint.normal_force: -0.690488
+  constraint.friction+: 2.66365e-07
+  constraint.friction-: -0.288889
+  constraint.torso: 2.63576e-07
   constraint.reach: -0.4
-  constraint.clearance: -1.48466e-09
-  constraint.corner_current_back: -3.14985
-  constraint.corner_target_near: -2.11446e-09
-  constraint.clearance_mid: -3.13565
-  constraint.swing_descent: -6.13393
-  constraint.impact_friction+: -0.780332
-  constraint.impact_friction-: -0.172342
-  constraint.liftoff: -0.172567
-  constraint.speed_min: -0.491256
+  constraint.clearance: -1.49734e-07
+  constraint.corner_current_back: -3.12735
+  constraint.corner_target_near: -2.10731e-07
+  constraint.clearance_mid: -3.11485
+  constraint.swing_descent: -6.13369
+  constraint.impact_friction+: -0.780363
+  constraint.impact_friction-: -0.172298
+  constraint.liftoff: -0.172468
+  constraint.speed_min: -0.49153

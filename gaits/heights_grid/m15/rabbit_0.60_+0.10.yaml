@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.44245610771530669
-  theta_minus: 0.3803219391330292
+  theta_plus: -0.4373422287164403
+  theta_minus: 0.38472491012642118
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2985719203916986, -1.7580080319363949, -1.037186001579226, 0.74010300209145896, -0.20633095451845809, -0.06415577273440376]
-    q32: [-0.06415577273440376, -0.011681768141623347, 0.76155398836508614, -0.5897133408135008, -1.5, -1.2985719203916986]
-    q41: [0.9611500371258187, 1.3873541163812124, 2.4418371682565377e-21, 0, 0.6033787486971729, 0.13787383550790086]
-    q42: [0.13787383550790086, -0.44118178205769287, 1.8, 0.59320839864121977, 1.8, 0.9611500371258187]
+    q31: [-1.3136578198844235, -1.9861582671276441, -0.48259372688862057, 0.27874719876828158, 0.15472475481371123, -0.030660239564550329]
+    q32: [-0.030660239564550329, -0.47226819499899608, 1.3194695333779782, -1.4088080246179924, -1.5, -1.3136578198844235]
+    q41: [0.96888302505515633, 1.4903449189185998, 7.6100616354878546e-22, 4.0697286137608962e-22, 1.1779051922755114e-21, 0.047022142101132834]
+    q42: [0.047022142101132834, 0.15997431311088225, 1.8, 1.0937279135441444, 1.8, 0.96888302505515633]
 properties:
-  dtheta_plus: 0.86710235455737261
+  dtheta_plus: 0.7188776533523521
   step_length: 0.59999999999999987
   step_height: 0.10000000000000001
-  step_duration: 1.3704812742011205
-  speed: 0.4378024065668108
-  max_abs_torque: 143.81268458813972
-  min_normal_force_mg: 0.89495515869505571
-  max_friction_ratio: 0.46215595839091989
-  swing_clearance_mid: 0.17434759232296099
-  cost_of_transport: 0.53775047763952777
-  torque_cost: 7416.7793020195204
-  zero_dynamics_eigenvalue: 0.47072833374471318
-  impact_friction_ratio: 0.25242610329568765
-  liftoff_velocity: 0.081389139461427701
+  step_duration: 1.4041816142020995
+  speed: 0.42729515465201334
+  max_abs_torque: 118.44482682367772
+  min_normal_force_mg: 1.0090662878961605
+  max_friction_ratio: 0.40535688155939981
+  swing_clearance_mid: 0.2145736565708613
+  cost_of_transport: 0.61831489015020502
+  torque_cost: 7331.4584625552379
+  zero_dynamics_eigenvalue: 0.40991278843622175
+  impact_friction_ratio: 0.15639723125063371
+  liftoff_velocity: 0.085830188918259748
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.60_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.60_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:33Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7416.78
-  max_constraint_violation: 2.14809e-06
+  objective_torque_cost: 7331.46
+  max_constraint_violation: 2.36547e-06
   feasible: true
-  evaluations: 3740
-  seconds: 0.604483
+  evaluations: 4511
+  seconds: 0.737337
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.1
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 2.32663e-07
-  constraint.eigenvalue: -0.429272
-  constraint.phase_velocity: -2.14235
-  constraint.torque_q31: -0.75011
-  constraint.torque_q32: -0.675941
-  constraint.torque_q41: -0.0807966
-  constraint.torque_q42: -0.934347
-  constraint.normal_force: -0.694955
-  constraint.friction+: -0.114152
-  constraint.friction-: -0.0858138
-  constraint.torso: 2.14809e-06
+  constraint.periodicity: 1.94393e-07
+  constraint.eigenvalue: -0.490087
+  constraint.phase_velocity: -1.21971
+  constraint.torque_q31: -0.685404
+  constraint.torque_q32: -0.784912
+  constraint.torque_q41: -0.384147
+  constraint.torque_q42: -0.969542
+  constraint.normal_force: -0.809066
+  constraint.friction+: -0.128439
+  constraint.friction-: -0.19096
+  constraint.torso: 2.36547e-06
   constraint.reach: -0.4
-  constraint.clearance: -3.34351e-08
-  constraint.corner_current_back: -2.04153
-  constraint.corner_target_near: -0.189319
-  constraint.clearance_mid: -2.48695
-  constraint.swing_descent: -10.4431
-  constraint.impact_friction+: -0.729542
-  constraint.impact_friction-: -0.240044
-  constraint.liftoff: -0.0718
-  constraint.speed_min: -0.459337
+  constraint.clearance: -4.41178e-08
+  constraint.corner_current_back: -3.10902
+  constraint.corner_target_near: -0.548631
+  constraint.clearance_mid: -3.29147
+  constraint.swing_descent: -12.3273
+  constraint.impact_friction+: -0.648514
+  constraint.impact_friction-: -0.339476
+  constraint.liftoff: -0.0812329
+  constraint.speed_min: -0.424314

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.29930132004572696
-  theta_minus: 0.47368924801661538
+  theta_plus: -0.29929942180258984
+  theta_minus: 0.47369108952777561
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.46455583656906024, -0.36076557993636715, 0.025030748373344191, 0.025629039376318944, 0.15324614892262675, 0.37848883715040244]
-    q32: [0.37848883715040244, 0.30072135061353245, 0.37850062033766935, -0.93520811109823443, -0.89721507647055765, -0.46455583656906024]
-    q41: [0.1641204986745162, 0.085841158897457609, 0, 7.220487957575451e-18, 0, 0.02401228736027556]
-    q42: [0.02401228736027556, 0.238897518698375, 0.956073460876256, 1.7999999999999998, 1.2248395380255483, 0.1641204986745162]
+    q31: [-0.46457370209440091, -0.36073681436822419, 0.025250121523727468, 0.025647832180962199, 0.15321934827986466, 0.37854805993451868]
+    q32: [0.37854805993451868, 0.30092538175612599, 0.37772738037226949, -0.93503911082016788, -0.89727207942080667, -0.46457370209440091]
+    q41: [0.16413751978555235, 0.085824838357112923, 1.078018831970548e-17, 0, 0, 0.023875018388444073]
+    q42: [0.023875018388444073, 0.23853602813504268, 0.96000768169853601, 1.8, 1.2250323890870776, 0.16413751978555235]
 properties:
-  dtheta_plus: 1.0092111210149497
-  step_length: 0.59999999999999987
+  dtheta_plus: 1.0092856895678479
+  step_length: 0.59999999999999998
   step_height: -0.050000000000000003
-  step_duration: 1.0096246307265879
-  speed: 0.59428027183548704
-  max_abs_torque: 24.016095784652101
-  min_normal_force_mg: 0.64216007371272099
-  max_friction_ratio: 0.50001012469414108
-  swing_clearance_mid: 0.16147017546464859
-  cost_of_transport: 0.15202859478078404
-  torque_cost: 262.74241059929648
-  zero_dynamics_eigenvalue: 0.45519237084687258
-  impact_friction_ratio: 0.40338918000273205
-  liftoff_velocity: 0.54421496485072685
+  step_duration: 1.0095704713218725
+  speed: 0.59431215258742176
+  max_abs_torque: 24.017250310077511
+  min_normal_force_mg: 0.64206407037065905
+  max_friction_ratio: 0.50001018383094353
+  swing_clearance_mid: 0.16179378689837026
+  cost_of_transport: 0.15207326773944205
+  torque_cost: 262.74213334227784
+  zero_dynamics_eigenvalue: 0.45519416794761458
+  impact_friction_ratio: 0.40342035051399439
+  liftoff_velocity: 0.54422931452257739
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height -0.05 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:34Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 262.742
-  max_constraint_violation: 6.50367e-06
+  objective_torque_cost: 262.743
+  max_constraint_violation: 6.52795e-06
   feasible: true
-  evaluations: 784
-  seconds: 0.122454
+  evaluations: 783
+  seconds: 0.125174
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.33366e-07
-  constraint.eigenvalue: -0.444808
-  constraint.phase_velocity: -4.32334
-  constraint.torque_q31: -0.974425
-  constraint.torque_q32: -0.990876
-  constraint.torque_q41: -0.999144
-  constraint.torque_q42: -0.986396
-  constraint.normal_force: -0.44216
-  constraint.friction+: 6.50367e-06
-  constraint.friction-: -0.389227
-  constraint.torso: -0.793349
+  constraint.periodicity: 7.17101e-07
+  constraint.eigenvalue: -0.444806
+  constraint.phase_velocity: -4.32425
+  constraint.torque_q31: -0.974422
+  constraint.torque_q32: -0.990857
+  constraint.torque_q41: -0.999147
+  constraint.torque_q42: -0.986379
+  constraint.normal_force: -0.442064
+  constraint.friction+: 6.52795e-06
+  constraint.friction-: -0.389228
+  constraint.torso: -0.793348
   constraint.reach: -0.4
-  constraint.clearance: 1.22738e-06
-  constraint.corner_previous_front: -0.708022
-  constraint.corner_current_front: -2.32392
-  constraint.clearance_mid: -2.2294
-  constraint.swing_descent: -2.06283
-  constraint.impact_friction+: -0.837793
-  constraint.impact_friction-: -0.0895958
-  constraint.liftoff: -0.272411
-  constraint.speed_min: -0.980935
+  constraint.clearance: 1.37561e-06
+  constraint.corner_previous_front: -0.7106
+  constraint.corner_current_front: -2.32779
+  constraint.clearance_mid: -2.23588
+  constraint.swing_descent: -2.06236
+  constraint.impact_friction+: -0.837813
+  constraint.impact_friction-: -0.0895659
+  constraint.liftoff: -0.2724
+  constraint.speed_min: -0.981036

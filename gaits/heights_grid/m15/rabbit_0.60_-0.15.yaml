@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.1756864775089535
-  theta_minus: 0.6264879296747885
+  theta_plus: -0.17568647662900927
+  theta_minus: 0.62648793029657357
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.17150456803721828, 0.062222315609977236, 0.1046806044222775, 0.22277672358821254, 0.3763611772056959, 0.5005584768008684]
-    q32: [0.5005584768008684, 0.38389673837493726, -0.22290216929836895, -0.77757582347742915, -0.56625980233722928, -0.17150456803721828]
-    q41: [0.12343743045418736, -0.050391432747863438, 0, 8.8404054463877977e-17, 0.19135120760926774, 0.38366015514549806]
-    q42: [0.38366015514549806, 0.80780575969521207, 1.8, 1.7999999999999998, 1.2619632714137015, 0.12343743045418736]
+    q31: [-0.1715045656666144, 0.062222318839278201, 0.10468061437244616, 0.22277672581559424, 0.37636118298592364, 0.50055848222230137]
+    q32: [0.50055848222230137, 0.38389674511771338, -0.22290214487800336, -0.77757581817956289, -0.56625979917023417, -0.1715045656666144]
+    q41: [0.12343743044764867, -0.050391433330755339, 0, 7.910536647358967e-17, 0.19135120159994565, 0.38366014852098279]
+    q42: [0.38366014852098279, 0.80780575182652725, 1.8, 1.8, 1.2619632756800654, 0.12343743044764867]
 properties:
-  dtheta_plus: 1.2192806378688827
-  step_length: 0.59999999999999987
+  dtheta_plus: 1.2192806472057858
+  step_length: 0.60000000000000009
   step_height: -0.14999999999999999
-  step_duration: 0.62208888296209097
-  speed: 0.96449240041565387
-  max_abs_torque: 35.329678152764551
-  min_normal_force_mg: 0.19374906913289372
-  max_friction_ratio: 0.43802684908014944
-  swing_clearance_mid: 0.23794116850584449
-  cost_of_transport: 0.18971638646446842
-  torque_cost: 117.12057664421977
-  zero_dynamics_eigenvalue: 0.32128115557460107
-  impact_friction_ratio: 0.26697686050800318
-  liftoff_velocity: 0.78293525421939347
+  step_duration: 0.62208887789605305
+  speed: 0.96449240827008664
+  max_abs_torque: 35.32967852881238
+  min_normal_force_mg: 0.19374906911058903
+  max_friction_ratio: 0.43802685119581442
+  swing_clearance_mid: 0.23794116981978636
+  cost_of_transport: 0.18971638681985534
+  torque_cost: 117.12057664154044
+  zero_dynamics_eigenvalue: 0.32128115819782477
+  impact_friction_ratio: 0.26697686091959388
+  liftoff_velocity: 0.78293525645138184
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height -0.15 m, degree 5, started from rabbit_0.60_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:35Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 117.12
   max_constraint_violation: 8.14122e-06
   feasible: true
   evaluations: 529
-  seconds: 0.107594
+  seconds: 0.0856173
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: -0.15

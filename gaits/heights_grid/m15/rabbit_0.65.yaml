@@ -7,40 +7,40 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.42257448663127978
-  theta_minus: 0.42107700328200015
+  theta_plus: -0.41208110491178057
+  theta_minus: 0.42824979974427879
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.9151946907548274, -0.88691102998220928, -0.27160028630375921, -0.10299234850041331, -0.60286547107720123, -0.076907451475786259]
-    q32: [-0.076907451475786259, 0.34111214101492482, 0.4231697628987906, -0.71043907501156323, -1.3978230162464578, -0.9151946907548274]
-    q41: [0.24389052867398042, 0.53159592389071786, 0, 9.3173624197973037e-21, 0.63197705534034232, 0.25461902994245789]
-    q42: [0.25461902994245789, -0.31336818799715138, 0.92129661040290456, 1.054439289402056, 1.0269271481520366, 0.24389052867398042]
+    q31: [-0.97828487060656455, -1.2966951914373319, -0.30357839617601651, 0.2076704437444932, -0.32206069807279342, -0.045651649022516783]
+    q32: [-0.045651649022516783, -0.17290767285558004, 0.40089011736092989, -0.10248091934915626, -1.3524072722062379, -0.97828487060656455]
+    q41: [0.24839955088802532, 0.65150205368535141, 1.7855454528120651e-18, 0, 0.16302673405410498, 0.063794917032048662]
+    q42: [0.063794917032048662, 0.032809197979751785, 1.0606874986091082, 1.1319240202699814, 1.1503282328225182, 0.24839955088802532]
 properties:
-  dtheta_plus: 1.3841910670660347
+  dtheta_plus: 0.91118161738140968
   step_length: 0.65000000000000002
-  step_duration: 1.0152564575531615
-  speed: 0.64023232274389574
-  max_abs_torque: 90.471661462830482
-  min_normal_force_mg: 0.78028027751886186
-  max_friction_ratio: 0.48446667794281351
-  swing_clearance_mid: 0.10072404588708733
-  cost_of_transport: 0.27391673958469731
-  torque_cost: 1437.787367677809
-  zero_dynamics_eigenvalue: 0.5862155252620197
-  impact_friction_ratio: 0.49999803207900301
-  liftoff_velocity: 0.47761030698105572
+  step_duration: 1.2477643298513725
+  speed: 0.52093170517017806
+  max_abs_torque: 98.189387779761915
+  min_normal_force_mg: 0.41307784665711772
+  max_friction_ratio: 0.49999912106043015
+  swing_clearance_mid: 0.16897244673805728
+  cost_of_transport: 0.21488977240989088
+  torque_cost: 1655.9394876683807
+  zero_dynamics_eigenvalue: 0.45672417324688985
+  impact_friction_ratio: 0.50000083985143973
+  liftoff_velocity: 0.44448179781721175
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:23Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:33Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1437.78
-  max_constraint_violation: 5.91411e-06
+  objective_torque_cost: 1655.92
+  max_constraint_violation: 8.49758e-06
   feasible: true
-  evaluations: 3978
-  seconds: 0.678099
+  evaluations: 1853
+  seconds: 0.290232
   nlopt_status: 3
   settings.step_length: 0.65
   settings.speed: free
@@ -57,22 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -5.91411e-06
-  constraint.eigenvalue: -0.313784
-  constraint.phase_velocity: -4.85835
-  constraint.torque_q31: -0.636212
-  constraint.torque_q32: -0.706714
-  constraint.torque_q41: -0.96273
-  constraint.torque_q42: -0.976164
-  constraint.normal_force: -0.580276
-  constraint.friction+: -0.0121203
-  constraint.friction-: -0.239154
-  constraint.torso: -0.315348
+  constraint.periodicity: -8.49758e-06
+  constraint.eigenvalue: -0.443276
+  constraint.phase_velocity: -2.57658
+  constraint.torque_q31: -0.834372
+  constraint.torque_q32: -0.571497
+  constraint.torque_q41: -0.992986
+  constraint.torque_q42: -0.994143
+  constraint.normal_force: -0.213072
+  constraint.friction+: -2.95983e-07
+  constraint.friction-: -0.347449
+  constraint.torso: -0.139866
   constraint.reach: -0.4
-  constraint.clearance: -2.15822e-06
-  constraint.clearance_mid: -1.01448
-  constraint.swing_descent: -1.77175
-  constraint.impact_friction+: -0.894426
-  constraint.impact_friction-: -1.76016e-06
-  constraint.liftoff: -0.200865
-  constraint.speed_min: -1.13416
+  constraint.clearance: -0.0182946
+  constraint.clearance_mid: -2.37945
+  constraint.swing_descent: -2.12397
+  constraint.impact_friction+: -0.894428
+  constraint.impact_friction-: 7.51186e-07
+  constraint.liftoff: -0.22993
+  constraint.speed_min: -0.736524

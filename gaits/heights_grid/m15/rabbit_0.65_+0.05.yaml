@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.50376142523879464
-  theta_minus: 0.34360910942006573
+  theta_plus: -0.50385440981097074
+  theta_minus: 0.34349402881579427
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1374217607198673, -1.1576426425864108, -0.47796361905492007, -0.42005288907591326, -0.94297472621980549, -0.31226937541056687]
-    q32: [-0.31226937541056687, 0.26487793483293043, -0.09657957196627058, -1.4964573231452873, -1.4999999999999933, -1.1374217607198673]
-    q41: [0.24446942312855868, 0.78524825691261191, 3.075178525995155e-16, 1.1074828730407889e-15, 0.82432296372115876, 0.28890572182767854]
-    q42: [0.28890572182767854, -0.42432454168637607, 1.8, 1.1941979316329523, 0.28505513622873924, 0.24446942312855868]
+    q31: [-1.1341919092482038, -1.1505044148940238, -0.48467313033274384, -0.39979279669943363, -0.94244981622876678, -0.30979719093992708]
+    q32: [-0.30979719093992708, 0.268536776416335, -0.096751616713810815, -1.4796998794629324, -1.5, -1.1341919092482038]
+    q41: [0.24331154390921003, 0.77513642435364094, 7.0707398761032806e-21, 0, 0.82846247335990797, 0.28921898454618661]
+    q42: [0.28921898454618661, -0.42853500744643619, 1.770651052856661, 1.2068021782119054, 0.28922230923125081, 0.24331154390921003]
 properties:
-  dtheta_plus: 1.6986174397722715
-  step_length: 0.65000000000000002
+  dtheta_plus: 1.697213785192411
+  step_length: 0.64999999999999991
   step_height: 0.050000000000000003
-  step_duration: 0.91661588450958476
-  speed: 0.70913019399371224
-  max_abs_torque: 126.84980627677024
-  min_normal_force_mg: 0.92794635818254201
-  max_friction_ratio: 0.49998840669529071
-  swing_clearance_mid: 0.085535521970097839
-  cost_of_transport: 0.39799640084266119
-  torque_cost: 2832.0941678826971
-  zero_dynamics_eigenvalue: 0.80681206695631447
-  impact_friction_ratio: 0.42548539418833314
-  liftoff_velocity: 0.40580725518547578
+  step_duration: 0.92369793937172961
+  speed: 0.70369324461426164
+  max_abs_torque: 130.79262062077709
+  min_normal_force_mg: 0.92778724927706524
+  max_friction_ratio: 0.49999260700017573
+  swing_clearance_mid: 0.084418960514704544
+  cost_of_transport: 0.39815536659146095
+  torque_cost: 2833.1476040081907
+  zero_dynamics_eigenvalue: 0.80880238847076857
+  impact_friction_ratio: 0.42580232559714881
+  liftoff_velocity: 0.40615046278787248
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:35Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:48Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2832.08
-  max_constraint_violation: 3.98428e-06
+  objective_torque_cost: 2833.14
+  max_constraint_violation: 4.02906e-06
   feasible: true
-  evaluations: 646
-  seconds: 0.136788
+  evaluations: 4998
+  seconds: 0.804078
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.98428e-06
-  constraint.eigenvalue: -0.0931879
-  constraint.phase_velocity: -6.6267
-  constraint.torque_q31: -0.284832
-  constraint.torque_q32: -0.879176
-  constraint.torque_q41: -0.896998
-  constraint.torque_q42: -0.921315
-  constraint.normal_force: -0.72794
-  constraint.friction+: -0.148313
-  constraint.friction-: -7.38122e-06
-  constraint.torso: -0.0502961
+  constraint.periodicity: -4.02906e-06
+  constraint.eigenvalue: -0.0911976
+  constraint.phase_velocity: -6.46441
+  constraint.torque_q31: -0.239682
+  constraint.torque_q32: -0.871763
+  constraint.torque_q41: -0.896816
+  constraint.torque_q42: -0.922931
+  constraint.normal_force: -0.727781
+  constraint.friction+: -0.138619
+  constraint.friction-: -3.40897e-06
+  constraint.torso: -0.0575189
   constraint.reach: -0.4
-  constraint.clearance: -4.69038e-07
-  constraint.corner_current_back: -1.09705
-  constraint.corner_target_near: -7.15259e-06
-  constraint.clearance_mid: -0.71071
-  constraint.swing_descent: -3.42107
-  constraint.impact_friction+: -0.851604
-  constraint.impact_friction-: -0.0685661
-  constraint.liftoff: -0.170339
-  constraint.speed_min: -1.36385
+  constraint.clearance: -1.18632e-07
+  constraint.corner_current_back: -1.08732
+  constraint.corner_target_near: -3.27008e-06
+  constraint.clearance_mid: -0.688379
+  constraint.swing_descent: -3.43167
+  constraint.impact_friction+: -0.851798
+  constraint.impact_friction-: -0.0682667
+  constraint.liftoff: -0.170791
+  constraint.speed_min: -1.34573

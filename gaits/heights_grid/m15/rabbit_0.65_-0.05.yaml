@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.33996719057599378
-  theta_minus: 0.50085486367771181
+  theta_plus: -0.33996900919163553
+  theta_minus: 0.5008521448548493
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.6080532031675604, -0.69193307940632587, 0.08562650339601377, -0.026976359723362726, 0.071644321110309883, 0.30458017637066903]
-    q32: [0.30458017637066903, 0.064165381213607042, 0.86732695267651561, -0.9883198408969347, -1.022716389983388, -0.6080532031675604]
-    q41: [0.16314853245168298, 0.20889679088138868, 7.7719248548595948e-19, 0, 6.6512766369330998e-15, 0.019525881882635352]
-    q42: [0.019525881882635352, 0.30115742169064502, 0.13126564342235475, 1.7999999999999867, 1.1873669556845898, 0.16314853245168298]
+    q31: [-0.60802885286357078, -0.6918562765953824, 0.085549116722109547, -0.027063341703656631, 0.071602309785483806, 0.3045788091915807]
+    q32: [0.3045788091915807, 0.064292823614954725, 0.86636167262839647, -0.98863598199009817, -1.0226485239031022, -0.60802885286357078]
+    q41: [0.16309878991086532, 0.20897610466269512, 7.8249962458536333e-17, 2.0474697453223682e-16, 0, 0.019525773893531988]
+    q42: [0.019525773893531988, 0.30113918473223494, 0.13294771190957064, 1.8, 1.1867817921998365, 0.16309878991086532]
 properties:
-  dtheta_plus: 0.89790585047936866
-  step_length: 0.65000000000000002
+  dtheta_plus: 0.89799402844842557
+  step_length: 0.65000000000000013
   step_height: -0.050000000000000003
-  step_duration: 1.1663559090405133
-  speed: 0.55729129930392651
-  max_abs_torque: 37.995673642281034
-  min_normal_force_mg: 0.55325642604384273
-  max_friction_ratio: 0.50000000990031568
-  swing_clearance_mid: 0.11734768863363698
-  cost_of_transport: 0.15033034200131076
-  torque_cost: 547.98820243224793
-  zero_dynamics_eigenvalue: 0.41576479476045841
-  impact_friction_ratio: 0.43688068866614344
-  liftoff_velocity: 0.5021290134247236
+  step_duration: 1.1664044684486106
+  speed: 0.55726809831630697
+  max_abs_torque: 38.000598477439524
+  min_normal_force_mg: 0.55308157263858648
+  max_friction_ratio: 0.50000002669598276
+  swing_clearance_mid: 0.11738209754519702
+  cost_of_transport: 0.1502879253033064
+  torque_cost: 547.9881332221413
+  zero_dynamics_eigenvalue: 0.41574535434122656
+  impact_friction_ratio: 0.43680589255590241
+  liftoff_velocity: 0.50216506675301043
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.65 m, height -0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:36Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:50Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 547.986
-  max_constraint_violation: 2.6105e-06
+  max_constraint_violation: 2.60401e-06
   feasible: true
-  evaluations: 971
-  seconds: 0.160754
+  evaluations: 902
+  seconds: 0.144831
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: -0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.6105e-06
-  constraint.eigenvalue: -0.484235
-  constraint.phase_velocity: -2.95186
-  constraint.torque_q31: -0.935993
-  constraint.torque_q32: -0.983262
+  constraint.periodicity: -2.60401e-06
+  constraint.eigenvalue: -0.484255
+  constraint.phase_velocity: -2.9505
+  constraint.torque_q31: -0.935978
+  constraint.torque_q32: -0.983286
   constraint.torque_q41: -0.998086
-  constraint.torque_q42: -0.99416
-  constraint.normal_force: -0.353255
-  constraint.friction+: -5.27066e-08
-  constraint.friction-: -0.404859
-  constraint.torso: -0.596594
+  constraint.torque_q42: -0.994191
+  constraint.normal_force: -0.353081
+  constraint.friction+: -4.32292e-08
+  constraint.friction-: -0.404876
+  constraint.torso: -0.596652
   constraint.reach: -0.4
-  constraint.clearance: -1.49875e-08
-  constraint.corner_previous_front: -0.640974
-  constraint.corner_current_front: -1.56509
-  constraint.clearance_mid: -1.34695
-  constraint.swing_descent: -1.9976
-  constraint.impact_friction+: -0.858525
-  constraint.impact_friction-: -0.0578404
-  constraint.liftoff: -0.242196
-  constraint.speed_min: -0.857657
+  constraint.clearance: -4.08911e-08
+  constraint.corner_previous_front: -0.640766
+  constraint.corner_current_front: -1.56562
+  constraint.clearance_mid: -1.34764
+  constraint.swing_descent: -1.99892
+  constraint.impact_friction+: -0.85848
+  constraint.impact_friction-: -0.0579105
+  constraint.liftoff: -0.242199
+  constraint.speed_min: -0.857579

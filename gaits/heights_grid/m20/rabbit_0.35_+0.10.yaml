@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.29588081899353064
-  theta_minus: 0.18497922697574887
+  theta_plus: -0.29513552259836234
+  theta_minus: 0.18534339883100309
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1079239006259129, -1.7979911378465547, -0.50298162603851693, -0.19884443404269372, 0.16361049417284551, -0.31376046222518561]
-    q32: [-0.31376046222518561, -1.1497747941053975, 1.5, -1.5, -1.4999970000014999, -1.1079239006259129]
-    q41: [0.98978923858716961, 1.2188691381076855, 2.5683627147526488e-19, 0.0073526505844717085, 0, 0.36318245372427377]
-    q42: [0.36318245372427377, 0.89343039898590026, 1.8, 1.7974808265327638, 1.8, 0.98978923858716961]
+    q31: [-1.1088874245007301, -1.7492806642121219, -0.60588339618770115, -0.11281474693113797, 0.13688629435298763, -0.31202576213662753]
+    q32: [-0.31202576213662753, -1.0928359922411339, 1.5, -1.4999999999999989, -1.4999985, -1.1088874245007301]
+    q41: [0.98775272425194227, 1.2110361800750125, 4.6713867041074664e-19, 0, 1.094366567852556e-17, 0.35498724238246815]
+    q42: [0.35498724238246815, 0.86719338238635479, 1.8, 1.7996440202178206, 1.8, 0.98775272425194227]
 properties:
-  dtheta_plus: 0.30145835846492225
-  step_length: 0.35000000000000009
+  dtheta_plus: 0.31642941187498103
+  step_length: 0.34999999999999998
   step_height: 0.10000000000000001
-  step_duration: 1.1666649147679602
-  speed: 0.30000045048891533
-  max_abs_torque: 102.10977026062943
-  min_normal_force_mg: 1.2315002982529002
-  max_friction_ratio: 0.24388522239061722
-  swing_clearance_mid: 0.35753835899513964
-  cost_of_transport: 1.117760981782806
-  torque_cost: 13515.878280885829
-  zero_dynamics_eigenvalue: 0.5354363078292419
-  impact_friction_ratio: 0.25967341051797316
-  liftoff_velocity: 0.095144862813213563
+  step_duration: 1.1666944610460364
+  speed: 0.29999285304414364
+  max_abs_torque: 107.35892717573893
+  min_normal_force_mg: 1.2208125955653
+  max_friction_ratio: 0.25783616700813222
+  swing_clearance_mid: 0.36095428920637879
+  cost_of_transport: 1.0847666364899253
+  torque_cost: 13462.693699909509
+  zero_dynamics_eigenvalue: 0.53516572128084505
+  impact_friction_ratio: 0.24482533188727282
+  liftoff_velocity: 0.096374523851440269
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.35 m, height 0.1 m, degree 5, started from rabbit_0.35_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:01Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 13515.9
-  max_constraint_violation: 1.1556e-06
+  objective_torque_cost: 13462.8
+  max_constraint_violation: 6.48802e-06
   feasible: true
-  evaluations: 3185
-  seconds: 0.559409
+  evaluations: 3889
+  seconds: 0.634637
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.1
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 3.77191e-07
-  constraint.eigenvalue: -0.364564
-  constraint.phase_velocity: -1.27193
-  constraint.torque_q31: -0.764593
-  constraint.torque_q32: -0.922422
-  constraint.torque_q41: -0.536604
-  constraint.torque_q42: -0.9876
-  constraint.normal_force: -1.0315
-  constraint.friction+: -0.536535
-  constraint.friction-: -0.48197
-  constraint.torso: -2.8857e-07
-  constraint.reach: -1.0621e-05
-  constraint.clearance: 3.47166e-07
-  constraint.corner_current_back: -4.76753
-  constraint.corner_target_near: -2.15983
-  constraint.clearance_mid: -6.15077
-  constraint.swing_descent: -26.5259
-  constraint.impact_friction+: -0.232612
-  constraint.impact_friction-: -0.735287
-  constraint.liftoff: -0.211983
-  constraint.speed_min: 1.1556e-06
+  constraint.periodicity: -2.43479e-06
+  constraint.eigenvalue: -0.364834
+  constraint.phase_velocity: -1.5032
+  constraint.torque_q31: -0.78047
+  constraint.torque_q32: -0.8985
+  constraint.torque_q41: -0.487734
+  constraint.torque_q42: -0.984423
+  constraint.normal_force: -1.02081
+  constraint.friction+: -0.521671
+  constraint.friction-: -0.464392
+  constraint.torso: 4.15953e-07
+  constraint.reach: -0.0490004
+  constraint.clearance: -7.28477e-08
+  constraint.corner_current_back: -4.76645
+  constraint.corner_target_near: -2.13472
+  constraint.clearance_mid: -6.21909
+  constraint.swing_descent: -25.8656
+  constraint.impact_friction+: -0.247855
+  constraint.impact_friction-: -0.723459
+  constraint.liftoff: -0.207497
+  constraint.speed_min: 6.48802e-06

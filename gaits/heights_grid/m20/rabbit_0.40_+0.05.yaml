@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.31001515613048003
-  theta_minus: 0.20949105227629725
+  theta_plus: -0.31001815238639996
+  theta_minus: 0.20948813868464733
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.90150164383865772, -0.96182274789957944, -0.35314548608970203, 0.2691658950234454, -0.19013062128559352, -0.16458612730061689]
-    q32: [-0.16458612730061689, -0.3844055398916264, -0.037264525997994499, -1.027318690499442, -1.5, -0.90150164383865772]
-    q41: [0.57506064978378379, 0.55226592081144565, 5.7177106219829426e-17, 1.4134469257548831e-14, 8.4140949551747904e-16, 0.14024203352125669]
-    q42: [0.14024203352125669, 0.40404931294605984, 1.8, 1.7999999999999738, 1.7999999999999938, 0.57506064978378379]
+    q31: [-0.90151873106431601, -0.96184317717137813, -0.35333242193107273, 0.26944348745824764, -0.19015517282047081, -0.164616129929883]
+    q32: [-0.164616129929883, -0.38444694446449867, -0.03755166779203057, -1.0266419340924173, -1.499999999999982, -0.90151873106431601]
+    q41: [0.57505479317706265, 0.55227328400327125, 1.2609715958303725e-16, 0, 0, 0.14026217305029123]
+    q42: [0.14026217305029123, 0.40410036058338317, 1.799999999999933, 1.8, 1.8, 0.57505479317706265]
 properties:
-  dtheta_plus: 0.62756831112109646
-  step_length: 0.40000000000000002
+  dtheta_plus: 0.62756231557493214
+  step_length: 0.40000000000000013
   step_height: 0.050000000000000003
-  step_duration: 1.268915165879863
-  speed: 0.31522989933108797
-  max_abs_torque: 62.545306345649237
-  min_normal_force_mg: 1.0677471835151211
-  max_friction_ratio: 0.3185055305488238
-  swing_clearance_mid: 0.22442565904854961
-  cost_of_transport: 0.42036312938089748
-  torque_cost: 2837.673059729053
-  zero_dynamics_eigenvalue: 0.5971767376554743
-  impact_friction_ratio: 0.18128607467764626
-  liftoff_velocity: 0.29334380001271343
+  step_duration: 1.2690416617708051
+  speed: 0.3151984777567074
+  max_abs_torque: 62.539853898827154
+  min_normal_force_mg: 1.067496039726977
+  max_friction_ratio: 0.31848041031795499
+  swing_clearance_mid: 0.22443987122397088
+  cost_of_transport: 0.42034565514614525
+  torque_cost: 2837.6732710190722
+  zero_dynamics_eigenvalue: 0.59717045058349938
+  impact_friction_ratio: 0.18131174808196332
+  liftoff_velocity: 0.29334463142703254
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.4 m, height 0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:03Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:19Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 2837.67
-  max_constraint_violation: 2.58037e-06
+  max_constraint_violation: 2.65387e-06
   feasible: true
-  evaluations: 2331
-  seconds: 0.404703
+  evaluations: 2299
+  seconds: 0.373074
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.58037e-06
-  constraint.eigenvalue: -0.302823
-  constraint.phase_velocity: -0.246648
-  constraint.torque_q31: -0.826465
-  constraint.torque_q32: -0.931495
-  constraint.torque_q41: -0.865407
-  constraint.torque_q42: -0.974788
-  constraint.normal_force: -0.867746
-  constraint.friction+: -0.193789
-  constraint.friction-: -0.488378
-  constraint.torso: -0.409517
+  constraint.periodicity: -2.65387e-06
+  constraint.eigenvalue: -0.30283
+  constraint.phase_velocity: -0.246205
+  constraint.torque_q31: -0.826494
+  constraint.torque_q32: -0.9313
+  constraint.torque_q41: -0.865418
+  constraint.torque_q42: -0.974801
+  constraint.normal_force: -0.867494
+  constraint.friction+: -0.193771
+  constraint.friction-: -0.488358
+  constraint.torso: -0.40947
   constraint.reach: -0.4
-  constraint.clearance: -1.55711e-09
-  constraint.corner_current_back: -4.34156
-  constraint.corner_target_near: -0.234477
-  constraint.clearance_mid: -3.48851
-  constraint.swing_descent: -13.6361
-  constraint.impact_friction+: -0.67036
-  constraint.impact_friction-: -0.313602
+  constraint.clearance: -5.49222e-09
+  constraint.corner_current_back: -4.34171
+  constraint.corner_target_near: -0.234266
+  constraint.clearance_mid: -3.4888
+  constraint.swing_descent: -13.6356
+  constraint.impact_friction+: -0.670382
+  constraint.impact_friction-: -0.313576
   constraint.liftoff: -0.296195
-  constraint.speed_min: -0.0507919
+  constraint.speed_min: -0.0506878

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.16612084612728867
-  theta_minus: 0.34869943892661415
+  theta_plus: -0.1661203669700439
+  theta_minus: 0.34869987452985285
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.19326623439484811, 0.028011817802902822, 0.083993914045836615, 0.0080091563042556501, 0.17595223075952521, 0.19110170226549197]
-    q32: [0.19110170226549197, 0.06166034579171295, -0.13648906477857201, -0.9582434632850928, -0.53878910162460636, -0.19326623439484811]
-    q41: [0.13460713459077997, -0.064912424718089778, 2.1705219273391446e-21, 0, 0.10215558275107681, 0.39551183137790547]
-    q42: [0.39551183137790547, 0.85791372210300565, 1.1868428588707627, 1.8, 0.99965360761709177, 0.13460713459077997]
+    q31: [-0.19326437761961887, 0.028014621451202232, 0.083987488756804743, 0.0080138192349668864, 0.17595439358059584, 0.19110494698967961]
+    q32: [0.19110494698967961, 0.061667489605315623, -0.13649867493811177, -0.95823506524511837, -0.53878784528035739, -0.19326437761961887]
+    q41: [0.13460779945344131, -0.064911401320611961, 2.9116757561866574e-21, 0, 0.10215542848550685, 0.39550963323463778]
+    q42: [0.39550963323463778, 0.85790606297053884, 1.1868280012527079, 1.8, 0.99965701906050475, 0.13460779945344131]
 properties:
-  dtheta_plus: 0.94474691972741542
-  step_length: 0.3999999999999998
+  dtheta_plus: 0.94475419083875622
+  step_length: 0.39999999999999991
   step_height: -0.050000000000000003
-  step_duration: 0.63305629713067257
-  speed: 0.6318553370576987
-  max_abs_torque: 15.121285562052284
-  min_normal_force_mg: 0.20000031074430868
-  max_friction_ratio: 0.45511791003107199
-  swing_clearance_mid: 0.16167232510103902
-  cost_of_transport: 0.15696721243404838
-  torque_cost: 87.407958054070832
-  zero_dynamics_eigenvalue: 0.47581023547276319
-  impact_friction_ratio: 0.24629183392983853
-  liftoff_velocity: 0.69124213918123845
+  step_duration: 0.63305231956921304
+  speed: 0.63185930709834004
+  max_abs_torque: 15.120530498504662
+  min_normal_force_mg: 0.2000003105499506
+  max_friction_ratio: 0.45512173747487761
+  swing_clearance_mid: 0.16167085361389799
+  cost_of_transport: 0.15696893791295172
+  torque_cost: 87.408325267252707
+  zero_dynamics_eigenvalue: 0.47581236031849505
+  impact_friction_ratio: 0.24629209448340261
+  liftoff_velocity: 0.6912422080736399
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.4 m, height -0.05 m, degree 5, started from rabbit_0.40.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.4 m, height -0.05 m, degree 5, started from rabbit_0.40.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:05Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:21Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 87.408
-  max_constraint_violation: 7.33859e-07
+  objective_torque_cost: 87.4083
+  max_constraint_violation: 7.3388e-07
   feasible: true
   evaluations: 6494
-  seconds: 1.11179
+  seconds: 1.0259
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 4.09199e-07
-  constraint.eigenvalue: -0.42419
-  constraint.phase_velocity: -7.52826
+  constraint.periodicity: 4.09222e-07
+  constraint.eigenvalue: -0.424188
+  constraint.phase_velocity: -7.5284
   constraint.torque_q31: -0.998776
-  constraint.torque_q32: -0.989838
+  constraint.torque_q32: -0.989839
   constraint.torque_q41: -0.998844
   constraint.torque_q42: -0.993841
-  constraint.normal_force: -6.99117e-07
-  constraint.friction+: -0.0089765
-  constraint.friction-: -0.191024
-  constraint.torso: -0.925156
+  constraint.normal_force: -6.98948e-07
+  constraint.friction+: -0.00897574
+  constraint.friction-: -0.191025
+  constraint.torso: -0.925153
   constraint.reach: -0.4
-  constraint.clearance: 7.33859e-07
-  constraint.corner_previous_front: -0.275187
-  constraint.corner_current_front: -2.49867
-  constraint.clearance_mid: -2.23345
-  constraint.swing_descent: -4.14361
+  constraint.clearance: 7.3388e-07
+  constraint.corner_previous_front: -0.27517
+  constraint.corner_current_front: -2.49866
+  constraint.clearance_mid: -2.23342
+  constraint.swing_descent: -4.1436
   constraint.impact_friction+: -0.724637
-  constraint.impact_friction-: -0.246347
-  constraint.liftoff: -0.416595
-  constraint.speed_min: -1.10618
+  constraint.impact_friction-: -0.246346
+  constraint.liftoff: -0.416594
+  constraint.speed_min: -1.1062

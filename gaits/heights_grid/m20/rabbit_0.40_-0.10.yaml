@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.12803471165926389
-  theta_minus: 0.40648391906816916
+  theta_plus: -0.12803471236884997
+  theta_minus: 0.40648391830807412
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.10405218189483113, 0.088657306637410824, -0.019891958203282441, 0.18701208284487697, 0.16245996044962596, 0.14271631800242029]
-    q32: [0.14271631800242029, -0.010218489210085918, -0.65571817550884126, -0.70065370673105964, -0.39116380371701875, -0.10405218189483113]
-    q41: [0.10823163411868084, -0.076936812448362063, 3.9692096257234522e-18, 3.1538974005993354e-17, 0.37362361407511291, 0.68373189577904414]
-    q42: [0.68373189577904414, 1.1384723673072159, 1.7999999999999994, 1.8, 0.96107175710054127, 0.10823163411868084]
+    q31: [-0.1040521739696162, 0.08865729974166052, -0.019891932741908896, 0.18701206898871167, 0.16245998419824118, 0.14271632147531998]
+    q32: [0.14271632147531998, -0.010218532645729472, -0.6557181249386087, -0.70065373471588466, -0.39116377615908215, -0.1040521739696162]
+    q41: [0.10823162639627056, -0.076936829450352226, 5.2454897538886701e-18, 0, 0.37362359396677008, 0.68373189686024649]
+    q42: [0.68373189686024649, 1.1384724214285518, 1.8, 1.8, 0.96107174130265138, 0.10823162639627056]
 properties:
-  dtheta_plus: 0.84169704699677905
-  step_length: 0.39999999999999991
+  dtheta_plus: 0.84169698708563345
+  step_length: 0.39999999999999997
   step_height: -0.10000000000000001
-  step_duration: 0.61134504564922376
-  speed: 0.65429498913369954
-  max_abs_torque: 14.433179199463602
-  min_normal_force_mg: 0.19020422517509161
-  max_friction_ratio: 0.28807588777390342
-  swing_clearance_mid: 0.22096148914665487
-  cost_of_transport: 0.20338175589361712
-  torque_cost: 121.39494398141962
-  zero_dynamics_eigenvalue: 0.36332302213356588
-  impact_friction_ratio: 0.19377822892341395
-  liftoff_velocity: 0.74868596259212439
+  step_duration: 0.61134506406236289
+  speed: 0.65429496942694909
+  max_abs_torque: 14.433182776683516
+  min_normal_force_mg: 0.19020422882472929
+  max_friction_ratio: 0.28807588565940423
+  swing_clearance_mid: 0.220961491353179
+  cost_of_transport: 0.20338175376352388
+  torque_cost: 121.39494397327068
+  zero_dynamics_eigenvalue: 0.3633230162381258
+  impact_friction_ratio: 0.19377823149837337
+  liftoff_velocity: 0.74868595886813427
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.4 m, height -0.1 m, degree 5, started from rabbit_0.40_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.4 m, height -0.1 m, degree 5, started from rabbit_0.40_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:05Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:21Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 121.394
   max_constraint_violation: 7.56514e-06
   feasible: true
   evaluations: 833
-  seconds: 0.135757
+  seconds: 0.134049
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: -0.1
@@ -68,12 +68,12 @@ provenance:
   constraint.torque_q32: -0.993185
   constraint.torque_q41: -0.990742
   constraint.torque_q42: -0.992349
-  constraint.normal_force: 4.49906e-06
+  constraint.normal_force: 4.49905e-06
   constraint.friction+: -0.0589997
   constraint.friction-: -0.133682
   constraint.torso: -0.869836
   constraint.reach: -0.4
-  constraint.clearance: -1.12353e-07
+  constraint.clearance: -1.12355e-07
   constraint.corner_previous_front: -0.195786
   constraint.corner_current_front: -3.31897
   constraint.clearance_mid: -3.41923

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.18901904833282157
-  theta_minus: 0.38818582806860369
+  theta_plus: -0.18901904281481963
+  theta_minus: 0.38818583251488847
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.20725032829043488, 0.031907609300809298, 0.081564376014700166, 0.039960097211857108, 0.25497552474649937, 0.30630836114116755]
-    q32: [0.30630836114116755, 0.19873184961849011, -0.27095610319310126, -0.92318616525443942, -0.58968077899641025, -0.20725032829043488]
-    q41: [0.14218780956860308, -0.063139410828169401, 8.0220637549882666e-19, 0, 0.0063378833763128861, 0.26948018350824871]
-    q42: [0.26948018350824871, 0.71195071132802401, 1.8, 1.8, 1.1058896898143666, 0.14218780956860308]
+    q31: [-0.207250310550775, 0.031907697702290183, 0.081564266075799349, 0.039959865574435018, 0.25497547512964036, 0.30630839720276026]
+    q32: [0.30630839720276026, 0.19873206863801079, -0.27095658499930131, -0.92318708804654226, -0.58968082904437014, -0.207250310550775]
+    q41: [0.14218779892050623, -0.063139321884058408, 1.3668994186316272e-18, 1.6787299659518675e-17, 0.0063378815414669842, 0.26948013407285204]
+    q42: [0.26948013407285204, 0.71195054288642501, 1.8, 1.7999999999999998, 1.1058890406348123, 0.14218779892050623]
 properties:
-  dtheta_plus: 1.0742086689430821
-  step_length: 0.44999999999999996
+  dtheta_plus: 1.0742089635217495
+  step_length: 0.45000000000000007
   step_height: -0.050000000000000003
-  step_duration: 0.64441437773573962
-  speed: 0.69830844181526819
-  max_abs_torque: 16.74916617369837
-  min_normal_force_mg: 0.29349150133484092
-  max_friction_ratio: 0.50002765647251513
-  swing_clearance_mid: 0.21541162017352056
-  cost_of_transport: 0.1509827538436343
-  torque_cost: 77.104404565292825
-  zero_dynamics_eigenvalue: 0.49689886735291877
-  impact_friction_ratio: 0.28379418136050455
-  liftoff_velocity: 0.67772898296972373
+  step_duration: 0.64441436714215861
+  speed: 0.6983084532948185
+  max_abs_torque: 16.749133805603403
+  min_normal_force_mg: 0.29349185747580786
+  max_friction_ratio: 0.50002765626694512
+  swing_clearance_mid: 0.21541152158780993
+  cost_of_transport: 0.15098268644328777
+  torque_cost: 77.104404597011055
+  zero_dynamics_eigenvalue: 0.49689882085083059
+  impact_friction_ratio: 0.28379399847266978
+  liftoff_velocity: 0.67772905406513217
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.45 m, height -0.05 m, degree 5, started from rabbit_0.45.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.45 m, height -0.05 m, degree 5, started from rabbit_0.45.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:07Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:23Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 77.1044
-  max_constraint_violation: 8.04654e-06
+  max_constraint_violation: 8.04648e-06
   feasible: true
-  evaluations: 884
-  seconds: 0.16709
+  evaluations: 901
+  seconds: 0.145376
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.05
@@ -61,20 +61,20 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 4.52211e-07
+  constraint.periodicity: 4.5223e-07
   constraint.eigenvalue: -0.403101
   constraint.phase_velocity: -9.42612
   constraint.torque_q31: -0.996919
   constraint.torque_q32: -0.997386
   constraint.torque_q41: -0.999173
   constraint.torque_q42: -0.987532
-  constraint.normal_force: -0.0934919
-  constraint.friction+: 8.04654e-06
+  constraint.normal_force: -0.0934923
+  constraint.friction+: 8.04648e-06
   constraint.friction-: -0.2935
   constraint.torso: -0.904184
   constraint.reach: -0.4
-  constraint.clearance: 8.32401e-07
-  constraint.corner_previous_front: -0.470109
+  constraint.clearance: 8.32462e-07
+  constraint.corner_previous_front: -0.470108
   constraint.corner_current_front: -3.20508
   constraint.clearance_mid: -3.30823
   constraint.swing_descent: -3.29654

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.10439815272924224
-  theta_minus: 0.55282093281847322
+  theta_plus: -0.10439815190820456
+  theta_minus: 0.55282093356097595
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.042112575502589664, 0.16345013677284137, -0.075900725552589712, 0.33909310497695722, 0.18378237655593277, 0.16103620041097383]
-    q32: [0.16103620041097383, 0.0039122241598873175, -0.86877585953152558, -0.35694992550726545, -0.33400559202464514, -0.042112575502589664]
-    q41: [0.11044801801932858, -0.16541449308919576, 0, 0.24284361984760539, 0.72435685869664257, 1.0185886372876325]
-    q42: [1.0185886372876325, 1.4096988657054852, 1.8, 1.8, 1.1687589900748507, 0.11044801801932858]
+    q31: [-0.042112574604372968, 0.16345013906189509, -0.07590071555953054, 0.33909310383592228, 0.18378237819364651, 0.16103620223762599]
+    q32: [0.16103620223762599, 0.0039122292848614015, -0.86877583203948061, -0.35694992250273616, -0.33400559061681206, -0.042112574604372968]
+    q41: [0.11044801797489168, -0.16541449505255473, 5.9933341504027568e-17, 0.24284362326156619, 0.72435685783917292, 1.0185886352292548]
+    q42: [1.0185886352292548, 1.4096988576203131, 1.8, 1.8, 1.1687589940119467, 0.11044801797489168]
 properties:
-  dtheta_plus: 0.72270487999640787
-  step_length: 0.4499999999999999
+  dtheta_plus: 0.72270488835235258
+  step_length: 0.44999999999999996
   step_height: -0.20000000000000001
-  step_duration: 0.68544230488781777
-  speed: 0.65651039743403161
-  max_abs_torque: 35.694585968998972
-  min_normal_force_mg: 0.19912708910262839
-  max_friction_ratio: 0.27634864879808146
-  swing_clearance_mid: 0.23994272669027022
-  cost_of_transport: 0.3493444227315155
-  torque_cost: 311.22093982381784
-  zero_dynamics_eigenvalue: 0.22867265668507142
-  impact_friction_ratio: 0.16089922262404449
-  liftoff_velocity: 0.6565522660649914
+  step_duration: 0.68544229609765139
+  speed: 0.65651040585317311
+  max_abs_torque: 35.694586546419281
+  min_normal_force_mg: 0.19912708908288093
+  max_friction_ratio: 0.27634864924181113
+  swing_clearance_mid: 0.23994272770774244
+  cost_of_transport: 0.34934442391066411
+  torque_cost: 311.22093982084067
+  zero_dynamics_eigenvalue: 0.22867265980992801
+  impact_friction_ratio: 0.16089922288792796
+  liftoff_velocity: 0.65655226719566162
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.45 m, height -0.2 m, degree 5, started from rabbit_0.45_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.45 m, height -0.2 m, degree 5, started from rabbit_0.45_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:08Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:23Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 311.221
   max_constraint_violation: 6.36622e-06
   feasible: true
   evaluations: 715
-  seconds: 0.155787
+  seconds: 0.115852
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: -0.2

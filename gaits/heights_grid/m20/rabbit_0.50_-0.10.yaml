@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.16858241876576663
-  theta_minus: 0.48935706951326174
+  theta_plus: -0.16858212140868711
+  theta_minus: 0.48935730856805226
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.16659515767477706, 0.062430848064003702, 0.062573841001370395, 0.11951365145132492, 0.25668771525287137, 0.31931884219571072]
-    q32: [0.31931884219571072, 0.19345069328751338, -0.36092558795707269, -0.86821909064072122, -0.53576158825183451, -0.16659515767477706]
-    q41: [0.11907279147514951, -0.06775921829597803, 0, 0, 0.20489510194976474, 0.46312376829223073]
-    q42: [0.46312376829223073, 0.91825222476008894, 1.8, 1.8, 1.1142989594485129, 0.11907279147514951]
+    q31: [-0.16659465688423442, 0.062432149517731655, 0.062574847039242612, 0.11951304173581699, 0.25668897089422255, 0.31932002764994832]
+    q32: [0.31932002764994832, 0.19345223690034369, -0.36092540709337978, -0.86822253408052785, -0.53576130726469717, -0.16659465688423442]
+    q41: [0.11907267088190683, -0.067760446761803469, 0, 5.6095498085744887e-17, 0.20489347480913581, 0.46312216176702015]
+    q42: [0.46312216176702015, 0.91825041575364752, 1.8, 1.8, 1.114297294866732, 0.11907267088190683]
 properties:
-  dtheta_plus: 1.0770134149126995
-  step_length: 0.5
+  dtheta_plus: 1.0770163984595134
+  step_length: 0.49999999999999989
   step_height: -0.10000000000000001
-  step_duration: 0.62425475604644265
-  speed: 0.80095505105419096
-  max_abs_torque: 24.139555667510894
-  min_normal_force_mg: 0.19925198813668984
-  max_friction_ratio: 0.36799799298764879
-  swing_clearance_mid: 0.22514929743041562
-  cost_of_transport: 0.1797557813679205
-  torque_cost: 100.69524521790734
-  zero_dynamics_eigenvalue: 0.37383877456288739
-  impact_friction_ratio: 0.24702400008756872
-  liftoff_velocity: 0.77461783910400805
+  step_duration: 0.62425272070539362
+  speed: 0.80095766252329581
+  max_abs_torque: 24.13946160708651
+  min_normal_force_mg: 0.19925214208757894
+  max_friction_ratio: 0.36799583273099501
+  swing_clearance_mid: 0.22514891781195709
+  cost_of_transport: 0.17975561938077914
+  torque_cost: 100.6952443634683
+  zero_dynamics_eigenvalue: 0.37383934714106509
+  impact_friction_ratio: 0.24702334591087885
+  liftoff_velocity: 0.77461894890076455
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.5 m, height -0.1 m, degree 5, started from rabbit_0.50_-0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:09Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:25Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 100.695
-  max_constraint_violation: 5.61122e-06
+  max_constraint_violation: 5.61392e-06
   feasible: true
-  evaluations: 646
-  seconds: 0.102019
+  evaluations: 630
+  seconds: 0.101225
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.1
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.37943e-06
+  constraint.periodicity: -4.37884e-06
   constraint.eigenvalue: -0.526161
-  constraint.phase_velocity: -12.9211
+  constraint.phase_velocity: -12.9212
   constraint.torque_q31: -0.997733
-  constraint.torque_q32: -0.989995
+  constraint.torque_q32: -0.989994
   constraint.torque_q41: -0.998474
-  constraint.torque_q42: -0.974101
-  constraint.normal_force: 5.61122e-06
-  constraint.friction+: -0.0317189
-  constraint.friction-: -0.162599
-  constraint.torso: -0.897461
+  constraint.torque_q42: -0.974102
+  constraint.normal_force: 5.61392e-06
+  constraint.friction+: -0.0317193
+  constraint.friction-: -0.162598
+  constraint.torso: -0.89746
   constraint.reach: -0.4
-  constraint.clearance: 9.03726e-08
-  constraint.corner_previous_front: -0.218865
+  constraint.clearance: 9.03271e-08
+  constraint.corner_previous_front: -0.218864
   constraint.corner_current_front: -3.47571
-  constraint.clearance_mid: -3.50299
+  constraint.clearance_mid: -3.50298
   constraint.swing_descent: -4.10423
-  constraint.impact_friction+: -0.725225
+  constraint.impact_friction+: -0.725224
   constraint.impact_friction-: -0.245594
   constraint.liftoff: -0.351648
-  constraint.speed_min: -1.66986
+  constraint.speed_min: -1.66987

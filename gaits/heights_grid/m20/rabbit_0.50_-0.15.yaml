@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.13812585342457601
-  theta_minus: 0.54650695383665471
+  theta_plus: -0.13812585400851238
+  theta_minus: 0.54650695338417787
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.10069605958899633, 0.11630401800958187, -0.049320819892722849, 0.29256617056799417, 0.24792561568111224, 0.28580873478928226]
-    q32: [0.28580873478928226, 0.16506378912068981, -0.68608683143214588, -0.59552497605382815, -0.43535512188503594, -0.10069605958899633]
-    q41: [0.1112459845041967, -0.083154103186657669, 3.0802353126902632e-18, 0.03205832178597072, 0.44516792227282181, 0.70750201027010107]
-    q42: [0.70750201027010107, 1.1091622563834722, 1.8, 1.8, 1.1427138259355438, 0.1112459845041967]
+    q31: [-0.10069606148798564, 0.11630401719441609, -0.049320829449594233, 0.29256618349271818, 0.24792560889255247, 0.28580873263461531]
+    q32: [0.28580873263461531, 0.16506379812952043, -0.6860868547245792, -0.59552494793829958, -0.43535512707615309, -0.10069606148798564]
+    q41: [0.11124598605085682, -0.083154092717042646, 0, 0.03205831164630308, 0.44516792856793419, 0.7075020125910354]
+    q42: [0.7075020125910354, 1.1091622480629808, 1.8, 1.8, 1.1427138314291883, 0.11124598605085682]
 properties:
-  dtheta_plus: 0.97858304997776291
+  dtheta_plus: 0.97858305773669108
   step_length: 0.5
   step_height: -0.14999999999999999
-  step_duration: 0.63021434161472689
-  speed: 0.79338086581607548
-  max_abs_torque: 29.811660862750632
-  min_normal_force_mg: 0.19328389834869208
-  max_friction_ratio: 0.32301546866551023
-  swing_clearance_mid: 0.23011003059246102
-  cost_of_transport: 0.2379045647146795
-  torque_cost: 173.4536378065477
-  zero_dynamics_eigenvalue: 0.30247997197783127
-  impact_friction_ratio: 0.20733925865916733
-  liftoff_velocity: 0.74902376661877623
+  step_duration: 0.63021434376608743
+  speed: 0.79338086310771394
+  max_abs_torque: 29.81166018047875
+  min_normal_force_mg: 0.19328389814857075
+  max_friction_ratio: 0.32301545290810874
+  swing_clearance_mid: 0.23011003094127472
+  cost_of_transport: 0.23790456632414064
+  torque_cost: 173.45363780535391
+  zero_dynamics_eigenvalue: 0.30247997145231531
+  impact_friction_ratio: 0.20733925975111808
+  liftoff_velocity: 0.74902376464271492
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.5 m, height -0.15 m, degree 5, started from rabbit_0.50_-0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:09Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:25Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 173.453
   max_constraint_violation: 6.92248e-06
   feasible: true
   evaluations: 665
-  seconds: 0.105824
+  seconds: 0.107642
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.15
@@ -68,12 +68,12 @@ provenance:
   constraint.torque_q32: -0.98671
   constraint.torque_q41: -0.972635
   constraint.torque_q42: -0.960501
-  constraint.normal_force: 5.22372e-06
+  constraint.normal_force: 5.22371e-06
   constraint.friction+: -0.0687761
   constraint.friction-: -0.124751
   constraint.torso: -0.844912
   constraint.reach: -0.4
-  constraint.clearance: -4.71164e-08
+  constraint.clearance: -4.71144e-08
   constraint.corner_previous_front: -0.0634942
   constraint.corner_current_front: -3.73938
   constraint.clearance_mid: -3.6022

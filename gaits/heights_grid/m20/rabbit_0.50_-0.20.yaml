@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.11778747234542961
-  theta_minus: 0.6003699422790898
+  theta_plus: -0.1177874724298586
+  theta_minus: 0.60036994221360063
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.066615661806386964, 0.15926028255440117, -0.079727650280203594, 0.31941301638232544, 0.2328015878648986, 0.25405353529502073]
-    q32: [0.25405353529502073, 0.12631045375214697, -0.84693905498211064, -0.44156928733878692, -0.39770379162888148, -0.066615661806386964]
-    q41: [0.1133873038294075, -0.14510983315764503, 0, 0.21790100456796557, 0.64304443787330867, 0.90836373887563093]
-    q42: [0.90836373887563093, 1.2763256535698142, 1.8, 1.8, 1.2255516138120368, 0.1133873038294075]
+    q31: [-0.06661566271220512, 0.1592602818257868, -0.079727648505130019, 0.31941301452221671, 0.23280158624400887, 0.25405353439369521]
+    q32: [0.25405353439369521, 0.12631045381623721, -0.84693904756172189, -0.44156928807819584, -0.39770379336619949, -0.06661566271220512]
+    q41: [0.11338730407748329, -0.14510983333641611, 9.67990410175072e-17, 0.21790100649040281, 0.64304443893839269, 0.90836373915260105]
+    q42: [0.90836373915260105, 1.2763256519461468, 1.8, 1.7999999999999998, 1.2255516155146005, 0.11338730407748329]
 properties:
-  dtheta_plus: 0.85752030779482691
-  step_length: 0.49999999999999989
+  dtheta_plus: 0.85752030889043462
+  step_length: 0.49999999999999994
   step_height: -0.20000000000000001
-  step_duration: 0.66489843548934391
-  speed: 0.75199455031356166
-  max_abs_torque: 38.696863090013181
-  min_normal_force_mg: 0.19890356559552544
-  max_friction_ratio: 0.30751583417918804
-  swing_clearance_mid: 0.23534469271925917
-  cost_of_transport: 0.31371354099530468
-  torque_cost: 270.18266092137122
-  zero_dynamics_eigenvalue: 0.23970254201932267
-  impact_friction_ratio: 0.17815640770983157
-  liftoff_velocity: 0.68366897304881669
+  step_duration: 0.66489843459702846
+  speed: 0.75199455132276305
+  max_abs_torque: 38.69686333704103
+  min_normal_force_mg: 0.19890356557941252
+  max_friction_ratio: 0.30751583431751178
+  swing_clearance_mid: 0.23534469305984115
+  cost_of_transport: 0.3137135411961291
+  torque_cost: 270.18266092177015
+  zero_dynamics_eigenvalue: 0.23970254245241934
+  impact_friction_ratio: 0.17815640789815176
+  liftoff_velocity: 0.68366897265030691
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.5 m, height -0.2 m, degree 5, started from rabbit_0.50_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:10Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:25Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 270.183
-  max_constraint_violation: 2.02748e-06
+  max_constraint_violation: 2.02747e-06
   feasible: true
   evaluations: 650
-  seconds: 0.104349
+  seconds: 0.105552
   nlopt_status: 3
   settings.step_length: 0.5
   settings.step_height: -0.2
@@ -61,14 +61,14 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: 4.42267e-07
+  constraint.periodicity: 4.42266e-07
   constraint.eigenvalue: -0.660297
   constraint.phase_velocity: -9.31588
   constraint.torque_q31: -0.993161
   constraint.torque_q32: -0.988396
   constraint.torque_q41: -0.988455
   constraint.torque_q42: -0.933447
-  constraint.normal_force: 2.02748e-06
+  constraint.normal_force: 2.02747e-06
   constraint.friction+: -0.0877966
   constraint.friction-: -0.0636438
   constraint.torso: -0.820224

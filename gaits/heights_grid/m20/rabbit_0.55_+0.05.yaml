@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.40839916617220529
-  theta_minus: 0.30701490354099459
+  theta_plus: -0.40844080672451738
+  theta_minus: 0.30696291653727292
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0920313002652915, -1.3578767632886264, -0.50045483109215638, 0.4144204246309795, -0.27321738163230169, -0.15379044534130981]
-    q32: [-0.15379044534130981, -0.30159032862928992, 0.022966746767504903, -0.48820626082563623, -1.5, -1.0920313002652915]
-    q41: [0.48846568126371442, 0.88094196780585077, 9.0608443193080167e-16, 8.5109870540112113e-20, 4.9805825967381289e-16, 0.042812110842150718]
-    q42: [0.042812110842150718, 0.19621824537051114, 1.8, 1.2935947737090263, 1.2472744258974853, 0.48846568126371442]
+    q31: [-1.0922644078663257, -1.3580175140766011, -0.50080516342910253, 0.41406175533153267, -0.27370795025350864, -0.15425275153575047]
+    q32: [-0.15425275153575047, -0.30200296423664907, 0.022353599984654311, -0.4804130740716247, -1.5, -1.0922644078663257]
+    q41: [0.48819480666171866, 0.88082644217181816, 0, 1.7390364282428539e-19, 3.7724825721811997e-16, 0.042978940524148759]
+    q42: [0.042978940524148759, 0.19661993387173421, 1.8, 1.2731787549225551, 1.2461411055790439, 0.48819480666171866]
 properties:
-  dtheta_plus: 0.83760580255349515
-  step_length: 0.55000000000000004
+  dtheta_plus: 0.83771927659942347
+  step_length: 0.54999999999999993
   step_height: 0.050000000000000003
-  step_duration: 1.3607965357007408
-  speed: 0.40417504422641559
-  max_abs_torque: 79.563272738681007
-  min_normal_force_mg: 0.99128899233145584
-  max_friction_ratio: 0.50000004432275336
-  swing_clearance_mid: 0.17418087591590223
-  cost_of_transport: 0.35394899446580386
-  torque_cost: 3232.1901661487523
-  zero_dynamics_eigenvalue: 0.52451194160007808
-  impact_friction_ratio: 0.30537603226228166
-  liftoff_velocity: 0.26195114011787074
+  step_duration: 1.3609322901228167
+  speed: 0.40413472734221439
+  max_abs_torque: 79.553694062375371
+  min_normal_force_mg: 0.98994396544809171
+  max_friction_ratio: 0.49999999601121936
+  swing_clearance_mid: 0.17261783653896071
+  cost_of_transport: 0.35373825806052389
+  torque_cost: 3232.2261233950685
+  zero_dynamics_eigenvalue: 0.52456434455783596
+  impact_friction_ratio: 0.30545306231872954
+  liftoff_velocity: 0.26205374321584907
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.55 m, height 0.05 m, degree 5, started from rabbit_0.55.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:10Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:25Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3232.18
-  max_constraint_violation: 2.2158e-06
+  objective_torque_cost: 3232.22
+  max_constraint_violation: 2.18109e-06
   feasible: true
-  evaluations: 478
-  seconds: 0.0757923
+  evaluations: 529
+  seconds: 0.0835153
   nlopt_status: 3
   settings.step_length: 0.55
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.2158e-06
-  constraint.eigenvalue: -0.375488
-  constraint.phase_velocity: -0.763026
-  constraint.torque_q31: -0.719157
-  constraint.torque_q32: -0.84236
-  constraint.torque_q41: -0.928782
-  constraint.torque_q42: -0.984648
-  constraint.normal_force: -0.791288
-  constraint.friction+: 5.91532e-07
-  constraint.friction-: -0.35417
-  constraint.torso: -0.168705
+  constraint.periodicity: -2.18109e-06
+  constraint.eigenvalue: -0.375436
+  constraint.phase_velocity: -0.760268
+  constraint.torque_q31: -0.719218
+  constraint.torque_q32: -0.841342
+  constraint.torque_q41: -0.928938
+  constraint.torque_q42: -0.984651
+  constraint.normal_force: -0.789943
+  constraint.friction+: 5.3504e-07
+  constraint.friction-: -0.354104
+  constraint.torso: -0.168268
   constraint.reach: -0.4
-  constraint.clearance: -1.72943e-08
-  constraint.corner_current_back: -2.57814
-  constraint.corner_target_near: -2.81864e-08
-  constraint.clearance_mid: -2.48362
-  constraint.swing_descent: -6.81322
-  constraint.impact_friction+: -0.770261
-  constraint.impact_friction-: -0.186138
-  constraint.liftoff: -0.188496
-  constraint.speed_min: -0.347279
+  constraint.clearance: -1.46328e-08
+  constraint.corner_current_back: -2.5444
+  constraint.corner_target_near: 3.28802e-09
+  constraint.clearance_mid: -2.45236
+  constraint.swing_descent: -6.807
+  constraint.impact_friction+: -0.770318
+  constraint.impact_friction-: -0.186061
+  constraint.liftoff: -0.18855
+  constraint.speed_min: -0.347145

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.46086046837910016
-  theta_minus: 0.35598807356484358
+  theta_plus: -0.46087435991818315
+  theta_minus: 0.35597272543562203
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3177777208030126, -1.6917695163930817, -0.90652275520108105, 0.24946402657611266, -0.52302147238050534, -0.12775227934070937]
-    q32: [-0.12775227934070937, 0.22203654423340363, 0.71746290081955499, -1.5, -1.5, -1.3177777208030126]
-    q41: [0.88093065114741398, 1.2491527771094819, 0, 1.2646741672481073e-16, 1.0497442554026093, 0.13457685211069512]
-    q42: [0.13457685211069512, -0.95030408544941536, 1.8, 1.8, 1.6790206755157495, 0.88093065114741398]
+    q31: [-1.3178026431770176, -1.6916266910433218, -0.90658303041779154, 0.2491758383870902, -0.52321591095491404, -0.12784274373060101]
+    q32: [-0.12784274373060101, 0.22204538549004349, 0.71753169433051711, -1.4999999999999998, -1.5, -1.3178026431770176]
+    q41: [0.88088746108053662, 1.24900776507998, 0, 6.6845812612191893e-16, 1.0499601975048205, 0.13466183289531394]
+    q42: [0.13466183289531394, -0.95021983706768287, 1.8, 1.8, 1.6786243366437779, 0.88088746108053662]
 properties:
-  dtheta_plus: 0.93583078220909433
+  dtheta_plus: 0.93600250663433004
   step_length: 0.59999999999999998
   step_height: 0.10000000000000001
-  step_duration: 1.2279815499965783
-  speed: 0.48860668957255249
-  max_abs_torque: 133.59388013912661
-  min_normal_force_mg: 0.51560880672727982
-  max_friction_ratio: 0.43100403076183463
-  swing_clearance_mid: 0.21692673947677907
-  cost_of_transport: 0.65072833846796896
-  torque_cost: 8237.0658791642854
-  zero_dynamics_eigenvalue: 0.55250845251079483
-  impact_friction_ratio: 0.35452543097101991
-  liftoff_velocity: 0.078225832032704307
+  step_duration: 1.2278922209394683
+  speed: 0.48864223566864534
+  max_abs_torque: 133.61657622251803
+  min_normal_force_mg: 0.51552608922872167
+  max_friction_ratio: 0.4310703934623234
+  swing_clearance_mid: 0.21694439021519607
+  cost_of_transport: 0.65073895554798511
+  torque_cost: 8237.0617669678104
+  zero_dynamics_eigenvalue: 0.55261516203519179
+  impact_friction_ratio: 0.35446987279049058
+  liftoff_velocity: 0.078217294015848399
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.60_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.6 m, height 0.1 m, degree 5, started from rabbit_0.60_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:12Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:28Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 8237.06
-  max_constraint_violation: 2.66784e-06
+  max_constraint_violation: 1.888e-06
   feasible: true
-  evaluations: 1244
-  seconds: 0.207338
+  evaluations: 1399
+  seconds: 0.235977
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.1
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -2.66784e-06
-  constraint.eigenvalue: -0.347492
-  constraint.phase_velocity: -3.54151
-  constraint.torque_q31: -0.627262
-  constraint.torque_q32: -0.727385
-  constraint.torque_q41: -0.20678
-  constraint.torque_q42: -0.919027
-  constraint.normal_force: -0.315606
-  constraint.friction+: -0.20409
-  constraint.friction-: -0.176207
-  constraint.torso: 1.28641e-07
+  constraint.periodicity: -1.888e-06
+  constraint.eigenvalue: -0.347385
+  constraint.phase_velocity: -3.54204
+  constraint.torque_q31: -0.627264
+  constraint.torque_q32: -0.727174
+  constraint.torque_q41: -0.206512
+  constraint.torque_q42: -0.91896
+  constraint.normal_force: -0.315524
+  constraint.friction+: -0.204246
+  constraint.friction-: -0.176054
+  constraint.torso: 4.49221e-09
   constraint.reach: -0.4
-  constraint.clearance: -2.18155e-07
-  constraint.corner_current_back: -3.56511
-  constraint.corner_target_near: -1.15189e-07
-  constraint.clearance_mid: -3.33853
-  constraint.swing_descent: -8.00641
-  constraint.impact_friction+: -0.805408
-  constraint.impact_friction-: -0.137113
-  constraint.liftoff: -0.0687516
-  constraint.speed_min: -0.628726
+  constraint.clearance: 2.38515e-10
+  constraint.corner_current_back: -3.56456
+  constraint.corner_target_near: -9.83645e-10
+  constraint.clearance_mid: -3.33889
+  constraint.swing_descent: -8.00373
+  constraint.impact_friction+: -0.80537
+  constraint.impact_friction-: -0.137168
+  constraint.liftoff: -0.0687422
+  constraint.speed_min: -0.628834

@@ -7,40 +7,40 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.4216555764698966
-  theta_minus: 0.4232425503564855
+  theta_plus: -0.42266580808877052
+  theta_minus: 0.42262599900246278
 bezier:
   degree: 5
   coefficients:
-    q31: [-0.89592729050298403, -0.82452221651151036, -0.28595524674808431, -0.16500800262300086, -0.60800014089577381, -0.045786917426759055]
-    q32: [-0.045786917426759055, 0.40831876023456609, 0.46199954832223511, -0.80073127063310423, -1.483480181718811, -0.89592729050298403]
-    q41: [0.27574051969865915, 0.48518593775336982, 0, 2.8587361969832636e-21, 0.67901421309522214, 0.26525602719897323]
-    q42: [0.26525602719897323, -0.37111121756417131, 0.82181712473313528, 0.94841704226473744, 1.3056736742073769, 0.27574051969865915]
+    q31: [-0.88534407438719287, -0.81006489839838836, -0.32950017739341231, -0.1092355447950397, -0.60821676994096519, -0.040180757633269559]
+    q32: [-0.040180757633269559, 0.42694683070797418, 0.10427176368920719, -0.54664444091808451, -1.4691898125334617, -0.88534407438719287]
+    q41: [0.27677304784603396, 0.49398927960121641, 1.3552527156068805e-20, 0, 0.70106445230890768, 0.27703002852065389]
+    q42: [0.27703002852065389, -0.36963801477206132, 1.5210706444772122, 0.46452251744544365, 1.2873541117700458, 0.27677304784603396]
 properties:
-  dtheta_plus: 1.4021887726695026
+  dtheta_plus: 1.4256789288550491
   step_length: 0.64999999999999991
-  step_duration: 0.99300663473501571
-  speed: 0.65457770095710666
-  max_abs_torque: 91.474570493181801
-  min_normal_force_mg: 0.85779748790142718
-  max_friction_ratio: 0.43294876052594078
-  swing_clearance_mid: 0.092307718076756862
-  cost_of_transport: 0.34409981717176091
-  torque_cost: 1725.5686832711317
-  zero_dynamics_eigenvalue: 0.59865739298814924
-  impact_friction_ratio: 0.4999982315024431
-  liftoff_velocity: 0.4609170092536653
+  step_duration: 0.98613003676464617
+  speed: 0.65914227917908108
+  max_abs_torque: 95.926747648692356
+  min_normal_force_mg: 0.83161072369512312
+  max_friction_ratio: 0.43612938498037185
+  swing_clearance_mid: 0.099980833353261966
+  cost_of_transport: 0.33464963405929232
+  torque_cost: 1775.0661172914176
+  zero_dynamics_eigenvalue: 0.61231992139725777
+  impact_friction_ratio: 0.49999820844130444
+  liftoff_velocity: 0.44994473549330788
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.65 m, degree 5, started from rabbit_0.60.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:00Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:13Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1725.56
-  max_constraint_violation: 4.2339e-06
+  objective_torque_cost: 1775.06
+  max_constraint_violation: 4.15888e-06
   feasible: true
-  evaluations: 4388
-  seconds: 0.695747
+  evaluations: 6290
+  seconds: 0.990041
   nlopt_status: 3
   settings.step_length: 0.65
   settings.speed: free
@@ -57,22 +57,22 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -4.2339e-06
-  constraint.eigenvalue: -0.301343
-  constraint.phase_velocity: -5.37014
-  constraint.torque_q31: -0.628103
-  constraint.torque_q32: -0.776809
-  constraint.torque_q41: -0.940866
-  constraint.torque_q42: -0.920893
-  constraint.normal_force: -0.657794
-  constraint.friction+: -0.0575166
-  constraint.friction-: -0.267845
-  constraint.torso: -0.343894
+  constraint.periodicity: -4.15888e-06
+  constraint.eigenvalue: -0.28768
+  constraint.phase_velocity: -5.77415
+  constraint.torque_q31: -0.591021
+  constraint.torque_q32: -0.700582
+  constraint.torque_q41: -0.932522
+  constraint.torque_q42: -0.881643
+  constraint.normal_force: -0.631607
+  constraint.friction+: -0.0531156
+  constraint.friction-: -0.267779
+  constraint.torso: -0.370538
   constraint.reach: -0.4
-  constraint.clearance: -0.0456878
-  constraint.clearance_mid: -0.846154
-  constraint.swing_descent: -1.94969
+  constraint.clearance: -1.1559e-06
+  constraint.clearance_mid: -0.999617
+  constraint.swing_descent: -1.91046
   constraint.impact_friction+: -0.894426
-  constraint.impact_friction-: -1.58179e-06
-  constraint.liftoff: -0.187815
-  constraint.speed_min: -1.18197
+  constraint.impact_friction-: -1.60242e-06
+  constraint.liftoff: -0.183609
+  constraint.speed_min: -1.19718

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.50448699232060878
-  theta_minus: 0.34303646139302291
+  theta_plus: -0.50445491107423845
+  theta_minus: 0.34306690349818669
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.0950614315990876, -1.0947330410366398, -0.40718930372483725, -0.42650116472173044, -0.92844402484422572, -0.27390787093830915]
-    q32: [-0.27390787093830915, 0.32488522888086124, -0.0067752342676191697, -1.497982241794886, -1.5, -1.0950614315990876]
-    q41: [0.2424952763010024, 0.77017307609307795, 1.5432347375910274e-16, 0, 0.83661342275889561, 0.29523506240670871]
-    q42: [0.29523506240670871, -0.43412153082873206, 1.8, 1.1573867570424399, 0.33071495557238823, 0.2424952763010024]
+    q31: [-1.0954161547413388, -1.0957807817655918, -0.40773195297562764, -0.42521148040586559, -0.92818974456408099, -0.27405651401754461]
+    q32: [-0.27405651401754461, 0.32434157901734395, -0.006874236076943996, -1.4962991957062124, -1.5, -1.0954161547413388]
+    q41: [0.24269447927632415, 0.77120160826545725, 4.4193895923454058e-17, 2.7346577941092488e-16, 0.83603964135625375, 0.29501882697358595]
+    q42: [0.29501882697358595, -0.43399117597042924, 1.7999999999999996, 1.1581385491045648, 0.33054744260489927, 0.24269447927632415]
 properties:
-  dtheta_plus: 1.7476062743080849
-  step_length: 0.65000000000000002
+  dtheta_plus: 1.7462177753640711
+  step_length: 0.6499999999999998
   step_height: 0.050000000000000003
-  step_duration: 0.89369808765281711
-  speed: 0.72731497245019427
-  max_abs_torque: 139.70190439740543
-  min_normal_force_mg: 1.0219855385741772
-  max_friction_ratio: 0.49998758852329639
-  swing_clearance_mid: 0.084660385759019741
-  cost_of_transport: 0.44847913168446063
-  torque_cost: 3294.8293982324672
-  zero_dynamics_eigenvalue: 0.83749861470774978
-  impact_friction_ratio: 0.43052296554680047
-  liftoff_velocity: 0.40642954272870718
+  step_duration: 0.89413605517427064
+  speed: 0.72695871756710695
+  max_abs_torque: 139.70352860439675
+  min_normal_force_mg: 1.0224526785036485
+  max_friction_ratio: 0.49998763371911575
+  swing_clearance_mid: 0.084748824842152737
+  cost_of_transport: 0.44804570057836351
+  torque_cost: 3294.8323947528552
+  zero_dynamics_eigenvalue: 0.83676934679526183
+  impact_friction_ratio: 0.4303056441789852
+  liftoff_velocity: 0.40620264487978924
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.65 m, height 0.05 m, degree 5, started from rabbit_0.65.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:14Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:29Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 3294.82
-  max_constraint_violation: 3.87027e-06
+  max_constraint_violation: 3.89233e-06
   feasible: true
-  evaluations: 715
-  seconds: 0.116751
+  evaluations: 597
+  seconds: 0.096865
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -3.87027e-06
-  constraint.eigenvalue: -0.0625014
-  constraint.phase_velocity: -7.12098
-  constraint.torque_q31: -0.132568
-  constraint.torque_q32: -0.832784
-  constraint.torque_q41: -0.85941
-  constraint.torque_q42: -0.906802
-  constraint.normal_force: -0.821977
-  constraint.friction+: -0.167844
-  constraint.friction-: -8.35683e-06
-  constraint.torso: -0.0967121
+  constraint.periodicity: -3.89233e-06
+  constraint.eigenvalue: -0.0632307
+  constraint.phase_velocity: -7.11292
+  constraint.torque_q31: -0.132548
+  constraint.torque_q32: -0.831739
+  constraint.torque_q41: -0.860045
+  constraint.torque_q42: -0.907039
+  constraint.normal_force: -0.822444
+  constraint.friction+: -0.167207
+  constraint.friction-: -8.3072e-06
+  constraint.torso: -0.0967578
   constraint.reach: -0.4
-  constraint.clearance: -4.71718e-07
-  constraint.corner_current_back: -1.08273
-  constraint.corner_target_near: -7.13727e-06
-  constraint.clearance_mid: -0.693208
-  constraint.swing_descent: -3.4296
-  constraint.impact_friction+: -0.85468
-  constraint.impact_friction-: -0.0638143
-  constraint.liftoff: -0.16327
-  constraint.speed_min: -1.42448
+  constraint.clearance: -4.82483e-07
+  constraint.corner_current_back: -1.08345
+  constraint.corner_target_near: -7.06718e-06
+  constraint.clearance_mid: -0.694976
+  constraint.swing_descent: -3.43257
+  constraint.impact_friction+: -0.854548
+  constraint.impact_friction-: -0.064019
+  constraint.liftoff: -0.163266
+  constraint.speed_min: -1.42329

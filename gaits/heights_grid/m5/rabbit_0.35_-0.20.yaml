@@ -32,16 +32,16 @@ properties:
   impact_friction_ratio: 0.14938771362117759
   liftoff_velocity: 0.5943824283338095
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.35 m, height -0.2 m, degree 5, started from rabbit_0.35_-0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 5 kg) (step 0.35 m, height -0.2 m, degree 5, started from rabbit_0.35_-0.15.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:06Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 327.947
   max_constraint_violation: 4.78203e-06
   feasible: true
   evaluations: 867
-  seconds: 0.153876
+  seconds: 0.142881
   nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: -0.2

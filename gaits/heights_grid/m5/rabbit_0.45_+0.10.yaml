@@ -32,16 +32,16 @@ properties:
   impact_friction_ratio: 0.1450691834505495
   liftoff_velocity: 0.14694922306160138
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 5 kg) (step 0.45 m, height 0.1 m, degree 5, started from rabbit_0.45_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:09Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:20Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 5133.33
   max_constraint_violation: 2.19829e-06
   feasible: true
   evaluations: 4860
-  seconds: 0.770556
+  seconds: 0.790288
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.1

@@ -32,16 +32,16 @@ properties:
   impact_friction_ratio: 0.36074238651009227
   liftoff_velocity: 0.083487112403019231
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m5 --fallback gaits/heights_grid/m10 (step 0.65 m, height 0.1 m, degree 5, started from rabbit_0.65_+0.05.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 5 kg) (step 0.65 m, height 0.1 m, degree 5, started from rabbit_0.65_+0.05.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:19Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:29Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 4869.71
   max_constraint_violation: 1.87771e-06
   feasible: true
   evaluations: 5223
-  seconds: 0.846661
+  seconds: 0.845406
   nlopt_status: 3
   settings.step_length: 0.65
   settings.step_height: 0.1

@@ -287,6 +287,43 @@ std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLi
   return built;
 }
 
+std::vector<BuiltGait> buildStepHeightGrid(const std::string& model_path, const GaitLibraryJob& job,
+                                           const StepGrid& steps, const HeightGrid& heights,
+                                           const std::vector<double>& masses, std::optional<double> position,
+                                           const std::string& dir, const GaitBuildProgress& progress) {
+  if (masses.empty()) throw rcbf::InputError("step-height grid: masses: expected at least one mass");
+  for (std::size_t i = 0; i < masses.size(); ++i)
+    if (!(masses[i] >= 0.0 && masses[i] <= 100.0 && (i == 0 || masses[i] > masses[i - 1])))
+      throw rcbf::InputError("step-height grid: masses: expected increasing values in [0, 100] kg, got " +
+                             shortNumber(masses[i]));
+  const int n = static_cast<int>(masses.size()), middle = (n - 1) / 2;
+  std::vector<int> order{middle};
+  for (int d = 1; d < n; ++d)
+    for (int i : {middle - d, middle + d})
+      if (i >= 0 && i < n) order.push_back(i);
+  std::vector<BuiltGait> built;
+  for (int i : order) {
+    const double m = masses[static_cast<std::size_t>(i)];
+    Options o;
+    o.load_mass = m;
+    if (position) o.load_position = *position;
+    const Rabbit rabbit = Rabbit::load(model_path, o);
+    GaitLibraryJob cell_job = job;
+    cell_job.command = job.command + " (load " + shortNumber(m) + " kg)";
+    cell_job.fallback_folder.clear();
+    if (i != middle) {
+      const int toward = i < middle ? i + 1 : i - 1;
+      cell_job.fallback_folder =
+          (fs::path(dir) / StepHeightGrid::cellName(masses[static_cast<std::size_t>(toward)])).string();
+    }
+    if (progress.line) progress.line("step-height grid: load " + shortNumber(m) + " kg");
+    const std::vector<BuiltGait> lib = buildHeightGaitLibrary(
+        rabbit, cell_job, steps, heights, (fs::path(dir) / StepHeightGrid::cellName(m)).string(), progress);
+    built.insert(built.end(), lib.begin(), lib.end());
+  }
+  return built;
+}
+
 std::string feasibilityTable(const std::vector<BuiltGait>& gaits, const GaitOptimizerSettings& design) {
   std::vector<const BuiltGait*> rows;
   for (const auto& g : gaits) rows.push_back(&g);

@@ -32,16 +32,16 @@ properties:
   impact_friction_ratio: 0.2936354564897784
   liftoff_velocity: 0.068690101192570546
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m10 (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 10 kg) (step 0.45 m, height 0.15 m, degree 5, started from rabbit_0.45_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:57:49Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:00Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
   objective_torque_cost: 17940.1
   max_constraint_violation: 0.192358
   feasible: false
   evaluations: 1074
-  seconds: 0.180312
+  seconds: 0.18262
   nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.15

@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.37478554731356206
-  theta_minus: 0.14072825186415616
+  theta_plus: -0.46375308984150143
+  theta_minus: 0.039744533448020342
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2834441477834058, -2.0737174336247195, -0.87461350219797451, -0.51458420640757629, 0.054935640195947474, -0.43295337744712142]
-    q32: [-0.43295337744712142, -1.3557396117945402, 1.4999999999981972, -1.5, -1.4999999999976648, -1.2834441477834058]
-    q41: [1.2000012, 1.7363232220062179, 4.4206821363246274e-12, 1.2035402242173061, 2.0802576675138518e-11, 0.53004725768286776]
-    q42: [0.53004725768286776, 1.4291257928925241, 1.8, 1.7999999999997529, 1.7999999999980494, 1.2000012]
+    q31: [-1.2146280340748978, -2.2243463109122859, 0.048854599408666391, -0.62743643249893921, 0.24705072250811344, -0.41352085388006327]
+    q32: [-0.41352085388006327, -1.5983980805843894, 1.1561943762372662, -1.3589260805321792, -1.4999999995543627, -1.2146280340748978]
+    q41: [0.94429499762670566, 1.1231259526122208, 6.979174096283236e-11, 2.8799757010022058e-07, 8.504233140176759e-10, 0.34907588381608007]
+    q42: [0.34907588381608007, 0.87347160536131319, 1.7999999999882257, 1.799999999831035, 1.7999999998959988, 0.94429499762670566]
 properties:
-  dtheta_plus: 0.11368393391718791
-  step_length: 0.34999999999999976
+  dtheta_plus: 0
+  step_length: 0.35000000000000009
   step_height: 0.14999999999999999
-  step_duration: 494893.46859686048
-  speed: 7.0722291201848382e-07
-  max_abs_torque: 91.424194003691667
-  min_normal_force_mg: 1.0989026066627363
-  max_friction_ratio: 0.22478374117370037
-  swing_clearance_mid: 0.33092240171200327
-  cost_of_transport: 1.0905704950676915
-  torque_cost: 5306949389.0877333
-  zero_dynamics_eigenvalue: 0.38663439106389108
-  impact_friction_ratio: 0.16842868493217936
-  liftoff_velocity: 0.02417135486968218
+  step_duration: 503497.62328951922
+  speed: 6.9513734288025523e-07
+  max_abs_torque: 65.492639208794614
+  min_normal_force_mg: 0.57707132126309391
+  max_friction_ratio: 0.40125933087972393
+  swing_clearance_mid: 0.26282538432199221
+  cost_of_transport: 0.89026090181621531
+  torque_cost: 2731282719.1981063
+  zero_dynamics_eigenvalue: 0.52593306890227043
+  impact_friction_ratio: 0.096427814247911678
+  liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.35 m, height 0.15 m, degree 5, started from rabbit_0.35_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.35 m, height 0.15 m, degree 5, started from rabbit_0.35_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:24Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 27545.4
-  max_constraint_violation: 0.561559
+  objective_torque_cost: 9.082e+08
+  max_constraint_violation: 11.1345
   feasible: false
-  evaluations: 1269
-  seconds: 0.227735
-  nlopt_status: 3
+  evaluations: 1182
+  seconds: 0.219481
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.35
   settings.step_height: 0.15
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.561559
-  constraint.eigenvalue: -0.513366
-  constraint.phase_velocity: -0.816837
-  constraint.torque_q31: 0.00402132
-  constraint.torque_q32: -0.591017
-  constraint.torque_q41: 0.00488319
-  constraint.torque_q42: -0.970385
-  constraint.normal_force: -0.501447
-  constraint.friction+: -0.0675335
-  constraint.friction-: -0.19726
-  constraint.torso: 0.0340379
-  constraint.reach: -0.343332
-  constraint.clearance: 0.0629132
-  constraint.corner_current_back: -4.46615
-  constraint.corner_target_near: -1.51104
-  constraint.clearance_mid: -5.61845
-  constraint.swing_descent: -23.3328
-  constraint.impact_friction+: -0.326966
-  constraint.impact_friction-: -0.659145
-  constraint.liftoff: -0.121474
-  constraint.speed_min: 0.0316865
+  constraint.periodicity: -1.00071
+  constraint.eigenvalue: -0.374067
+  constraint.phase_velocity: 11.1345
+  constraint.torque_q31: 0.00105281
+  constraint.torque_q32: -0.759604
+  constraint.torque_q41: -0.708615
+  constraint.torque_q42: -0.974978
+  constraint.normal_force: -0.050738
+  constraint.friction+: 0.00084336
+  constraint.friction-: -0.0660834
+  constraint.torso: -0.000552465
+  constraint.reach: -0.149972
+  constraint.clearance: 0.137474
+  constraint.corner_current_back: -4.61525
+  constraint.corner_target_near: -1.66195
+  constraint.clearance_mid: -4.25651
+  constraint.swing_descent: -29.6049
+  constraint.impact_friction+: -0.401709
+  constraint.impact_friction-: -0.593674
+  constraint.liftoff: -0.27407
+  constraint.speed_min: 0.999996

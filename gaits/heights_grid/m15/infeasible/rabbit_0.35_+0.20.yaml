@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.46046865572533136
-  theta_minus: 0.071385893399527361
+  theta_plus: -0.46147158256781806
+  theta_minus: 0.070666561986819643
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2559376922165373, -1.7492863166747914, 0.0091856341070374065, -0.099567456141727226, 0.20581707238278604, -0.25146206249940722]
-    q32: [-0.25146206249940722, -0.80134539348695233, 1.4999999999970126, -0.73321288558229847, -1.5, -1.2559376922165373]
-    q41: [1.2000012, 1.375315285903348, 0, 0, 0, 0.25475903881545697]
-    q42: [0.25475903881545697, 0.53287763013795386, 1.7999999999985168, 1.799999999999006, 1.7999999999999661, 1.2000012]
+    q31: [-1.2243671995966805, -1.8023303587994146, -0.020066546648282887, -0.073468833771421924, 0.31668171735018952, -0.2228716240354835]
+    q32: [-0.2228716240354835, -0.86448558547144971, 1.4999999999995115, -0.54010298513677035, -1.5, -1.2243671995966805]
+    q41: [1.2000012, 1.3686959273249995, 0, 0, 0, 0.26128633798688139]
+    q42: [0.26128633798688139, 0.54486249755653149, 1.8, 1.8, 1.8, 1.2000012]
 properties:
   dtheta_plus: 0
   step_length: 0.34999999999999987
   step_height: 0.20000000000000001
-  step_duration: 531854.54912485997
-  speed: 6.5807465702024607e-07
-  max_abs_torque: 76.690453420616294
-  min_normal_force_mg: 0.41767604512090378
-  max_friction_ratio: 0.34994486294431093
-  swing_clearance_mid: 0.30058424228875047
-  cost_of_transport: 1.0426674551507407
-  torque_cost: 3189418932.8694167
-  zero_dynamics_eigenvalue: 0.50649362079862026
-  impact_friction_ratio: 0.17809544691646848
+  step_duration: 532138.14455463947
+  speed: 6.5772394552343947e-07
+  max_abs_torque: 76.284331006780548
+  min_normal_force_mg: 0.43521801262593451
+  max_friction_ratio: 0.38567942699237578
+  swing_clearance_mid: 0.31522322932085711
+  cost_of_transport: 1.1621737028468921
+  torque_cost: 3739708255.9090014
+  zero_dynamics_eigenvalue: 0.51720389346399498
+  impact_friction_ratio: 0.23747392067199755
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.35 m, height 0.2 m, degree 5, started from rabbit_0.35_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:24Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:37Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2.16944e+09
-  max_constraint_violation: 50.0489
+  objective_torque_cost: 2.76885e+09
+  max_constraint_violation: 68.0503
   feasible: false
-  evaluations: 376
-  seconds: 0.101054
+  evaluations: 385
+  seconds: 0.0922942
   nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.35
   settings.step_height: 0.2
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.69066
-  constraint.eigenvalue: -0.393506
-  constraint.phase_velocity: 50.0489
-  constraint.torque_q31: -0.875223
-  constraint.torque_q32: -0.926326
-  constraint.torque_q41: -0.358223
-  constraint.torque_q42: -0.987552
-  constraint.normal_force: -0.21856
-  constraint.friction+: -0.201313
-  constraint.friction-: -0.120791
-  constraint.torso: -0.447081
-  constraint.reach: -0.330881
-  constraint.clearance: 0.281581
-  constraint.corner_current_back: -4.76226
-  constraint.corner_target_near: -1.02732
-  constraint.clearance_mid: -5.01168
-  constraint.swing_descent: -22.6834
-  constraint.impact_friction+: -0.316918
-  constraint.impact_friction-: -0.667591
-  constraint.liftoff: -0.132915
+  constraint.periodicity: -1.70505
+  constraint.eigenvalue: -0.382796
+  constraint.phase_velocity: 68.0503
+  constraint.torque_q31: -0.871764
+  constraint.torque_q32: -0.920441
+  constraint.torque_q41: -0.430888
+  constraint.torque_q42: -0.988935
+  constraint.normal_force: -0.250329
+  constraint.friction+: -0.212793
+  constraint.friction-: -0.0919622
+  constraint.torso: -0.438636
+  constraint.reach: -0.14607
+  constraint.clearance: 0.273652
+  constraint.corner_current_back: -4.75912
+  constraint.corner_target_near: -1.24334
+  constraint.clearance_mid: -5.30446
+  constraint.swing_descent: -25.7998
+  constraint.impact_friction+: -0.255423
+  constraint.impact_friction-: -0.71752
+  constraint.liftoff: -0.149615
   constraint.speed_min: 0.999998

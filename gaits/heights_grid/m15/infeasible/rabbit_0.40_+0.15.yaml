@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.36600766940731799
-  theta_minus: 0.21039344825755329
+  theta_plus: -0.36516410751894368
+  theta_minus: 0.2109891642477143
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.2285184733512584, -1.9588461775594088, -0.89931679548645393, 0.43373721885070893, 0.2971374545933303, -0.25358816586887778]
-    q32: [-0.25358816586887778, -1.0656758839004499, 1.5, -1.0368933998173835, -1.5, -1.2285184733512584]
-    q41: [1.2000012, 1.5365938357227911, 0, 0, 0, 0.40294282036498114]
-    q42: [0.40294282036498114, 0.93856390008685131, 1.8, 1.8, 1.7999999978181442, 1.2000012]
+    q31: [-1.2275047312622558, -1.9556526668225149, -0.89108949880954325, 0.42734956646761751, 0.30190234481318795, -0.25091756456833891]
+    q32: [-0.25091756456833891, -1.0602796422505714, 1.5, -1.0128483700105579, -1.4999999989350599, -1.2275047312622558]
+    q41: [1.2000012, 1.5308614789378832, 0, 0, 5.6177062203455197e-09, 0.39913341014548198]
+    q42: [0.39913341014548198, 0.92608031085515508, 1.7999999997736238, 1.8, 1.7999999999239524, 1.2000012]
 properties:
-  dtheta_plus: 0.29096890371246409
-  step_length: 0.39999999999999997
+  dtheta_plus: 0.29351991947042877
+  step_length: 0.39999999999999991
   step_height: 0.14999999999999999
-  step_duration: 466885.44267625449
-  speed: 8.5674121194942905e-07
-  max_abs_torque: 112.0379792014872
-  min_normal_force_mg: 1.0902941326164433
-  max_friction_ratio: 0.29109936898739303
-  swing_clearance_mid: 0.37360312666907608
-  cost_of_transport: 1.0730018648100987
-  torque_cost: 2835864114.4207311
-  zero_dynamics_eigenvalue: 0.44731232022215722
-  impact_friction_ratio: 0.29714512729872045
-  liftoff_velocity: 0.050379409664321986
+  step_duration: 463803.94245473552
+  speed: 8.6243337622995202e-07
+  max_abs_torque: 112.37299859512763
+  min_normal_force_mg: 1.0941288858571006
+  max_friction_ratio: 0.29154151754278962
+  swing_clearance_mid: 0.3757649705446926
+  cost_of_transport: 1.068942621224509
+  torque_cost: 2774260820.860383
+  zero_dynamics_eigenvalue: 0.44956754119417652
+  impact_friction_ratio: 0.30094095615821009
+  liftoff_velocity: 0.050728175639741413
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.4 m, height 0.15 m, degree 5, started from rabbit_0.40_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.4 m, height 0.15 m, degree 5, started from rabbit_0.40_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:26Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:39Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 21460.4
-  max_constraint_violation: 0.315258
+  objective_torque_cost: 21335.3
+  max_constraint_violation: 0.309458
   feasible: false
-  evaluations: 1380
-  seconds: 0.262096
+  evaluations: 1797
+  seconds: 0.312458
   nlopt_status: 3
   settings.step_length: 0.4
   settings.step_height: 0.15
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.315258
-  constraint.eigenvalue: -0.452688
-  constraint.phase_velocity: -0.542798
-  constraint.torque_q31: 0.0105872
-  constraint.torque_q32: -0.603718
-  constraint.torque_q41: 0.00499065
-  constraint.torque_q42: -0.967166
-  constraint.normal_force: -0.429799
-  constraint.friction+: 0.000774924
-  constraint.friction-: -0.102422
-  constraint.torso: 0.00493667
-  constraint.reach: 8.38874e-07
-  constraint.clearance: 0.0531225
-  constraint.corner_current_back: -4.94283
-  constraint.corner_target_near: -2.08715
-  constraint.clearance_mid: -6.47206
-  constraint.swing_descent: -23.2872
-  constraint.impact_friction+: -0.194452
-  constraint.impact_friction-: -0.764124
-  constraint.liftoff: -0.126831
-  constraint.speed_min: 0.00477134
+  constraint.periodicity: -0.309458
+  constraint.eigenvalue: -0.450432
+  constraint.phase_velocity: -0.578461
+  constraint.torque_q31: -2.47305e-05
+  constraint.torque_q32: -0.607255
+  constraint.torque_q41: 2.21323e-05
+  constraint.torque_q42: -0.967321
+  constraint.normal_force: -0.432869
+  constraint.friction+: -1.03056e-05
+  constraint.friction-: -0.110649
+  constraint.torso: 0.00316848
+  constraint.reach: 1.00495e-06
+  constraint.clearance: 0.0540045
+  constraint.corner_current_back: -4.94109
+  constraint.corner_target_near: -2.0692
+  constraint.clearance_mid: -6.5153
+  constraint.swing_descent: -23.3361
+  constraint.impact_friction+: -0.190615
+  constraint.impact_friction-: -0.766963
+  constraint.liftoff: -0.127483
+  constraint.speed_min: 0.000431308

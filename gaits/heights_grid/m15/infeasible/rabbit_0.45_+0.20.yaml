@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.58073587311174191
-  theta_minus: 0.074099903049142435
+  theta_plus: -0.58029367671134691
+  theta_minus: 0.073901941890382961
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3901913961448902, -2.2765894067150034, -0.5807628973468405, 0.24630054044365107, 0.20549334152768212, -0.33557420895982576]
-    q32: [-0.33557420895982576, -1.2222724366443063, 1.4807712247803184, -1.4999924557570279, -1.4999999999957849, -1.3901913961448902]
-    q41: [0.94392647787182882, 1.1723715676397553, 0, 0, 0, 0.14436365582346866]
-    q42: [0.14436365582346866, 0.36374375958579419, 1.8, 1.8, 1.8, 0.94392647787182882]
+    q31: [-1.3719048980038189, -2.2226123824188697, -0.74162761658664844, 0.37499559503381552, 0.2056938784419074, -0.30589813095158386]
+    q32: [-0.30589813095158386, -1.1455478912822661, 1.3493993495806607, -1.4999999836115279, -1.4999999999859157, -1.3719048980038189]
+    q41: [0.94023339893213642, 1.1585090786526206, 2.6529776639416802e-12, 2.2814181099839459e-12, 2.7902159749348954e-12, 0.1166111020311261]
+    q42: [0.1166111020311261, 0.30066523563807512, 1.8, 1.8, 1.7999999999982659, 0.94023339893213642]
 properties:
   dtheta_plus: 0
   step_length: 0.44999999999999996
   step_height: 0.20000000000000001
-  step_duration: 654835.77616088325
-  speed: 6.8719519669224943e-07
-  max_abs_torque: 153.61301566442444
-  min_normal_force_mg: 0.35677579653266117
-  max_friction_ratio: 1.6201872906990602
-  swing_clearance_mid: 0.22631889961199858
-  cost_of_transport: 1.6623162975443766
-  torque_cost: 11135502253.450233
-  zero_dynamics_eigenvalue: 0.46931448504587187
-  impact_friction_ratio: 0.13343715282445548
+  step_duration: 654195.61860172765
+  speed: 6.8786764570790965e-07
+  max_abs_torque: 181.38546746630976
+  min_normal_force_mg: 0.3472606006112588
+  max_friction_ratio: 1.9899745677630687
+  swing_clearance_mid: 0.2171371281784801
+  cost_of_transport: 1.8587895194591733
+  torque_cost: 14135358393.064699
+  zero_dynamics_eigenvalue: 0.4772281191738425
+  impact_friction_ratio: 0.13412016209106908
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.45 m, height 0.2 m, degree 5, started from rabbit_0.45_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.45 m, height 0.2 m, degree 5, started from rabbit_0.45_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:29Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:41Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 9.64704e+09
-  max_constraint_violation: 235.741
+  objective_torque_cost: 1.26278e+10
+  max_constraint_violation: 293.5
   feasible: false
-  evaluations: 552
-  seconds: 0.149822
+  evaluations: 879
+  seconds: 0.174615
   nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.45
   settings.step_height: 0.2
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.20225
-  constraint.eigenvalue: -0.430686
-  constraint.phase_velocity: 235.741
-  constraint.torque_q31: 0.0231307
-  constraint.torque_q32: -0.532823
-  constraint.torque_q41: -0.689368
-  constraint.torque_q42: -0.98036
-  constraint.normal_force: -0.161221
-  constraint.friction+: -0.505285
-  constraint.friction-: 0.477055
-  constraint.torso: 0.102998
+  constraint.periodicity: -1.19177
+  constraint.eigenvalue: -0.422772
+  constraint.phase_velocity: 293.5
+  constraint.torque_q31: 0.384871
+  constraint.torque_q32: -0.350561
+  constraint.torque_q41: -0.588625
+  constraint.torque_q42: -0.975447
+  constraint.normal_force: -0.152134
+  constraint.friction+: -0.532499
+  constraint.friction-: 0.581794
+  constraint.torso: 0.0953526
   constraint.reach: -0.4
-  constraint.clearance: 0.245266
-  constraint.corner_current_back: -4.56027
-  constraint.corner_target_near: -1.24217
-  constraint.clearance_mid: -3.52638
-  constraint.swing_descent: -18.2524
-  constraint.impact_friction+: -0.627872
-  constraint.impact_friction-: -0.363342
-  constraint.liftoff: -0.173206
+  constraint.clearance: 0.250376
+  constraint.corner_current_back: -4.52633
+  constraint.corner_target_near: -1.41332
+  constraint.clearance_mid: -3.34274
+  constraint.swing_descent: -18.1925
+  constraint.impact_friction+: -0.628493
+  constraint.impact_friction-: -0.362633
+  constraint.liftoff: -0.172305
   constraint.speed_min: 0.999997

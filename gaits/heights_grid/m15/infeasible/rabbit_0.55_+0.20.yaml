@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.54279900540419035
-  theta_minus: 0.26651049300083085
+  theta_plus: -0.54285326452606741
+  theta_minus: 0.26647933535562163
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3438810568105415, -2.5505224224452654, -0.54268940054207548, -0.69468126737606462, 0.65980965912988143, -0.063356571563885272]
-    q32: [-0.063356571563885272, -1.1938507025956506, 1.4999999999969953, -1.5, -1.5, -1.3438810568105415]
-    q41: [1.2000012, 1.6693769153666471, 0, 1.7999999999802101, 0, 0.25757122631672985]
-    q42: [0.25757122631672985, 0.63117526557415204, 1.7999999999975964, 1.7999999999988465, 1.8, 1.2000012]
+    q31: [-1.3318105596909966, -2.528109981316776, -0.46179081247218517, -0.7592532806921054, 0.66494469565691183, -0.05151511446341267]
+    q32: [-0.05151511446341267, -1.1716883999723708, 1.4999999999984264, -1.5, -1.5, -1.3318105596909966]
+    q41: [1.2000012, 1.6697921605775361, 0, 1.8, 0, 0.25807550930821016]
+    q42: [0.25807550930821016, 0.63229834801600338, 1.7999999999978422, 1.7999999999981873, 1.7999999999516925, 1.2000012]
 properties:
-  dtheta_plus: 0.090289183938219483
+  dtheta_plus: 0.038210521475524964
   step_length: 0.54999999999999993
   step_height: 0.20000000000000001
-  step_duration: 801216.66929394577
-  speed: 6.8645601255984241e-07
-  max_abs_torque: 93.774735763098164
-  min_normal_force_mg: 0.99499214932877733
-  max_friction_ratio: 0.45431425291248018
-  swing_clearance_mid: 0.20771820692444146
-  cost_of_transport: 1.0143477081113232
-  torque_cost: 8457841115.5195389
-  zero_dynamics_eigenvalue: 0.39761229030841572
-  impact_friction_ratio: 0.15494512315822162
-  liftoff_velocity: 0.012645700993574125
+  step_duration: 807983.74236360018
+  speed: 6.8070676569689549e-07
+  max_abs_torque: 90.168351197389015
+  min_normal_force_mg: 1.009962097778627
+  max_friction_ratio: 0.40985633281871248
+  swing_clearance_mid: 0.20624140263391411
+  cost_of_transport: 0.9579562728025145
+  torque_cost: 7978675861.5691433
+  zero_dynamics_eigenvalue: 0.39948169473712536
+  impact_friction_ratio: 0.15672999978287736
+  liftoff_velocity: 0.0053534466318236884
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.55 m, height 0.2 m, degree 5, started from rabbit_0.55_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.55 m, height 0.2 m, degree 5, started from rabbit_0.55_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:32Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:45Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 24307.2
-  max_constraint_violation: 0.588542
+  objective_torque_cost: 23087.3
+  max_constraint_violation: 0.598083
   feasible: false
-  evaluations: 1024
-  seconds: 0.186351
-  nlopt_status: 3
+  evaluations: 1677
+  seconds: 0.319404
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.55
   settings.step_height: 0.2
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.588542
-  constraint.eigenvalue: -0.502388
-  constraint.phase_velocity: 0.0622378
-  constraint.torque_q31: 0.212341
-  constraint.torque_q32: -0.577078
-  constraint.torque_q41: -0.283886
-  constraint.torque_q42: -0.978853
-  constraint.normal_force: -0.604527
-  constraint.friction+: -0.0945005
-  constraint.friction-: 0.011536
-  constraint.torso: 0.10335
-  constraint.reach: 2.23052e-07
-  constraint.clearance: 0.135177
-  constraint.corner_current_back: -3.59688
-  constraint.corner_target_near: -2.57413
-  constraint.clearance_mid: -3.15436
-  constraint.swing_descent: -21.9497
-  constraint.impact_friction+: -0.340986
-  constraint.impact_friction-: -0.647222
-  constraint.liftoff: -0.0991761
-  constraint.speed_min: -0.137938
+  constraint.periodicity: -0.598083
+  constraint.eigenvalue: -0.500518
+  constraint.phase_velocity: 0.278405
+  constraint.torque_q31: -1.37942e-05
+  constraint.torque_q32: -0.679158
+  constraint.torque_q41: -0.274125
+  constraint.torque_q42: -0.979442
+  constraint.normal_force: -0.67835
+  constraint.friction+: -0.127452
+  constraint.friction-: -6.3636e-07
+  constraint.torso: 0.0590687
+  constraint.reach: 2.40188e-07
+  constraint.clearance: 0.140805
+  constraint.corner_current_back: -3.60058
+  constraint.corner_target_near: -2.5385
+  constraint.clearance_mid: -3.12483
+  constraint.swing_descent: -22.0607
+  constraint.impact_friction+: -0.33913
+  constraint.impact_friction-: -0.64881
+  constraint.liftoff: -0.099201
+  constraint.speed_min: -0.100047

@@ -7,41 +7,41 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.52558441579197279
-  theta_minus: 0.31420215915409638
+  theta_plus: -0.5232369940309245
+  theta_minus: 0.3158135031176712
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3775706660085554, -2.2398030061034913, -0.32097846615869569, 0.081197263066404401, 0.20670508444312827, -0.11003614816893675]
-    q32: [-0.11003614816893675, -0.77466372223980429, 1.4999999999997808, -1.4938849612620269, -1.5, -1.3775706660085554]
-    q41: [0.98888630524297449, 1.5586209358426426, 0, 0, 3.4422432677790016e-12, 0.13339041945587582]
-    q42: [0.13339041945587582, 0.37675947870324739, 1.8, 1.8, 1.8, 0.98888630524297449]
+    q31: [-1.4400135865649426, -2.2401067171664648, -0.27584900736751, -0.10191018660289754, 0.12642265039861958, -0.14809475174643066]
+    q32: [-0.14809475174643066, -0.71896599597619648, 1.3938488147500665, -0.80372740414702259, -1.5, -1.4400135865649426]
+    q41: [0.99018241661044382, 1.5480877416732546, 2.6032566831368786e-09, 2.466625152394708e-09, 1.3693559463429095e-09, 0.084445741270611316]
+    q42: [0.084445741270611316, 0.24842470524642224, 1.7999999997940035, 1.7999999994640461, 1.7999999995355844, 0.99018241661044382]
 properties:
-  dtheta_plus: 0.34270220439606769
-  step_length: 0.60000000000000009
+  dtheta_plus: 0.37286733078390066
+  step_length: 0.59999999999999998
   step_height: 0.14999999999999999
-  step_duration: 751609.40172168484
-  speed: 7.9828698074505382e-07
-  max_abs_torque: 72.179793168205833
-  min_normal_force_mg: 0.99934139676928957
-  max_friction_ratio: 0.37006597415666942
-  swing_clearance_mid: 0.28708122272508196
-  cost_of_transport: 0.55906753990064317
-  torque_cost: 2317313294.349895
-  zero_dynamics_eigenvalue: 0.38644107523501797
-  impact_friction_ratio: 0.20226064089439055
-  liftoff_velocity: 0.044659532089619494
+  step_duration: 739765.94360829738
+  speed: 8.11067345265217e-07
+  max_abs_torque: 72.571247982739919
+  min_normal_force_mg: 1.0098251411462458
+  max_friction_ratio: 0.36232860066882749
+  swing_clearance_mid: 0.36953696642749717
+  cost_of_transport: 0.53658513990922418
+  torque_cost: 2164217450.3491764
+  zero_dynamics_eigenvalue: 0.38512634084827152
+  impact_friction_ratio: 0.28995863163848296
+  liftoff_velocity: 0.043294395198062149
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height 0.15 m, degree 5, started from rabbit_0.60_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:34Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2.15134e+08
-  max_constraint_violation: 5.20985
+  objective_torque_cost: 5.42439e+08
+  max_constraint_violation: 12.1584
   feasible: false
-  evaluations: 1767
-  seconds: 0.321271
+  evaluations: 1400
+  seconds: 0.238156
   nlopt_status: 3
   settings.step_length: 0.6
   settings.step_height: 0.15
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.486419
-  constraint.eigenvalue: -0.513559
-  constraint.phase_velocity: 5.20985
-  constraint.torque_q31: -0.348535
-  constraint.torque_q32: -0.77387
-  constraint.torque_q41: -0.267937
-  constraint.torque_q42: -0.967001
-  constraint.normal_force: -0.633544
-  constraint.friction+: -0.288029
-  constraint.friction-: -0.0267528
-  constraint.torso: 0.00936247
+  constraint.periodicity: -0.461159
+  constraint.eigenvalue: -0.514874
+  constraint.phase_velocity: 12.1584
+  constraint.torque_q31: -0.567704
+  constraint.torque_q32: -0.811164
+  constraint.torque_q41: -0.304897
+  constraint.torque_q42: -0.971926
+  constraint.normal_force: -0.775127
+  constraint.friction+: -0.352263
+  constraint.friction-: -0.0906494
+  constraint.torso: 0.0576352
   constraint.reach: -0.4
-  constraint.clearance: 0.0851171
-  constraint.corner_current_back: -4.59517
-  constraint.corner_target_near: -0.390072
-  constraint.clearance_mid: -4.74162
-  constraint.swing_descent: -12.435
-  constraint.impact_friction+: -0.688322
-  constraint.impact_friction-: -0.29183
-  constraint.liftoff: -0.0850747
-  constraint.speed_min: 0.99999
+  constraint.clearance: 0.10839
+  constraint.corner_current_back: -4.62826
+  constraint.corner_target_near: -1.61164e-09
+  constraint.clearance_mid: -6.39074
+  constraint.swing_descent: -10.6641
+  constraint.impact_friction+: -0.758708
+  constraint.impact_friction-: -0.201732
+  constraint.liftoff: -0.0783511
+  constraint.speed_min: 0.999994

@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.61107168185709648
-  theta_minus: 0.24905263401695982
+  theta_plus: -0.56956076966829683
+  theta_minus: 0.3121133170910132
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3327660671946513, -2.3048701123018955, -0.88503209686828443, 0.2249610095130134, 0.16445781928005132, 0.0034326979423495996]
-    q32: [0.0034326979423495996, -0.39250515874015313, 0.76370385498371562, -0.36524581869566641, -1.4999999982321532, -1.3327660671946513]
-    q41: [0.99946211337525315, 1.5076758222254427, 0, 0, 0.50054538060274278, 0.047313214849363676]
-    q42: [0.047313214849363676, -0.55323865462966415, 1.8, 0.85499694603648246, 1.279034341389605, 0.99946211337525315]
+    q31: [-1.3389652914048857, -2.7372873815261629, -0.32269648338678297, -0.7619889019905618, 0.76614774911598293, 0.024507233185542099]
+    q32: [0.024507233185542099, -1.2285741319088153, 1.4999999998423847, -1.5, -1.4999999999694626, -1.3389652914048857]
+    q41: [1.2000012, 1.7771522292924384, 2.1357792270859655e-10, 1.8, 0, 0.23640432433776426]
+    q42: [0.23640432433776426, 0.61213129269399014, 1.7999999999489906, 1.7999999999738332, 1.8, 1.2000012]
 properties:
-  dtheta_plus: 0
-  step_length: 0.60000000000000009
+  dtheta_plus: 0.17273263025456476
+  step_length: 0.59999999999999998
   step_height: 0.20000000000000001
-  step_duration: 860124.3158740527
-  speed: 6.9757358201213511e-07
-  max_abs_torque: 71.081330344638133
-  min_normal_force_mg: 0.96883901397470484
-  max_friction_ratio: 0.39448983565756091
-  swing_clearance_mid: 0.15607895475778094
-  cost_of_transport: 0.75187486951859739
-  torque_cost: 4204884997.6023908
-  zero_dynamics_eigenvalue: 0.42761802153772155
-  impact_friction_ratio: 0.068280439451491204
-  liftoff_velocity: 0
+  step_duration: 852285.21119648789
+  speed: 7.0398968809711585e-07
+  max_abs_torque: 89.56028484187263
+  min_normal_force_mg: 0.95765363887387656
+  max_friction_ratio: 0.42483062528521964
+  swing_clearance_mid: 0.19491268779446735
+  cost_of_transport: 0.94977022879783468
+  torque_cost: 7970317657.2588053
+  zero_dynamics_eigenvalue: 0.37712468117309567
+  impact_friction_ratio: 0.1342146193426367
+  liftoff_velocity: 0.023269345360869075
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m15 --fallback gaits/heights_grid/m10 (step 0.6 m, height 0.2 m, degree 5, started from rabbit_0.60_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 15 kg) (step 0.6 m, height 0.2 m, degree 5, started from rabbit_0.60_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:58:34Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:14:47Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 7.62436e+07
-  max_constraint_violation: 1.83141
+  objective_torque_cost: 21994.7
+  max_constraint_violation: 0.572356
   feasible: false
-  evaluations: 2403
-  seconds: 0.418723
-  nlopt_status: 3
+  evaluations: 1078
+  seconds: 0.225955
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.6
   settings.step_height: 0.2
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.751564
-  constraint.eigenvalue: -0.472382
-  constraint.phase_velocity: 1.83141
-  constraint.torque_q31: 0.00327045
-  constraint.torque_q32: -0.759713
-  constraint.torque_q41: -0.287762
-  constraint.torque_q42: -0.955789
-  constraint.normal_force: -0.519815
-  constraint.friction+: -0.129849
-  constraint.friction-: 0.192353
-  constraint.torso: 0.0604975
-  constraint.reach: -6.09441e-09
-  constraint.clearance: 0.203086
-  constraint.corner_current_back: -1.81884
-  constraint.corner_target_near: -1.30131
-  constraint.clearance_mid: -2.12158
-  constraint.swing_descent: -17.0308
-  constraint.impact_friction+: -0.430717
-  constraint.impact_friction-: -0.56696
-  constraint.liftoff: -0.0909059
-  constraint.speed_min: 0.999978
+  constraint.periodicity: -0.572356
+  constraint.eigenvalue: -0.522875
+  constraint.phase_velocity: 7.46122e-05
+  constraint.torque_q31: 0.0103511
+  constraint.torque_q32: -0.722656
+  constraint.torque_q41: -0.345692
+  constraint.torque_q42: -0.985714
+  constraint.normal_force: -0.533532
+  constraint.friction+: -0.123387
+  constraint.friction-: 0.000267721
+  constraint.torso: 0.100372
+  constraint.reach: 6.9342e-07
+  constraint.clearance: 0.129937
+  constraint.corner_current_back: -3.47765
+  constraint.corner_target_near: -2.75123
+  constraint.clearance_mid: -2.89825
+  constraint.swing_descent: -21.8563
+  constraint.impact_friction+: -0.362535
+  constraint.impact_friction-: -0.628578
+  constraint.liftoff: -0.0889997
+  constraint.speed_min: -0.204582

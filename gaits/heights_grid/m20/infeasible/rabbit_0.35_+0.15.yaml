@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.43938706275840383
-  theta_minus: 0.065279981768787576
+  theta_plus: -0.438538501946516
+  theta_minus: 0.065763964987581497
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.1817664919106814, -2.1206570939186324, -0.19310342935463906, -0.25778907243968369, 0.27095627229251906, -0.35716719630208271]
-    q32: [-0.35716719630208271, -1.4437470037896398, 1.4999999987345771, -1.4999999974786642, -1.4999999999981644, -1.1817664919106814]
-    q41: [0.99989990401683371, 1.2277602339253109, 0, 0, 0, 0.360035401854019]
-    q42: [0.360035401854019, 0.89053867545825915, 1.8, 1.8, 1.8, 0.99989990401683371]
+    q31: [-1.1684352599909114, -2.066231925780504, -0.18045985665128081, -0.21509718683846019, 0.26668973882162428, -0.34113072835191915]
+    q32: [-0.34113072835191915, -1.3830623564789577, 1.4999994286773943, -1.5, -1.5, -1.1684352599909114]
+    q41: [0.99838197802331952, 1.2185414725644577, 0, 0, 0, 0.35237784861353005]
+    q42: [0.35237784861353005, 0.86633085797709852, 1.8, 1.8, 1.7999999999782168, 0.99838197802331952]
 properties:
   dtheta_plus: 0
-  step_length: 0.34999999999999992
+  step_length: 0.34999999999999987
   step_height: 0.14999999999999999
-  step_duration: 504667.04452719068
-  speed: 6.9352656131510579e-07
-  max_abs_torque: 70.081261520413449
-  min_normal_force_mg: 0.63951631232375461
-  max_friction_ratio: 0.50536435252496281
-  swing_clearance_mid: 0.27804550811332729
-  cost_of_transport: 1.2665922443275353
-  torque_cost: 4791202548.2543612
-  zero_dynamics_eigenvalue: 0.52924186851176658
-  impact_friction_ratio: 0.15505228689956316
+  step_duration: 504302.46693409566
+  speed: 6.9402793551223952e-07
+  max_abs_torque: 70.181002859091564
+  min_normal_force_mg: 0.64446896152515032
+  max_friction_ratio: 0.50328392458980442
+  swing_clearance_mid: 0.27322211656509648
+  cost_of_transport: 1.258419493031379
+  torque_cost: 4757911727.8790741
+  zero_dynamics_eigenvalue: 0.53307581632581569
+  impact_friction_ratio: 0.15381469270884249
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.35 m, height 0.15 m, degree 5, started from rabbit_0.35_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.35 m, height 0.15 m, degree 5, started from rabbit_0.35_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:01Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:17Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 3.16577e+09
-  max_constraint_violation: 76.6376
+  objective_torque_cost: 3.08899e+09
+  max_constraint_violation: 63.8432
   feasible: false
-  evaluations: 743
-  seconds: 0.184585
-  nlopt_status: "stopped: nlopt roundoff-limited"
+  evaluations: 1062
+  seconds: 0.197418
+  nlopt_status: 3
   settings.step_length: 0.35
   settings.step_height: 0.15
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.0548
-  constraint.eigenvalue: -0.370758
-  constraint.phase_velocity: 76.6376
-  constraint.torque_q31: -0.751556
-  constraint.torque_q32: -0.855948
-  constraint.torque_q41: -0.667202
-  constraint.torque_q42: -0.990571
-  constraint.normal_force: -0.440351
-  constraint.friction+: -0.496757
-  constraint.friction-: 2.43977e-05
-  constraint.torso: -0.062214
-  constraint.reach: 2.72605e-07
-  constraint.clearance: 0.137853
-  constraint.corner_current_back: -4.72556
-  constraint.corner_target_near: -2.23117
-  constraint.clearance_mid: -4.56091
-  constraint.swing_descent: -29.644
-  constraint.impact_friction+: -0.340875
-  constraint.impact_friction-: -0.647317
-  constraint.liftoff: -0.223454
+  constraint.periodicity: -1.05006
+  constraint.eigenvalue: -0.366924
+  constraint.phase_velocity: 63.8432
+  constraint.torque_q31: -0.742573
+  constraint.torque_q32: -0.856704
+  constraint.torque_q41: -0.646735
+  constraint.torque_q42: -0.990602
+  constraint.normal_force: -0.447139
+  constraint.friction+: -0.500952
+  constraint.friction-: 0.000148067
+  constraint.torso: -0.107966
+  constraint.reach: 2.26526e-06
+  constraint.clearance: 0.141887
+  constraint.corner_current_back: -4.72375
+  constraint.corner_target_near: -2.26253
+  constraint.clearance_mid: -4.46444
+  constraint.swing_descent: -29.4387
+  constraint.impact_friction+: -0.342161
+  constraint.impact_friction-: -0.646215
+  constraint.liftoff: -0.222001
   constraint.speed_min: 0.999997

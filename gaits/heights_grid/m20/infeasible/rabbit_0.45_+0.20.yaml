@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.58641747150676204
-  theta_minus: 0.066549707714346193
+  theta_plus: -0.58531863335384082
+  theta_minus: 0.067788947629904922
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.3577600269336565, -2.2525605377392148, -0.71328310457600497, 0.30361888028943962, 0.2229870533264684, -0.29293358543305587]
-    q32: [-0.29293358543305587, -1.1678141876602641, 1.4999996121308297, -1.4999958167639527, -1.499999999998378, -1.3577600269336565]
-    q41: [0.91824323412472497, 1.132792403863631, 0, 0, 3.5648051230486515e-09, 0.094524709565739967]
-    q42: [0.094524709565739967, 0.25673344981056723, 1.8, 1.8, 1.8, 0.91824323412472497]
+    q31: [-1.3657014209532525, -2.243035306817597, -0.71788358284104925, 0.31197063213362175, 0.20712704827986791, -0.29899324971958269]
+    q32: [-0.29899324971958269, -1.1530414146506855, 1.4999999613488919, -1.4999994495333115, -1.4999999999753322, -1.3657014209532525]
+    q41: [0.92162312470886243, 1.1402423834938669, 0, 0, 8.7136761599965196e-07, 0.094421944209014133]
+    q42: [0.094421944209014133, 0.2549635622504291, 1.8, 1.8, 1.8, 0.92162312470886243]
 properties:
   dtheta_plus: 0
-  step_length: 0.44999999999999984
+  step_length: 0.44999999999999979
   step_height: 0.20000000000000001
-  step_duration: 652967.17922110821
-  speed: 6.8916174398961721e-07
-  max_abs_torque: 195.31046139537693
-  min_normal_force_mg: 0.32225264913073581
-  max_friction_ratio: 2.2668613269940803
-  swing_clearance_mid: 0.22499310067922151
-  cost_of_transport: 1.9954612979501729
-  torque_cost: 16244926773.811653
-  zero_dynamics_eigenvalue: 0.48696840686838877
-  impact_friction_ratio: 0.13652544157454141
+  step_duration: 653107.58098374645
+  speed: 6.890135914854718e-07
+  max_abs_torque: 188.65555090920265
+  min_normal_force_mg: 0.34285648810367475
+  max_friction_ratio: 2.0787174018761734
+  swing_clearance_mid: 0.22573601535313656
+  cost_of_transport: 1.9482609637960102
+  torque_cost: 15455251745.721148
+  zero_dynamics_eigenvalue: 0.48524408314072387
+  impact_friction_ratio: 0.14482569376001705
   liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.45 m, height 0.2 m, degree 5, started from rabbit_0.45_+0.10.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.45 m, height 0.2 m, degree 5, started from rabbit_0.45_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:07Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:23Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 1.43973e+10
-  max_constraint_violation: 350.627
+  objective_torque_cost: 1.36246e+10
+  max_constraint_violation: 335.112
   feasible: false
-  evaluations: 822
-  seconds: 0.183775
-  nlopt_status: "stopped: nlopt roundoff-limited"
+  evaluations: 876
+  seconds: 0.190194
+  nlopt_status: 3
   settings.step_length: 0.45
   settings.step_height: 0.2
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -1.25261
-  constraint.eigenvalue: -0.413032
-  constraint.phase_velocity: 350.627
-  constraint.torque_q31: 0.63378
-  constraint.torque_q32: -0.238827
-  constraint.torque_q41: -0.524416
-  constraint.torque_q42: -0.9722
-  constraint.normal_force: -0.139898
-  constraint.friction+: -0.589138
-  constraint.friction-: 0.63057
-  constraint.torso: 0.10723
+  constraint.periodicity: -1.25313
+  constraint.eigenvalue: -0.414756
+  constraint.phase_velocity: 335.112
+  constraint.torque_q31: 0.515965
+  constraint.torque_q32: -0.281479
+  constraint.torque_q41: -0.550711
+  constraint.torque_q42: -0.973553
+  constraint.normal_force: -0.155381
+  constraint.friction+: -0.58737
+  constraint.friction-: 0.604039
+  constraint.torso: 0.105495
   constraint.reach: -0.4
-  constraint.clearance: 0.255068
-  constraint.corner_current_back: -4.51836
-  constraint.corner_target_near: -1.42688
-  constraint.clearance_mid: -3.49986
-  constraint.swing_descent: -18.7723
-  constraint.impact_friction+: -0.630675
-  constraint.impact_friction-: -0.360134
-  constraint.liftoff: -0.170592
+  constraint.clearance: 0.256531
+  constraint.corner_current_back: -4.52011
+  constraint.corner_target_near: -1.31851
+  constraint.clearance_mid: -3.51472
+  constraint.swing_descent: -18.2739
+  constraint.impact_friction+: -0.638168
+  constraint.impact_friction-: -0.351507
+  constraint.liftoff: -0.167131
   constraint.speed_min: 0.999997

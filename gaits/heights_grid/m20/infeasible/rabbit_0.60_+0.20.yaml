@@ -7,42 +7,42 @@ model:
   femur_length: 0.40000000000000002
   tibia_length: 0.40000000000000002
 phase:
-  theta_plus: -0.55858353067409539
-  theta_minus: 0.31791218280193112
+  theta_plus: -0.62976901138269337
+  theta_minus: 0.2235467779536805
 bezier:
   degree: 5
   coefficients:
-    q31: [-1.5743211780422985, -2.3163510868429973, -0.26308000558989275, -0.33650806086487689, -0.49719656503803977, -0.097825464566272169]
-    q32: [-0.097825464566272169, 0.35556672797733252, 1.1007138229574145, -1.5, -1.5, -1.5743211780422985]
-    q41: [1.2, 1.7478556766534417, 4.0937251654244956e-13, 1.0568650283023167e-12, 1.3258113761061128, 0]
-    q42: [0, -1.7675790922710064, 1.8, 1.7999999999999388, 1.722809168233258, 1.2]
+    q31: [-1.3768560165671389, -2.1937664942394299, -0.8072422314372476, -0.22635650490528522, -0.23999957594146273, -0.082342229916927523]
+    q32: [-0.082342229916927523, -0.053372871730518037, 0.7125877378471055, -1.448008658043674, -1.5, -1.3768560165671389]
+    q41: [0.91537500446891074, 1.471037857632246, 0, 3.4137317278526425e-10, 0.79363718110145898, 0.032979009841235717]
+    q42: [0.032979009841235717, -1.0508735806265395, 1.7999999998357714, 1.7999999998053973, 1.7999999991185678, 0.91537500446891074]
 properties:
-  dtheta_plus: 0.42594841854189897
+  dtheta_plus: 0
   step_length: 0.59999999999999998
   step_height: 0.20000000000000001
-  step_duration: 761090.80755461904
-  speed: 7.8834219786177291e-07
-  max_abs_torque: 99.057005468723588
-  min_normal_force_mg: 0.80075616712111397
-  max_friction_ratio: 0.34640784087457566
-  swing_clearance_mid: 0.1868206462500234
-  cost_of_transport: 0.79761929736804826
-  torque_cost: 4238657202.7998514
-  zero_dynamics_eigenvalue: 0.38056996716378538
-  impact_friction_ratio: 0.24775396168013686
-  liftoff_velocity: 0.023516865927086045
+  step_duration: 853315.7893363781
+  speed: 7.0313945610524646e-07
+  max_abs_torque: 84.804390835015838
+  min_normal_force_mg: 1.1569400036315767
+  max_friction_ratio: 0.40537106462162015
+  swing_clearance_mid: 0.19583555794810134
+  cost_of_transport: 0.61883886487295303
+  torque_cost: 3823910268.1685138
+  zero_dynamics_eigenvalue: 0.43104316834829254
+  impact_friction_ratio: 0.40437860335866538
+  liftoff_velocity: 0
 provenance:
-  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.35 --step-spacing 0.05 --step-count 7 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid/m20 --fallback gaits/heights_grid/m15 (step 0.6 m, height 0.2 m, degree 5, started from rabbit_0.60_+0.15.yaml)
+  command: rcbf gait library --clearance-floor 0.06 --descent-rate 0.1 --speed-min 0.3 --friction 0.5 --torso-max 0.6 --reach-r1 0.5 --step-first 0.3 --step-spacing 0.05 --step-count 8 --max-seconds 60 --height-min -0.2 --height-max 0.2 --height-spacing 0.05 --out gaits/heights_grid --loads 0,5,10,15,20 (load 20 kg) (step 0.6 m, height 0.2 m, degree 5, started from rabbit_0.60_+0.10.yaml)
   rcbf_version: 0.1.0
-  git: 62c4aaf-dirty
-  date: 2026-12-22T10:59:13Z
+  git: 1323ce1-dirty
+  date: 2026-12-22T11:15:28Z
   method: "HZD: SLSQP (NLopt) with forward-difference gradients, RK4 zero dynamics in theta"
-  objective_torque_cost: 2.03966e+09
-  max_constraint_violation: 18.007
+  objective_torque_cost: 7.26135e+08
+  max_constraint_violation: 12.1797
   feasible: false
-  evaluations: 1221
-  seconds: 0.224715
-  nlopt_status: 3
+  evaluations: 1238
+  seconds: 0.222076
+  nlopt_status: "stopped: nlopt roundoff-limited"
   settings.step_length: 0.6
   settings.step_height: 0.2
   settings.stone_width: 0.05
@@ -61,24 +61,24 @@ provenance:
   settings.steps: 100
   settings.final_steps: 400
   settings.final_samples: 201
-  constraint.periodicity: -0.41916
-  constraint.eigenvalue: -0.51943
-  constraint.phase_velocity: 18.007
-  constraint.torque_q31: -0.387286
-  constraint.torque_q32: -0.927494
-  constraint.torque_q41: 0.00231428
-  constraint.torque_q42: -0.977741
-  constraint.normal_force: -0.100801
-  constraint.friction+: -0.30088
-  constraint.friction-: 7.85558e-05
-  constraint.torso: 0.0213982
+  constraint.periodicity: -0.81211
+  constraint.eigenvalue: -0.468957
+  constraint.phase_velocity: 12.1797
+  constraint.torque_q31: 0.0119038
+  constraint.torque_q32: -0.801716
+  constraint.torque_q41: -0.33031
+  constraint.torque_q42: -0.947287
+  constraint.normal_force: -0.896412
+  constraint.friction+: -0.421611
+  constraint.friction-: 0.170524
+  constraint.torso: 0.025526
   constraint.reach: -0.4
-  constraint.clearance: 0.100115
-  constraint.corner_current_back: -3.4868
-  constraint.corner_target_near: 2.02761e-05
-  constraint.clearance_mid: -2.73641
-  constraint.swing_descent: -9.27102
-  constraint.impact_friction+: -0.72581
-  constraint.impact_friction-: -0.244843
-  constraint.liftoff: -0.0408938
-  constraint.speed_min: 0.999995
+  constraint.clearance: 0.20014
+  constraint.corner_current_back: -3.95502
+  constraint.corner_target_near: 0.0131816
+  constraint.clearance_mid: -2.91671
+  constraint.swing_descent: -9.72766
+  constraint.impact_friction+: -0.838423
+  constraint.impact_friction-: -0.0886478
+  constraint.liftoff: -0.0811699
+  constraint.speed_min: 0.999994

@@ -9,6 +9,7 @@
 #include "rcbf/walking/gait/gait_optimizer.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -111,6 +112,16 @@ std::vector<BuiltGait> buildGaitGrid(const std::string& model_path, const GaitLi
 std::vector<BuiltGait> buildHeightGaitLibrary(const Rabbit& rabbit, const GaitLibraryJob& job, const StepGrid& steps,
                                               const HeightGrid& heights, const std::string& dir,
                                               const GaitBuildProgress& progress = {});
+
+// The adaptive controller's step-height grid (gait_library.hpp StepHeightGrid) into `dir`: for each of `masses` (kg,
+// increasing) at `position` (m from the hip; none: the torso COM) the step-height library
+// DIR/<StepHeightGrid::cellName(mass)> of buildHeightGaitLibrary; the mass in the middle of the list first, then
+// outwards, each with the neighbouring mass towards the middle as its fallback folder (job.fallback_folder is
+// replaced). Throws rcbf::InputError on an empty or non-increasing mass list or a mass outside [0, 100] kg.
+std::vector<BuiltGait> buildStepHeightGrid(const std::string& model_path, const GaitLibraryJob& job,
+                                           const StepGrid& steps, const HeightGrid& heights,
+                                           const std::vector<double>& masses, std::optional<double> position,
+                                           const std::string& dir, const GaitBuildProgress& progress = {});
 
 // The feasibility table of a build (one row a gait, sorted by step height then length): step length and height
 // (m), max |u| (N m) against the torque limit, min N / (m g), max |F/N|, the optimiser's max violation and whether it
