@@ -101,3 +101,42 @@ TEST(GaitLibraryBuild, TwoGaitsFromTheMiddleOutwardsLoadWithTheirStepLengths) {
 }
 
 }  // namespace
+
+namespace {
+
+// The step-height grid: one library per load in DIR/m<load>, the middle load first, every other one with its
+// neighbour towards the middle as its fallback folder; each gait's model carries its load.
+TEST(GaitLibraryBuild, StepHeightGridBuildsEachLoadFromTheMiddleOutwards) {
+  const fs::path dir = fs::temp_directory_path() / "rcbf_test_step_height_grid";
+  fs::remove_all(dir);
+  GaitLibraryJob job;
+  job.design.max_seconds = 4.0;
+  job.design.clearance_floor = 0.06;
+  job.design.descent_rate = 0.1;
+  job.model_file = "models/rabbit.yaml";
+  job.command = "test grid";
+  std::vector<std::string> lines;
+  GaitBuildProgress progress{[&](const std::string& l) {
+                               if (l.rfind("step-height grid:", 0) == 0) lines.push_back(l);
+                             },
+                             {}};
+  const std::vector<BuiltGait> built =
+      buildStepHeightGrid(defaultModelPath(), job, StepGrid{0.45, 0.05, 1}, HeightGrid{0.0, 0.05, 2},
+                          {0.0, 5.0, 10.0}, std::nullopt, dir.string(), progress);
+  ASSERT_EQ(built.size(), 6u);  // 3 loads x (flat + 0.05 m)
+  EXPECT_EQ(lines, (std::vector<std::string>{"step-height grid: load 5 kg", "step-height grid: load 0 kg",
+                                             "step-height grid: load 10 kg"}));
+  for (const char* cell : {"m0", "m5", "m10"}) {
+    EXPECT_TRUE(fs::exists(dir / cell / "rabbit_0.45.yaml") || fs::exists(dir / cell / "infeasible")) << cell;
+  }
+  const GaitFile g10 = loadGait((dir / "m10" / "rabbit_0.45.yaml").string());
+  EXPECT_EQ(g10.load_mass, 10.0);
+  EXPECT_EQ(provenance(g10, "command").rfind("test grid (load 10 kg)", 0), 0u);
+  EXPECT_EQ(loadGait((dir / "m5" / "rabbit_0.45.yaml").string()).load_mass, 5.0);
+  EXPECT_THROW(buildStepHeightGrid(defaultModelPath(), job, StepGrid{0.45, 0.05, 1}, HeightGrid{0.0, 0.05, 2},
+                                   {5.0, 0.0}, std::nullopt, dir.string()),
+               rcbf::InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
