@@ -56,7 +56,8 @@ const std::vector<std::string>& runColumns() {
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
       "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip",
-      "max_height_change"};
+      "max_height_change", "torso_bias", "gain_error_max", "stone_error_x_max", "stone_error_z_max",
+      "max_angle_error", "max_velocity_error"};
   return c;
 }
 
@@ -105,7 +106,9 @@ std::string formatRunLine(const RunRecord& r) {
     << num(r.min_h1) << ',' << num(r.min_h2) << ',' << num(r.min_normal_ratio) << ',' << num(r.max_friction_ratio)
     << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
     << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << toString(r.plant) << ',' << num(r.max_slip)
-    << ',' << num(r.max_height_change);
+    << ',' << num(r.max_height_change) << ',' << num(r.torso_bias) << ',' << num(r.gain_error_max) << ','
+    << num(r.stone_error_x_max) << ',' << num(r.stone_error_z_max) << ',' << num(r.max_angle_error) << ','
+    << num(r.max_velocity_error);
   return s.str();
 }
 
@@ -169,6 +172,12 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   }
   r.max_slip = toDouble(f[i++], source, "max_slip");
   r.max_height_change = toDouble(f[i++], source, "max_height_change");
+  r.torso_bias = toDouble(f[i++], source, "torso_bias");
+  r.gain_error_max = toDouble(f[i++], source, "gain_error_max");
+  r.stone_error_x_max = toDouble(f[i++], source, "stone_error_x_max");
+  r.stone_error_z_max = toDouble(f[i++], source, "stone_error_z_max");
+  r.max_angle_error = toDouble(f[i++], source, "max_angle_error");
+  r.max_velocity_error = toDouble(f[i++], source, "max_velocity_error");
   return r;
 }
 

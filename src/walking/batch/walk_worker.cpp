@@ -54,6 +54,12 @@ RunRecord toRunRecord(const WalkResult& r, const RunDraw& d) {
   rec.plant = r.plant;
   rec.max_slip = r.extremes.max_slip;
   rec.max_height_change = r.terrain.maxHeightChange();
+  rec.torso_bias = r.sensing.torso_bias;
+  rec.gain_error_max = r.sensing.gainErrorMax();
+  rec.stone_error_x_max = r.sensing.stoneErrorMax(0);
+  rec.stone_error_z_max = r.sensing.stoneErrorMax(1);
+  rec.max_angle_error = r.sensing_stats.max_angle_error;
+  rec.max_velocity_error = r.sensing_stats.max_velocity_error;
   return rec;
 }
 

@@ -163,6 +163,7 @@ void ExperimentConfig::validate() const {
     check(n >= 1 && std::abs(n * plant.mujoco.timestep - control_period) <= 1e-9 * control_period, s,
           "plant.timestep", "a divisor of simulation.control_period", plant.mujoco.timestep);
   }
+  walking::validate(sensing, s, control_period);
 }
 
 namespace {
@@ -347,7 +348,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   }
   const Reader r{source};
   r.keys(root, "", {"controller", "barriers", "terrain", "load", "uncertainty", "model", "rotor_inertia", "bounds",
-                    "gaits", "height_gaits", "adaptive", "failure", "simulation", "plant"});
+                    "gaits", "height_gaits", "adaptive", "failure", "simulation", "plant", "sensing"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction",
@@ -457,6 +458,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
     r.number(n, "simulation", "control_period", cfg.control_period);
   }
   if (const auto n = root["plant"]) cfg.plant = parsePlantConfig(n, source);
+  if (const auto n = root["sensing"]) cfg.sensing = parseSensing(n, source, cfg.control_period);
   cfg.validate();
   return cfg;
 }
@@ -547,6 +549,11 @@ std::string toYaml(const ExperimentConfig& c) {
     << c.control_period << YAML::EndMap;
   e << YAML::Key << "plant" << YAML::Value;
   emitYaml(e, c.plant);
+  // Only when on, so that the records of configs without it stay as they were.
+  if (c.sensing.enabled()) {
+    e << YAML::Key << "sensing" << YAML::Value;
+    emitYaml(e, c.sensing);
+  }
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
@@ -619,6 +626,7 @@ std::string toJson(const ExperimentConfig& c) {
                   {"slip_max", c.failure.slip_max}};
   j["simulation"] = {{"control_period", c.control_period}};
   j["plant"] = nlohmann::json::parse(toJson(c.plant));
+  if (c.sensing.enabled()) j["sensing"] = nlohmann::json::parse(toJson(c.sensing));
   // A file name that is no valid UTF-8 (a config is bytes) is written with U+FFFD in its place instead of ending the
   // command with nlohmann's type_error 316 (exit 3; found by fuzz_config: corpus/config/crash-non-utf8-bounds).
   // Valid UTF-8, all the shipped files, is written as before.

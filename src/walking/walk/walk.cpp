@@ -4,6 +4,7 @@
 #include "rcbf/walking/plant/plant_kind.hpp"
 #include "rcbf/walking/stance/footstep_stance_barrier.hpp"
 #include "rcbf/walking/stance/rabbit_control_model.hpp"
+#include "rcbf/walking/walk/sensing.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -91,6 +92,11 @@ class Walk {
     res_.load_position = truth_.options.loadPosition(s.description);
     if (o.model_load) oracle_.emplace(s.description, Options{*o.model_load, res_.load_position, s.config.rotor_inertia});
     policy_ = makeGaitPolicy(gaitPolicy(o.controller), s, {o.load, res_.load_position});
+    const SensingSettings& ss = s.config.sensing;
+    res_.sensing = drawSensing(o.seed, ss, s.config.terrain);
+    if (ss.measures()) sensors_.emplace(ss, res_.sensing, s.nominal, s.config.control_period);
+    if (ss.delay > 0 || ss.actuator_lag > 0 || ss.actuator_gain > 0)
+      actuators_.emplace(ss, res_.sensing, s.config.controller.torque_limit);
   }
   End run(double& t_end, std::string& message);
   void finish(End end, double t_end, const std::string& message);
@@ -101,6 +107,8 @@ class Walk {
   void useGait(const Gait& g);
   Vec4 control(double t, const Vec10& x);
   Vec10 controllerState(const Vec10& measured);
+  Vec10 touchdownState(const Touchdown& td);
+  const Terrain& previewed(int target);
   void record(double t, const Vec10& x, const Vec4& u, const PlantStep& st);
   std::optional<End> afterInterval(const PlantStep& st, std::string& message);
 
@@ -115,6 +123,11 @@ class Walk {
   Feedback feedback_;
   std::unique_ptr<GaitPolicy> policy_;
   RabbitWorkspace record_ws_, estimate_ws_;
+  // The sensing model (config sensing:, sensing.hpp): none when off (the controller reads the plant's state and its
+  // torque reaches the joints as computed). seen_: the terrain as previewed (perception).
+  std::optional<Sensors> sensors_;
+  std::optional<MotorPath> actuators_;
+  Terrain seen_;
   // The step being tracked: its gait's closest library index, post-impact phase velocity, barrier (its stone),
   // control model and (estimated model) the model it is built on.
   int gait_ = 0;
@@ -146,16 +159,29 @@ PlantSetup Walk::plantSetup() const {
 void Walk::beginStep(const Vec10* x_plus) {
   const int target = monitor_.stepsDone() + 1;
   if (target > res_.terrain.steps()) return;
-  const double distance = res_.terrain.stones[static_cast<std::size_t>(target)].center - monitor_.stanceX();
+  const Terrain& seen = previewed(target);
+  const double distance = seen.stones[static_cast<std::size_t>(target)].center - monitor_.stanceX();
   gait_ = s_.library.closest(distance);
   res_.gait_per_step.push_back(gait_);
-  const FootstepWindow window = stepWindow(res_.terrain, target, monitor_.stanceX());
+  const FootstepWindow window = stepWindow(seen, target, monitor_.stanceX());
   step_barrier_ = std::make_shared<const FootstepStanceBarrier>(s_.config.barriers, s_.config.controller.gamma_b,
                                                                 window);
   Gait g = policy_->stepGait(now_, distance, window, dtheta_plus_);
   if (x_plus && s_.config.controller.post_impact_correction) startGaitAt(g, *x_plus);
   res_.step_gaits.push_back(g);
   useGait(g);
+}
+
+// The terrain the step is planned on: the true one, or (perception) the true one with the target stone moved by its
+// drawn error (its centre, and its top on a terrain with heights); the stance stone is the true one (landed on).
+const Terrain& Walk::previewed(int target) {
+  if (!s_.config.sensing.perceives()) return res_.terrain;
+  seen_ = res_.terrain;
+  Stone& stone = seen_.stones[static_cast<std::size_t>(target)];
+  const std::array<double, 2>& e = res_.sensing.stone_error[static_cast<std::size_t>(target)];
+  stone.center += e[0];
+  stone.top += e[1];
+  return seen_;
 }
 
 void Walk::useGait(const Gait& g) {
@@ -186,6 +212,12 @@ Vec10 Walk::controllerState(const Vec10& measured) {
   return s_.config.controller.project_velocity
              ? pinnedProjection(s_.nominal, estimate_ws_, measured, plant_->stanceFootVelocity())
              : measured;
+}
+
+// The post-impact state the controller starts the next step from: the plant's, or the sensors' estimate of it.
+Vec10 Walk::touchdownState(const Touchdown& td) {
+  const Vec10 x_plus = controllerState(td.x_plus);
+  return sensors_ ? sensors_->touchdown(s_.nominal, estimate_ws_, td.x_minus, x_plus) : x_plus;
 }
 
 void Walk::record(double t, const Vec10& x, const Vec4& u, const PlantStep& st) {
@@ -224,10 +256,9 @@ std::optional<End> Walk::afterInterval(const PlantStep& st, std::string& message
   if (!st.touchdown) return st.t >= s_.config.failure.time_limit ? std::optional<End>(End::TimeLimit) : std::nullopt;
   now_ = st.touchdown->t;
   // x+ of the post-impact correction: the state measured when the stance switched (the plant's state now).
-  if (monitor_.impact(*st.touchdown)) {
-    const Vec10 x_plus = controllerState(st.touchdown->x_plus);
-    beginStep(&x_plus);
-  }
+  if (actuators_) actuators_->touchdown();  // the legs are relabelled: the motors' commands swap with them
+  const Vec10 x_plus = touchdownState(*st.touchdown);  // (the sensors restart at every touch-down)
+  if (monitor_.impact(*st.touchdown)) beginStep(&x_plus);
   if (st.status == PlantStep::Status::Stopped) {
     message = st.touchdown->reason;
     return End::InvalidImpact;
@@ -238,9 +269,10 @@ std::optional<End> Walk::afterInterval(const PlantStep& st, std::string& message
   return std::nullopt;
 }
 
-// The sample loop (zero-order hold): at each sample the controller reads the plant's state; the plant holds the
-// input until the next sample of the clock, or (rigid) until a touch-down; the monitor checks the sample with the
-// contact of the interval that followed it. Returns how the walk ended and when (t_end).
+// The sample loop (zero-order hold): at each sample the controller reads the plant's state (or the sensors' reading
+// of it); the plant holds the input (or what the actuators make of it) until the next sample of the clock, or
+// (rigid) until a touch-down; the monitor checks the sample's true state and the torque that reached the joints
+// with the contact of the interval that followed it. Returns how the walk ended and when (t_end).
 End Walk::run(double& t_end, std::string& message) {
   beginStep(nullptr);
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
@@ -250,14 +282,18 @@ End Walk::run(double& t_end, std::string& message) {
   while (true) {
     const double t = plant_->time();
     const Vec10 x = controllerState(plant_->state());
-    const Vec4 u = control(t, x);
+    const Vec4 u = control(t, sensors_ ? sensors_->read(t, x) : x);
+    if (sensors_) sensors_->commanded(u);
     ++samples_;
     t_end = t;
     if (monitor_.failure() || monitor_.finished()) return End::Monitor;
     ++k_;
-    const PlantStep st = plant_->advance(u, std::min(t_anchor_ + static_cast<double>(k_) * T, t_final));
-    const bool ok = monitor_.sample(t, x, u, st.contact);
-    if (o_.record) record(t, x, u, st);
+    const double t_stop = std::min(t_anchor_ + static_cast<double>(k_) * T, t_final);
+    const Vec4 applied = actuators_ ? actuators_->apply(u, t_stop - t) : u;
+    const PlantStep st = plant_->advance(applied, t_stop);
+    if (actuators_) actuators_->held(st.t - t);
+    const bool ok = monitor_.sample(t, x, applied, st.contact);
+    if (o_.record) record(t, x, applied, st);
     if (!ok) return End::Monitor;
     t_end = st.t;
     if (const std::optional<End> end = afterInterval(st, message)) return *end;
@@ -287,6 +323,7 @@ void Walk::finish(End end, double t_end, const std::string& message) {
   res_.landings = monitor_.landings();
   res_.extremes = monitor_.extremes();
   res_.load_choices = policy_->loadChoices();
+  if (sensors_) res_.sensing_stats = sensors_->stats();
 }
 
 }  // namespace

@@ -178,6 +178,15 @@ std::string summaryJson(const WalkResult& r, const ExperimentConfig& config) {
   j["control_steps"] = r.control_steps;
   j["sim_time"] = r.sim_time;
   j["wall_time"] = r.wall_time;
+  if (r.sensing.on) {  // the sensing model's draw and what the controller's reading missed (docs/sensing.md)
+    nlohmann::json stones = nlohmann::json::array();
+    for (const auto& s : r.sensing.stone_error) stones.push_back({s[0], s[1]});
+    j["sensing"] = {{"torso_bias", r.sensing.torso_bias},
+                    {"gain_error", r.sensing.gain_error},
+                    {"stone_error", stones},
+                    {"max_angle_error", r.sensing_stats.max_angle_error},
+                    {"max_velocity_error", r.sensing_stats.max_velocity_error}};
+  }
   j["config"] = nlohmann::json::parse(toJson(config));
   return j.dump(2);
 }

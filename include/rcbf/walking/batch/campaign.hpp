@@ -63,6 +63,15 @@ struct RunRecord {
   PlantKind plant = PlantKind::Rigid;  // the plant the run walked on
   double max_slip = 0.0;        // m, the largest |stance-foot slip| (0 on the rigid plant)
   double max_height_change = 0.0;  // m, the largest |top_k - top_(k-1)| of the run's terrain (0 on flat terrain)
+  // The sensing model (config sensing:, all zero when off; walking/walk/sensing.hpp): the run's torso-angle bias
+  // (rad), its largest |motor gain error|, its largest |previewed stone centre error| and |top error| (m), and the
+  // largest |angle| (rad) and |rate| (rad/s) error of what the controller read against the plant's state.
+  double torso_bias = 0.0;
+  double gain_error_max = 0.0;
+  double stone_error_x_max = 0.0;
+  double stone_error_z_max = 0.0;
+  double max_angle_error = 0.0;
+  double max_velocity_error = 0.0;
 };
 
 // Column names of runs.csv, in order.

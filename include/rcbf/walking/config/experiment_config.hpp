@@ -3,6 +3,7 @@
 // terrain, load range, failure criteria and run limits. Read from YAML (config/experiment.yaml; every key is
 // documented in docs/experiment.md); every key is optional and defaults to the values below, which are those of
 // config/experiment.yaml.
+#include "rcbf/walking/config/sensing_config.hpp"
 #include "rcbf/walking/plant/plant_config.hpp"
 #include "rcbf/walking/robot/biped.hpp"
 #include "rcbf/walking/plant/terrain.hpp"
@@ -117,6 +118,7 @@ struct ExperimentConfig {
   FailureCriteria failure;
   double control_period = 1e-3;     // s, zero-order hold (1 kHz)
   PlantConfig plant;                // `plant:` (mujoco_settings.hpp): kind rigid (default) or mujoco, its options
+  SensingSettings sensing;          // `sensing:` (sensing_config.hpp): off by default
 
   // Throws rcbf::InputError naming `source`, the key and the expected range.
   void validate() const;

@@ -10,6 +10,7 @@
 #include "rcbf/walking/config/experiment_config.hpp"
 #include "rcbf/walking/walk/controller_kind.hpp"
 #include "rcbf/walking/walk/gait_policy.hpp"
+#include "rcbf/walking/walk/sensing.hpp"
 #include "rcbf/walking/walk/walk_monitor.hpp"
 #include "rcbf/walking/walk/walk_setup.hpp"
 #include "rcbf/walking/gait/gait.hpp"
@@ -80,6 +81,10 @@ struct WalkResult {
   std::vector<Gait> step_gaits;        // the gait tracked in each step (blend, post-impact correction)
   // LoadEstimate policy (adaptive): the load estimate each gait choice used (gait_policy.hpp).
   std::vector<LoadChoice> load_choices;
+  // The sensing model's draw of the walk (config sensing:, drawn from options.seed; `on` false when off) and what
+  // the controller's reading of the state missed (zero when it reads the plant's state).
+  SensingDraw sensing;
+  SensingStats sensing_stats;
 };
 
 // Runs walks, one after the other (one Walker per thread), each with its own controller, plant and monitor.
