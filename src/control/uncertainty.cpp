@@ -268,7 +268,7 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
       dims.n_constraints != dims_.n_constraints || dims.n_outputs != dims_.n_outputs)
     throw std::invalid_argument(std::string(who) + ": the models' dimensions differ from the estimator's");
   const int nb = dims.n_barriers, k = dims.n_constraints, m = dims.n_outputs;
-  AffineTerms nom(dims), tru(dims);
+  AffineTerms nom(dims), tru(dims), at_true(dims);
   const FamilyData data(nominal, truths);
   IoLinearization io(m);
   Eigen::VectorXd delta1(m);
@@ -281,6 +281,10 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
     if (smp.u.size() != dims.n_inputs || !smp.u.allFinite())
       throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + ": u must be finite with " +
                                   std::to_string(dims.n_inputs) + " entries");
+    if ((smp.x_true.size() > 0 && (smp.x_true.size() != dims.n_state || !smp.x_true.allFinite())) ||
+        (smp.u_true.size() > 0 && (smp.u_true.size() != dims.n_inputs || !smp.u_true.allFinite())))
+      throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) +
+                                  ": x_true, u_true must be empty or finite of the sizes of x, u");
     nominal.evaluate(*data.nominal, smp.x, nom);
     nom.validate(dims);
     io.compute(nom.LgLfy, nom.Lf2y);
@@ -301,9 +305,13 @@ void SampleEstimator::add(const AffineSystem& nominal, const std::vector<const A
         err_[static_cast<std::size_t>(j)].push_back(nu - nu_t);
         rate_[static_cast<std::size_t>(j)].push_back(std::abs(nu));
       }
+      // The constraint rows' truth at the plant's state with the torque that reached it (InputSample).
+      if (smp.x_true.size() > 0) truths[t]->evaluate(*data.truths[t], smp.x_true, at_true);
+      const AffineTerms& tc = smp.x_true.size() > 0 ? at_true : tru;
+      const Eigen::VectorXd& u_t = smp.u_true.size() > 0 ? smp.u_true : smp.u;
       for (int c = 0; c < k; ++c) {  // row value A u - b
         const double nu = nom.Acu.row(c).dot(smp.u) - nom.bcu(c);
-        const double nu_t = tru.Acu.row(c).dot(smp.u) - tru.bcu(c);
+        const double nu_t = tc.Acu.row(c).dot(u_t) - tc.bcu(c);
         err_[static_cast<std::size_t>(nb + c)].push_back(nu_t - nu);  // > 0 makes A u - b <= 0 worse
         rate_[static_cast<std::size_t>(nb + c)].push_back(std::abs(nu));
       }

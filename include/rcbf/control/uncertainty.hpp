@@ -91,10 +91,17 @@ UncertaintyEstimate estimateUncertainty(const AffineSystem& nominal, const std::
 // closed-loop runs of the controllers that use it (walking/bounds/bounds_estimate.hpp iterates: walks, fit, walks
 // with the fitted bounds, re-fit).
 
-// A state and the input applied there.
+// A state and the input applied there. With measurement and actuation errors (a controller that reads an estimate x
+// and commands u while the plant is at x_true and receives u_true): the constraint rows' error is the true row at
+// (x_true, u_true) against the nominal row at (x, u), i.e. the fitted Delta_1^c, Delta_2^c cover the estimation
+// and actuation errors as they cover the model's (eq. 51; the margin of a measurement-robust row, Dean et al.
+// 2020, fitted instead of bounded by Lipschitz constants). Empty x_true / u_true: x / u (no such errors). The CLF
+// and barrier rows stay evaluated at one state x (eq. 24: y, dy, h are functions of the state).
 struct InputSample {
   Eigen::VectorXd x;
   Eigen::VectorXd u;
+  Eigen::VectorXd x_true;
+  Eigen::VectorXd u_true;
 };
 
 // The smallest-tightening (Delta_1 >= 0, Delta_2 in [0, max_delta2]) with error[i] <= Delta_1 + Delta_2

@@ -70,7 +70,14 @@ std::vector<StepSamples> samplesByStep(const WalkResult& r, double t_end, int st
     g.step = r.trajectory[i].step;
     g.stance_x = r.trajectory[i].stance_x;
     for (; i < r.trajectory.size() && r.trajectory[i].step == g.step && r.trajectory[i].t <= t_end; ++i)
-      if (i % static_cast<std::size_t>(stride) == 0) g.samples.push_back({r.trajectory[i].x, r.trajectory[i].u});
+      if (i % static_cast<std::size_t>(stride) == 0) {
+        const WalkSample& w = r.trajectory[i];
+        // With the sensing model: the controller's view and command, and the plant's state and torque (InputSample).
+        if (r.sensing.on)
+          g.samples.push_back({w.x_read, w.u_command, w.x, w.u});
+        else
+          g.samples.push_back({w.x, w.u});
+      }
     if (g.samples.empty() || g.step + 1 > r.terrain.steps() || g.step >= static_cast<int>(r.step_gaits.size()))
       continue;
     out.push_back(std::move(g));
@@ -127,6 +134,12 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
       std::make_shared<const FootstepStanceBarrier>(config.barriers, config.controller.gamma_b, kNominalStone);
   const RabbitControlSettings rs = rabbitControlSettings(config);
   Walker walker(config);
+  // With the sensing model (config sensing:) the first pass walks read the plant's state (their controllers are not
+  // the ones the bounds are for, and their falls under sensing errors would only widen the bounds): the robust
+  // passes walk with the sensing model, so the fit sees its estimation and actuation errors (samplesByStep).
+  ExperimentConfig exact_config = config;
+  exact_config.sensing = SensingSettings{};
+  Walker exact(exact_config);
   struct Family {
     std::unique_ptr<RabbitControlModel> nominal;
     std::vector<std::unique_ptr<RabbitControlModel>> truths;
@@ -159,7 +172,7 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   control::SampleEstimator samples(dims);
   int n_states = 0;
 
-  auto collect = [&](ControllerKind kind) {
+  auto collect = [&](ControllerKind kind, Walker& walker) {
     for (const TruthDraw& truth : fit) {
       const double load = truth.load;
       for (int w = 0; w < settings.walks_per_load; ++w) {
@@ -223,10 +236,10 @@ BoundsFile estimateRabbitBounds(const ExperimentConfig& config, const BoundsSett
   };
   // Pass 1: the controllers that need no bounds file; then the robust controller with the bounds so far.
   const std::vector<ControllerKind> first = {ControllerKind::Clf, ControllerKind::Nominal};
-  for (ControllerKind k : first) collect(k);
+  for (ControllerKind k : first) collect(k, exact);
   update();
   for (int pass = 0; pass < settings.robust_passes; ++pass) {
-    collect(ControllerKind::Robust);
+    collect(ControllerKind::Robust, walker);
     update();
   }
   f.load_max = settings.load_max;

@@ -110,6 +110,8 @@ class Walk {
   Vec10 touchdownState(const Touchdown& td);
   const Terrain& previewed(int target);
   void record(double t, const Vec10& x, const Vec4& u, const PlantStep& st);
+  const Vec10* read_ = nullptr;  // what the controller read at the sample (record)
+  Vec4 command_ = Vec4::Zero();
   std::optional<End> afterInterval(const PlantStep& st, std::string& message);
 
   const WalkSetup& s_;
@@ -228,6 +230,8 @@ void Walk::record(double t, const Vec10& x, const Vec4& u, const PlantStep& st) 
   s.stance_x = monitor_.stanceX();
   s.x = x;
   s.u = u;
+  s.x_read = read_ ? *read_ : x;
+  s.u_command = command_;
   s.lambda = st.contact.force;
   s.slip = st.contact.slip;
   s.stance_contact = !st.contact.lifted;
@@ -282,8 +286,10 @@ End Walk::run(double& t_end, std::string& message) {
   while (true) {
     const double t = plant_->time();
     const Vec10 x = controllerState(plant_->state());
-    const Vec4 u = control(t, sensors_ ? sensors_->read(t, x) : x);
+    read_ = sensors_ ? &sensors_->read(t, x) : &x;
+    const Vec4 u = control(t, *read_);
     if (sensors_) sensors_->commanded(u);
+    command_ = u;
     ++samples_;
     t_end = t;
     if (monitor_.failure() || monitor_.finished()) return End::Monitor;

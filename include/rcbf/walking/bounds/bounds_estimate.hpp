@@ -49,7 +49,10 @@ struct BoundsSettings {
 // tracked and on its barrier window. Margin applied. Progress lines go to `log` if not null.
 // The recorded (state, torque) samples of a walk up to t_end, every stride-th, grouped by step: the samples the
 // bounds are fitted to and checked on, each with its step (one gait and barrier window) and stance foot x. Steps
-// without samples or without a recorded gait are left out.
+// without samples or without a recorded gait are left out. A walk with the sensing model (config sensing:) gives
+// each sample the controller's view and command as (x, u) and the plant's state and torque as (x_true, u_true):
+// the constraint rows' bounds are then fitted to the estimation and actuation errors too (control/uncertainty.hpp
+// InputSample).
 struct StepSamples {
   int step = 0;
   double stance_x = 0.0;

@@ -49,7 +49,10 @@ struct WalkSample {
   int gait = 0;           // index of the closest library gait (gaits() order)
   double stance_x = 0.0;  // world x of the stance foot
   Vec10 x = Vec10::Zero();
-  Vec4 u = Vec4::Zero();
+  Vec4 u = Vec4::Zero();       // the torque that reached the joints
+  // What the controller read and commanded (sensing:, sensing.hpp; = x and u when it is off).
+  Vec10 x_read = Vec10::Zero();
+  Vec4 u_command = Vec4::Zero();
   Vec2 lambda = Vec2::Zero();  // stance-foot contact force [F, N] (plant.hpp ContactInterval::force)
   double slip = 0.0;           // m, stance-foot slip since it became the stance foot (0 on the rigid plant)
   bool stance_contact = true;  // the stance foot touched the ground throughout the held interval
