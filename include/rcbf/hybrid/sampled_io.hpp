@@ -92,6 +92,10 @@ class DelayLine {
     for (Vec& u : buf_) u = f(u);
   }
   int delay() const { return d_; }
+  // The command that the next push returns when d >= 1 (u_(k+1-d) after the push of u_k): already held.
+  const Vec& upcoming(int j = 0) const {
+    return buf_[static_cast<std::size_t>((head_ + 1 + j + kSize - d_) % kSize)];
+  }
 
  private:
   static constexpr int kSize = kMaxDelay + 1;

@@ -114,7 +114,8 @@ SensingSettings parseSensing(const YAML::Node& n, const std::string& source, dou
     r.number(t, "sensing.torso", "bias_deg", s.torso_bias, kDeg);
   }
   if (const YAML::Node v = n["velocity"]) {
-    r.keys(v, "sensing.velocity", {"estimate", "method", "filter", "bandwidth"});
+    r.keys(v, "sensing.velocity", {"estimate", "method", "filter", "bandwidth", "predict"});
+    r.boolean(v, "sensing.velocity", "predict", s.predict);
     r.boolean(v, "sensing.velocity", "estimate", s.estimate_velocity);
     r.number(v, "sensing.velocity", "filter", s.velocity_filter);
     r.number(v, "sensing.velocity", "bandwidth", s.observer_bandwidth);
@@ -149,7 +150,7 @@ void emitYaml(YAML::Emitter& e, const SensingSettings& s) {
   e << YAML::Key << "velocity" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "estimate"
     << YAML::Value << s.estimate_velocity << YAML::Key << "method" << YAML::Value << estimatorName(s)
     << YAML::Key << "filter" << YAML::Value << s.velocity_filter << YAML::Key << "bandwidth" << YAML::Value
-    << s.observer_bandwidth << YAML::EndMap;
+    << s.observer_bandwidth << YAML::Key << "predict" << YAML::Value << s.predict << YAML::EndMap;
   e << YAML::Key << "delay" << YAML::Value << s.delay;
   e << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "lag" << YAML::Value
     << s.actuator_lag << YAML::Key << "gain" << YAML::Value << s.actuator_gain << YAML::EndMap;
@@ -165,7 +166,8 @@ std::string toJson(const SensingSettings& s) {
   j["velocity"] = {{"estimate", s.estimate_velocity},
                    {"method", estimatorName(s)},
                    {"filter", s.velocity_filter},
-                   {"bandwidth", s.observer_bandwidth}};
+                   {"bandwidth", s.observer_bandwidth},
+                   {"predict", s.predict}};
   j["delay"] = s.delay;
   j["actuator"] = {{"lag", s.actuator_lag}, {"gain", s.actuator_gain}};
   j["perception"] = {{"x", s.stone_x}, {"z", s.stone_z}};

@@ -31,14 +31,24 @@ void Sensors::start(const Vec5& q, const Vec5& v) {
   restart_ = false;
 }
 
-// The observer's prediction over dt under the held command, then its correction by the read angles y.
+// The model's motion over dt under the held torque u: q + dt v + dt^2/2 a, v + dt a, a = ddq(q, v, u).
+void Sensors::propagate(const Rabbit& model, RabbitWorkspace& ws, Vec10& x, const Vec4& u, double dt) {
+  const Vec5 a = acceleration(model, ws, x, u);
+  x.head<kNq>() += dt * x.tail<kNq>() + (0.5 * dt * dt) * a;
+  x.tail<kNq>() += dt * a;
+}
+
+// The observer's prediction over dt under the held torque, then its correction by the read angles y.
 void Sensors::observe(const Vec5& y, double dt) {
-  const Vec5 a = acceleration(*model_, ws_, estimate_, held_);
-  const Vec5 q = estimate_.head<kNq>() + dt * estimate_.tail<kNq>() + (0.5 * dt * dt) * a;
-  const Vec5 v = estimate_.tail<kNq>() + dt * a;
-  const Vec5 r = y - q;
-  estimate_.head<kNq>() = q + gains_.alpha * r;
-  estimate_.tail<kNq>() = v + (gains_.beta / T_) * r;
+  propagate(*model_, ws_, estimate_, held_, dt);
+  const Vec5 r = y - estimate_.head<kNq>();
+  estimate_.head<kNq>() += gains_.alpha * r;
+  estimate_.tail<kNq>() += (gains_.beta / T_) * r;
+}
+
+// x_ = x^ predicted over the d commands already sent, one control period each.
+void Sensors::predictAhead() {
+  for (int j = 0; j < commands_.delay(); ++j) propagate(*model_, ws_, x_, commands_.upcoming(j), T_);
 }
 
 const Vec10& Sensors::read(double t, const Vec10& x) {
@@ -52,6 +62,7 @@ const Vec10& Sensors::read(double t, const Vec10& x) {
   } else if (observer) {
     observe(q, t - t_prev_);
     x_ = estimate_;
+    if (s_.predict && held_started_) predictAhead();
   } else {
     x_.head<kNq>() = q;
     x_.tail<kNq>() = filter_.update(q, t - t_prev_);

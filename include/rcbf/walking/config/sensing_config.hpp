@@ -40,6 +40,9 @@ struct SensingSettings {
   enum class Estimator { Difference, Observer };
   Estimator estimator = Estimator::Difference;  // velocity.method: difference | observer
   double observer_bandwidth = 100.0;  // rad/s (velocity.bandwidth), the observer's error bandwidth
+  // velocity.predict (observer): the controller's state is the observer's estimate predicted over the declared
+  // delay, to the sample its torque is applied at (the commands already sent, through the declared lag).
+  bool predict = false;
   int delay = 0;                  // samples
   double actuator_lag = 0.0;      // s, time constant; 0 = none
   double actuator_gain = 0.0;     // relative half-width of the per-motor gain error

@@ -25,7 +25,10 @@ struct SensingStats {
 //                 before, the declared delay), q- = q^ + dt v^ + dt^2/2 a, v- = v^ + dt a,
 //               and corrected by the read angles y: q^ = q- + alpha (y - q-), v^ = v- + beta / T (y - q-), with
 //               the gains of hybrid::alphaBetaGains(bandwidth, T): a critically damped error of that bandwidth on
-//               what the model does not predict (the load, the lag, the gains), the noise filtered with it.
+//               what the model does not predict (the load, the motor lag and gain errors), the noise filtered with
+//               it. The held torque u is the command of d samples before (the declared delay).
+//               predict: the controller's state is x^ predicted d samples on (the same model and integration)
+//               with the commands already sent, the state at the sample its torque is applied from.
 // Both start at the first sample's read angles and true rates (the robot was standing still or walking with a
 // converged estimate). The noise stream is mt19937_64(deriveSeed(run seed, 22)), read in the order q31, q32, q41,
 // q42, q1 at every reading.
@@ -47,6 +50,8 @@ class Sensors {
   Vec5 readAngles(const Vec5& q);
 
   void observe(const Vec5& y, double dt);
+  static void propagate(const Rabbit& model, RabbitWorkspace& ws, Vec10& x, const Vec4& u, double dt);
+  void predictAhead();
   void start(const Vec5& q, const Vec5& v);
 
   SensingSettings s_;
@@ -57,7 +62,7 @@ class Sensors {
   std::mt19937_64 noise_;
   hybrid::DifferenceFilter<5> filter_;
   hybrid::DelayLine<4> commands_;
-  Vec4 held_ = Vec4::Zero();
+  Vec4 held_ = Vec4::Zero();  // the command held over the interval that follows the last sample
   bool held_started_ = false;
   Vec10 estimate_ = Vec10::Zero();  // the observer's x^
   bool started_ = false, restart_ = false;

@@ -1,0 +1,1 @@
+sensing: {delay: 11}

@@ -1,0 +1,1 @@
+sensing: {encoders: {noise: -1e-4}}

@@ -1,0 +1,1 @@
+sensing: {encoders: {counts: 16384, resolution: 2}}

@@ -1,0 +1,1 @@
+sensing: {actuator: {lag: 0.0002}}

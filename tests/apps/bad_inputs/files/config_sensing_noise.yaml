@@ -1,0 +1,1 @@
+sensing: {torso: {noise_deg: -0.2}}

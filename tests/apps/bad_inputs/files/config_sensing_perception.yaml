@@ -1,0 +1,1 @@
+sensing: {perception: {x: -0.02}}
