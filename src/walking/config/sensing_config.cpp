@@ -36,13 +36,13 @@ struct SectionReader {
       yaml::fail(source, yaml::join(path, k), "unknown key (expected one of: " + list + ")");
     }
   }
-  void number(const YAML::Node& n, const std::string& path, const char* key, double& out, double scale = 1.0) const {
+  void number(const YAML::Node& n, const std::string& path, const char* key, double& out) const {
     const YAML::Node v = n[key];
     if (!v) return;
     const std::optional<double> x = yaml::number(v);
     if (!x || !std::isfinite(*x))
       yaml::fail(source, yaml::join(path, key), "expected a finite number, got '" + (v.IsScalar() ? v.Scalar() : "?") + "'");
-    out = *x * scale;
+    out = *x;
   }
   void integer(const YAML::Node& n, const std::string& path, const char* key, int& out) const {
     const YAML::Node v = n[key];
@@ -83,9 +83,9 @@ void validate(const SensingSettings& s, const std::string& src, double T) {
        s.encoder_counts);
   need(s.encoder_noise >= 0 && s.encoder_noise < 0.1, src, "encoders.noise", "a value in [0, 0.1) rad RMS",
        s.encoder_noise);
-  need(s.torso_noise >= 0 && s.torso_noise < 5 * kDeg, src, "torso.noise_deg", "a value in [0, 5) deg RMS",
-       s.torso_noise / kDeg);
-  need(s.torso_bias >= 0 && s.torso_bias < 5 * kDeg, src, "torso.bias_deg", "a value in [0, 5) deg", s.torso_bias / kDeg);
+  need(s.torso_noise_deg >= 0 && s.torso_noise_deg < 5, src, "torso.noise_deg", "a value in [0, 5) deg RMS",
+       s.torso_noise_deg);
+  need(s.torso_bias_deg >= 0 && s.torso_bias_deg < 5, src, "torso.bias_deg", "a value in [0, 5) deg", s.torso_bias_deg);
   need(s.velocity_filter >= 0 && s.velocity_filter <= 0.1, src, "velocity.filter", "a value in [0, 0.1] s",
        s.velocity_filter);
   need(s.observer_bandwidth > 0 && s.observer_bandwidth <= 1.0 / T, src, "velocity.bandwidth",
@@ -110,8 +110,8 @@ SensingSettings parseSensing(const YAML::Node& n, const std::string& source, dou
   }
   if (const YAML::Node t = n["torso"]) {
     r.keys(t, "sensing.torso", {"noise_deg", "bias_deg"});
-    r.number(t, "sensing.torso", "noise_deg", s.torso_noise, kDeg);
-    r.number(t, "sensing.torso", "bias_deg", s.torso_bias, kDeg);
+    r.number(t, "sensing.torso", "noise_deg", s.torso_noise_deg);
+    r.number(t, "sensing.torso", "bias_deg", s.torso_bias_deg);
   }
   if (const YAML::Node v = n["velocity"]) {
     r.keys(v, "sensing.velocity", {"estimate", "method", "filter", "bandwidth", "predict"});
@@ -146,7 +146,7 @@ void emitYaml(YAML::Emitter& e, const SensingSettings& s) {
   e << YAML::Key << "encoders" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "counts" << YAML::Value
     << s.encoder_counts << YAML::Key << "noise" << YAML::Value << s.encoder_noise << YAML::EndMap;
   e << YAML::Key << "torso" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "noise_deg" << YAML::Value
-    << s.torso_noise / kDeg << YAML::Key << "bias_deg" << YAML::Value << s.torso_bias / kDeg << YAML::EndMap;
+    << s.torso_noise_deg << YAML::Key << "bias_deg" << YAML::Value << s.torso_bias_deg << YAML::EndMap;
   e << YAML::Key << "velocity" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "estimate"
     << YAML::Value << s.estimate_velocity << YAML::Key << "method" << YAML::Value << estimatorName(s)
     << YAML::Key << "filter" << YAML::Value << s.velocity_filter << YAML::Key << "bandwidth" << YAML::Value
@@ -162,7 +162,7 @@ void emitYaml(YAML::Emitter& e, const SensingSettings& s) {
 std::string toJson(const SensingSettings& s) {
   nlohmann::json j;
   j["encoders"] = {{"counts", s.encoder_counts}, {"noise", s.encoder_noise}};
-  j["torso"] = {{"noise_deg", s.torso_noise / kDeg}, {"bias_deg", s.torso_bias / kDeg}};
+  j["torso"] = {{"noise_deg", s.torso_noise_deg}, {"bias_deg", s.torso_bias_deg}};
   j["velocity"] = {{"estimate", s.estimate_velocity},
                    {"method", estimatorName(s)},
                    {"filter", s.velocity_filter},
@@ -198,7 +198,7 @@ SensingDraw drawSensing(std::uint64_t run_seed, const SensingSettings& s, const 
   d.on = true;
   d.seed = run_seed;
   std::mt19937_64 c(deriveSeed(run_seed, 21));
-  d.torso_bias = s.torso_bias * (2.0 * uniform01(c) - 1.0);
+  d.torso_bias = s.torso_bias_deg * kDeg * (2.0 * uniform01(c) - 1.0);
   for (double& g : d.gain_error) g = s.actuator_gain * (2.0 * uniform01(c) - 1.0);
   std::mt19937_64 p(deriveSeed(run_seed, 23));
   d.stone_error.assign(static_cast<std::size_t>(terrain.stones) + 1, {0.0, 0.0});

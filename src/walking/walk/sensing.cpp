@@ -6,10 +6,15 @@
 
 namespace rcbf::walking {
 
+namespace {
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+}  // namespace
+
 Vec4 relabelTorques(const Vec4& u) { return Vec4(u[1], u[0], u[3], u[2]); }
 
 Sensors::Sensors(const SensingSettings& settings, const SensingDraw& draw, const Rabbit& model, double T)
     : s_(settings), model_(&model), ws_(model), bias_(draw.torso_bias),
+      noise_rms_(settings.torso_noise_deg * kDeg),
       step_(settings.encoder_counts > 0 ? 2.0 * 3.14159265358979323846 / settings.encoder_counts : 0.0), T_(T),
       gains_(hybrid::alphaBetaGains(settings.observer_bandwidth, T)), noise_(deriveSeed(draw.seed, 22)),
       filter_(settings.velocity_filter), commands_(settings.delay) {}
@@ -20,7 +25,7 @@ Vec5 Sensors::readAngles(const Vec5& q) {
     const double n = s_.encoder_noise > 0.0 ? s_.encoder_noise * standardNormal(noise_) : 0.0;
     r[i] = hybrid::quantise(q[i] + n, step_);
   }
-  r[4] = q[4] + bias_ + (s_.torso_noise > 0.0 ? s_.torso_noise * standardNormal(noise_) : 0.0);
+  r[4] = q[4] + bias_ + (noise_rms_ > 0.0 ? noise_rms_ * standardNormal(noise_) : 0.0);
   return r;
 }
 

@@ -33,8 +33,8 @@ SensingSettings sensors() {
   SensingSettings s;
   s.encoder_counts = 16384;
   s.encoder_noise = 1e-4;
-  s.torso_noise = 0.2 * kDeg;
-  s.torso_bias = 0.5 * kDeg;
+  s.torso_noise_deg = 0.2;
+  s.torso_bias_deg = 0.5;
   s.estimate_velocity = true;
   s.velocity_filter = 0.005;
   return s;
@@ -70,7 +70,7 @@ TEST(Sensing, ReadingsAreReproduciblePerRunSeedAndDifferBetweenSeeds) {
 TEST(Sensing, EncoderAndImuErrorsAtTheirDeclaredLevels) {
   SensingSettings s;
   s.encoder_counts = 16384;
-  s.torso_bias = 0.5 * kDeg;
+  s.torso_bias_deg = 0.5;
   const SensingDraw d = drawSensing(5, s, config().terrain);
   EXPECT_LE(std::abs(d.torso_bias), 0.5 * kDeg);
   EXPECT_GT(std::abs(d.torso_bias), 0.0);
@@ -88,7 +88,7 @@ TEST(Sensing, EncoderAndImuErrorsAtTheirDeclaredLevels) {
   EXPECT_GT(worst, 0.4 * count);
   // The IMU's noise: the sample RMS of 20000 readings within 2 % of the declared 0.2 deg.
   SensingSettings n;
-  n.torso_noise = 0.2 * kDeg;
+  n.torso_noise_deg = 0.2;
   Sensors imu(n, drawSensing(6, n, config().terrain), model(), 1e-3);
   double sum2 = 0.0;
   const Vec10 x = state(0);

@@ -33,8 +33,8 @@ namespace rcbf::walking {
 struct SensingSettings {
   int encoder_counts = 0;         // counts per joint revolution; 0 = exact angles
   double encoder_noise = 0.0;     // rad RMS per sample
-  double torso_noise = 0.0;       // rad RMS per sample (config: torso.noise_deg)
-  double torso_bias = 0.0;        // rad, half-width of the per-run bias (config: torso.bias_deg)
+  double torso_noise_deg = 0.0;   // deg RMS per sample (torso.noise_deg)
+  double torso_bias_deg = 0.0;    // deg, half-width of the per-run bias (torso.bias_deg)
   bool estimate_velocity = false; // the controller's rates from the filtered difference (velocity.estimate)
   double velocity_filter = 0.0;   // s, the filter's time constant T_f (velocity.filter); 0 = the raw difference
   enum class Estimator { Difference, Observer };
@@ -52,8 +52,9 @@ struct SensingSettings {
   // Any part on (the walk then runs the sensing model; off: the walk loop is the paper's).
   bool enabled() const;
   // What the controller reads differs from the plant's state (encoders, torso or estimated rates).
-  bool measures() const { return encoder_counts > 0 || encoder_noise > 0 || torso_noise > 0 || torso_bias > 0 ||
-                                 estimate_velocity; }
+  bool measures() const {
+    return encoder_counts > 0 || encoder_noise > 0 || torso_noise_deg > 0 || torso_bias_deg > 0 || estimate_velocity;
+  }
   bool perceives() const { return stone_x > 0 || stone_z > 0; }
 };
 

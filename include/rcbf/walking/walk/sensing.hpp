@@ -57,7 +57,7 @@ class Sensors {
   SensingSettings s_;
   const Rabbit* model_;
   RabbitWorkspace ws_;
-  double bias_ = 0.0, step_ = 0.0, T_;
+  double bias_ = 0.0, noise_rms_ = 0.0, step_ = 0.0, T_;
   hybrid::AlphaBeta gains_;
   std::mt19937_64 noise_;
   hybrid::DifferenceFilter<5> filter_;
