@@ -114,8 +114,9 @@ SensingSettings parseSensing(const YAML::Node& n, const std::string& source, dou
     r.number(t, "sensing.torso", "bias_deg", s.torso_bias_deg);
   }
   if (const YAML::Node v = n["velocity"]) {
-    r.keys(v, "sensing.velocity", {"estimate", "method", "filter", "bandwidth", "predict"});
+    r.keys(v, "sensing.velocity", {"estimate", "method", "filter", "bandwidth", "predict", "bias"});
     r.boolean(v, "sensing.velocity", "predict", s.predict);
+    r.boolean(v, "sensing.velocity", "bias", s.estimate_bias);
     r.boolean(v, "sensing.velocity", "estimate", s.estimate_velocity);
     r.number(v, "sensing.velocity", "filter", s.velocity_filter);
     r.number(v, "sensing.velocity", "bandwidth", s.observer_bandwidth);
@@ -150,7 +151,8 @@ void emitYaml(YAML::Emitter& e, const SensingSettings& s) {
   e << YAML::Key << "velocity" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "estimate"
     << YAML::Value << s.estimate_velocity << YAML::Key << "method" << YAML::Value << estimatorName(s)
     << YAML::Key << "filter" << YAML::Value << s.velocity_filter << YAML::Key << "bandwidth" << YAML::Value
-    << s.observer_bandwidth << YAML::Key << "predict" << YAML::Value << s.predict << YAML::EndMap;
+    << s.observer_bandwidth << YAML::Key << "predict" << YAML::Value << s.predict << YAML::Key << "bias"
+    << YAML::Value << s.estimate_bias << YAML::EndMap;
   e << YAML::Key << "delay" << YAML::Value << s.delay;
   e << YAML::Key << "actuator" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "lag" << YAML::Value
     << s.actuator_lag << YAML::Key << "gain" << YAML::Value << s.actuator_gain << YAML::EndMap;
@@ -167,7 +169,8 @@ std::string toJson(const SensingSettings& s) {
                    {"method", estimatorName(s)},
                    {"filter", s.velocity_filter},
                    {"bandwidth", s.observer_bandwidth},
-                   {"predict", s.predict}};
+                   {"predict", s.predict},
+                   {"bias", s.estimate_bias}};
   j["delay"] = s.delay;
   j["actuator"] = {{"lag", s.actuator_lag}, {"gain", s.actuator_gain}};
   j["perception"] = {{"x", s.stone_x}, {"z", s.stone_z}};

@@ -25,7 +25,7 @@ Vec5 Sensors::readAngles(const Vec5& q) {
     const double n = s_.encoder_noise > 0.0 ? s_.encoder_noise * standardNormal(noise_) : 0.0;
     r[i] = hybrid::quantise(q[i] + n, step_);
   }
-  r[4] = q[4] + bias_ + (noise_rms_ > 0.0 ? noise_rms_ * standardNormal(noise_) : 0.0);
+  r[4] = q[4] + bias_ + (noise_rms_ > 0.0 ? noise_rms_ * standardNormal(noise_) : 0.0) - bias_hat_;
   return r;
 }
 
@@ -87,7 +87,8 @@ void Sensors::commanded(const Vec4& u) {
   held_ = commands_.push(u);
 }
 
-Vec10 Sensors::touchdown(const Rabbit& model, RabbitWorkspace& ws, const Vec10& x_minus, const Vec10& x_plus) {
+Vec10 Sensors::touchdown(const Rabbit& model, RabbitWorkspace& ws, const Vec10& x_minus, const Vec10& x_plus,
+                         double dz) {
   commands_.apply([](const Vec4& u) { return relabelTorques(u); });
   held_ = relabelTorques(held_);
   Vec10 e;
@@ -97,6 +98,13 @@ Vec10 Sensors::touchdown(const Rabbit& model, RabbitWorkspace& ws, const Vec10& 
   }
   Vec10 before;
   before << readAngles(x_minus.head<kNq>()), x_.tail<kNq>();
+  if (s_.estimate_bias) {
+    const SwingFoot f = swingFoot(model, ws, before);
+    const double d = (f.p[1] - dz) / f.J(1, 4);
+    const double b = bias_hat_ + d;
+    bias_hat_ += (b - bias_hat_) / static_cast<double>(++bias_samples_);
+    before[4] -= bias_hat_ - (b - d);  // the reading with the new estimate subtracted instead of the old one
+  }
   e = impactMap(model, ws, before).x_plus;
   v_plus_ = e.tail<kNq>();
   restart_ = true;

@@ -219,7 +219,8 @@ Vec10 Walk::controllerState(const Vec10& measured) {
 // The post-impact state the controller starts the next step from: the plant's, or the sensors' estimate of it.
 Vec10 Walk::touchdownState(const Touchdown& td) {
   const Vec10 x_plus = controllerState(td.x_plus);
-  return sensors_ ? sensors_->touchdown(s_.nominal, estimate_ws_, td.x_minus, x_plus) : x_plus;
+  return sensors_ ? sensors_->touchdown(s_.nominal, estimate_ws_, td.x_minus, x_plus, td.foot_z - monitor_.stanceZ())
+                  : x_plus;
 }
 
 void Walk::record(double t, const Vec10& x, const Vec4& u, const PlantStep& st) {

@@ -43,6 +43,9 @@ struct SensingSettings {
   // velocity.predict (observer): the controller's state is the observer's estimate predicted over the declared
   // delay, to the sample its torque is applied at (the commands already sent, through the declared lag).
   bool predict = false;
+  // velocity.bias: the IMU's bias estimated at every touch-down from the kinematic constraint that both feet are on
+  // their stones (walking/walk/sensing.hpp Sensors::touchdown), and subtracted from the torso reading.
+  bool estimate_bias = false;
   int delay = 0;                  // samples
   double actuator_lag = 0.0;      // s, time constant; 0 = none
   double actuator_gain = 0.0;     // relative half-width of the per-motor gain error

@@ -29,6 +29,10 @@ struct SensingStats {
 //               it. The held torque u is the command of d samples before (the declared delay).
 //               predict: the controller's state is x^ predicted d samples on (the same model and integration)
 //               with the commands already sent, the state at the sample its torque is applied from.
+// bias (settings.estimate_bias): at every touch-down both feet are on their stones, so the swing foot's height
+// above the stance foot is the stones' height difference dz; with the angles read there, y, one Newton step on the
+// torso angle gives the bias still in the reading, d = (h_f(y) - dz) / (dh_f / dq1) (rabbit.hpp swingFoot); the
+// estimate b^ is the running mean of the touch-downs' b^ + d, subtracted from every torso reading.
 // Both start at the first sample's read angles and true rates (the robot was standing still or walking with a
 // converged estimate). The noise stream is mt19937_64(deriveSeed(run seed, 22)), read in the order q31, q32, q41,
 // q42, q1 at every reading.
@@ -43,7 +47,9 @@ class Sensors {
   // A touch-down (the legs relabelled): the estimate of the post-impact state, the impact map of the controller's
   // model on [the angles read at the impact (x_minus); the rates estimated so far] (rates estimated), else the read
   // angles and the plant's rates of x_plus. The next read restarts the difference filter from this estimate's rates.
-  Vec10 touchdown(const Rabbit& model, RabbitWorkspace& ws, const Vec10& x_minus, const Vec10& x_plus);
+  // dz: the height of the landing stone's top above the stance stone's (0 on flat terrain).
+  Vec10 touchdown(const Rabbit& model, RabbitWorkspace& ws, const Vec10& x_minus, const Vec10& x_plus, double dz);
+  double biasEstimate() const { return bias_hat_; }
   const SensingStats& stats() const { return stats_; }
 
  private:
@@ -58,6 +64,8 @@ class Sensors {
   const Rabbit* model_;
   RabbitWorkspace ws_;
   double bias_ = 0.0, noise_rms_ = 0.0, step_ = 0.0, T_;
+  double bias_hat_ = 0.0;  // the IMU bias estimate (estimate_bias)
+  int bias_samples_ = 0;
   hybrid::AlphaBeta gains_;
   std::mt19937_64 noise_;
   hybrid::DifferenceFilter<5> filter_;
