@@ -5,6 +5,7 @@
 // bounds with the true stones at the landings.
 #include "../../common/data_root.hpp"
 #include "rcbf/walking/config/uncertainty_set.hpp"
+#include "rcbf/walking/gait/virtual_constraints.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/walk/sensing.hpp"
 #include "rcbf/walking/walk/walk.hpp"
@@ -152,6 +153,35 @@ TEST(Sensing, LagHeldMeanAndTheTorqueLimitAtTheMotor) {
   MotorPath p(g, up, 150.0);
   const Vec4 a = p.apply(Vec4(150.0, 100.0, 150.0, -150.0), 1e-3);
   EXPECT_EQ(a, Vec4(150.0, 105.0, 142.5, -150.0));  // the motor's limit holds after the gain error
+}
+
+// At a touch-down both feet are on the ground: the swing foot's height at the gait's pre-impact state is the
+// stones' height difference, which gives the bias still in the torso reading (Sensors::touchdown).
+TEST(Sensing, TouchdownEstimatesTheImuBiasFromBothFeetOnTheGround) {
+  SensingSettings s;
+  s.torso_bias_deg = 0.5;
+  s.estimate_velocity = true;
+  s.estimator = SensingSettings::Estimator::Observer;
+  s.estimate_bias = true;
+  SensingDraw d = drawSensing(4, s, config().terrain);
+  d.torso_bias = 0.4 * kDeg;
+  Walker w(config());
+  const Gait& g = w.gaits()[3].gait;
+  const Vec10 x_minus = surfaceState(g, g.phase.theta_minus, 1.0);
+  RabbitWorkspace ws(model());
+  const double dz = swingFoot(model(), ws, x_minus).p[1];  // the gait's end is on the guard: ~0
+  EXPECT_NEAR(dz, 0.0, 1e-6);
+  Sensors r(s, d, model(), 1e-3);
+  r.read(0.0, x_minus);
+  r.commanded(Vec4::Zero());
+  r.touchdown(model(), ws, x_minus, x_minus, dz);
+  // One Newton step on the torso angle: the bias to within its curvature, 1e-3 of itself.
+  EXPECT_NEAR(r.biasEstimate(), 0.4 * kDeg, 1e-3 * 0.4 * kDeg);
+  const Vec10 y = r.read(1e-3, x_minus);  // the next reading has it subtracted
+  EXPECT_NEAR(y[4] - x_minus[4], 0.0, 1e-5);
+  // A second touch-down: the running mean of two observations of the same bias.
+  r.touchdown(model(), ws, x_minus, x_minus, dz);
+  EXPECT_NEAR(r.biasEstimate(), 0.4 * kDeg, 1e-3 * 0.4 * kDeg);
 }
 
 WalkResult walkWith(const ExperimentConfig& c, bool record = true) {
