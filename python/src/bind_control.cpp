@@ -234,7 +234,7 @@ void bindControl(py::module_& m) {
 
   // Row bounds fitted to closed-loop (state, input) samples (uncertainty.hpp, eq. 49 per row).
   py::class_<InputSample>(m, "InputSample", "a state x and the input u applied there")
-      .def(py::init([](const VectorXd& x, const VectorXd& u) { return InputSample{x, u}; }), py::arg("x"),
+      .def(py::init([](const VectorXd& x, const VectorXd& u) { return InputSample{x, u, {}, {}}; }), py::arg("x"),
            py::arg("u"))
       .def_readwrite("x", &InputSample::x)
       .def_readwrite("u", &InputSample::u);

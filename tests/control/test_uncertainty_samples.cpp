@@ -198,7 +198,7 @@ std::vector<InputSample> integratorSamples() {
   const double p[] = {0.5, -1.0, 0.0, 2.0, -0.3}, u[] = {-2.0, 1.0, 2.0, 3.0, 5.0}, hd[] = {3.0, 0.0, -4.0, 1.0, -1.0};
   std::vector<InputSample> s;
   for (int i = 0; i < 5; ++i)
-    s.push_back({(Eigen::VectorXd(2) << p[i], -u[i] - hd[i]).finished(), Eigen::VectorXd::Constant(1, u[i])});
+    s.push_back({(Eigen::VectorXd(2) << p[i], -u[i] - hd[i]).finished(), Eigen::VectorXd::Constant(1, u[i]), {}, {}});
   return s;
 }
 
@@ -315,16 +315,51 @@ TEST(UncertaintySamples, TwoFamiliesEqualOneFamily) {
       EXPECT_LE(m.kb * kBarrierValue[i] + m.cb, y.raw.barrier_delta1(0) + y.raw.barrier_delta2(0) * kBarrierRate[i] + 1e-14);
 }
 
+// Samples of a controller that reads an estimate and commands u while the plant is at x_true and receives u_true
+// (InputSample): the constraint row's error is the true row at (x_true, u_true) against the nominal row at (x, u).
+// The same state and torque fit the same bounds; a torque 0.5 above the command moves every constraint error by
+// 0.5 (1 + kc) (the row A u - b with A = 1 + kc), which the fitted bound covers; the barrier rows stay at one state.
+TEST(UncertaintySamples, MeasuredSamplesFitTheConstraintRowAtThePlantsTorque) {
+  const Integrator nominal({}), truth({0.1, 0.2, 0.2, 0.3, 0.25, 0.5});
+  const std::vector<InputSample> plain = integratorSamples();
+  std::vector<InputSample> same = plain, more = plain;
+  for (InputSample& x : same) {
+    x.x_true = x.x;
+    x.u_true = x.u;
+  }
+  for (InputSample& x : more) x.u_true = x.u.array() + 0.5;
+  SampleEstimatorSettings one;
+  one.margin = 1.0;
+  const UncertaintyEstimate a = estimateUncertaintyFromSamples(nominal, {&truth}, plain, one);
+  const UncertaintyEstimate b = estimateUncertaintyFromSamples(nominal, {&truth}, same, one);
+  const UncertaintyEstimate c = estimateUncertaintyFromSamples(nominal, {&truth}, more, one);
+  EXPECT_EQ(b.raw.constraint_delta1, a.raw.constraint_delta1);
+  EXPECT_EQ(b.raw.constraint_delta2, a.raw.constraint_delta2);
+  EXPECT_EQ(c.raw.barrier_delta1, a.raw.barrier_delta1);
+  EXPECT_EQ(c.raw.barrier_delta2, a.raw.barrier_delta2);
+  for (const InputSample& x : more) {  // every shifted error within the fitted bound
+    const double nu = x.u(0) - 2.0;
+    const double nu_t = (1.0 + 0.25) * x.u_true(0) - ((1.0 + 0.25) * 2.0 - 0.5);  // kc = 0.25, cc = 0.5
+    EXPECT_LE(nu_t - nu, c.raw.constraint_delta1(0) + c.raw.constraint_delta2(0) * std::abs(nu) + 1e-12);
+  }
+  EXPECT_GT(c.raw.constraint_delta1(0) / (1 - c.raw.constraint_delta2(0)),
+            a.raw.constraint_delta1(0) / (1 - a.raw.constraint_delta2(0)));
+  std::vector<InputSample> bad = plain;
+  bad[0].x_true = Eigen::VectorXd::Zero(3);
+  SampleEstimator est(nominal.dimensions());
+  EXPECT_THROW(est.add(nominal, {&truth}, bad), std::invalid_argument);
+}
+
 TEST(UncertaintySamples, EstimatorRejectsBadInput) {
   const Integrator nominal({}), truth({0.1, 0.2, 0.2, 0.3, 0.25, 0.5});
   SampleEstimator est(nominal.dimensions());
   EXPECT_THROW(est.estimate(), std::invalid_argument);  // no samples
   EXPECT_THROW(est.add(nominal, {}, integratorSamples()), std::invalid_argument);
-  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(1)}}),
+  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(1), {}, {}}}),
                std::invalid_argument);
-  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2)}}),
+  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Zero(2), Eigen::VectorXd::Zero(2), {}, {}}}),
                std::invalid_argument);
-  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Constant(2, NAN), Eigen::VectorXd::Zero(1)}}),
+  EXPECT_THROW(est.add(nominal, {&truth}, {{Eigen::VectorXd::Constant(2, NAN), Eigen::VectorXd::Zero(1), {}, {}}}),
                std::invalid_argument);
   est.add(nominal, {&truth}, integratorSamples());
   SampleEstimatorSettings s;

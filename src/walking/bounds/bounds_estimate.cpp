@@ -76,7 +76,7 @@ std::vector<StepSamples> samplesByStep(const WalkResult& r, double t_end, int st
         if (r.sensing.on)
           g.samples.push_back({w.x_read, w.u_command, w.x, w.u});
         else
-          g.samples.push_back({w.x, w.u});
+          g.samples.push_back({w.x, w.u, {}, {}});
       }
     if (g.samples.empty() || g.step + 1 > r.terrain.steps() || g.step >= static_cast<int>(r.step_gaits.size()))
       continue;

@@ -90,6 +90,9 @@ void validate(const SensingSettings& s, const std::string& src, double T) {
        s.velocity_filter);
   need(s.observer_bandwidth > 0 && s.observer_bandwidth <= 1.0 / T, src, "velocity.bandwidth",
        "a value in (0, " + show(1.0 / T) + "] rad/s (at most 1 / simulation.control_period)", s.observer_bandwidth);
+  if (s.estimate_bias && !s.estimate_velocity)
+    throw rcbf::InputError(src + ": sensing.velocity.bias: expected false unless velocity.estimate is true (the bias "
+                           "is estimated by the estimator at the touch-downs)");
   need(s.delay >= 0 && s.delay <= 10, src, "delay", "an integer in [0, 10] (samples)", s.delay);
   need(s.actuator_lag == 0 || (s.actuator_lag >= T * (1 - 1e-9) && s.actuator_lag <= 1.0), src, "actuator.lag",
        "0 (none) or a time constant in [" + show(T) + ", 1] s (at least simulation.control_period)", s.actuator_lag);

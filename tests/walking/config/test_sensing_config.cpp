@@ -70,6 +70,7 @@ TEST(SensingConfig, RefusesBadValuesNamingTheField) {
   refused("sensing: {perception: {z: -0.01}}", "sensing.perception.z");
   refused("sensing: {imu: {noise_deg: 0.2}}", "sensing.imu: unknown key");
   refused("sensing: {torso: {noise: 0.2}}", "sensing.torso.noise: unknown key");
+  refused("sensing: {velocity: {bias: true}}", "sensing.velocity.bias: expected false unless velocity.estimate is true");
 }
 
 TEST(SensingConfig, DrawsWithinTheLevelsFromTheRunSeedAlone) {

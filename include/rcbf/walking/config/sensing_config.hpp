@@ -9,7 +9,8 @@
 //               method `difference`: the filtered backward difference (DifferenceFilter, time constant `filter`)
 //               of the read angles (the angles as read); method `observer`: the nominal model's prediction over
 //               each held interval corrected by the read angles (an alpha-beta observer of bandwidth `bandwidth`,
-//               walking/walk/sensing.hpp Sensors)
+//               walking/walk/sensing.hpp Sensors); `predict`: the observer's state predicted over the delay;
+//               `bias`: the IMU's bias estimated at every touch-down from both feet on their stones
 //   delay       the torque computed from sample k applied from sample k + d (0..10)
 //   actuator    a first-order torque lag (time constant `lag`, 0 or >= the control period) and a torque-gain error
 //               per motor and run ~ U[-gain, gain]; the torque limit holds at the motor (|u| <= torque_limit)
