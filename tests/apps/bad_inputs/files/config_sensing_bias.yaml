@@ -1,0 +1,1 @@
+sensing: {velocity: {bias: true}}
