@@ -57,7 +57,9 @@ const std::vector<std::string>& runColumns() {
       "run", "seed", "load", "mean_step", "controller", "success", "reason", "fail_time", "fail_step", "fail_value",
       "fail_margin", "steps", "min_landing_margin", "min_h1", "min_h2", "min_normal_ratio", "max_friction_ratio",
       "max_abs_u", "qp_fallbacks", "sim_time", "load_position", "link_error_max", "link_hash", "plant", "max_slip",
-      "max_height_change", "contact_timeconst", "contact_dampratio", "contact_friction", "foot_radius"};
+      "max_height_change", "contact_timeconst", "contact_dampratio", "contact_friction", "foot_radius",
+      "torso_bias", "gain_error_max", "stone_error_x_max", "stone_error_z_max", "max_angle_error",
+      "max_velocity_error"};
   return c;
 }
 
@@ -107,7 +109,9 @@ std::string formatRunLine(const RunRecord& r) {
     << ',' << num(r.max_abs_u) << ',' << r.qp_fallbacks << ',' << num(r.sim_time) << ',' << num(r.load_position)
     << ',' << num(r.link_error_max) << ',' << hexHash(r.link_hash) << ',' << toString(r.plant) << ',' << num(r.max_slip)
     << ',' << num(r.max_height_change) << ',' << num(r.contact.timeconst) << ',' << num(r.contact.dampratio) << ','
-    << num(r.contact.friction) << ',' << num(r.contact.foot_radius);
+    << num(r.contact.friction) << ',' << num(r.contact.foot_radius) << ',' << num(r.torso_bias) << ','
+    << num(r.gain_error_max) << ',' << num(r.stone_error_x_max) << ',' << num(r.stone_error_z_max) << ','
+    << num(r.max_angle_error) << ',' << num(r.max_velocity_error);
   return s.str();
 }
 
@@ -175,6 +179,12 @@ RunRecord parseRunLine(const std::string& line, const std::string& source) {
   r.contact.dampratio = toDouble(f[i++], source, "contact_dampratio");
   r.contact.friction = toDouble(f[i++], source, "contact_friction");
   r.contact.foot_radius = toDouble(f[i++], source, "foot_radius");
+  r.torso_bias = toDouble(f[i++], source, "torso_bias");
+  r.gain_error_max = toDouble(f[i++], source, "gain_error_max");
+  r.stone_error_x_max = toDouble(f[i++], source, "stone_error_x_max");
+  r.stone_error_z_max = toDouble(f[i++], source, "stone_error_z_max");
+  r.max_angle_error = toDouble(f[i++], source, "max_angle_error");
+  r.max_velocity_error = toDouble(f[i++], source, "max_velocity_error");
   return r;
 }
 

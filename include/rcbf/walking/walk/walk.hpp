@@ -10,6 +10,7 @@
 #include "rcbf/walking/config/experiment_config.hpp"
 #include "rcbf/walking/walk/controller_kind.hpp"
 #include "rcbf/walking/walk/gait_policy.hpp"
+#include "rcbf/walking/walk/sensing.hpp"
 #include "rcbf/walking/walk/walk_monitor.hpp"
 #include "rcbf/walking/walk/walk_setup.hpp"
 #include "rcbf/walking/gait/gait.hpp"
@@ -51,7 +52,10 @@ struct WalkSample {
   int gait = 0;           // index of the closest library gait (gaits() order)
   double stance_x = 0.0;  // world x of the stance foot
   Vec10 x = Vec10::Zero();
-  Vec4 u = Vec4::Zero();
+  Vec4 u = Vec4::Zero();       // the torque that reached the joints
+  // What the controller read and commanded (sensing:, sensing.hpp; = x and u when it is off).
+  Vec10 x_read = Vec10::Zero();
+  Vec4 u_command = Vec4::Zero();
   Vec2 lambda = Vec2::Zero();  // stance-foot contact force [F, N] (plant.hpp ContactInterval::force)
   double slip = 0.0;           // m, stance-foot slip since it became the stance foot (0 on the rigid plant)
   bool stance_contact = true;  // the stance foot touched the ground throughout the held interval
@@ -84,6 +88,10 @@ struct WalkResult {
   std::vector<Gait> step_gaits;        // the gait tracked in each step (blend, post-impact correction)
   // LoadEstimate policy (adaptive): the load estimate each gait choice used (gait_policy.hpp).
   std::vector<LoadChoice> load_choices;
+  // The sensing model's draw of the walk (config sensing:, drawn from options.seed; `on` false when off) and what
+  // the controller's reading of the state missed (zero when it reads the plant's state).
+  SensingDraw sensing;
+  SensingStats sensing_stats;
 };
 
 // Runs walks, one after the other (one Walker per thread), each with its own controller, plant and monitor.
