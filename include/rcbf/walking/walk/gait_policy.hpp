@@ -2,8 +2,10 @@
 // How a walk chooses each step's gait (the controller kind's row says which: controller_kind.hpp gaitPolicy):
 //   Library       the blend of the step-length library for the distance to the next stone (the paper's experiment)
 //   LoadEstimate  (adaptive) an online least-squares estimate of the torso load (load_estimator.hpp) picks the blend
-//                 of the gait grid (libraries by design load, gait_library.hpp GaitGrid); before the first estimate
-//                 the design load's gaits (designLoad); optionally a switch in the middle of the first step
+//                 of the gait grid (libraries by design load, gait_library.hpp GaitGrid; on a terrain with heights
+//                 the step-height grid StepHeightGrid of config.height_gaits.grid, with the transition from the
+//                 previous step's gait); before the first estimate the design load's gaits (designLoad);
+//                 optionally a switch in the middle of the first step
 //                 (config.adaptive.mid_step_switch) and the estimated model for the controller's rows
 //                 (config.adaptive.estimated_model)
 // One policy per walk (it keeps the estimator's state).
