@@ -39,9 +39,10 @@ std::string readText(const fs::path& p) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-// A small stress suite: two scenarios of three stones (the paper's set; a wide one with link errors), 3 runs each.
-fs::path stressScenarios() {
-  const fs::path d = tempDir("scenarios");
+// A small stress suite: two scenarios of three stones (the paper's set; a wide one with link errors), 3 runs each,
+// in a folder of the calling test's own (`name`: ctest -j runs the tests that use it at the same time).
+fs::path stressScenarios(const std::string& name) {
+  const fs::path d = tempDir(name + "_scenarios");
   fs::create_directories(d);
   std::ofstream(d / "paper.yaml") << "base: config/experiment.yaml\nterrain: {stones: 3}\n";
   std::ofstream(d / "mixed.yaml") << "base: config/experiment.yaml\nuncertainty:\n  load: {min: 0, max: 20}\n"
@@ -129,7 +130,7 @@ TEST(CliMpi, StoppedCampaignResumesUnderMpiToTheSameResult) {
 
 TEST(CliMpi, StressOnTwoRanksEqualsOneThread) {
   if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (scripts/install-deps.sh installs openmpi-bin)";
-  const fs::path sc = stressScenarios(), one = tempDir("stress_jobs1"), two = tempDir("stress_np2");
+  const fs::path sc = stressScenarios("stress"), one = tempDir("stress_jobs1"), two = tempDir("stress_np2");
   const Output a = runRcbf(stressArgs(sc) + " --jobs 1 --out " + one.string());
   ASSERT_EQ(a.code, 0) << a.text;
   const Output b = mpirunRcbf(2, stressArgs(sc) + " --jobs 1 --out " + two.string());
@@ -150,7 +151,8 @@ TEST(CliMpi, StressOnTwoRanksEqualsOneThread) {
 
 TEST(CliMpi, StoppedStressResumesUnderMpiToTheSameResult) {
   if (!haveMpirun()) GTEST_SKIP() << "mpirun not installed (scripts/install-deps.sh installs openmpi-bin)";
-  const fs::path sc = stressScenarios(), one = tempDir("stress_resume_jobs1"), two = tempDir("stress_resume_np2");
+  const fs::path sc = stressScenarios("stress_resume"), one = tempDir("stress_resume_jobs1"),
+                 two = tempDir("stress_resume_np2");
   ASSERT_EQ(runRcbf(stressArgs(sc) + " --jobs 1 --out " + one.string()).code, 0);
   // Two threads in each rank: 4 workers ask for items.
   const Output stopped = mpirunRcbf(2, stressArgs(sc) + " --jobs 2 --stop-after 5 --out " + two.string());
