@@ -1,6 +1,8 @@
 // The `sensing:` section: reading, checking, writing, and each run's draw.
 #include "rcbf/walking/config/sensing_config.hpp"
 
+#include "section_reader.hpp"
+
 #include "rcbf/core/input_error.hpp"
 #include "rcbf/core/yaml_read.hpp"
 
@@ -24,45 +26,7 @@ std::string show(double v) {
   return o.str();
 }
 
-struct SectionReader {
-  const std::string& source;
-  void keys(const YAML::Node& n, const std::string& path, const std::set<std::string>& allowed) const {
-    if (!n.IsMap()) yaml::fail(source, path, "expected a mapping");
-    for (const auto& kv : n) {
-      const std::string k = kv.first.as<std::string>();
-      if (allowed.count(k)) continue;
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      yaml::fail(source, yaml::join(path, k), "unknown key (expected one of: " + list + ")");
-    }
-  }
-  void number(const YAML::Node& n, const std::string& path, const char* key, double& out) const {
-    const YAML::Node v = n[key];
-    if (!v) return;
-    const std::optional<double> x = yaml::number(v);
-    if (!x || !std::isfinite(*x))
-      yaml::fail(source, yaml::join(path, key), "expected a finite number, got '" + (v.IsScalar() ? v.Scalar() : "?") + "'");
-    out = *x;
-  }
-  void integer(const YAML::Node& n, const std::string& path, const char* key, int& out) const {
-    const YAML::Node v = n[key];
-    if (!v) return;
-    try {
-      out = v.as<int>();
-    } catch (const YAML::Exception&) {
-      yaml::fail(source, yaml::join(path, key), "expected an integer, got '" + (v.IsScalar() ? v.Scalar() : "?") + "'");
-    }
-  }
-  void boolean(const YAML::Node& n, const std::string& path, const char* key, bool& out) const {
-    const YAML::Node v = n[key];
-    if (!v) return;
-    try {
-      out = v.as<bool>();
-    } catch (const YAML::Exception&) {
-      yaml::fail(source, yaml::join(path, key), "expected true or false");
-    }
-  }
-};
+using config_detail::Reader;
 
 const char* estimatorName(const SensingSettings& s) {
   return s.estimator == SensingSettings::Estimator::Observer ? "observer" : "difference";
@@ -103,7 +67,7 @@ void validate(const SensingSettings& s, const std::string& src, double T) {
 
 SensingSettings parseSensing(const YAML::Node& n, const std::string& source, double control_period) {
   SensingSettings s;
-  const SectionReader r{source};
+  const Reader r{source};
   const std::string p = "sensing";
   r.keys(n, p, {"encoders", "torso", "velocity", "delay", "actuator", "perception"});
   if (const YAML::Node e = n["encoders"]) {
