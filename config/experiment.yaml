@@ -13,6 +13,7 @@ controller:             # shared by nominal (A), robust (B), clf and robust-clf
   contact_friction: 0.7     # QP rows |F| <= 0.7 N, eq. (61) (failure at 0.8: a design margin)
   post_impact_correction: true  # each step starts its gait at the post-impact state (y = y' = 0 after impact)
   project_velocity: true  # a moving stance foot (mujoco) projected out of the state (docs/mujoco.md); rigid: no effect
+  viol_variables: false   # false: barrier/contact rows substituted into mu (n = 6); true: the VIOL variables (n = 12)
 barriers:               # footstep barriers h1, h2, h3 (docs/rabbit.md section 6)
   R1: 0.5               # m, centre of circle O1 at (-R1, 0)
   clearance: 0.005      # m, apex of circles O2 and O3 above the ground

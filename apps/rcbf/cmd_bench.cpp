@@ -60,10 +60,12 @@ void setupBenchControl(CLI::App& app, std::function<int()>& run) {
   auto* sub = bench.add_subcommand("control", "Control step, walking speed and campaign wall time (JSON)");
   sub->add_option("--runs", args->runs, "runs of the timed campaign")->capture_default_str();
   sub->add_option("--config", args->config, "experiment config YAML (default: config/experiment.yaml)");
+  sub->add_flag("--parts", args->parts,
+                "the budget instead: the control step and one walk sample in parts (docs/performance.md)");
   sub->callback([&run, args] {
     run = [args] {
       if (args->runs < 1) throw rcbf::cli::InputError("--runs: expected >= 1, got " + std::to_string(args->runs));
-      return print(rcbf::bench::benchControl(*args));
+      return print(args->parts ? rcbf::bench::benchControlParts(*args) : rcbf::bench::benchControl(*args));
     };
   });
 }

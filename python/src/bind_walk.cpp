@@ -174,7 +174,9 @@ void bindConfig(py::module_& m) {
       .def_readwrite("post_impact_correction", &ControllerTuning::post_impact_correction,
                      "each step's gait starts at the actual post-impact state (start_gait_at)")
       .def_readwrite("project_velocity", &ControllerTuning::project_velocity,
-                     "a moving stance foot's velocity projected out of the controller's state (docs/mujoco.md)");
+                     "a moving stance foot's velocity projected out of the controller's state (docs/mujoco.md)")
+      .def_readwrite("viol_variables", &ControllerTuning::viol_variables,
+                     "the QP with the VIOL variables mu_b, mu_c (n = 12) instead of the rows substituted into mu");
   py::class_<FailureCriteria>(m, "FailureCriteria")
       .def(py::init<>())
       .def_readwrite("normal_min", &FailureCriteria::normal_min)

@@ -1,6 +1,7 @@
 #include "rcbf/control/controller.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -325,12 +326,35 @@ struct Controller::Impl {
   }
 
   const ControlResult& compute(const AffineTerms& t) {
+    if (set.timing) return computeTimed(t);
     t.validate(dims);
     LgLfy = t.LgLfy;
     evaluateTerms(t);
     buildMainQp();
     solveAll();
     finish(t);
+    return res;
+  }
+
+  // compute() with a clock read between its phases (ControlTiming).
+  const ControlResult& computeTimed(const AffineTerms& t) {
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point a, Clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    const auto t0 = Clock::now();
+    t.validate(dims);
+    const auto t1 = Clock::now();
+    LgLfy = t.LgLfy;
+    evaluateTerms(t);
+    const auto t2 = Clock::now();
+    buildMainQp();
+    const auto t3 = Clock::now();
+    solveAll();
+    const auto t4 = Clock::now();
+    finish(t);
+    const auto t5 = Clock::now();
+    res.timing = {seconds(t0, t1), seconds(t1, t2), seconds(t2, t3), seconds(t3, t4), seconds(t4, t5)};
     return res;
   }
 };

@@ -65,10 +65,17 @@ struct DynamicsStates {
 struct ControlBenchSettings {
   int runs = 100;      // runs of the timed campaign, >= 1
   std::string config;  // experiment config; empty: config/experiment.yaml
+  bool parts = false;  // the budget (benchControlParts) instead
 };
 // The control step (nominal, robust), a 10-step walk on both plants and a campaign at J = 1, 2: the JSON of
 // `rcbf bench control`.
 nlohmann::json benchControl(const ControlBenchSettings& settings);
+// The budget (src/bench/bench_control_parts.cpp): the control step of nominal and robust in parts (the control
+// model's dynamics, factorisation, outputs, swing foot, contact rows, barriers; the controller's validation, terms,
+// QP set-up, QP solve, finish), every controller kind's control step in a live walk, and one walk sample in parts
+// (read, policy, model, controller, plant = flows + guards + ground reaction + integrator and events, monitor,
+// record, step): the JSON of `rcbf bench control --parts`.
+nlohmann::json benchControlParts(const ControlBenchSettings& settings);
 
 // --- rcbf bench campaign (src/bench/bench_campaign.cpp) -------------------------------------------------------------
 struct CampaignBenchSettings {

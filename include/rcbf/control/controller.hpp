@@ -39,6 +39,7 @@ struct ControllerSettings {
   double fallback_weight = 1e6;     // weight of the violation slacks in the fallback QP
   double min_rcond = 1e-12;         // decoupling-matrix invertibility threshold
   qp::Settings qp;                  // solver settings
+  bool timing = false;              // fill ControlResult::timing (six clock reads a step; off: none)
 
   // Throws std::invalid_argument naming the field (eps out of (0,1), p <= 0, sizes, u_min > u_max, ...).
   void validate(const Dimensions& dims) const;
@@ -53,6 +54,14 @@ enum class Fallback {
   Saturation,  // the slack QP failed too: u = clamp(u*, u_min, u_max), mu = L (u - u*)
 };
 const char* toString(Fallback f);
+
+// Wall time of each phase of one control step (ControllerSettings::timing), s. The phases are compute()'s, in
+// order: the terms' validation, the per-state terms (I/O linearisation, CLF, barrier and constraint data), the main
+// QP's set-up, the QP solve (with its fallbacks), the applied input and margins.
+struct ControlTiming {
+  double validate = 0.0, terms = 0.0, build = 0.0, solve = 0.0, finish = 0.0;
+  double total() const { return validate + terms + build + solve + finish; }
+};
 
 // Output of one control step (sizes fixed at construction; filled without allocation).
 // Margins are >= 0 when the row holds: on the nominal model in Mode::Nominal, in the worst case over the
@@ -81,6 +90,7 @@ struct ControlResult {
   Eigen::VectorXd constraint_margin;  // k, -(value) nominal or worst case
   // Model-free input bounds
   Eigen::VectorXd input_margin;       // m, min(u - u_min, u_max - u) (+inf without bounds)
+  ControlTiming timing;               // ControllerSettings::timing only (zero otherwise)
 };
 
 // Owns the controller's fixed data (dims, settings, RES-CLF, bounds) and its workspace (QP data, solver,

@@ -348,7 +348,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
                              "contact_normal_min", "contact_friction", "post_impact_correction",
-                             "project_velocity"});
+                             "project_velocity", "viol_variables"});
     auto& c = cfg.controller;
     r.number(n, "controller", "eps", c.eps);
     r.number(n, "controller", "p", c.p);
@@ -362,6 +362,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
     r.number(n, "controller", "contact_friction", c.contact_friction);
     r.boolean(n, "controller", "post_impact_correction", c.post_impact_correction);
     r.boolean(n, "controller", "project_velocity", c.project_velocity);
+    r.boolean(n, "controller", "viol_variables", c.viol_variables);
   }
   if (const auto n = root["barriers"]) {
     r.keys(n, "barriers", {"R1", "clearance", "angle2_deg", "inset", "exit_line"});
@@ -500,7 +501,8 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::Value << c.controller.contact_normal_min << YAML::Key << "contact_friction" << YAML::Value
     << c.controller.contact_friction << YAML::Key << "post_impact_correction" << YAML::Value
     << c.controller.post_impact_correction << YAML::Key << "project_velocity" << YAML::Value
-    << c.controller.project_velocity << YAML::EndMap;
+    << c.controller.project_velocity << YAML::Key << "viol_variables" << YAML::Value << c.controller.viol_variables
+    << YAML::EndMap;
   e << YAML::Key << "barriers" << YAML::Value << YAML::BeginMap << YAML::Key << "R1" << YAML::Value << c.barriers.R1
     << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "angle2_deg" << YAML::Value
     << c.barriers.angle2 * 180.0 / M_PI << YAML::Key << "inset" << YAML::Value
@@ -598,7 +600,8 @@ std::string toJson(const ExperimentConfig& c) {
                      {"contact_normal_min", c.controller.contact_normal_min},
                      {"contact_friction", c.controller.contact_friction},
                      {"post_impact_correction", c.controller.post_impact_correction},
-                     {"project_velocity", c.controller.project_velocity}};
+                     {"project_velocity", c.controller.project_velocity},
+                     {"viol_variables", c.controller.viol_variables}};
   j["barriers"] = {{"R1", c.barriers.R1},
                    {"clearance", c.barriers.clearance},
                    {"angle2_deg", c.barriers.angle2 * 180.0 / M_PI},

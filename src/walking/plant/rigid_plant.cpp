@@ -33,12 +33,10 @@ hybrid::SimulationSettings simulationSettings(const PlantSetup& s) {
 RigidPlant::RigidPlant(const PlantSetup& setup)
     : truth_(*setup.truth),
       system_(*setup.truth, systemSettings(setup, &stance_x_, &stance_z_), setup.mirror),
-      ws_(*setup.truth),
       impact_friction_(setup.impact_friction),
       terrain_(setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
       u_(Eigen::VectorXd::Zero(kNu)) {
   sim_ = std::make_unique<hybrid::Simulator>(system_, simulationSettings(setup));
-  if (setup.mirror) mirror_ws_ = std::make_unique<RabbitWorkspace>(*setup.mirror);
 }
 
 RigidPlant::~RigidPlant() = default;

@@ -4,6 +4,7 @@
 #include "rabbit_internal.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace rcbf::walking {
@@ -67,7 +68,7 @@ Rabbit Rabbit::load(const std::string& path, const walking::Options& options) {
 
 RabbitWorkspace::RabbitWorkspace(const Rabbit& rabbit)
     : floating(rabbit.floating()), pinned(rabbit.pinned()), D(Mat5::Zero()), H(Vec5::Zero()),
-      De(Mat7::Zero()), He(Vec7::Zero()) {}
+      De(Mat7::Zero()), He(Vec7::Zero()), pinned_q(Vec5::Zero()), pinned_dq(Vec5::Zero()) {}
 
 Mat54 inputMatrix() {
   Mat54 B = Mat54::Zero();
@@ -82,6 +83,11 @@ Mat74 extendedInputMatrix() {
 }
 
 void pinnedDynamics(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, const Vec5& dq) {
+  if (ws.pinned_revision == rabbit.pinned().revision() && ws.pinned_q == q && ws.pinned_dq == dq) return;
+  ws.pinned_revision = rabbit.pinned().revision();
+  ws.pinned_q = q;
+  ws.pinned_dq = dq;
+  ws.llt_ready = false;
   // D = T' M T and H = T' h of the pinned tree (T constant, so no T' term).
   const Vec5 th = detail::toPinned(q), dth = detail::toPinned(dq);
   const model::MatrixX& M = model::massMatrix(rabbit.pinned(), ws.pinned, th);
@@ -91,16 +97,60 @@ void pinnedDynamics(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, co
   ws.H.noalias() = T.transpose() * h.head<5>();
 }
 
+void Cholesky5::compute(const Mat5& A) {
+  for (int j = 0; j < 5; ++j) {
+    double d = A(j, j);
+    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
+    const double s = std::sqrt(d);
+    L(j, j) = s;
+    inv_diag[j] = 1.0 / s;
+    for (int i = j + 1; i < 5; ++i) {
+      double v = A(i, j);
+      for (int k = 0; k < j; ++k) v -= L(i, k) * L(j, k);
+      L(i, j) = v * inv_diag[j];
+    }
+  }
+}
+
+Vec5 Cholesky5::solve(const Vec5& b) const {
+  Vec5 y = b;
+  for (int i = 0; i < 5; ++i) {  // L y = b
+    double v = y[i];
+    for (int k = 0; k < i; ++k) v -= L(i, k) * y[k];
+    y[i] = v * inv_diag[i];
+  }
+  for (int i = 4; i >= 0; --i) {  // L' x = y
+    double v = y[i];
+    for (int k = i + 1; k < 5; ++k) v -= L(k, i) * y[k];
+    y[i] = v * inv_diag[i];
+  }
+  return y;
+}
+
+Mat54 Cholesky5::solve(const Mat54& B) const {
+  Mat54 X;
+  for (int c = 0; c < 4; ++c) X.col(c) = solve(Vec5(B.col(c)));
+  return X;
+}
+
+const Cholesky5& pinnedFactor(RabbitWorkspace& ws) {
+  if (!ws.llt_ready) {
+    ws.llt.compute(ws.D);
+    ws.llt_ready = true;
+  }
+  return ws.llt;
+}
+
 Vec5 acceleration(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u) {
   pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());
   Vec5 rhs = -ws.H;
   rhs.head<4>() += u;
-  return ws.D.llt().solve(rhs);
+  return pinnedFactor(ws).solve(rhs);
 }
 
 void stanceVectorFields(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, Vec10& f, Mat10x4& g) {
   pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());
-  const Eigen::LLT<Mat5> llt(ws.D);
+  const Cholesky5& llt = pinnedFactor(ws);
   f.head<5>() = x.tail<5>();
   f.tail<5>() = -llt.solve(ws.H);
   g.topRows<5>().setZero();

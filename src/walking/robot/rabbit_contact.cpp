@@ -95,8 +95,8 @@ Vec10 pinnedProjection(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x
 
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x) {
   pinnedDynamics(rabbit, ws, x.head<5>(), x.tail<5>());
-  const Eigen::LDLT<Mat5> ldlt(ws.D);
-  return groundReaction(rabbit, ws, x, ldlt.solve(inputMatrix()), ldlt.solve(ws.H));
+  const Cholesky5& llt = pinnedFactor(ws);
+  return groundReaction(rabbit, ws, x, llt.solve(inputMatrix()), llt.solve(ws.H));
 }
 
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Mat54& Dinv_B,
@@ -115,7 +115,13 @@ GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const V
 }
 
 Vec2 groundReactionForce(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u) {
-  return groundReaction(rabbit, ws, x)(u);
+  // Newton for the whole robot at the acceleration u gives (the plant's flow has just factored D at this state).
+  static const Mat5 T = detail::pinnedMap();
+  const Vec5 ddq = acceleration(rabbit, ws, x, u);
+  const Vec5 th = detail::toPinned(x.head<5>()), dth = detail::toPinned(x.tail<5>());
+  const model::Planar& p = rabbit.pinned();
+  const Eigen::Matrix<double, 2, 5> Jc = model::comJacobian(p, ws.pinned, th).leftCols<5>() * T;
+  return p.totalMass() * (Jc * ddq + model::comJdotQdot(p, ws.pinned, th, dth) - p.gravity());
 }
 
 }  // namespace rcbf::walking

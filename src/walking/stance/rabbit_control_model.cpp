@@ -71,9 +71,9 @@ void RabbitControlModel::evaluate(control::SystemData& data, const Eigen::Vector
   const Vec5 q = xs.head<5>(), dq = xs.tail<5>();
   // One pinned-dynamics evaluation and one factorisation of D for the outputs and the barriers.
   pinnedDynamics(rabbit_, ws, q, dq);
-  const Eigen::LDLT<Mat5> ldlt(ws.D);
-  ctx.swing.Dinv_B = ldlt.solve(inputMatrix());
-  ctx.swing.Dinv_H = ldlt.solve(ws.H);
+  const Cholesky5& llt = pinnedFactor(ws);
+  ctx.swing.Dinv_B = llt.solve(inputMatrix());
+  ctx.swing.Dinv_H = llt.solve(ws.H);
   outputDynamicsFromSolved(gait_, q, dq, ctx.swing.Dinv_B, ctx.swing.Dinv_H, outputs);
   out.y = outputs.y;
   out.dy = outputs.dy;

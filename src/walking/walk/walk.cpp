@@ -30,9 +30,9 @@ namespace {
 // The sampled feedback: evaluates the step's control model at the sample, runs the QP controller.
 class Feedback final {
  public:
-  Feedback(const ControllerSpec& spec, std::function<void(const control::Controller&)> on_step)
-      : ctrl_(spec.dims, spec.settings, spec.bounds), terms_(spec.dims), x_(Eigen::VectorXd::Zero(kNx)),
-        on_step_(std::move(on_step)) {}
+  Feedback(const ControllerSpec& spec, std::function<void(const control::Controller&)> on_step, WalkProfile* profile)
+      : ctrl_(spec.dims, timed(spec.settings, profile != nullptr), spec.bounds), terms_(spec.dims),
+        x_(Eigen::VectorXd::Zero(kNx)), on_step_(std::move(on_step)), profile_(profile) {}
   // The model of the step (it must outlive its use here) and a new data object for it.
   void setModel(const RabbitControlModel* m) {
     model_ = m;
@@ -41,6 +41,7 @@ class Feedback final {
   // The torques at the sample (t, x).
   Vec4 compute(const Vec10& x) {
     x_ = x;  // the AffineSystem interface's vector, kept allocated
+    if (profile_) return computeTimed();
     model_->evaluate(*data_, x_, terms_);
     last_ = &ctrl_.compute(terms_);
     if (last_->fallback != control::Fallback::None) ++fallbacks;
@@ -51,10 +52,36 @@ class Feedback final {
   long fallbacks = 0;
 
  private:
+  static control::ControllerSettings timed(control::ControllerSettings s, bool on) {
+    s.timing = on;
+    return s;
+  }
+  // compute() with the model's terms and the controller timed apart (WalkOptions::profile).
+  Vec4 computeTimed() {
+    const auto t0 = std::chrono::steady_clock::now();
+    model_->evaluate(*data_, x_, terms_);
+    const auto t1 = std::chrono::steady_clock::now();
+    last_ = &ctrl_.compute(terms_);
+    const auto t2 = std::chrono::steady_clock::now();
+    profile_->model += std::chrono::duration<double>(t1 - t0).count();
+    profile_->compute += std::chrono::duration<double>(t2 - t1).count();
+    const control::ControlTiming& c = last_->timing;
+    control::ControlTiming& p = profile_->controller;
+    p.validate += c.validate;
+    p.terms += c.terms;
+    p.build += c.build;
+    p.solve += c.solve;
+    p.finish += c.finish;
+    if (last_->fallback != control::Fallback::None) ++fallbacks;
+    if (on_step_) on_step_(ctrl_);
+    return last_->u;
+  }
+
   control::Controller ctrl_;  // fresh per walk: no QP warm start carries over from another run
   control::AffineTerms terms_;
   Eigen::VectorXd x_;
   std::function<void(const control::Controller&)> on_step_;
+  WalkProfile* profile_;
   const RabbitControlModel* model_ = nullptr;
   std::unique_ptr<control::SystemData> data_;
   const control::ControlResult* last_ = nullptr;
@@ -94,7 +121,7 @@ class Walk {
       : s_(s), o_(o), res_(res), truth_(s, o), plant_(makePlant(plantSetup())),
         monitor_(plant_->kinematics(), res.terrain, withContact(s.config, o),
                  s.nominal.totalMass()),
-        barriers_(usesFootstepBarriers(o.controller)), feedback_(s.controller(o.controller), o.on_control_step),
+        barriers_(usesFootstepBarriers(o.controller)), feedback_(s.controller(o.controller), o.on_control_step, o.profile ? &res.profile : nullptr),
         record_ws_(plant_->kinematics()), estimate_ws_(s.nominal) {
     res_.plant = s.config.plant.kind;
     res_.load_position = truth_.options.loadPosition(s.description);
@@ -122,6 +149,17 @@ class Walk {
   const Vec10* read_ = nullptr;  // what the controller read at the sample (record)
   Vec4 command_ = Vec4::Zero();
   std::optional<End> afterInterval(const PlantStep& st, std::string& message);
+  // WalkOptions::profile: adds the time since the last lap to `part` (no clock read when off).
+  void lap(double& part) {
+    if (!o_.profile) return;
+    const auto now = std::chrono::steady_clock::now();
+    part += std::chrono::duration<double>(now - lap_).count();
+    lap_ = now;
+  }
+  void restartLap() {
+    if (o_.profile) lap_ = std::chrono::steady_clock::now();
+  }
+  std::chrono::steady_clock::time_point lap_;
 
   const WalkSetup& s_;
   const WalkOptions& o_;
@@ -214,6 +252,7 @@ Vec4 Walk::control(double t, const Vec10& x) {
     res_.step_gaits.back() = *g;
     useGait(*g);
   }
+  lap(res_.profile.policy);
   return feedback_.compute(x);
 }
 
@@ -289,16 +328,25 @@ std::optional<End> Walk::afterInterval(const PlantStep& st, std::string& message
 // (rigid) until a touch-down; the monitor checks the sample's true state and the torque that reached the joints
 // with the contact of the interval that followed it. Returns how the walk ended and when (t_end).
 End Walk::run(double& t_end, std::string& message) {
+  restartLap();
   beginStep(nullptr);
   // Start on the first step's gait surface, just after an impact, at its phase velocity.
   const Vec10 x0 = surfaceState(step_model_->gait(), step_model_->gait().phase.theta_plus, dtheta_plus_);
   const double T = s_.config.control_period, t_final = s_.config.failure.time_limit;
   plant_->reset(0.0, x0, monitor_.stanceX());
+  lap(res_.profile.step);
   while (true) {
     const double t = plant_->time();
     const Vec10 x = controllerState(plant_->state());
     read_ = sensors_ ? &sensors_->read(t, x) : &x;
+    lap(res_.profile.read);
+    const double control0 = o_.profile ? res_.profile.policy + res_.profile.model + res_.profile.compute : 0.0;
     const Vec4 u = control(t, *read_);
+    if (o_.profile) {  // (the model's terms and compute() were timed inside)
+      restartLap();
+      res_.profile.control_per_sample.push_back(res_.profile.policy + res_.profile.model + res_.profile.compute -
+                                                control0);
+    }
     if (sensors_) sensors_->commanded(u);
     command_ = u;
     ++samples_;
@@ -307,13 +355,19 @@ End Walk::run(double& t_end, std::string& message) {
     ++k_;
     const double t_stop = std::min(t_anchor_ + static_cast<double>(k_) * T, t_final);
     const Vec4 applied = actuators_ ? actuators_->apply(u, t_stop - t) : u;
+    lap(res_.profile.read);
     const PlantStep st = plant_->advance(applied, t_stop);
     if (actuators_) actuators_->held(st.t - t);
+    lap(res_.profile.plant);
     const bool ok = monitor_.sample(t, x, applied, st.contact);
+    lap(res_.profile.monitor);
     if (o_.record) record(t, x, applied, st);
+    lap(res_.profile.record);
     if (!ok) return End::Monitor;
     t_end = st.t;
-    if (const std::optional<End> end = afterInterval(st, message)) return *end;
+    const std::optional<End> end = afterInterval(st, message);
+    lap(res_.profile.step);
+    if (end) return *end;
   }
 }
 
@@ -341,6 +395,10 @@ void Walk::finish(End end, double t_end, const std::string& message) {
   res_.extremes = monitor_.extremes();
   res_.load_choices = policy_->loadChoices();
   if (sensors_) res_.sensing_stats = sensors_->stats();
+  if (o_.profile) {
+    res_.profile.samples = samples_;
+    res_.profile.plant_work = plant_->work();
+  }
 }
 
 }  // namespace

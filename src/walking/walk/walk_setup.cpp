@@ -21,7 +21,7 @@ control::ControllerSettings controllerSettings(const ExperimentConfig& cfg, Cont
   b.kind = cfg.controller.reciprocal ? control::BarrierKind::Reciprocal : control::BarrierKind::Exponential;
   b.gamma = cfg.controller.gamma;
   s.barriers.assign(static_cast<std::size_t>(n_barriers), b);
-  s.viol = true;
+  s.viol = cfg.controller.viol_variables;
   return s;
 }
 

@@ -209,8 +209,8 @@ TEST(ConfigAdaptive, DesignLoadOverridesTheSetsAndNamesBadValues) {
 }
 
 // The compliant-contact switches controller.project_velocity and barriers.exit_line (docs/mujoco.md "The
-// controller's state", footstep_barriers.hpp): default true, both values parse and round-trip through YAML and
-// JSON, a non-boolean is one line naming the key.
+// controller's state", footstep_barriers.hpp), default true, and the QP form controller.viol_variables, default
+// false: both values parse and round-trip through YAML and JSON, a non-boolean is one line naming the key.
 TEST(ConfigContactSwitches, DefaultParseRoundTripAndErrors) {
   struct Key {
     const char* section;
@@ -219,10 +219,12 @@ TEST(ConfigContactSwitches, DefaultParseRoundTripAndErrors) {
   };
   const Key keys[] = {
       {"controller", "project_velocity", [](const ExperimentConfig& c) { return c.controller.project_velocity; }},
-      {"barriers", "exit_line", [](const ExperimentConfig& c) { return c.barriers.exit_line; }}};
+      {"barriers", "exit_line", [](const ExperimentConfig& c) { return c.barriers.exit_line; }},
+      {"controller", "viol_variables", [](const ExperimentConfig& c) { return c.controller.viol_variables; }}};
   for (const Key& k : keys) {
     const std::string name = std::string(k.section) + "." + k.key;
-    EXPECT_TRUE(k.get(parseExperimentConfig("", "empty"))) << name;
+    // Defaults: the two contact switches on, the QP in its substituted form (viol_variables false).
+    EXPECT_EQ(k.get(parseExperimentConfig("", "empty")), std::string(k.key) != "viol_variables") << name;
     for (const bool value : {false, true}) {
       const std::string text = std::string(k.section) + ": {" + k.key + ": " + (value ? "true" : "false") + "}\n";
       const ExperimentConfig c = parseExperimentConfig(text, "in.yaml");

@@ -113,6 +113,62 @@ TEST(RabbitDynamics, EnergyRateEqualsPowerOfTheTorques) {
   }
 }
 
+// The dynamics cache of a workspace (pinnedDynamics skips a repeated state): one workspace that goes from state to
+// state, back to an earlier one and to another model gives what a fresh workspace gives, bit for bit (D, H, the
+// acceleration and its factor).
+TEST(RabbitDynamics, RepeatedStatesAndModelsOnOneWorkspaceEqualFreshWorkspaces) {
+  const Rabbit a = rabbit(), b = rabbit(15.0);
+  RabbitWorkspace shared(a);
+  Random rnd;
+  const Vec10 x1 = rnd.state(), x2 = rnd.state();
+  const Vec4 u = rnd.vec<4>(100.0);
+  struct Visit {
+    const Rabbit* model;
+    Vec10 x;
+  };
+  for (const Visit& v : {Visit{&a, x1}, Visit{&a, x1}, Visit{&a, x2}, Visit{&b, x2}, Visit{&a, x1}, Visit{&b, x1},
+                         Visit{&b, x1}}) {
+    const Vec5 ddq = acceleration(*v.model, shared, v.x, u);
+    RabbitWorkspace fresh(*v.model);
+    const Vec5 ref = acceleration(*v.model, fresh, v.x, u);
+    EXPECT_EQ(shared.D, fresh.D);
+    EXPECT_EQ(shared.H, fresh.H);
+    EXPECT_EQ(ddq, ref);
+    EXPECT_EQ(pinnedFactor(shared).L, pinnedFactor(fresh).L);
+  }
+  // A repeated state with another torque: the cached factor, the new torque's acceleration.
+  const Vec5 again = acceleration(a, shared, x1, Vec4(-u));
+  RabbitWorkspace fresh(a);
+  EXPECT_EQ(again, acceleration(a, fresh, x1, Vec4(-u)));
+  EXPECT_NE(again, acceleration(a, fresh, x1, u));
+}
+
+// The unrolled 5 x 5 Cholesky against Eigen's LLT on random SPD matrices (condition numbers up to ~1e4, as D's):
+// the factor and both solves agree to round-off; L L' = A.
+TEST(Cholesky5, EqualsEigensLltOnRandomSpdMatrices) {
+  Random rnd;
+  double worst_l = 0.0, worst_x = 0.0, worst_a = 0.0;
+  for (int k = 0; k < 500; ++k) {
+    Mat5 R;
+    for (int c = 0; c < 5; ++c) R.col(c) = rnd.vec<5>(1.0);
+    const Mat5 A = R * R.transpose() + (1e-4 + 0.01 * (k % 7)) * Mat5::Identity();
+    Cholesky5 c;
+    c.compute(A);
+    const Eigen::LLT<Mat5> ref(A);
+    const Mat5 L = c.L.triangularView<Eigen::Lower>();
+    worst_l = std::max(worst_l, (L - Mat5(ref.matrixL())).cwiseAbs().maxCoeff() / A.cwiseAbs().maxCoeff());
+    worst_a = std::max(worst_a, (L * L.transpose() - A).cwiseAbs().maxCoeff() / A.cwiseAbs().maxCoeff());
+    const Vec5 b = rnd.vec<5>(1.0);
+    const Mat54 B = inputMatrix();
+    const Vec5 xr = ref.solve(b);
+    const Mat54 Xr = ref.solve(B);
+    worst_x = std::max({worst_x, (c.solve(b) - xr).norm() / xr.norm(), (c.solve(B) - Xr).norm() / Xr.norm()});
+  }
+  EXPECT_LE(worst_l, 1e-12);
+  EXPECT_LE(worst_a, 1e-13);
+  EXPECT_LE(worst_x, 1e-9);  // the solves carry the condition number
+}
+
 TEST(RabbitDynamics, VectorFieldsMatchAcceleration) {
   const Rabbit r = rabbit();
   RabbitWorkspace ws(r);

@@ -36,6 +36,11 @@ struct ControllerTuning {
   // impulse at the stance foot would leave) instead of taken as they are. No effect on the rigid plant (its foot is
   // pinned). docs/mujoco.md "The controller's state".
   bool project_velocity = true;
+  // The QP's form (control::ControllerSettings::viol). false: the barrier and constraint rows substituted into the
+  // virtual input mu (eqs. 18-19, 14), n = 5 (nominal) or 6 (robust) variables; true: mu_b, mu_c as decision variables
+  // with the VIOL equalities (eqs. 43, 48, 59), n = 12. The two have one solution (the QP is strictly convex); the
+  // substituted one costs a third of the solve (docs/performance.md) and differs in round-off only.
+  bool viol_variables = false;
 };
 
 // Failure criteria of a run (docs/rabbit.md section 7). They may be tightened, never loosened: validate() rejects

@@ -76,6 +76,12 @@ struct PlantStep {
   std::string message;                // Failure: why
 };
 
+// What a plant's integrator did since its last reset() (for budgets, rcbf bench control --parts): flow and guard
+// evaluations and accepted steps of the rigid plant's integrator; MuJoCo's steps (mj_step) of the mujoco plant.
+struct PlantWork {
+  long flow_evaluations = 0, guard_evaluations = 0, steps = 0;
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -95,6 +101,7 @@ class Plant {
   virtual PlantStep advance(const Vec4& u, double t_stop) = 0;
   // The plant's kinematics (link lengths; for the monitor's hip height, knees, swing foot and barriers).
   virtual const Rabbit& kinematics() const = 0;
+  virtual PlantWork work() const { return {}; }
 };
 
 // What a walk's plant is made of: the true robot (and, when its legs differ, its mirror: the same robot with legs

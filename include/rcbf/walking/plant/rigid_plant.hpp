@@ -33,16 +33,17 @@ class RigidPlant final : public Plant {
   Vec2 stanceFootVelocity() const override { return Vec2::Zero(); }
   PlantStep advance(const Vec4& u, double t_stop) override;
   const Rabbit& kinematics() const override { return system_.rabbit(); }
+  PlantWork work() const override {
+    return {sim_->rhsEvaluations(), sim_->guardEvaluations(), sim_->integratorSteps()};
+  }
 
   const RabbitSystem& system() const { return system_; }
 
  private:
-  RabbitWorkspace& ws() { return &system_.rabbit() == &truth_ ? ws_ : *mirror_ws_; }
+  RabbitWorkspace& ws() { return system_.ws(); }
   const Rabbit& truth_;
   RabbitSystem system_;
   std::unique_ptr<hybrid::Simulator> sim_;
-  RabbitWorkspace ws_;
-  std::unique_ptr<RabbitWorkspace> mirror_ws_;
   double impact_friction_;
   double stance_x_ = 0.0;
   double stance_z_ = 0.0;  // world z of the stance foot (the stance stone's top; 0 on flat terrain)

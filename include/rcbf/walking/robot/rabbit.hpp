@@ -81,6 +81,17 @@ class Rabbit {
   model::Planar pinned_;
 };
 
+// L L' = A of a 5 x 5 symmetric positive definite matrix (the pinned stance's D), written out for this size: the
+// loops of the textbook column Cholesky, which the compiler unrolls (about a third faster than Eigen::LLT<Mat5>).
+// A matrix that is not positive definite gives a NaN factor (a pivot's square root of a negative number).
+struct Cholesky5 {
+  Mat5 L = Mat5::Zero();         // lower triangle (the strict upper triangle is not used)
+  Vec5 inv_diag = Vec5::Zero();  // 1 / L_ii
+  void compute(const Mat5& A);
+  Vec5 solve(const Vec5& b) const;    // A^-1 b
+  Mat54 solve(const Mat54& B) const;  // A^-1 B, column by column
+};
+
 // Per-thread scratch and results for one Rabbit.
 struct RabbitWorkspace {
   explicit RabbitWorkspace(const Rabbit& rabbit);
@@ -90,6 +101,12 @@ struct RabbitWorkspace {
   Vec5 H;
   Mat7 De;                    // extendedDynamics
   Vec7 He;
+  // The state (and model) of the last pinnedDynamics: a call with the same ones returns at once, D and H as they
+  // are; llt_ready: `llt` holds D's Cholesky factor (acceleration() makes it at most once per state).
+  std::uint64_t pinned_revision = 0;  // model::Planar::revision() of rabbit.pinned() (0: none)
+  Vec5 pinned_q, pinned_dq;
+  bool llt_ready = false;
+  Cholesky5 llt;
 };
 
 // B = [I4; 0] (5 x 4): the torques act on the four relative joints, not on q1.
@@ -98,7 +115,11 @@ Mat54 inputMatrix();
 Mat74 extendedInputMatrix();
 
 // Pinned-stance dynamics D(q) ddq + H(q, dq) = B u (docs/rabbit.md section 2), H = C(q, dq) dq + G(q): into ws.D, ws.H.
+// Skipped when (rabbit, q, dq) are those of the previous call on ws (the integrator's first stage of a sample is the
+// last stage of the one before; the rigid plant's ground reaction is taken at that state too).
 void pinnedDynamics(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, const Vec5& dq);
+// D's Cholesky factor at the state of the last pinnedDynamics on ws (made at most once per state).
+const Cholesky5& pinnedFactor(RabbitWorkspace& ws);
 // ddq = D^-1 (B u - H) of the pinned stance.
 Vec5 acceleration(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u);
 // The control-affine stance flow of eq. (1): x' = f(x) + g(x) u, f = [dq; -D^-1 H], g = [0; D^-1 B].
@@ -183,7 +204,8 @@ GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const V
 // The same with D^-1 B and D^-1 H of the pinned dynamics at x already computed by the caller.
 GroundReaction groundReaction(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Mat54& Dinv_B,
                               const Vec5& Dinv_H);
-// lambda = [F; N] for the torque u.
+// lambda = [F; N] for the torque u, from the acceleration u gives (one solve with pinnedFactor; groundReaction(x)(u)
+// to round-off).
 Vec2 groundReactionForce(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x, const Vec4& u);
 
 // Energies of the pinned stance (J): kinetic 1/2 dq' D dq, potential with the stance foot at height 0.

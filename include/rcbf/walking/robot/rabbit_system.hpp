@@ -56,9 +56,11 @@ class RabbitSystem final : public hybrid::HybridSystem {
 
   const Rabbit& rabbit() const { return swapped_ ? *mirror_ : rabbit_; }  // the model of the current stance
   const RabbitSystemSettings& settings() const { return settings_; }
+  // The workspace of the current stance's model: a plant's own evaluations at the flow's states (its ground
+  // reaction at a sample) reuse the dynamics the flow computed there (pinnedDynamics skips a repeated state).
+  RabbitWorkspace& ws() { return swapped_ ? *mirror_ws_ : ws_; }
 
  private:
-  RabbitWorkspace& ws() { return swapped_ ? *mirror_ws_ : ws_; }
   const Rabbit& rabbit_;
   RabbitSystemSettings settings_;
   RabbitWorkspace ws_;

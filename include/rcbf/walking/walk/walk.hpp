@@ -43,6 +43,23 @@ struct WalkOptions {
   // Called after every control step with the controller that just ran (e.g. to record its QP:
   // controller.lastProblem()). Empty = none.
   std::function<void(const control::Controller&)> on_control_step;
+  // Time each part of the sample loop (WalkResult::profile; a few clock reads a sample). Off: none.
+  bool profile = false;
+};
+
+// Where a walk's wall time went (WalkOptions::profile), s summed over the samples: what the controller read (the
+// plant's state, its projection, the sensors), the gait policy, the control model's terms at the sample, the QP
+// controller (compute(), its phases in `controller`), the plant's held interval (integration, event location,
+// impact map), the monitor, the recording, and the rest of the step (touch-down handling, the next step's gait and
+// barrier); the plant's work counters.
+struct WalkProfile {
+  double read = 0.0, policy = 0.0, model = 0.0, compute = 0.0, plant = 0.0, monitor = 0.0, record = 0.0,
+         step = 0.0;
+  control::ControlTiming controller;
+  PlantWork plant_work;
+  long samples = 0;
+  std::vector<double> control_per_sample;  // s, policy + model + compute() of each sample (for medians)
+  double total() const { return read + policy + model + compute + plant + monitor + record + step; }
 };
 
 // One control sample of the run, world frame where said (m, rad, N m, N).
@@ -92,6 +109,7 @@ struct WalkResult {
   // the controller's reading of the state missed (zero when it reads the plant's state).
   SensingDraw sensing;
   SensingStats sensing_stats;
+  WalkProfile profile;  // options.profile only
 };
 
 // Runs walks, one after the other (one Walker per thread), each with its own controller, plant and monitor.
