@@ -89,6 +89,22 @@ void setupBenchCampaign(CLI::App& app, std::function<int()>& run) {
   });
 }
 
+void setupBenchStress(CLI::App& app, std::function<int()>& run) {
+  auto args = std::make_shared<rcbf::bench::StressBenchSettings>();
+  CLI::App& bench = rcbf::cli::group(app, "bench", "Benchmarks (timings, never part of the tests)");
+  auto* sub = bench.add_subcommand("stress", "Stress-suite throughput on 1 and 2 threads, walks per second (JSON)");
+  sub->add_option("--runs", args->runs, "runs per scenario")->capture_default_str();
+  sub->add_option("--seed", args->seed, "suite seed")->capture_default_str();
+  sub->add_option("--scenario-dir", args->scenario_dir, "the scenarios (as rcbf stress --scenario-dir)")
+      ->capture_default_str();
+  sub->callback([&run, args] {
+    run = [args] {
+      if (args->runs < 1) throw rcbf::InputError("--runs: expected at least 1, got " + std::to_string(args->runs));
+      return print(rcbf::bench::benchStress(*args));
+    };
+  });
+}
+
 void setupBenchDynamics(CLI::App& app, std::function<int()>& run) {
   auto args = std::make_shared<rcbf::bench::DynamicsBenchSettings>();
   CLI::App& bench = rcbf::cli::group(app, "bench", "Benchmarks (JSON on stdout)");
@@ -109,8 +125,9 @@ void setupBenchDynamics(CLI::App& app, std::function<int()>& run) {
 
 }  // namespace
 
-// The orders of the four subcommands in `rcbf bench --help`: qp first, then control, campaign, dynamics.
+// The orders of the five subcommands in `rcbf bench --help`: qp first, then control, campaign, stress, dynamics.
 RCBF_COMMAND(300, setupBenchQp);
 RCBF_COMMAND(900, setupBenchControl);
 RCBF_COMMAND(905, setupBenchCampaign);
+RCBF_COMMAND(907, setupBenchStress);
 RCBF_COMMAND(910, setupBenchDynamics);

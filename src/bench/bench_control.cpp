@@ -1,7 +1,8 @@
 // `rcbf bench control`: timings of the experiment's control loop, one JSON object.
 //   control_step_us: median time of one control step (nominal model terms incl. dynamics, QP build and solve)
 //                    of (A) nominal and (B) robust over the states of a recorded 15 kg walk;
-//   walk: simulated / wall time of one 10-step walk (robust, 15 kg, seed 3) on one core;
+//   walk: simulated / wall time of one 10-step walk (robust, 15 kg, seed 3) on one core; the same on MuJoCo, beside
+//         MuJoCo's own stepping alone (mj_step) for as long;
 //   campaign: wall time of an N-run campaign (both controllers) at J = 1 and J = 2.
 #include "rcbf/bench/bench.hpp"
 
@@ -11,11 +12,15 @@
 #include "rcbf/walking/walk/walk_output.hpp"
 #include "rcbf/walking/stance/footstep_stance_barrier.hpp"
 #include "rcbf/walking/stance/rabbit_control_model.hpp"
+#include "rcbf/walking/plant/mujoco_model.hpp"
+
+#include <mujoco/mujoco.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 namespace {
@@ -103,10 +108,27 @@ nlohmann::json benchControl(const ControlBenchSettings& s) {
     const WalkResult again = mujoco.walk(o);
     if (again.wall_time < wm.wall_time) wm = again;
   }
+  // MuJoCo's own stepping, in the same run: mj_step alone on the walk's model (15 kg), from its qpos0 with zero
+  // torques, as many steps as the walk simulated (the feet spheres are its only collisions: 0-2 contacts, as in
+  // the walk), best of the same passes.
+  MujocoRabbitModel alone(walker.setup().description, Options{15.0, cfg.load_position, cfg.rotor_inertia},
+                          on_mujoco.plant.mujoco);
+  mjModel* mm = alone.model();
+  mjData* md = alone.data();
+  const long mj_steps = std::lround(wm.sim_time / mm->opt.timestep);
+  double mj_best = 1e30;
+  for (int p = 0; p < passes; ++p) {
+    mj_resetData(mm, md);
+    const auto t0 = Clock::now();
+    for (long k = 0; k < mj_steps; ++k) mj_step(mm, md);
+    mj_best = std::min(mj_best, std::chrono::duration<double>(Clock::now() - t0).count());
+  }
   j["walk_mujoco"] = {{"controller", toString(o.controller)}, {"load_kg", 15.0}, {"seed", 3},
                       {"steps", wm.landings.size()}, {"success", wm.success}, {"sim_time_s", wm.sim_time},
                       {"wall_time_s", wm.wall_time}, {"realtime_factor", wm.sim_time / wm.wall_time},
-                      {"passes", passes}};
+                      {"passes", passes}, {"mj_steps", mj_steps}, {"mujoco_alone_wall_time_s", mj_best},
+                      {"mujoco_alone_realtime_factor", wm.sim_time / mj_best},
+                      {"fraction_of_mujoco_alone", mj_best / wm.wall_time}};
   const auto dir = std::filesystem::temp_directory_path() / "rcbf_bench_campaign";
   for (int jobs : {1, 2}) {
     std::filesystem::remove_all(dir);

@@ -161,6 +161,43 @@ TEST(CliBenchQp, SmallRunRecordsKernelAndAgreesWithAlglib) {
   }
 }
 
+// `rcbf bench control --parts`: the budget's fields (no timing asserted: each part is >= 0, the walk is the robust
+// 15 kg walk, which succeeds, and the plant's counters are Dormand-Prince's: >= 6 flow evaluations a step).
+TEST(CliBenchControl, PartsHaveEveryPartOfTheStepAndTheSample) {
+  const Output o = runRcbf("bench control --parts");
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text.substr(o.text.find('{')));
+  for (const char* kind : {"nominal", "robust"}) {
+    const auto& k = j.at("control_step_parts_us").at(kind);
+    for (const char* part : {"dynamics", "factorisation", "outputs", "swing_foot", "contact_rows", "barriers_and_copy"})
+      EXPECT_GE(k.at("model").at(part).get<double>(), 0.0) << kind << " " << part;
+    for (const char* phase : {"validate", "terms", "qp_build", "qp_solve", "finish"})
+      EXPECT_GT(k.at("controller").at(phase).get<double>(), 0.0) << kind << " " << phase;
+  }
+  for (const char* kind : {"nominal", "robust", "clf", "robust-clf", "adaptive"})
+    EXPECT_GT(j.at("control_step_walk_us").at(kind).at("samples").get<long>(), 0) << kind;
+  const auto& w = j.at("walk_sample_parts");
+  EXPECT_TRUE(w.at("walk").at("success").get<bool>());
+  EXPECT_EQ(w.at("walk").at("steps"), 10);
+  const auto& p = w.at("plant_us");
+  EXPECT_GE(p.at("flow_evaluations_per_sample").get<double>(), 6.0 * p.at("integrator_steps_per_sample").get<double>());
+  EXPECT_GE(p.at("integrator_steps_per_sample").get<double>(), 0.99);
+}
+
+// `rcbf bench stress`: the suite on 1 and 2 threads runs the same walks (every scenario x controller x run).
+TEST(CliBenchStress, BothThreadCountsRunTheWholeSuite) {
+  const Output o = runRcbf("bench stress --runs 1");
+  ASSERT_EQ(o.code, 0) << o.text;
+  const auto j = nlohmann::json::parse(o.text.substr(o.text.find('{')));
+  const auto& one = j.at("threads_1");
+  const auto& two = j.at("threads_2");
+  EXPECT_EQ(one.at("walks").get<long>(), 6 * 3);  // config/scenarios: 6 scenarios, 3 controllers, 1 run
+  EXPECT_EQ(two.at("walks"), one.at("walks"));
+  EXPECT_EQ(two.at("walks_per_scenario"), one.at("walks_per_scenario"));
+  EXPECT_GT(one.at("walks_per_s").get<double>(), 0.0);
+  EXPECT_GT(j.at("peak_rss_mb").get<double>(), 1.0);
+}
+
 TEST(CliWalk, WritesTheRunFilesAndFigures) {
   const fs::path dir = tempDir("walk");
   const Output o = runRcbf("walk --controller robust --load 15 --seed 3 --out " + dir.string());

@@ -77,6 +77,16 @@ nlohmann::json benchControl(const ControlBenchSettings& settings);
 // record, step): the JSON of `rcbf bench control --parts`.
 nlohmann::json benchControlParts(const ControlBenchSettings& settings);
 
+// --- rcbf bench stress (src/bench/bench_stress.cpp) -----------------------------------------------------------------
+struct StressBenchSettings {
+  int runs = 20;                                  // runs per scenario, >= 1
+  std::uint64_t seed = 1;
+  std::string scenario_dir = "config/scenarios";  // as rcbf stress --scenario-dir
+};
+// The whole stress suite (the suite's controllers) on 1 and 2 threads: walks, wall time, walks per second; the peak
+// resident memory: the JSON of `rcbf bench stress`.
+nlohmann::json benchStress(const StressBenchSettings& settings);
+
 // --- rcbf bench campaign (src/bench/bench_campaign.cpp) -------------------------------------------------------------
 struct CampaignBenchSettings {
   std::string program;  // the rcbf program that runs the campaigns (the CLI passes its own path)

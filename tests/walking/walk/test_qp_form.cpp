@@ -2,6 +2,7 @@
 // 59) and the rows substituted into mu (eqs. 18-19, 14) give one torque at every state of a walk, and the same walk;
 // and the walk's profile (WalkOptions::profile) only observes: the walk is the same bit for bit.
 #include "../../common/data_root.hpp"
+#include "rcbf/control/controller.hpp"
 #include "rcbf/walking/stance/footstep_stance_barrier.hpp"
 #include "rcbf/walking/stance/rabbit_control_model.hpp"
 #include "rcbf/walking/walk/walk.hpp"
