@@ -61,6 +61,7 @@ struct OptimizeArgs {
   double torque_max = GaitOptimizerSettings{}.torque_limit;  // N m, |u_i| design limit (the motors' 150)
   double touchdown_forward = std::numeric_limits<double>::quiet_NaN();  // m/rad; NaN: none
   double reach_r1 = 0.0;  // m, the footstep barrier's O1 offset the swing foot stays inside; 0: none
+  double contact_pull_mass = 0.0;  // kg, the soft contact's pull on a turning stance leg; 0: none
   std::string model;
   std::string out;
   std::string init;
@@ -102,6 +103,10 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--reach-r1", a.reach_r1,
                   "The swing foot inside the footstep barrier's circle O1 (offset R1 m, through the target stone's "
                   "far edge less 5 mm) at every sample (default: none)");
+  sub->add_option("--contact-pull-mass", a.contact_pull_mass,
+                  "Design row N >= normal-min m g + this (kg) times the stance foot's velocity-product acceleration: "
+                  "the force that keeps the foot on a soft contact with a turning stance leg (docs/mujoco.md; "
+                  "default: none)");
   sub->add_option("--touchdown-forward", a.touchdown_forward,
                   "Swing foot dl/dtheta <= this at impact (m/rad): its forward speed at touch-down over the phase "
                   "rate (default: none)");
@@ -125,6 +130,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.torque_max != GaitOptimizerSettings{}.torque_limit) c += " --torque-max " + shortNumber(a.torque_max);
   if (a.reach_r1 > 0.0) c += " --reach-r1 " + shortNumber(a.reach_r1);
   if (!std::isnan(a.touchdown_forward)) c += " --touchdown-forward " + shortNumber(a.touchdown_forward);
+  if (a.contact_pull_mass > 0.0) c += " --contact-pull-mass " + shortNumber(a.contact_pull_mass);
   return c;
 }
 
@@ -156,6 +162,10 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
   if (!(a.reach_r1 >= 0.0 && a.reach_r1 <= 10.0))
     throw rcbf::InputError("--reach-r1: expected a value in (0, 10] m (0: none), got " + shortNumber(a.reach_r1));
   if (a.reach_r1 > 0.0) s.reach_R1 = a.reach_r1;
+  if (!(a.contact_pull_mass >= 0.0 && a.contact_pull_mass <= 1000.0))
+    throw rcbf::InputError("--contact-pull-mass: expected a value in [0, 1000] kg (0: none), got " +
+                           shortNumber(a.contact_pull_mass));
+  if (a.contact_pull_mass > 0.0) s.contact_pull_mass = a.contact_pull_mass;
   if (!std::isnan(a.touchdown_forward)) {
     if (!(std::abs(a.touchdown_forward) < 10.0))
       throw rcbf::InputError("--touchdown-forward: expected a value in (-10, 10) m/rad, got " +

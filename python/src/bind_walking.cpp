@@ -156,13 +156,14 @@ void bindRabbit(py::module_& m) {
 
   py::class_<ContactLimits>(m, "ContactLimits")
       .def_readwrite("min_normal", &ContactLimits::min_normal)
-      .def_readwrite("friction", &ContactLimits::friction);
+      .def_readwrite("friction", &ContactLimits::friction)
+      .def_readwrite("pull_mass", &ContactLimits::pull_mass);
   m.def("contact_limits", &contactLimits, py::arg("rabbit"), py::arg("normal_fraction") = 0.1,
         py::arg("friction") = 0.8, "delta_N = fraction * m g (nominal m), k_f");
   py::class_<ContactRows>(m, "ContactRows", "A u <= b, eq. (12): N >= delta_N, |F| <= k_f N")
       .def_readonly("A", &ContactRows::A)
       .def_readonly("b", &ContactRows::b);
-  m.def("contact_rows", &contactRows, py::arg("reaction"), py::arg("limits"));
+  m.def("contact_rows", &contactRows, py::arg("reaction"), py::arg("limits"), py::arg("pull") = 0.0);
   m.def("contact_margins", &contactMargins, py::arg("lam"), py::arg("limits"));
 }
 

@@ -49,6 +49,8 @@ void ExperimentConfig::validate() const {
   check(c.torque_limit > 0 && c.torque_limit <= 150.0, s, "controller.torque_limit",
         "a value in (0, 150] N m (the motors' limit)", c.torque_limit);
   check(c.contact_normal_min >= 0.1, s, "controller.contact_normal_min", ">= 0.1 (times m g)", c.contact_normal_min);
+  check(c.contact_pull_mass >= 0 && c.contact_pull_mass <= 1000, s, "controller.contact_pull_mass",
+        "a value in [0, 1000] kg (0: none)", c.contact_pull_mass);
   check(c.contact_friction > 0 && c.contact_friction <= 0.8, s, "controller.contact_friction", "a value in (0, 0.8]",
         c.contact_friction);
   check(barriers.R1 > 0, s, "barriers.R1", "> 0 m", barriers.R1);
@@ -347,7 +349,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
                     "gaits", "height_gaits", "adaptive", "failure", "simulation", "plant", "sensing"});
   if (const auto n = root["controller"]) {
     r.keys(n, "controller", {"eps", "p", "p1", "p2", "gamma", "gamma_b", "reciprocal", "torque_limit",
-                             "contact_normal_min", "contact_friction", "post_impact_correction",
+                             "contact_normal_min", "contact_pull_mass", "contact_friction", "post_impact_correction",
                              "project_velocity"});
     auto& c = cfg.controller;
     r.number(n, "controller", "eps", c.eps);
@@ -359,6 +361,7 @@ ExperimentConfig parseConfig(const std::string& yaml_text, const std::string& so
     r.boolean(n, "controller", "reciprocal", c.reciprocal);
     r.number(n, "controller", "torque_limit", c.torque_limit);
     r.number(n, "controller", "contact_normal_min", c.contact_normal_min);
+    r.number(n, "controller", "contact_pull_mass", c.contact_pull_mass);
     r.number(n, "controller", "contact_friction", c.contact_friction);
     r.boolean(n, "controller", "post_impact_correction", c.post_impact_correction);
     r.boolean(n, "controller", "project_velocity", c.project_velocity);
@@ -500,7 +503,10 @@ std::string toYaml(const ExperimentConfig& c) {
     << YAML::Value << c.controller.contact_normal_min << YAML::Key << "contact_friction" << YAML::Value
     << c.controller.contact_friction << YAML::Key << "post_impact_correction" << YAML::Value
     << c.controller.post_impact_correction << YAML::Key << "project_velocity" << YAML::Value
-    << c.controller.project_velocity << YAML::EndMap;
+    << c.controller.project_velocity;
+  if (c.controller.contact_pull_mass != 0.0)  // written only when set: configs without it read back as they were
+    e << YAML::Key << "contact_pull_mass" << YAML::Value << c.controller.contact_pull_mass;
+  e << YAML::EndMap;
   e << YAML::Key << "barriers" << YAML::Value << YAML::BeginMap << YAML::Key << "R1" << YAML::Value << c.barriers.R1
     << YAML::Key << "clearance" << YAML::Value << c.barriers.clearance << YAML::Key << "angle2_deg" << YAML::Value
     << c.barriers.angle2 * 180.0 / M_PI << YAML::Key << "inset" << YAML::Value
@@ -599,6 +605,7 @@ std::string toJson(const ExperimentConfig& c) {
                      {"contact_friction", c.controller.contact_friction},
                      {"post_impact_correction", c.controller.post_impact_correction},
                      {"project_velocity", c.controller.project_velocity}};
+  if (c.controller.contact_pull_mass != 0.0) j["controller"]["contact_pull_mass"] = c.controller.contact_pull_mass;
   j["barriers"] = {{"R1", c.barriers.R1},
                    {"clearance", c.barriers.clearance},
                    {"angle2_deg", c.barriers.angle2 * 180.0 / M_PI},

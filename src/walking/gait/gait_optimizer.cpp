@@ -81,6 +81,7 @@ void GaitOptimizerSettings::validate() const {
     throw rcbf::InputError("gait optimizer: degree must be in 4.." + std::to_string(kMaxBezierDegree) +
                            ", got " + std::to_string(degree));
   positive(torque_limit, "torque_limit");
+  if (contact_pull_mass) positive(*contact_pull_mass, "contact_pull_mass");
   if (!(min_normal_fraction >= 0.0)) throw rcbf::InputError("gait optimizer: min_normal_fraction must be >= 0");
   positive(friction, "friction");
   positive(clearance_mid, "clearance_mid");
@@ -236,6 +237,9 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
     add("friction-" + at, (-S.lambda(0) - s.friction * S.lambda(1)) / mg);
     if (s.torso_max)  // the unactuated torso's pitch |q1| <= torso_max (none by default: flat gaits as they were)
       add("torso" + at, std::abs(S.q(4)) / *s.torso_max - 1.0);
+    if (s.contact_pull_mass)  // the normal force a soft contact needs against the leg's turning (none by default)
+      add("contact_pull" + at,
+          (*s.contact_pull_mass * stanceFootPull(rabbit, S.q, S.dq) - S.lambda(1)) / mg);
     if (s.reach_R1) {  // inside O1 of the target's window (footstep_barriers.hpp g1 >= 0)
       const double l_max = s.step_length + 0.5 * s.stone_width - s.reach_inset;
       add("reach" + at, (std::hypot(S.swing_foot(0) + *s.reach_R1, S.swing_foot(1) - dh) - (*s.reach_R1 + l_max)) /
@@ -491,6 +495,7 @@ GaitFile gaitFile(const GaitOptimizerResult& r, const GaitOptimizerSettings& s, 
   if (s.reach_R1) p.emplace_back("settings.reach_R1", fmt(*s.reach_R1));
   if (s.speed_min) p.emplace_back("settings.speed_min", fmt(*s.speed_min));
   if (s.speed_max) p.emplace_back("settings.speed_max", fmt(*s.speed_max));
+  if (s.contact_pull_mass) p.emplace_back("settings.contact_pull_mass", fmt(*s.contact_pull_mass));
   p.emplace_back("settings.degree", std::to_string(s.degree));
   p.emplace_back("settings.torque_limit", fmt(s.torque_limit));
   p.emplace_back("settings.min_normal_fraction", fmt(s.min_normal_fraction));

@@ -1,5 +1,6 @@
 #include "rcbf/walking/robot/contact.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -15,13 +16,21 @@ ContactLimits contactLimits(const Rabbit& rabbit, double normal_fraction, double
   return {normal_fraction * d.totalMass() * d.gravity, friction};
 }
 
-ContactRows contactRows(const GroundReaction& r, const ContactLimits& lim) {
+double stanceFootPull(const Rabbit& rabbit, const Vec5& q, const Vec5& dq) {
+  const double lf = rabbit.description().femur.length, lt = rabbit.description().tibia.length;
+  const double pf = q(4) + q(0), wf = dq(4) + dq(0);
+  const double pt = pf + q(2), wt = wf + dq(2);
+  return wf * wf * lf * std::cos(pf) + wt * wt * lt * std::cos(pt);
+}
+
+ContactRows contactRows(const GroundReaction& r, const ContactLimits& lim, double pull) {
   const double k = lim.friction;
   const auto AF = r.A.row(0), AN = r.A.row(1);
   const double bF = r.b(0), bN = r.b(1);
   ContactRows c;
   c.A.row(0) = -AN;
   c.b(0) = bN - lim.min_normal;
+  if (lim.pull_mass > 0.0) c.b(0) -= lim.pull_mass * pull;
   c.A.row(1) = AF - k * AN;
   c.b(1) = k * bN - bF;
   c.A.row(2) = -AF - k * AN;

@@ -12,6 +12,10 @@ RabbitControlModel::RabbitControlModel(const Rabbit& nominal, const Gait& gait, 
       gait_(gait),
       settings_(settings),
       limits_(walking::contactLimits(nominal, settings.min_normal_fraction, settings.friction)) {
+  if (!(settings.pull_mass >= 0.0))
+    throw std::invalid_argument("rabbit control model: pull_mass must be >= 0 kg, got " +
+                                std::to_string(settings.pull_mass));
+  limits_.pull_mass = settings.pull_mass;
   validateGait(gait_);
   if (!(settings.torque_limit > 0.0))
     throw std::invalid_argument("rabbit control model: torque_limit must be > 0 N m, got " +
@@ -90,7 +94,9 @@ void RabbitControlModel::evaluate(control::SystemData& data, const Eigen::Vector
     ctx.swing.Jdot_dq = sf.Jdot_dq;
   }
   if (settings_.contact_constraints) {
-    const ContactRows rows = contactRows(groundReaction(rabbit_, ws, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_);
+    const double pull = limits_.pull_mass > 0.0 ? stanceFootPull(rabbit_, q, dq) : 0.0;
+    const ContactRows rows =
+        contactRows(groundReaction(rabbit_, ws, xs, ctx.swing.Dinv_B, ctx.swing.Dinv_H), limits_, pull);
     out.Acu = rows.A;
     out.bcu = rows.b;
   }

@@ -29,6 +29,7 @@ RabbitControlSettings rabbitControlSettings(const ExperimentConfig& cfg) {
   RabbitControlSettings rs;
   rs.min_normal_fraction = cfg.controller.contact_normal_min;
   rs.friction = cfg.controller.contact_friction;
+  rs.pull_mass = cfg.controller.contact_pull_mass;
   rs.torque_limit = cfg.controller.torque_limit;
   return rs;
 }

@@ -4,6 +4,7 @@
 // under the gait check: tests/walking/stance/test_gait_check.cpp).
 #include "../../common/data_root.hpp"
 #include "rcbf/walking/gait/gait_optimizer.hpp"
+#include "rcbf/walking/robot/contact.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 
 #include <gtest/gtest.h>
@@ -206,3 +207,39 @@ TEST(GaitFile, BadFilesNameTheKeyAndTheExpectation) {
 }
 
 }  // namespace
+
+// The soft-contact pull row's acceleration (stanceFootPull) is the stance foot's velocity-product acceleration in
+// the hip-rooted extended model (extendedFootJdotQdot, an independent computation through the floating tree), on
+// random states and with any hip velocity (a translation adds no velocity product), and the second time derivative
+// of the foot's height below the hip along q + dq t.
+TEST(Gait, StanceFootPullIsTheFootsVelocityProductAcceleration) {
+  RabbitWorkspace ws(rabbit());
+  std::srand(7);
+  auto uniform = [](double a, double b) { return a + (b - a) * (std::rand() / double(RAND_MAX)); };
+  double worst = 0.0, worst_fd = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    Vec5 q, dq;
+    for (int i = 0; i < 5; ++i) q(i) = uniform(-0.8, 0.8), dq(i) = uniform(-3.0, 3.0);
+    const Vec7 qe = extendedCoordinates(rabbit(), ws, q);
+    Vec7 dqe;
+    dqe << dq, uniform(-1.0, 1.0), uniform(-1.0, 1.0);
+    const double a_tree = extendedFootJdotQdot(rabbit(), ws, qe, dqe, false)(1);
+    const double a = stanceFootPull(rabbit(), q, dq);
+    worst = std::max(worst, std::abs(a - a_tree));
+    // The foot's height relative to the hip along q + dq t, second central difference at t = 0.
+    auto z = [&](double t) {
+      const Vec5 qt = q + dq * t;
+      const Vec7 e = extendedCoordinates(rabbit(), ws, qt);
+      return extendedFootPosition(rabbit(), ws, e, false)(1) - e(6);
+    };
+    const double h = 1e-4;
+    worst_fd = std::max(worst_fd, std::abs(a - (z(h) - 2 * z(0) + z(-h)) / (h * h)));
+  }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_LT(worst_fd, 1e-5);
+  // At rest there is no pull; a straight leg turning at 2 rad/s as one body pulls (l_f + l_t) w^2 = 3.2 m/s^2.
+  EXPECT_EQ(stanceFootPull(rabbit(), Vec5::Zero(), Vec5::Zero()), 0.0);
+  Vec5 dq = Vec5::Zero();
+  dq(4) = 2.0;
+  EXPECT_NEAR(stanceFootPull(rabbit(), Vec5::Zero(), dq), 0.8 * 4.0, 1e-12);
+}

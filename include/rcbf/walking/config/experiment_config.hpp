@@ -28,6 +28,10 @@ struct ControllerTuning {
   double torque_limit = 150.0;  // N m, |u_i| <= torque_limit, a hard model-free row (Remark 2)
   double contact_normal_min = 0.15; // N >= contact_normal_min * m g in the QP (m = nominal 32 kg), eq. (60)
   double contact_friction = 0.7;    // |F| <= contact_friction * N in the QP, eq. (61)
+  // kg, the QP's normal row N >= contact_normal_min m g + contact_pull_mass a_c(x), a_c the stance foot's
+  // velocity-product acceleration (stanceFootPull, robot/contact.hpp): the normal force a soft contact needs to keep
+  // a turning stance leg's foot down (docs/mujoco.md "A turning stance leg on the soft contact"); 0: the paper's row.
+  double contact_pull_mass = 0.0;
   // Each step tracks a transition gait that starts at the actual post-impact state (startGaitAt in
   // virtual_constraints.hpp): the outputs and their rates are zero after every impact.
   bool post_impact_correction = true;

@@ -19,6 +19,7 @@
 // corner (w/2, 0), w the stone width; at dh = 0 these rows are absent and every row is today's, bit for bit;
 // all constraint rows on `samples` points of s. NLopt SLSQP with forward-difference gradients.
 #include "rcbf/walking/gait/zero_dynamics.hpp"
+#include "rcbf/walking/robot/contact.hpp"
 
 #include <iosfwd>
 #include <optional>
@@ -67,6 +68,10 @@ struct GaitOptimizerSettings {
   std::optional<Eigen::VectorXd> initial;  // decision vector to start from (else a built-in guess)
   // rad, |q1| <= torso_max at the samples (the torso's absolute pitch, unactuated); none: no row.
   std::optional<double> torso_max;
+  // kg, N >= contact_pull_mass a_c at the samples, a_c = stanceFootPull (robot/contact.hpp): the
+  // normal force that keeps a stance foot on a soft contact whose constraint leaves out the velocity-product term
+  // (MuJoCo's: docs/mujoco.md "A turning stance leg on the soft contact"); none: no row.
+  std::optional<double> contact_pull_mass;
   // Throws rcbf::InputError naming the field.
   void validate() const;
 };

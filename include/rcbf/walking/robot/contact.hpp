@@ -15,7 +15,17 @@ using Mat34 = Eigen::Matrix<double, 3, 4>;
 struct ContactLimits {
   double min_normal = 0.0;  // delta_N, N
   double friction = 0.8;    // k_f
+  // kg, m_c: the normal row becomes N >= delta_N + m_c a_c(x), a_c = stanceFootPull (below); 0: the paper's row.
+  double pull_mass = 0.0;
 };
+
+// m/s^2, the upward velocity-product acceleration of the stance foot (leg 1) in a chain rooted at the hip: the
+// stance femur and tibia turning at their absolute rates w_f = dq1 + dq31, w_t = w_f + dq41 with no joint
+// accelerations, w_f^2 l_f cos(q1 + q31) + w_t^2 l_t cos(q1 + q31 + q41) (extendedFootJdotQdot's z, any hip
+// velocity). A pinned foot's constraint cancels it; MuJoCo's soft contact leaves it out of its constraint and lifts
+// a stance foot whose normal force is below about (d / (1 - d)) a_c / A0 (docs/mujoco.md "A turning stance leg on
+// the soft contact").
+double stanceFootPull(const Rabbit& rabbit, const Vec5& q, const Vec5& dq);
 // Throws std::invalid_argument unless normal_fraction >= 0 and friction > 0.
 ContactLimits contactLimits(const Rabbit& rabbit, double normal_fraction = 0.1, double friction = 0.8);
 
@@ -28,7 +38,8 @@ struct ContactRows {
   Mat34 A;
   Eigen::Vector3d b;
 };
-ContactRows contactRows(const GroundReaction& reaction, const ContactLimits& limits);
+// With limits.pull_mass > 0 row 0 is -A_N u <= b_N - delta_N - m_c pull (pull = a_c at the state, m/s^2).
+ContactRows contactRows(const GroundReaction& reaction, const ContactLimits& limits, double pull = 0.0);
 
 // Margins of a force lambda = [F; N]: [N - delta_N, k_f N - F, k_f N + F] (N); all >= 0 when the constraints hold.
 // Equal to b_c - A_c u of contactRows.

@@ -79,6 +79,7 @@ struct RabbitControlSettings {
   bool contact_constraints = true;  // add the three contact rows (eq. 12) to Acu, bcu
   double min_normal_fraction = 0.1; // delta_N = fraction * m g (m: nominal mass)
   double friction = 0.8;            // k_f
+  double pull_mass = 0.0;           // kg, N >= delta_N + pull_mass stanceFootPull(x) (contact.hpp); 0: none
   double torque_limit = 150.0;      // N m, model-free input bound |u_i| <= torque_limit (Remark 2)
 };
 

@@ -1,0 +1,1 @@
+controller: {contact_pull_mass: -1}
