@@ -268,3 +268,58 @@ TEST(ReachRow, IsTheDistanceOutsideTheBarriersCircleO1) {
 }
 
 }  // namespace
+
+namespace {
+
+// The soft-contact pull row (gait_optimizer.hpp contact_pull_mass): at every sample (m_c a_c - N) / (m g), a_c the
+// stance foot's velocity-product acceleration (stanceFootPull) and N the orbit's normal force; absent when unset.
+// The committed libraries built with it (gaits/heights_grid_pull, m_c = 200 kg) record it as met, every gait in the
+// band the MuJoCo scenarios load (-0.15..+0.10 m) feasible.
+TEST(ContactPullRow, IsTheNormalForceShortOfTheLegsPull) {
+  namespace fs = std::filesystem;
+  RabbitWorkspace ws(rabbit());
+  const GaitFile g = loadGait(rcbf::resolveDataPath("gaits/heights_grid_pull/m10/rabbit_0.45_-0.10.yaml"));
+  GaitOptimizerSettings s;
+  s.step_length = 0.45;
+  s.step_height = -0.10;
+  s.clearance_floor = 0.06;
+  s.descent_rate = 0.1;
+  const Eigen::VectorXd p = gaitParameters(g.gait, g.properties.dtheta_plus);
+  for (const auto& r : evaluateGaitParameters(rabbit(), ws, s, p, s.steps).rows)
+    EXPECT_NE(r.name.rfind("contact_pull", 0), 0u) << r.name;
+  s.contact_pull_mass = 200.0;
+  const GaitEvaluation e = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  // The orbit the optimiser evaluates: the gait of p on this model (hybrid invariance imposed on it).
+  const Gait gp = gaitFromParameters(rabbit(), ws, s, p);
+  const ZeroDynamics zd = integrateZeroDynamics(rabbit(), ws, gp, {s.steps, s.samples});
+  const Orbit o = evaluateStep(rabbit(), ws, gp, zd, g.properties.dtheta_plus * g.properties.dtheta_plus, s.samples);
+  const double mg = rabbit().description().totalMass() * rabbit().description().gravity;
+  int k = 0;
+  for (const auto& r : e.rows) {
+    if (r.name.rfind("contact_pull", 0) != 0) continue;
+    const OrbitSample& S = o.samples[k++];
+    EXPECT_NEAR(r.value, (200.0 * stanceFootPull(rabbit(), S.q, S.dq) - S.lambda(1)) / mg, 1e-12) << r.name;
+  }
+  EXPECT_EQ(k, s.samples);
+  int n = 0;
+  for (const char* m : {"m0", "m5", "m10", "m15", "m20"})
+    for (const auto& f : fs::directory_iterator(rcbf::resolveDataPath(std::string("gaits/heights_grid_pull/") + m))) {
+      if (f.path().extension() != ".yaml") continue;
+      const GaitFile gf = loadGait(f.path().string());
+      if (gf.properties.step_height < -0.15 - 1e-9 || gf.properties.step_height > 0.10 + 1e-9) continue;
+      ++n;
+      std::string feasible, pull, mass;
+      for (const auto& [key, v] : gf.provenance) {
+        if (key == "feasible") feasible = v;
+        if (key == "constraint.contact_pull") pull = v;
+        if (key == "settings.contact_pull_mass") mass = v;
+      }
+      EXPECT_EQ(feasible, "true") << m << "/" << f.path().filename();
+      EXPECT_EQ(mass, "200") << m << "/" << f.path().filename();
+      ASSERT_FALSE(pull.empty()) << m << "/" << f.path().filename();
+      EXPECT_LT(std::stod(pull), 1e-5) << m << "/" << f.path().filename();
+    }
+  EXPECT_EQ(n, 5 * 8 * 6);
+}
+
+}  // namespace
