@@ -74,6 +74,18 @@ Vec2 MujocoPlant::groundedFoot(const Vec10& x, double x_foot, double ground) con
   return Vec2(x_foot, ground + settings_.foot_radius * (1.0 - std::cos(th)));
 }
 
+Vec2 MujocoPlant::lowestPointVelocity(int leg) const {
+  if (leg != 1 && leg != 2)
+    throw std::invalid_argument("MuJoCo plant: leg: expected 1 or 2, got " + std::to_string(leg));
+  mj_kinematics(m_, d_);
+  mj_comPos(m_, d_);
+  mj_comVel(m_, d_);
+  mjtNum v[6];  // [angular; linear] at the sphere's centre, world orientation
+  mj_objectVelocity(m_, d_, mjOBJ_GEOM, id_.geom_foot[leg - 1], v, 0);
+  // p = c - r z:  v_p = v_c + omega x (-r z) = v_c - r omega_y x  (planar: omega along +y)
+  return Vec2(v[3] - settings_.foot_radius * v[1], v[5]);
+}
+
 Vec7 MujocoPlant::qFloating() const {
   Vec7 q;
   q << d_->qpos[id_.qpos_x], d_->qpos[id_.qpos_z] + z0_, d_->qpos[id_.qpos_pitch], d_->qpos[id_.qpos_hip[0]],

@@ -4,7 +4,9 @@
 #include "rabbit_internal.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace rcbf::walking {
 
@@ -188,6 +190,25 @@ SwingFoot swingFoot(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x) {
   s.v.noalias() = s.J * x.tail<5>();
   s.Jdot_dq = model::pointJdotQdot(rabbit.pinned(), ws.pinned, th, dth, detail::kSwingFoot);
   return s;
+}
+
+Vec5 liftSwingFoot(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, double dz) {
+  Vec10 x = Vec10::Zero();
+  x.head<5>() = q;
+  const Vec2 target = swingFoot(rabbit, ws, x).p + Vec2(0.0, dz);
+  for (int it = 0; it < 20; ++it) {
+    const SwingFoot s = swingFoot(rabbit, ws, x);
+    const Vec2 e = target - s.p;
+    if (e.cwiseAbs().maxCoeff() <= 1e-14) return x.head<5>();
+    Eigen::Matrix2d Jl;
+    Jl << s.J(0, kQ32), s.J(0, kQ42), s.J(1, kQ32), s.J(1, kQ42);
+    if (!(std::abs(Jl.determinant()) > 1e-9)) break;
+    const Vec2 d = Jl.inverse() * e;
+    x[kQ32] += d[0];
+    x[kQ42] += d[1];
+  }
+  throw std::runtime_error("liftSwingFoot: no swing-leg configuration puts the swing foot " + std::to_string(dz) +
+                           " m higher");
 }
 
 double kineticEnergy(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x) {

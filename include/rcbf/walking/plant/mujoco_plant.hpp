@@ -113,6 +113,10 @@ class MujocoPlant {
   // The stance foot position for reset() that puts the stance sphere's lowest point at height `ground` with the
   // model foot point at horizontal position `x_foot`: z = ground + r (1 - cos theta_tibia), theta_tibia = q1 + q31 + q41.
   Vec2 groundedFoot(const Vec10& x, double x_foot, double ground = 0.0) const;
+  // World velocity (x, z) of the material point of leg's foot sphere that is lowest now (the contact point of a foot
+  // on flat ground): the sphere centre's velocity minus r omega_tibia along x. Zero for a foot rolling without
+  // slipping; a reset() foot point at rest gives it r theta' (cos theta, sin theta)-like components (leg 1 or 2).
+  Vec2 lowestPointVelocity(int leg) const;
 
   const Rabbit& rabbit() const { return rabbit_; }
   const MujocoSettings& settings() const { return settings_; }

@@ -137,6 +137,11 @@ struct SwingFoot {
 };
 SwingFoot swingFoot(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec10& x);
 
+// The configuration q with the swing leg's joints (q32, q42) changed so that the swing foot moves by (0, dz) relative
+// to the stance foot, everything else unchanged (Newton on the swing leg's 2 x 2 Jacobian block; converged to
+// 1e-14 m or std::runtime_error, e.g. beyond the leg's reach or at a straight knee).
+Vec5 liftSwingFoot(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q, double dz);
+
 // The guard function: swing-foot height above the stance foot (m); an impact is a decreasing zero crossing.
 double swingFootHeight(const Rabbit& rabbit, RabbitWorkspace& ws, const Vec5& q);
 // Whether a crossing at x counts as an impact: swing foot descending and at least settings.min_step ahead.
