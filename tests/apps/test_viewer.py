@@ -143,6 +143,9 @@ def setUpModule():
     run([RCBF, "campaign", "--runs", "8", "--seed", "1", "--jobs", "2", "--no-progress", "--out", "campaign"], d)
     run([RCBF, "stress", "--runs", "3", "--seed", "1", "--scenarios", "paper,anywhere", "--controllers",
          "nominal,robust", "--jobs", "2", "--no-progress", "--out", "stress"], d)
+    # A scenario that draws the MuJoCo contact: its report adds the contact map.
+    run([RCBF, "stress", "--runs", "6", "--seed", "1", "--scenario-dir", "config/contact", "--scenarios", "contact",
+         "--controllers", "robust", "--jobs", "2", "--no-progress", "--out", "stress_contact"], d)
     Fixture.browser = Browser()
 
 
@@ -381,10 +384,37 @@ class Reports(unittest.TestCase):
         maps = b.js("return window.rcbfReport.maps()")
         self.assertEqual(len(maps), 4)
         self.assertEqual(sum(m["successes"] + m["failures"] for m in maps), len(runs))
+        self.assertEqual(b.js("return window.rcbfReport.contactMaps()"), [])  # no drawn contact here
         r = next(r for r in runs if r["scenario"] == "anywhere" and r["controller"] == "robust")
         cmd = b.js("return window.rcbfReport.command('anywhere', arguments[0], 'robust')", int(r["run"]))
         self.assertIn("anywhere.yaml", cmd)
         self.repeat(cmd, Fixture.dir, r)
+
+    def test_contact_report_has_the_contact_map(self):
+        """A scenario drawing the contact: one contact map per controller, its 6 x 5 cells hold every run, and
+        the successes per cell are those of runs.csv binned as python/plots/plot_contact.py bins them."""
+        d = os.path.join(Fixture.dir, "stress_contact")
+        runs = read_csv(os.path.join(d, "contact", "runs.csv"))
+        for r in runs:
+            r["scenario"] = "contact"
+        b = self.check_table(os.path.join(d, "report.html"), runs)
+        maps = b.js("return window.rcbfReport.contactMaps()")
+        self.assertEqual([(m["group"], m["controller"]) for m in maps], [("contact", "robust")])
+        cells = maps[0]["cells"]
+        self.assertEqual(len(cells), 30)
+        self.assertEqual(sum(n for _, n in cells), len(runs))
+        self.assertEqual(sum(s for s, _ in cells), sum(r["success"] == "1" for r in runs))
+        tc = [float(r["contact_timeconst"]) for r in runs]
+        dr = [float(r["contact_dampratio"]) for r in runs]
+
+        def cell(x, lo, hi, n):
+            return min(n - 1, max(0, int((x - lo) / (hi - lo) * n)))
+        expect = [[0, 0] for _ in range(30)]
+        for r, t, z in zip(runs, tc, dr):
+            k = cell(t, min(tc), max(tc), 6) * 5 + cell(z, min(dr), max(dr), 5)
+            expect[k][0] += r["success"] == "1"
+            expect[k][1] += 1
+        self.assertEqual(cells, expect)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 // The report of a campaign or stress suite: per group (the campaign, or each scenario) the success rates with
-// their 95 % Wilson intervals, the failure reasons and an outcome map per controller (load x mean step length);
-// then one sortable table of every run with the `rcbf walk` command that repeats it. DATA: report.py.
+// their 95 % Wilson intervals, the failure reasons and an outcome map per controller (load x mean step length), and
+// where the runs draw the MuJoCo contact a contact map per controller (time constant x damping ratio); then one
+// sortable table of every run with the `rcbf walk` command that repeats it. DATA: report.py.
 "use strict";
 
 const COLS = DATA.columns;
@@ -83,6 +84,77 @@ function outcomeMap(group, controller, rows) {
   return s;
 }
 
+// Contact map of one controller in one group whose runs draw the MuJoCo contact (runs.csv contact_timeconst and
+// contact_dampratio vary): success over time constant x damping ratio, 6 x 5 bins equal in width over the runs'
+// range, as python/plots/plot_contact.py bins them; colour = success rate (red 0 -> yellow -> green 1), text =
+// successes / runs. null when the group's runs do not vary both.
+const TC_BINS = 6, DR_BINS = 5;
+function contactVaries(rows) {
+  if (COL.contact_timeconst === undefined || COL.contact_dampratio === undefined) return false;
+  const v = c => rows.map(r => r[COL[c]]).filter(x => x !== null && x !== undefined);
+  const tc = v("contact_timeconst"), dr = v("contact_dampratio");
+  return tc.length === rows.length && dr.length === rows.length && Math.max(...tc) > Math.min(...tc) &&
+         Math.max(...dr) > Math.min(...dr);
+}
+function rateColor(x) {  // 0 red, 0.5 yellow, 1 green
+  const r = x < 0.5 ? 215 : Math.round(215 - (x - 0.5) * 2 * 170), g = x < 0.5 ? Math.round(48 + x * 2 * 167) : 215;
+  return `rgb(${r},${g},60)`;
+}
+function contactMap(group, controller, rows) {
+  const tc = rows.map(r => r[COL.contact_timeconst]), dr = rows.map(r => r[COL.contact_dampratio]);
+  const [t0, t1] = [Math.min(...tc), Math.max(...tc)], [d0, d1] = [Math.min(...dr), Math.max(...dr)];
+  const bin = (x, a, b, n) => Math.min(n - 1, Math.max(0, Math.floor((x - a) / (b - a) * n)));
+  const n = [...Array(TC_BINS)].map(() => Array(DR_BINS).fill(0)), s = n.map(row => row.slice());
+  rows.forEach((r, k) => {
+    const i = bin(tc[k], t0, t1, TC_BINS), j = bin(dr[k], d0, d1, DR_BINS);
+    n[i][j] += 1;
+    if (r[COL.success]) s[i][j] += 1;
+  });
+  const W = 340, H = 250, P = {l: 52, r: 10, t: 24, b: 34};
+  const e = svg("svg", {width: W, height: H, class: "contact-map", "data-group": group.name,
+                        "data-controller": controller});
+  const cw = (W - P.l - P.r) / DR_BINS, ch = (H - P.t - P.b) / TC_BINS;
+  for (let i = 0; i < TC_BINS; ++i) {
+    for (let j = 0; j < DR_BINS; ++j) {
+      const x = P.l + j * cw, y = H - P.b - (i + 1) * ch;  // time constant upwards
+      const c = svg("rect", {x, y, width: cw, height: ch, stroke: "#fff",
+                             fill: n[i][j] ? rateColor(s[i][j] / n[i][j]) : "#eee"});
+      c.setAttribute("class", "cell");
+      c.dataset.successes = s[i][j];
+      c.dataset.runs = n[i][j];
+      const tip = svg("title");
+      tip.textContent = `time constant ${(1e3 * (t0 + i * (t1 - t0) / TC_BINS)).toFixed(1)}-` +
+                        `${(1e3 * (t0 + (i + 1) * (t1 - t0) / TC_BINS)).toFixed(1)} ms, damping ratio ` +
+                        `${(d0 + j * (d1 - d0) / DR_BINS).toFixed(2)}-${(d0 + (j + 1) * (d1 - d0) / DR_BINS).toFixed(2)}:` +
+                        ` ${s[i][j]} / ${n[i][j]} succeed`;
+      c.appendChild(tip);
+      e.appendChild(c);
+      if (n[i][j]) {
+        const t = svg("text", {x: x + cw / 2, y: y + ch / 2 + 4, "text-anchor": "middle", "font-size": 10});
+        t.textContent = `${s[i][j]}/${n[i][j]}`;
+        e.appendChild(t);
+      }
+    }
+  }
+  for (let j = 0; j <= DR_BINS; j += 1) {
+    const t = svg("text", {x: P.l + j * cw, y: H - P.b + 13, "text-anchor": "middle", "font-size": 10});
+    t.textContent = (d0 + j * (d1 - d0) / DR_BINS).toFixed(2); e.appendChild(t);
+  }
+  for (let i = 0; i <= TC_BINS; i += 2) {
+    const t = svg("text", {x: P.l - 4, y: H - P.b - i * ch + 3, "text-anchor": "end", "font-size": 10});
+    t.textContent = (1e3 * (t0 + i * (t1 - t0) / TC_BINS)).toFixed(1); e.appendChild(t);
+  }
+  const lx = svg("text", {x: (P.l + W - P.r) / 2, y: H - 4, "text-anchor": "middle", "font-size": 11});
+  lx.textContent = "contact damping ratio"; e.appendChild(lx);
+  const ly = svg("text", {x: 11, y: (P.t + H - P.b) / 2, "text-anchor": "middle", "font-size": 11,
+                          transform: `rotate(-90 11 ${(P.t + H - P.b) / 2})`});
+  ly.textContent = "time constant (ms)"; e.appendChild(ly);
+  const title = svg("text", {x: P.l, y: 15, "font-size": 12, "font-weight": "bold"});
+  title.textContent = `${controller}: success over the drawn contact`;
+  e.appendChild(title);
+  return e;
+}
+
 function renderGroups() {
   const box = document.getElementById("groups");
   for (const g of DATA.groups) {
@@ -110,6 +182,10 @@ function renderGroups() {
     for (const c of g.controllers) {
       const rows = ROWS.filter(r => r[COL.scenario] === g.name && r[COL.controller] === c.name);
       maps.appendChild(outcomeMap(g, c.name, rows));
+    }
+    for (const c of g.controllers) {
+      const rows = ROWS.filter(r => r[COL.scenario] === g.name && r[COL.controller] === c.name);
+      if (rows.length && contactVaries(rows)) maps.appendChild(contactMap(g, c.name, rows));
     }
     sec.appendChild(maps);
     box.appendChild(sec);
@@ -236,6 +312,9 @@ window.rcbfReport = {
   maps: () => Array.from(document.querySelectorAll("svg.map")).map(s => ({
     group: s.dataset.group, controller: s.dataset.controller,
     successes: s.querySelectorAll(".success").length, failures: s.querySelectorAll(".failure").length})),
+  contactMaps: () => Array.from(document.querySelectorAll("svg.contact-map")).map(s => ({
+    group: s.dataset.group, controller: s.dataset.controller,
+    cells: Array.from(s.querySelectorAll("rect.cell")).map(c => [+c.dataset.successes, +c.dataset.runs])})),
   command: (scenario, run, controller) => {
     const r = ROWS.find(x => x[COL.scenario] === scenario && x[COL.run] === run && x[COL.controller] === controller);
     return r ? r[COL.command] : null;
