@@ -60,6 +60,7 @@ struct OptimizeArgs {
   double torso_max = 0.0;  // rad, |q1| design limit; 0: none
   double torque_max = GaitOptimizerSettings{}.torque_limit;  // N m, |u_i| design limit (the motors' 150)
   double touchdown_forward = std::numeric_limits<double>::quiet_NaN();  // m/rad; NaN: none
+  double descent_max = std::numeric_limits<double>::quiet_NaN();        // m/rad; NaN: none
   double reach_r1 = 0.0;  // m, the footstep barrier's O1 offset the swing foot stays inside; 0: none
   std::string model;
   std::string out;
@@ -105,6 +106,9 @@ void addDesignOptions(CLI::App* sub, OptimizeArgs& a) {
   sub->add_option("--touchdown-forward", a.touchdown_forward,
                   "Swing foot dl/dtheta <= this at impact (m/rad): its forward speed at touch-down over the phase "
                   "rate (default: none)");
+  sub->add_option("--descent-max", a.descent_max,
+                  "Swing foot dh/dtheta >= -this at impact (m/rad, > --descent-rate): its downward speed at "
+                  "touch-down over the phase rate (default: none)");
 }
 
 // The speed flags that are set (none: the speed is free).
@@ -125,6 +129,7 @@ std::string designMarginFlags(const OptimizeArgs& a) {
   if (a.torque_max != GaitOptimizerSettings{}.torque_limit) c += " --torque-max " + shortNumber(a.torque_max);
   if (a.reach_r1 > 0.0) c += " --reach-r1 " + shortNumber(a.reach_r1);
   if (!std::isnan(a.touchdown_forward)) c += " --touchdown-forward " + shortNumber(a.touchdown_forward);
+  if (!std::isnan(a.descent_max)) c += " --descent-max " + shortNumber(a.descent_max);
   return c;
 }
 
@@ -161,6 +166,12 @@ GaitOptimizerSettings settingsFor(const OptimizeArgs& a, double step_length) {
       throw rcbf::InputError("--touchdown-forward: expected a value in (-10, 10) m/rad, got " +
                              shortNumber(a.touchdown_forward));
     s.touchdown_forward = a.touchdown_forward;
+  }
+  if (!std::isnan(a.descent_max)) {
+    if (!(a.descent_max > a.descent_rate && a.descent_max < 10.0))
+      throw rcbf::InputError("--descent-max: expected a value in (--descent-rate " + shortNumber(a.descent_rate) +
+                             ", 10) m/rad, got " + shortNumber(a.descent_max));
+    s.descent_max = a.descent_max;
   }
   s.friction = a.friction;
   s.min_normal_fraction = a.normal_min;

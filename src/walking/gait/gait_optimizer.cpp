@@ -86,6 +86,9 @@ void GaitOptimizerSettings::validate() const {
   positive(clearance_mid, "clearance_mid");
   if (!(clearance_floor >= 0.0)) throw rcbf::InputError("gait optimizer: clearance_floor must be >= 0");
   positive(descent_rate, "descent_rate");
+  if (descent_max && !(*descent_max > descent_rate))
+    throw rcbf::InputError("gait optimizer: descent_max must be > descent_rate " + fmt(descent_rate) + ", got " +
+                           fmt(*descent_max));
   if (!(max_eigenvalue > 0.0 && max_eigenvalue < 1.0))
     throw rcbf::InputError("gait optimizer: max_eigenvalue must be in (0, 1), got " + fmt(max_eigenvalue));
   positive(min_phase_velocity, "min_phase_velocity");
@@ -261,6 +264,7 @@ GaitEvaluation evaluateGaitParameters(const Rabbit& rabbit, RabbitWorkspace& ws,
   add("clearance_mid", (s.clearance_mid - o.properties.min_clearance_mid) / s.clearance_mid);
   const SwingFoot end = swingFoot(rabbit, ws, surfaceState(g, g.phase.theta_minus, 1.0));
   add("swing_descent", (end.v(1) + s.descent_rate) / s.descent_rate);
+  if (s.descent_max) add("swing_descent_max", (-*s.descent_max - end.v(1)) / s.descent_rate);
   if (s.touchdown_forward)  // scaled by the descent rate (a forward rate may be 0)
     add("touchdown_forward", (end.v(0) - *s.touchdown_forward) / s.descent_rate);
   const Vec2 I = zd.unit_impact.impulse;

@@ -5,6 +5,7 @@
 // lands at well over 1 m/rad.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
+#include "rcbf/core/input_error.hpp"
 #include "rcbf/walking/gait/gait_optimizer.hpp"
 #include "rcbf/walking/gait/gait.hpp"
 #include "rcbf/walking/gait/virtual_constraints.hpp"
@@ -83,4 +84,33 @@ TEST(TouchdownGait, TheOptimiserRowIsTheForwardRateAtImpact) {
   const Rate r = touchdownRate(gaitFromParameters(rabbit(), ws, s, p));
   EXPECT_NEAR(row(e)->value, (r.jacobian(0) - 0.25) / 0.1, 1e-12);
   EXPECT_GT(row(e)->value, 0.0);  // violated by the project's gait
+}
+
+// The row that bounds the landing's vertical speed (GaitOptimizerSettings::descent_max, `--descent-max`): the swing
+// foot's dh/dtheta at theta- against -descent_max, scaled by the descent rate; absent unless set; refused at or
+// below the descent rate (the two rows would leave no slope).
+TEST(TouchdownGait, TheDescentMaxRowIsTheVerticalRateAtImpact) {
+  const GaitFile lib = loadGait(rcbf::resolveDataPath("gaits/touchdown/rabbit_0.45.yaml"));
+  GaitOptimizerSettings s;
+  s.step_length = 0.45;
+  s.clearance_floor = 0.06;
+  s.descent_rate = 0.1;
+  s.touchdown_forward = 0.0;
+  RabbitWorkspace ws(rabbit());
+  const Eigen::VectorXd p = gaitParameters(lib.gait, lib.properties.dtheta_plus);
+  auto row = [&](const GaitEvaluation& e) -> const ConstraintValue* {
+    for (const auto& c : e.rows)
+      if (c.name == "swing_descent_max") return &c;
+    return nullptr;
+  };
+  EXPECT_EQ(row(evaluateGaitParameters(rabbit(), ws, s, p, s.steps)), nullptr);
+  s.descent_max = 0.15;
+  const GaitEvaluation e = evaluateGaitParameters(rabbit(), ws, s, p, s.steps);
+  ASSERT_NE(row(e), nullptr);
+  const Rate r = touchdownRate(gaitFromParameters(rabbit(), ws, s, p));
+  std::printf("gaits/touchdown 0.45 m: swing foot dh/dtheta at impact %.3f m/rad\n", r.jacobian(1));
+  EXPECT_NEAR(row(e)->value, (-0.15 - r.jacobian(1)) / 0.1, 1e-12);
+  EXPECT_GT(row(e)->value, 0.0);  // the shipped library comes down faster than 0.15 m/rad
+  s.descent_max = 0.1;
+  EXPECT_THROW(s.validate(), rcbf::InputError);
 }

@@ -48,6 +48,10 @@ struct GaitOptimizerSettings {
   // is at most touchdown_forward times the phase rate (a foot that lands slowly, or retracts, skids less on a soft
   // contact); none: no row.
   std::optional<double> touchdown_forward;
+  // m/rad, swing foot dh/dtheta >= -descent_max at impact: its downward velocity at touch-down is at most descent_max
+  // times the phase rate (a stiff contact returns a fraction of the landing speed as a bounce); > descent_rate.
+  // None: no row.
+  std::optional<double> descent_max;
   // m, the swing foot inside the footstep barrier's circle O1 for the target stone at every sample (footstep_barriers
   // .hpp): || r - (-reach_R1, dh) || <= reach_R1 + L + stone_width / 2 - reach_inset, r the swing foot relative to
   // the stance foot; a gait that swings the foot past the target's far edge and back onto it is refused by the
