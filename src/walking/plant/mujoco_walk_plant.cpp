@@ -20,7 +20,7 @@ MujocoWalkPlant::MujocoWalkPlant(const PlantSetup& setup)
     : plant_(*setup.truth, setup.config.mujoco, setup.guard,
              setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
       terrain_(setup.terrain && setup.terrain->heights ? setup.terrain : nullptr),
-      impact_duration_(5.0 * setup.config.mujoco.timeconst) {}
+      impact_duration_(5.0 * setup.config.mujoco.timeconst), dampratio_(setup.config.mujoco.dampratio) {}
 
 void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
   // MuJoCo's contact pushes only at a penetration: a sphere put exactly on the ground carries nothing in the first
@@ -66,22 +66,27 @@ void MujocoWalkPlant::reset(double t, const Vec10& x, double stance_x) {
   //    r theta_tibia' (~7 mm/s up at the start), which such a contact, whose equilibrium depth is a few micrometres,
   //    cannot absorb: the sphere unloads and lifts off within 2 ms;
   //  - the stance depth is found again; twice, ending on the swing foot.
-  // Where the contact gives the swing sphere no force as it is (every contact but the stiff, under-damped ones)
-  // nothing changes.
+  // On an under-damped contact (damping ratio < 1) that does not push the old stance sphere the stance sphere rolls
+  // and is settled again all the same: such a contact rings on the lowest point's motion (at solref [0.02, 0.5] the
+  // old start lost 9 of 100 runs to lift_off 24-29 ms in). On a critically or over-damped contact that does not push
+  // it (the project's solref [0.005, 1], MuJoCo's [0.02, 1]) nothing changes.
   swing_lift_ = 0.0;
-  if (plant_.measure().feet[1].force_last[1] > 0.0) {
+  const bool pushed = plant_.measure().feet[1].force_last[1] > 0.0;
+  if (pushed || dampratio_ < 1.0) {
     roll = true;
     RabbitWorkspace ws(plant_.rabbit());
     for (int round = 0; round < 2; ++round) {
-      double lo = 0.0, hi = 0.01;
-      for (int i = 0; i < 50; ++i) {
-        const double lift = 0.5 * (lo + hi);
-        xs.head<5>() = liftSwingFoot(plant_.rabbit(), ws, x.head<5>(), lift);
-        place(xs, depth_);
-        (plant_.measure().feet[1].force_last[1] > 0.0 ? lo : hi) = lift;
+      if (pushed) {
+        double lo = 0.0, hi = 0.01;
+        for (int i = 0; i < 50; ++i) {
+          const double lift = 0.5 * (lo + hi);
+          xs.head<5>() = liftSwingFoot(plant_.rabbit(), ws, x.head<5>(), lift);
+          place(xs, depth_);
+          (plant_.measure().feet[1].force_last[1] > 0.0 ? lo : hi) = lift;
+        }
+        swing_lift_ = hi;
+        xs.head<5>() = liftSwingFoot(plant_.rabbit(), ws, x.head<5>(), hi);
       }
-      swing_lift_ = hi;
-      xs.head<5>() = liftSwingFoot(plant_.rabbit(), ws, x.head<5>(), hi);
       if (round == 0) depth_ = settle(xs);
     }
     place(xs, depth_);

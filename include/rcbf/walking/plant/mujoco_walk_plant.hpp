@@ -20,8 +20,9 @@
 // reset() puts the stance sphere below x = stance_x, pressed into the ground z = 0 (on a terrain with heights: the top
 // of the stone there) to the depth where it carries the robot's weight (MujocoPlant::groundedFoot), and raises the
 // swing foot (by the swing leg's joints) out of the ground until it carries nothing where the contact would push it
-// (the impact map's old stance foot lifts off; a stiff, under-damped contact would fire it off), and then lets the
-// stance sphere roll (its lowest point at rest, not the model foot point) and settles its depth again. Touchdown::foot_z
+// (the impact map's old stance foot lifts off; a stiff, under-damped contact would fire it off), and then, as on any
+// under-damped contact (plant.solref[1] < 1), lets the stance sphere roll (its lowest point at rest, not the model
+// foot point) and settles its depth again. Touchdown::foot_z
 // is MuJoCo's landing foot point; a landing foot below its stone's top near its face is judged by the monitor.
 #include "rcbf/walking/plant/mujoco_plant.hpp"
 #include "rcbf/walking/plant/plant.hpp"
@@ -56,6 +57,7 @@ class MujocoWalkPlant final : public Plant {
   double swing_lift_ = 0.0;
   const Terrain* terrain_ = nullptr;  // with heights only
   double impact_duration_ = 0.0;  // s
+  double dampratio_ = 1.0;       // solref[1]: below 1 the start lets the stance sphere roll
   double impact_until_ = -1.0;    // s, the end of the current impact (< time(): none)
   double impact_start_ = -1.0;    // s, its touch-down
   Vec2 impulse_ = Vec2::Zero();   // the landing foot's impulse so far in the current impact
