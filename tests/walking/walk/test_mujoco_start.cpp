@@ -2,8 +2,8 @@
 // at its post-impact state (both model foot points on the ground, the old stance foot lifting off), 10 kg load. On the project's contact (solref [0.005, 1]) the start is as it always was: the stance sphere pressed
 // in to carry m g, the foot point at rest, the other sphere left as it is (it carries nothing: it lifts off faster than
 // the contact's spring pushes it). On the stiff, under-damped contact (solref [0.002, 0.5]) that other sphere would
-// be pushed with tens of kN; the start raises it until it carries nothing, the stance sphere rolls (its lowest point
-// at rest) and still carries m g. And liftSwingFoot, which does the raising, moves the swing foot straight up.
+// be pushed with kN; the start raises it until it carries nothing, the stance sphere rolls (its lowest point at
+// rest) and still carries m g; on a soft, under-damped contact (solref [0.02, 0.5]) only the rolling applies. And liftSwingFoot, which does the raising, moves the swing foot straight up.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/walking/gait/gait.hpp"
@@ -113,4 +113,16 @@ TEST(MujocoWalkStart, TheStartCarriesTheWeightOnTheStanceFootAndNothingOnTheOthe
   EXPECT_LT(s.lift, 3e-3);  // about the sphere's r (1 - cos theta) mismatch, never more than a few mm
   EXPECT_NEAR(s.stance_N, mg, 0.01 * mg);
   EXPECT_LE(s.rolling.norm(), 1e-12);
+
+  // A soft, under-damped contact: the other sphere is not pushed (not raised), but the stance sphere rolls and still
+  // carries m g (a contact that rings would ring on the lowest point's motion).
+  const Start u = start(0.02, 0.5, x_plus);
+  std::printf("solref [0.02, 0.5]: stance N %.2f N, other foot %.3g N, lift %.3g m, depth %.3g m, lowest point "
+              "(%.2g, %.2g) m/s\n", u.stance_N, u.swing_N, u.lift, u.depth, u.rolling[0], u.rolling[1]);
+  EXPECT_EQ(u.swing_N, 0.0);
+  EXPECT_EQ(u.lift, 0.0);
+  EXPECT_NEAR(u.stance_N, mg, 0.01 * mg);
+  EXPECT_LE(u.rolling.norm(), 1e-12);
+  // ... and a critically damped one keeps the model foot point at rest (the old start): its lowest point moves.
+  EXPECT_GT(start(0.02, 1.0, x_plus).rolling.norm(), 1e-3);
 }
