@@ -3,12 +3,14 @@
 // in to carry m g, the foot point at rest, the other sphere left as it is (it carries nothing: it lifts off faster than
 // the contact's spring pushes it). On the stiff, under-damped contact (solref [0.002, 0.5]) that other sphere would
 // be pushed with kN; the start raises it until it carries nothing, the stance sphere rolls (its lowest point at
-// rest) and still carries m g; on a soft, under-damped contact (solref [0.02, 0.5]) only the rolling applies. And liftSwingFoot, which does the raising, moves the swing foot straight up.
+// rest) and still carries m g; on a soft, under-damped contact (solref [0.02, 0.5]) only the rolling applies. And a
+// walk on the stiff, under-damped contact gets past its start and walks on through its bouncing first landing. And liftSwingFoot, which does the raising, moves the swing foot straight up.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/walking/gait/gait.hpp"
 #include "rcbf/walking/gait/virtual_constraints.hpp"
 #include "rcbf/walking/plant/mujoco_walk_plant.hpp"
+#include "rcbf/walking/walk/walk.hpp"
 #include "rcbf/walking/robot/model_file.hpp"
 #include "rcbf/walking/robot/rabbit.hpp"
 
@@ -125,4 +127,33 @@ TEST(MujocoWalkStart, TheStartCarriesTheWeightOnTheStanceFootAndNothingOnTheOthe
   EXPECT_LE(u.rolling.norm(), 1e-12);
   // ... and a critically damped one keeps the model foot point at rest (the old start): its lowest point moves.
   EXPECT_GT(start(0.02, 1.0, x_plus).rolling.norm(), 1e-3);
+}
+
+// A walk on the stiff, under-damped contact (config/contact/loaded/corner-0.002-0.5.yaml: the touch-down library,
+// N >= 0.6 m g, solref [0.002, 0.5]; robust, 10 kg, terrain seed 1, 4 stones): it gets past the start, its first
+// landing bounces (the landing foot, now the stance foot, is off the ground in a sample after the touch-down) and
+// the bounce is inside the impact (no lift_off), and it walks on to its third landing.
+TEST(MujocoWalkStart, AStiffBouncyContactsLandingBouncesInsideTheImpact) {
+  ExperimentConfig cfg = loadExperimentConfig(rcbf::resolveDataPath("config/contact/loaded/corner-0.002-0.5.yaml"));
+  cfg.terrain.stones = 4;
+  Walker w(cfg);
+  WalkOptions o;
+  o.controller = ControllerKind::Robust;
+  o.load = 10.0;
+  o.seed = 1;
+  o.record = true;
+  const WalkResult r = w.walk(o);
+  ASSERT_GE(r.landings.size(), 3u) << (r.failure ? r.failure->detail : "");
+  const double td = r.landings.front().t;
+  double first_off = NAN, last_off = NAN;
+  for (const WalkSample& p : r.trajectory)
+    if (p.t > td && p.t < td + 0.1 && !p.stance_contact) {
+      if (std::isnan(first_off)) first_off = p.t;
+      last_off = p.t;
+    }
+  std::printf("first landing at %.4f s: the landing foot off the ground from %.4f to %.4f s\n", td, first_off,
+              last_off);
+  ASSERT_FALSE(std::isnan(first_off));           // it bounces
+  EXPECT_GT(last_off - td, 5 * 0.002);           // beyond the old 5-time-constant window
+  EXPECT_LT(last_off - td, 0.1);                 // and at rest within the 0.1 s cap
 }
