@@ -1,10 +1,12 @@
-// The MuJoCo walk's start (MujocoWalkPlant::reset) at the walk's start state: the touch-down library's 0.45 m gait
-// at its post-impact state (both model foot points on the ground, the old stance foot lifting off), 10 kg load. On the project's contact (solref [0.005, 1]) the start is as it always was: the stance sphere pressed
-// in to carry m g, the foot point at rest, the other sphere left as it is (it carries nothing: it lifts off faster than
-// the contact's spring pushes it). On the stiff, under-damped contact (solref [0.002, 0.5]) that other sphere would
-// be pushed with kN; the start raises it until it carries nothing, the stance sphere rolls (its lowest point at
-// rest) and still carries m g; on a soft, under-damped contact (solref [0.02, 0.5]) only the rolling applies. And a
-// walk on the stiff, under-damped contact gets past its start and walks on through its bouncing first landing. And liftSwingFoot, which does the raising, moves the swing foot straight up.
+// The MuJoCo walk's start (MujocoWalkPlant::reset) at the walk's start state: the touch-down library's 0.45 m gait at
+// its post-impact state (both model foot points on the ground, the old stance foot lifting off), 10 kg load. On the
+// project's contact (solref [0.005, 1]) the start is as it always was: the stance sphere pressed in to carry m g, the
+// foot point at rest, the other sphere left as it is (it carries nothing: it lifts off faster than the contact's
+// spring pushes it). On the stiff, under-damped contact (solref [0.002, 0.5]) that other sphere would be pushed with
+// kN; the start raises it until it carries nothing, the stance sphere rolls (its lowest point at rest) and still
+// carries m g; on a soft, under-damped contact (solref [0.02, 0.5]) only the rolling applies. And a walk on the
+// stiff, under-damped contact gets past its start and walks on through its bouncing first landing. And liftSwingFoot,
+// which does the raising, moves the swing foot straight up.
 #include "../../common/data_root.hpp"
 #include "rcbf/core/data_root.hpp"
 #include "rcbf/walking/gait/gait.hpp"
