@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """report.html of an `rcbf campaign` or `rcbf stress` folder: one self-contained page (data, script and style
 inline; no network) with the success rates and their 95 % Wilson intervals, the failure reasons, an outcome map
-per controller and a sortable table of every run with the `rcbf walk` command that repeats it (docs/viewer.md).
+per controller (and, where the runs draw the MuJoCo contact, a contact map: success over time constant x damping
+ratio, drawn by report.js from runs.csv's contact columns) and a sortable table of every run with the `rcbf walk` command that repeats it (docs/viewer.md).
 
 Usage:
   /usr/bin/python3 report.py campaign DIR [--config FILE] [--plant KIND]
