@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -63,7 +64,8 @@ States recordedStates(const ExperimentConfig& cfg, const Walker& walker, const W
                                                               : kNominalStone;
       const auto& g = walker.gaits()[static_cast<std::size_t>(smp.gait)].gait;
       s.models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g, rs));
-      s.models.back()->addBarrier(std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, w));
+      s.models.back()->addBarrier(
+          std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, w));
     }
     s.x.push_back(smp.x);
     s.model.push_back(static_cast<int>(s.models.size()) - 1);
@@ -117,11 +119,11 @@ nlohmann::json controlStepParts(const ExperimentConfig& cfg, const Walker& walke
     }
     return seconds(t0, Clock::now()) * 1e6 / static_cast<double>(st.x.size());
   };
-  std::vector<double> best(8, 1e30);
-  best[0] = 0.0;
+  std::array<double, 8> best{};  // best[k]: loop k, us per state (best[0] = 0: nothing)
+  for (int k = 1; k <= 7; ++k) best[k] = 1e30;
   for (int p = 0; p < passes; ++p)
-    for (int k = 1; k <= 7; ++k) best[static_cast<std::size_t>(k)] = std::min(best[static_cast<std::size_t>(k)], loop(k));
-  const auto part = [&](int k) { return std::max(0.0, best[static_cast<std::size_t>(k)] - best[static_cast<std::size_t>(k - 1)]); };
+    for (int k = 1; k <= 7; ++k) best[k] = std::min(best[k], loop(k));
+  const auto part = [&](int k) { return std::max(0.0, best[k] - best[k - 1]); };
   // The controller's phases: one timed pass (medians per state).
   control::ControllerSettings timed = spec.settings;
   timed.timing = true;

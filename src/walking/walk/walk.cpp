@@ -41,9 +41,12 @@ class Feedback final {
   // The torques at the sample (t, x).
   Vec4 compute(const Vec10& x) {
     x_ = x;  // the AffineSystem interface's vector, kept allocated
-    if (profile_) return computeTimed();
-    model_->evaluate(*data_, x_, terms_);
-    last_ = &ctrl_.compute(terms_);
+    if (profile_) {
+      evaluateTimed();
+    } else {
+      model_->evaluate(*data_, x_, terms_);
+      last_ = &ctrl_.compute(terms_);
+    }
     if (last_->fallback != control::Fallback::None) ++fallbacks;
     if (on_step_) on_step_(ctrl_);
     return last_->u;
@@ -56,8 +59,8 @@ class Feedback final {
     s.timing = on;
     return s;
   }
-  // compute() with the model's terms and the controller timed apart (WalkOptions::profile).
-  Vec4 computeTimed() {
+  // The model's terms and the controller, timed apart (WalkOptions::profile).
+  void evaluateTimed() {
     const auto t0 = std::chrono::steady_clock::now();
     model_->evaluate(*data_, x_, terms_);
     const auto t1 = std::chrono::steady_clock::now();
@@ -72,9 +75,6 @@ class Feedback final {
     p.build += c.build;
     p.solve += c.solve;
     p.finish += c.finish;
-    if (last_->fallback != control::Fallback::None) ++fallbacks;
-    if (on_step_) on_step_(ctrl_);
-    return last_->u;
   }
 
   control::Controller ctrl_;  // fresh per walk: no QP warm start carries over from another run
@@ -121,7 +121,8 @@ class Walk {
       : s_(s), o_(o), res_(res), truth_(s, o), plant_(makePlant(plantSetup())),
         monitor_(plant_->kinematics(), res.terrain, withContact(s.config, o),
                  s.nominal.totalMass()),
-        barriers_(usesFootstepBarriers(o.controller)), feedback_(s.controller(o.controller), o.on_control_step, o.profile ? &res.profile : nullptr),
+        barriers_(usesFootstepBarriers(o.controller)),
+        feedback_(s.controller(o.controller), o.on_control_step, o.profile ? &res.profile : nullptr),
         record_ws_(plant_->kinematics()), estimate_ws_(s.nominal) {
     res_.plant = s.config.plant.kind;
     res_.load_position = truth_.options.loadPosition(s.description);
