@@ -77,7 +77,7 @@ struct PlantStep {
 };
 
 // What a plant's integrator did since its last reset() (for budgets, rcbf bench control --parts): flow and guard
-// evaluations and accepted steps of the rigid plant's integrator; MuJoCo's steps (mj_step) of the mujoco plant.
+// evaluations and accepted steps of the rigid plant's integrator (the mujoco plant counts nothing: zeros).
 struct PlantWork {
   long flow_evaluations = 0, guard_evaluations = 0, steps = 0;
 };
