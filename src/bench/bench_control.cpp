@@ -6,12 +6,11 @@
 //   campaign: wall time of an N-run campaign (both controllers) at J = 1 and J = 2.
 #include "rcbf/bench/bench.hpp"
 
-#include "rcbf/core/data_root.hpp"
+#include "recorded_walk.hpp"
+
 #include "rcbf/walking/bounds/bounds_estimate.hpp"
 #include "rcbf/walking/batch/walk_worker.hpp"
 #include "rcbf/walking/walk/walk_output.hpp"
-#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
-#include "rcbf/walking/stance/rabbit_control_model.hpp"
 #include "rcbf/walking/plant/mujoco_model.hpp"
 
 #include <mujoco/mujoco.h>
@@ -28,42 +27,24 @@ namespace {
 using namespace rcbf::walking;
 using Clock = std::chrono::steady_clock;
 
-// Median wall time (us) of model.evaluate + controller.compute over the recorded states (each step: the models of
-// the gaits with that step's footstep barrier, and their data, built outside the timed part).
-double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec, ControllerKind kind) {
-  const RabbitControlSettings rs = rabbitControlSettings(cfg);
-  std::vector<std::unique_ptr<RabbitControlModel>> models;
-  std::vector<std::unique_ptr<rcbf::control::SystemData>> data;
-  auto build = [&](const FootstepWindow& stone) {
-    auto barrier = std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, stone);
-    models.clear();
-    data.clear();
-    for (const auto& g : walker.gaits()) {
-      models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g.gait, rs));
-      models.back()->addBarrier(barrier);
-      data.push_back(models.back()->createData());
-    }
-  };
-  build(kNominalStone);
+// Median wall time (us) of model.evaluate + controller.compute over the recorded states (each with its step's
+// control model and data, built outside the timed part).
+double medianControlStep(const rcbf::bench::detail::RecordedStates& st, const Walker& walker, ControllerKind kind) {
   const ControllerSpec& spec = walker.setup().controller(kind);
   rcbf::control::Controller ctrl(spec.dims, spec.settings, spec.bounds);
   rcbf::control::AffineTerms terms(spec.dims);
+  Eigen::VectorXd x(kNx);
   std::vector<double> times;
-  times.reserve(rec.trajectory.size());
-  int step = -1;
-  for (const auto& smp : rec.trajectory) {
-    if (smp.step != step) {
-      step = smp.step;
-      if (step + 1 <= rec.terrain.steps()) build(stepWindow(rec.terrain, step + 1, smp.stance_x));
-    }
-    const Eigen::VectorXd x = smp.x;
-    const auto g = static_cast<std::size_t>(smp.gait);
+  times.reserve(st.x.size());
+  for (std::size_t i = 0; i < st.x.size(); ++i) {
+    const auto m = static_cast<std::size_t>(st.model[i]);
+    x = st.x[i];
     const auto t0 = Clock::now();
-    models[g]->evaluate(*data[g], x, terms);
+    st.models[m]->evaluate(*st.data[m], x, terms);
     ctrl.compute(terms);
     times.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
   }
-  std::nth_element(times.begin(), times.begin() + times.size() / 2, times.end());
+  std::nth_element(times.begin(), times.begin() + static_cast<long>(times.size() / 2), times.end());
   return times[times.size() / 2];
 }
 
@@ -72,21 +53,17 @@ double medianControlStep(const ExperimentConfig& cfg, const Walker& walker, cons
 namespace rcbf::bench {
 
 nlohmann::json benchControl(const ControlBenchSettings& s) {
-  const ExperimentConfig cfg = loadExperimentConfig(
-      s.config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : s.config);
+  const ExperimentConfig cfg = detail::benchConfig(s.config);
   const std::vector<ControllerKind> kinds{ControllerKind::Nominal, ControllerKind::Robust};
   Walker walker(loadWalkSetup(cfg, kinds));
-  WalkOptions o;
-  o.controller = ControllerKind::Robust;
-  o.load = 15.0;
-  o.seed = 3;
-  o.record = true;
+  WalkOptions o = detail::benchWalk();
   const WalkResult rec = walker.walk(o);
+  const detail::RecordedStates st = detail::recordedStates(cfg, walker, rec);
   nlohmann::json j;
   const ControllerKind nominal = ControllerKind::Nominal, robust = ControllerKind::Robust;
-  j["control_step_us"] = {{toString(nominal), medianControlStep(cfg, walker, rec, nominal)},
-                          {toString(robust), medianControlStep(cfg, walker, rec, robust)},
-                          {"states", rec.trajectory.size()}};
+  j["control_step_us"] = {{toString(nominal), medianControlStep(st, walker, nominal)},
+                          {toString(robust), medianControlStep(st, walker, robust)},
+                          {"states", st.x.size()}};
   // Best of several passes (the machine may be shared): the same walk, no recording.
   o.record = false;
   const int passes = 5;

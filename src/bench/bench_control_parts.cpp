@@ -9,11 +9,9 @@
 // plant's share split with its work counters and the cost of one flow and one guard evaluation on the true model.
 #include "rcbf/bench/bench.hpp"
 
-#include "rcbf/core/data_root.hpp"
+#include "recorded_walk.hpp"
+
 #include "rcbf/walking/robot/contact.hpp"
-#include "rcbf/walking/stance/footstep_stance_barrier.hpp"
-#include "rcbf/walking/stance/rabbit_control_model.hpp"
-#include "rcbf/walking/walk/walk.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -46,42 +44,14 @@ double clockReadUs() {
   return seconds(t0, Clock::now()) * 1e6 / n;
 }
 
-// The recorded states, each with the control model of its step (the step's library gait and footstep barrier).
-struct States {
-  std::vector<Vec10> x;
-  std::vector<int> model;  // index into models
-  std::vector<std::unique_ptr<RabbitControlModel>> models;
-};
-
-States recordedStates(const ExperimentConfig& cfg, const Walker& walker, const WalkResult& rec) {
-  States s;
-  const RabbitControlSettings rs = rabbitControlSettings(cfg);
-  int step = -1;
-  for (const auto& smp : rec.trajectory) {
-    if (smp.step != step) {
-      step = smp.step;
-      const FootstepWindow w = step + 1 <= rec.terrain.steps() ? stepWindow(rec.terrain, step + 1, smp.stance_x)
-                                                              : kNominalStone;
-      const auto& g = walker.gaits()[static_cast<std::size_t>(smp.gait)].gait;
-      s.models.push_back(std::make_unique<RabbitControlModel>(walker.nominal(), g, rs));
-      s.models.back()->addBarrier(
-          std::make_shared<const FootstepStanceBarrier>(cfg.barriers, cfg.controller.gamma_b, w));
-    }
-    s.x.push_back(smp.x);
-    s.model.push_back(static_cast<int>(s.models.size()) - 1);
-  }
-  return s;
-}
-
 // The control step of `kind` on the recorded states, in parts (us per state).
-nlohmann::json controlStepParts(const ExperimentConfig& cfg, const Walker& walker, const States& st,
+nlohmann::json controlStepParts(const ExperimentConfig& cfg, const Walker& walker, const detail::RecordedStates& st,
                                 ControllerKind kind, int passes) {
   const Rabbit& rabbit = walker.nominal();
   const RabbitControlSettings rs = rabbitControlSettings(cfg);
   const ContactLimits limits = contactLimits(rabbit, rs.min_normal_fraction, rs.friction);
   RabbitWorkspace ws(rabbit);
-  std::vector<std::unique_ptr<control::SystemData>> data;
-  for (const auto& m : st.models) data.push_back(m->createData());
+  const auto& data = st.data;
   const ControllerSpec& spec = walker.setup().controller(kind);
   control::AffineTerms terms(spec.dims);
   OutputTerms outputs;
@@ -233,17 +203,12 @@ nlohmann::json walkSampleParts(const ExperimentConfig& cfg, Walker& walker, cons
 }  // namespace
 
 nlohmann::json benchControlParts(const ControlBenchSettings& s) {
-  const ExperimentConfig cfg = loadExperimentConfig(
-      s.config.empty() ? rcbf::resolveDataPath("config/experiment.yaml") : s.config);
+  const ExperimentConfig cfg = detail::benchConfig(s.config);
   const std::vector<ControllerKind> kinds = controllerKinds();
   Walker walker(loadWalkSetup(cfg, kinds));
-  WalkOptions o;
-  o.controller = ControllerKind::Robust;
-  o.load = 15.0;
-  o.seed = 3;
-  o.record = true;
+  const WalkOptions o = detail::benchWalk();
   const WalkResult rec = walker.walk(o);
-  const States st = recordedStates(cfg, walker, rec);
+  const detail::RecordedStates st = detail::recordedStates(cfg, walker, rec);
   const int passes = 5;
   nlohmann::json j;
   j["method"] = "model parts: prefix differences over the recorded states, best of passes; controller phases: "
